@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.18)
+project(reactgan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(REACTGAN_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+# All executables in one place: build/bin/reactgan and the test binaries.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Every dependency is a Debian 12 package found here; nothing is vendored or downloaded.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings apply to our own targets only (third-party headers are SYSTEM includes).
+add_library(reactgan_warnings INTERFACE)
+target_compile_options(reactgan_warnings INTERFACE -Wall -Wextra)
+
+add_subdirectory(src/core)
+add_subdirectory(src/datasets)
+add_subdirectory(src/cli)
+
+if(REACTGAN_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,26 @@
+#pragma once
+// Where a command's interactions come from: an SBU-layout folder given with --data, or,
+// without it, the embedded synthetic default (generated in memory from --seed).
+#include <cstdint>
+#include <string>
+
+#include "datasets/sbu_reader.h"
+
+namespace CLI {
+class App;
+}
+
+namespace reactgan::cli {
+
+struct DataSource {
+  std::string data_dir;  // empty: synthetic default
+  uint64_t seed = 1;
+  int per_class = 2;
+  float fps = 15.0f;
+  std::string describe() const;
+};
+
+void add_data_source_options(CLI::App& command, DataSource& source);
+DatasetScan load_data_source(const DataSource& source);
+
+}  // namespace reactgan::cli

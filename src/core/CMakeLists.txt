@@ -1,0 +1,9 @@
+add_library(reactgan_core
+  atomic_file.cpp
+  error.cpp
+  metrics.cpp
+  motion.cpp
+  normalisation.cpp
+  skeleton.cpp)
+target_include_directories(reactgan_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(reactgan_core PUBLIC Eigen3::Eigen PRIVATE reactgan_warnings)

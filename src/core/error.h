@@ -1,0 +1,18 @@
+#pragma once
+// The one exception type of reactgan's libraries: it carries a message that names the
+// file and the place (line, field) and what was expected, so the CLI can print it as is.
+#include <stdexcept>
+#include <string>
+
+namespace reactgan {
+
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "path:line: message" (line <= 0 leaves the line out), the format compilers use, so
+// editors and terminals can jump to the place.
+std::string at_place(const std::string& path, long line, const std::string& message);
+
+}  // namespace reactgan

@@ -1,0 +1,42 @@
+#pragma once
+// A motion: frames x joints x 3 floats (metres, +Y up) sampled at fps.
+#include <Eigen/Core>
+#include <vector>
+
+namespace reactgan {
+
+struct Motion {
+  int frames = 0;
+  int joints = 0;
+  float fps = 15.0f;
+  std::vector<float> positions;  // row-major [frame][joint][xyz]
+
+  Motion() = default;
+  Motion(int frame_count, int joint_count, float frames_per_second)
+      : frames(frame_count),
+        joints(joint_count),
+        fps(frames_per_second),
+        positions(static_cast<size_t>(frame_count) * joint_count * 3, 0.0f) {}
+
+  Eigen::Map<Eigen::Vector3f> at(int frame, int joint) {
+    return Eigen::Map<Eigen::Vector3f>(&positions[index(frame, joint)]);
+  }
+  Eigen::Map<const Eigen::Vector3f> at(int frame, int joint) const {
+    return Eigen::Map<const Eigen::Vector3f>(&positions[index(frame, joint)]);
+  }
+  // One frame as a (joints*3) pose vector.
+  Eigen::Map<const Eigen::VectorXf> pose(int frame) const {
+    return Eigen::Map<const Eigen::VectorXf>(&positions[index(frame, 0)], joints * 3);
+  }
+  bool empty() const { return frames == 0; }
+  float duration_seconds() const { return fps > 0 ? frames / fps : 0.0f; }
+  // Frames [begin, begin + count) as a new motion.
+  Motion slice(int begin, int count) const;
+
+ private:
+  size_t index(int frame, int joint) const {
+    return (static_cast<size_t>(frame) * joints + joint) * 3;
+  }
+};
+
+}  // namespace reactgan

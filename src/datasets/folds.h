@@ -1,0 +1,31 @@
+#pragma once
+// Train/test splits: SBU's official five folds (by set) and leave-one-subject-out.
+#include <string>
+#include <vector>
+
+#include "core/interaction.h"
+
+namespace reactgan {
+
+inline constexpr int kOfficialFoldCount = 5;
+
+// The sets of official fold k (1-based), as listed in the SBU README.
+const std::vector<std::string>& official_fold_sets(int fold);
+// The fold (1..5) a set belongs to, or 0 when it is in none.
+int official_fold_of_set(const std::string& set_name);
+// All 21 sets in fold order.
+std::vector<std::string> all_official_sets();
+
+struct Split {
+  std::vector<int> train;  // indices into the interactions given
+  std::vector<int> test;
+};
+
+// Fold k held out; throws std::invalid_argument for k outside 1..5.
+Split split_by_official_fold(const std::vector<Interaction>& interactions, int fold);
+// Every set with the subject in it (as A or B) held out.
+Split split_leave_subject_out(const std::vector<Interaction>& interactions, int subject);
+// Subjects that appear in the interactions, sorted.
+std::vector<int> subjects_of(const std::vector<Interaction>& interactions);
+
+}  // namespace reactgan

@@ -1,0 +1,28 @@
+include(Catch)
+
+# Unit tests: everything that runs without the real data.
+add_executable(reactgan_tests
+  main.cpp
+  core/metrics_test.cpp
+  core/normalisation_test.cpp
+  core/skeleton_test.cpp
+  core/atomic_file_test.cpp
+  datasets/folds_test.cpp
+  datasets/sbu_reader_test.cpp
+  datasets/synthetic_test.cpp
+  cli/cli_test.cpp)
+target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets Catch2::Catch2 reactgan_warnings)
+target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE:reactgan>")
+add_dependencies(reactgan_tests reactgan)
+catch_discover_tests(reactgan_tests)
+
+# Tests on the real SBU copy. When the data is absent the binary says so and exits 77,
+# which ctest shows as skipped.
+add_executable(reactgan_sbu_tests sbu_main.cpp datasets/sbu_real_data_test.cpp)
+target_include_directories(reactgan_sbu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reactgan_sbu_tests PRIVATE reactgan_datasets Catch2::Catch2 reactgan_warnings)
+target_compile_definitions(reactgan_sbu_tests PRIVATE
+  REACTGAN_DEFAULT_SBU_DIR="${PROJECT_SOURCE_DIR}/../shared/data/sbu")
+add_test(NAME sbu_real_data COMMAND reactgan_sbu_tests)
+set_tests_properties(sbu_real_data PROPERTIES SKIP_RETURN_CODE 77)
