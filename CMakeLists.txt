@@ -17,6 +17,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); an official CUDA LibTorch works too
 
 # Warnings apply to our own targets only (third-party headers are SYSTEM includes).
 add_library(reactgan_warnings INTERFACE)
@@ -24,6 +25,9 @@ target_compile_options(reactgan_warnings INTERFACE -Wall -Wextra)
 
 add_subdirectory(src/core)
 add_subdirectory(src/datasets)
+add_subdirectory(model/runtime)
+add_subdirectory(model/train)
+add_subdirectory(exporters)
 add_subdirectory(src/cli)
 
 if(REACTGAN_BUILD_TESTS)

@@ -17,6 +17,18 @@ target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE
 add_dependencies(reactgan_tests reactgan)
 catch_discover_tests(reactgan_tests)
 
+# Model tests: LibTorch modules, losses, training, evaluation (tiny models, few epochs).
+add_executable(reactgan_model_tests
+  main.cpp
+  model/generator_test.cpp
+  model/losses_test.cpp
+  model/model_io_test.cpp
+  model/training_test.cpp)
+target_include_directories(reactgan_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(reactgan_model_tests PRIVATE reactgan_train Catch2::Catch2 reactgan_warnings)
+target_compile_options(reactgan_model_tests PRIVATE ${TORCH_CXX_FLAGS})
+catch_discover_tests(reactgan_model_tests)
+
 # Tests on the real SBU copy. When the data is absent the binary says so and exits 77,
 # which ctest shows as skipped.
 add_executable(reactgan_sbu_tests sbu_main.cpp datasets/sbu_real_data_test.cpp)

@@ -2,12 +2,19 @@
 add_library(reactgan_cli_commands
   data_source.cpp
   demo_command.cpp
+  eval_command.cpp
+  experiment_data.cpp
   info_command.cpp
+  model_options.cpp
   progress.cpp
+  react_command.cpp
   summary_table.cpp
-  synth_command.cpp)
+  synth_command.cpp
+  train_command.cpp)
 target_include_directories(reactgan_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(reactgan_cli_commands PUBLIC reactgan_datasets CLI11::CLI11 PRIVATE reactgan_warnings)
+target_link_libraries(reactgan_cli_commands
+  PUBLIC reactgan_datasets reactgan_train reactgan_exporters CLI11::CLI11 PRIVATE reactgan_warnings)
+target_compile_definitions(reactgan_cli_commands PRIVATE REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(reactgan main.cpp)
 target_link_libraries(reactgan PRIVATE reactgan_cli_commands reactgan_warnings)

@@ -9,5 +9,8 @@ namespace reactgan::cli {
 void add_info_command(CLI::App& app);
 void add_synth_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
+void add_train_command(CLI::App& app);
+void add_react_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 }  // namespace reactgan::cli

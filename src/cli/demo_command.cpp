@@ -5,11 +5,15 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/experiment_data.h"
 #include "cli/progress.h"
 #include "cli/summary_table.h"
 #include "core/normalisation.h"
+#include "datasets/motion_io.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
+#include "train/evaluation.h"
+#include "train/trainer.h"
 
 namespace reactgan::cli {
 
@@ -49,6 +53,9 @@ void add_demo_command(CLI::App& app) {
   struct Options {
     std::string out = "reactgan-demo";
     uint64_t seed = 1;
+    int epochs = 40;
+    std::string preset = "sbu";
+    ClassifierOptions classifier;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand(
@@ -57,6 +64,26 @@ void add_demo_command(CLI::App& app) {
       "normalise and summarise");
   command->add_option("--out", options->out, "folder the demo writes into")->capture_default_str();
   command->add_option("--seed", options->seed, "seed of the synthetic dataset")
+      ->capture_default_str();
+  command
+      ->add_option("--epochs", options->epochs,
+                   "training epochs (about 1.5 s each with the sbu preset)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--preset", options->preset, "model size: sbu, hhoi, 2c or tiny")
+      ->check(CLI::IsMember({"sbu", "hhoi", "2c", "tiny"}))
+      ->capture_default_str();
+  options->classifier.units = 128;
+  options->classifier.epochs = 20;
+  command
+      ->add_option("--classifier-epochs", options->classifier.epochs,
+                   "epochs of the evaluation's classifier")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--classifier-units", options->classifier.units,
+                   "LSTM units of the evaluation's classifier (the paper's 512 is slower)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->callback([options] {
     namespace fs = std::filesystem;
@@ -83,6 +110,56 @@ void add_demo_command(CLI::App& app) {
     print_normalisation_report(scan.interactions);
     std::printf("4. summary\n");
     print_dataset_summary(scan, false, stdout);
+
+    DataSource source;
+    source.data_dir = data_dir;
+    source.seed = options->seed;
+    const ExperimentData data = prepare_experiment(source, SplitOptions{});
+    std::printf("5. training the reactive GAN (%s preset, %d epochs): %s\n",
+                options->preset.c_str(), options->epochs, data.description.c_str());
+    TrainRequest request;
+    request.config = preset_config(options->preset);
+    request.config.seed = options->seed;
+    request.config.class_ids = data.class_ids;
+    request.model_dir = (fs::path(options->out) / "model").string();
+    request.epochs = options->epochs;
+    ProgressBar training("   training", options->epochs);
+    request.on_epoch = [&training](const EpochReport& report) {
+      char detail[128];
+      std::snprintf(detail, sizeof detail, "L1 %.3f  val AFD %.4f", report.l1,
+                    report.validation_afd);
+      training.update(report.epoch, detail);
+    };
+    const TrainResult trained = train_reaction_gan(request, data.train, data.validation);
+    training.finish();
+    std::printf("   model: %s (best validation AFD %.4f at epoch %d)\n", request.model_dir.c_str(),
+                trained.best_validation_afd, trained.best_epoch);
+
+    const ReactionModel model = ReactionModel::load(request.model_dir);
+    const fs::path reactions = fs::path(options->out) / "reactions";
+    int written = 0;
+    for (const Interaction& held_out : data.test) {
+      if (written == 6) break;
+      Interaction reacted = held_out;
+      reacted.b = model.react(held_out.a).b;
+      write_interaction_json(
+          (reactions / (held_out.set_name + "_" + std::to_string(held_out.label) + "_" +
+                        held_out.sequence + ".json"))
+              .string(),
+          reacted);
+      ++written;
+    }
+    std::printf("6. reacted to held-out fold-1 sequences; %d written to %s\n", written,
+                reactions.c_str());
+
+    std::vector<Interaction> train = data.train;
+    train.insert(train.end(), data.validation.begin(), data.validation.end());
+    options->classifier.seed = options->seed;
+    std::printf(
+        "7. evaluation on the %zu held-out sequences (AFD in m^2, as the paper reports it)\n",
+        data.test.size());
+    const EvaluationReport report = evaluate_model(model, train, data.test, options->classifier);
+    std::printf("%s", report.to_table().c_str());
   });
 }
 

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "reactgan 0.1.0");
   reactgan::cli::add_info_command(app);
   reactgan::cli::add_synth_command(app);
+  reactgan::cli::add_train_command(app);
+  reactgan::cli::add_react_command(app);
+  reactgan::cli::add_eval_command(app);
   reactgan::cli::add_demo_command(app);
   try {
     app.parse(argc, argv);

@@ -17,7 +17,7 @@ double average_frame_distance(const Motion& predicted, const Motion& truth) {
   double sum = 0.0;
   for (int f = 0; f < truth.frames; ++f)
     sum += (predicted.pose(f) - truth.pose(f)).cast<double>().squaredNorm();
-  return sum / truth.frames;
+  return sum / (static_cast<double>(truth.frames) * truth.joints);
 }
 
 double mpjpe_cm(const Motion& predicted, const Motion& truth) {

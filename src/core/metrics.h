@@ -4,8 +4,9 @@
 
 namespace reactgan {
 
-// Average frame distance as the paper reports it: the mean over frames of the squared L2
-// distance between whole pose vectors (all joints, xyz), in square metres.
+// Average frame distance as the paper reports it: the mean over frames of the squared
+// distance between predicted and true poses, averaged over joints, in square metres.
+// (Summing over joints instead gives 15x the paper's 0.4-0.9 range on SBU.)
 double average_frame_distance(const Motion& predicted, const Motion& truth);
 // Mean per-joint position error: the mean over frames and joints of the Euclidean joint
 // distance, in centimetres.

@@ -2,10 +2,11 @@ add_library(reactgan_datasets
   body_pose.cpp
   dataset_summary.cpp
   folds.cpp
+  motion_io.cpp
   interaction_script.cpp
   sbu_format.cpp
   sbu_reader.cpp
   sbu_writer.cpp
   synthetic.cpp)
 target_include_directories(reactgan_datasets PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(reactgan_datasets PUBLIC reactgan_core PRIVATE reactgan_warnings)
+target_link_libraries(reactgan_datasets PUBLIC reactgan_core PRIVATE nlohmann_json::nlohmann_json reactgan_warnings)

@@ -1,5 +1,6 @@
 #include "datasets/folds.h"
 
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -59,6 +60,21 @@ std::vector<int> subjects_of(const std::vector<Interaction>& interactions) {
     if (interaction.subject_b > 0) subjects.insert(interaction.subject_b);
   }
   return {subjects.begin(), subjects.end()};
+}
+
+}  // namespace reactgan
+
+namespace reactgan {
+
+Split carve_validation(const std::vector<Interaction>& interactions, const std::vector<int>& train,
+                       int every) {
+  Split split;
+  std::map<int, int> seen_per_class;
+  for (int index : train) {
+    const int seen = seen_per_class[interactions[index].label]++;
+    (every > 0 && seen % every == every / 2 ? split.test : split.train).push_back(index);
+  }
+  return split;
 }
 
 }  // namespace reactgan

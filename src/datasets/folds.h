@@ -29,3 +29,14 @@ Split split_leave_subject_out(const std::vector<Interaction>& interactions, int 
 std::vector<int> subjects_of(const std::vector<Interaction>& interactions);
 
 }  // namespace reactgan
+
+namespace reactgan {
+
+// A validation split carved from training indices, for choosing checkpoints without
+// touching the held-out fold: every `every`-th training sequence of each class (in set
+// order), so each class is represented. Returns {train, validation} in Split's fields
+// {train, test}.
+Split carve_validation(const std::vector<Interaction>& interactions, const std::vector<int>& train,
+                       int every);
+
+}  // namespace reactgan

@@ -29,7 +29,7 @@ Result run(const std::string& arguments) {
 TEST_CASE("every subcommand has --help", "[cli]") {
   const Result top = run("--help");
   CHECK(top.status == 0);
-  for (const char* command : {"info", "synth", "demo"}) {
+  for (const char* command : {"info", "synth", "demo", "train", "react", "eval"}) {
     CHECK_THAT(top.output, Catch::Contains(command));
     const Result help = run(std::string(command) + " --help");
     INFO(help.output);
@@ -75,11 +75,59 @@ TEST_CASE("info names a missing folder and reports bad files", "[cli]") {
              Catch::Contains("bad files: 1") && Catch::Contains("skeleton_pos.txt:1:"));
 }
 
-TEST_CASE("demo synthesises, loads back and normalises", "[cli]") {
+TEST_CASE("demo synthesises, trains, reacts and evaluates", "[cli]") {
   TempDir dir;
-  const Result demo = run("demo --out " + dir.file("demo"));
+  const Result demo = run("demo --out " + dir.file("demo") +
+                          " --preset tiny --epochs 2 --classifier-epochs 1 --classifier-units 8");
   INFO(demo.output);
   REQUIRE(demo.status == 0);
   CHECK_THAT(demo.output, Catch::Contains("126 sequences read, 0 bad files"));
   CHECK_THAT(demo.output, Catch::Contains("B in front of A at frame 0: 126 of 126"));
+  CHECK_THAT(demo.output, Catch::Contains("6 written to"));
+  CHECK_THAT(demo.output, Catch::Contains("AFD(NN)") && Catch::Contains("mean"));
+  CHECK(std::filesystem::exists(dir.path() / "demo" / "model" / "generator.safetensors"));
+}
+
+TEST_CASE("train, react and eval from the command line", "[cli]") {
+  TempDir dir;
+  const std::string model = dir.file("model");
+  Result train =
+      run("train --preset tiny --epochs 2 --per-class 1 --classes kick,punch --out " + model);
+  INFO(train.output);
+  REQUIRE(train.status == 0);
+  CHECK_THAT(train.output, Catch::Contains("epoch 2/2") && Catch::Contains("best validation AFD"));
+  train = run("train --preset tiny --epochs 3 --per-class 1 --classes kick,punch --resume --out " +
+              model);
+  CHECK_THAT(train.output, Catch::Contains("epoch 3/3"));
+  CHECK(train.output.find("epoch 1/3") == std::string::npos);  // resumed, not restarted
+
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes punch").status == 0);
+  const std::string input = dir.file("d/s01s02/08/001/skeleton_pos.txt");
+  const Result react = run("react --model " + model + " --input " + input + " --out " +
+                           dir.file("b.json") + " --attention " + dir.file("attention"));
+  INFO(react.output);
+  REQUIRE(react.status == 0);
+  CHECK(std::filesystem::file_size(dir.file("attention.png")) > 1000);
+  CHECK(std::filesystem::exists(dir.file("attention.csv")));
+  CHECK(std::filesystem::exists(dir.file("b.json")));
+  REQUIRE(
+      run("react --model " + model + " --input " + input + " --out " + dir.file("b.txt")).status ==
+      0);
+
+  const Result bad = run("react --model " + model + " --input " + dir.file("nothing.csv") +
+                         " --out " + dir.file("x.json"));
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.output, Catch::Contains("nothing.csv") && Catch::Contains("no such file"));
+  const Result no_model = run("react --model " + dir.file("none") + " --input " + input +
+                              " --out " + dir.file("x.json"));
+  CHECK_THAT(no_model.output, Catch::Contains("train a model"));
+
+  const Result eval = run("eval --model " + model +
+                          " --per-class 1 --classifier-epochs 1 --classifier-units 8 --report " +
+                          dir.file("r.json"));
+  INFO(eval.output);
+  REQUIRE(eval.status == 0);
+  CHECK_THAT(eval.output,
+             Catch::Contains("kicking") && Catch::Contains("punching") && Catch::Contains("mean"));
+  CHECK(std::filesystem::exists(dir.file("r.json")));
 }

@@ -1,0 +1,103 @@
+#include "runtime/safetensors.h"
+
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace reactgan {
+
+namespace {
+static_assert(sizeof(float) == 4, "safetensors F32 needs 32-bit floats");
+
+int64_t element_count(const std::vector<int64_t>& shape) {
+  int64_t n = 1;
+  for (int64_t d : shape) n *= d;
+  return n;
+}
+}  // namespace
+
+std::string encode_safetensors(const SafetensorsFile& file) {
+  nlohmann::json header = nlohmann::json::object();
+  uint64_t offset = 0;
+  for (const auto& [name, tensor] : file.tensors) {
+    const uint64_t bytes = tensor.values.size() * sizeof(float);
+    header[name] = {
+        {"dtype", "F32"}, {"shape", tensor.shape}, {"data_offsets", {offset, offset + bytes}}};
+    offset += bytes;
+  }
+  if (!file.metadata.empty()) header["__metadata__"] = file.metadata;
+  std::string json = header.dump();
+  json.append((8 - json.size() % 8) % 8, ' ');  // the spec allows padding with spaces
+  std::string out(8, '\0');
+  const uint64_t length = json.size();
+  for (int i = 0; i < 8; ++i) out[i] = static_cast<char>((length >> (8 * i)) & 0xff);
+  out += json;
+  out.reserve(out.size() + offset);
+  for (const auto& [name, tensor] : file.tensors)
+    out.append(reinterpret_cast<const char*>(tensor.values.data()),
+               tensor.values.size() * sizeof(float));
+  return out;
+}
+
+void write_safetensors(const std::string& path, const SafetensorsFile& file) {
+  write_file_atomically(path, encode_safetensors(file));
+}
+
+SafetensorsFile read_safetensors(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(at_place(path, 0, "cannot open the model weights"));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string bytes = buffer.str();
+  if (bytes.size() < 8)
+    throw InputError(at_place(path, 0, "not a safetensors file (shorter than its 8-byte header)"));
+  uint64_t length = 0;
+  for (int i = 0; i < 8; ++i)
+    length |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[i])) << (8 * i);
+  if (length > bytes.size() - 8)
+    throw InputError(at_place(path, 0, "safetensors header runs past the end of the file"));
+  nlohmann::json header;
+  try {
+    header =
+        nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<long>(length));
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(
+        at_place(path, 0, std::string("bad safetensors JSON header: ") + error.what()));
+  }
+  const size_t data_start = 8 + length;
+  SafetensorsFile file;
+  for (const auto& [name, entry] : header.items()) {
+    if (name == "__metadata__") {
+      for (const auto& [key, value] : entry.items()) file.metadata[key] = value.get<std::string>();
+      continue;
+    }
+    try {
+      if (entry.at("dtype") != "F32")
+        throw InputError(at_place(path, 0,
+                                  "tensor '" + name + "' has dtype " +
+                                      entry.at("dtype").get<std::string>() +
+                                      "; only F32 is supported"));
+      NamedTensor tensor;
+      tensor.shape = entry.at("shape").get<std::vector<int64_t>>();
+      const auto offsets = entry.at("data_offsets").get<std::vector<uint64_t>>();
+      const uint64_t expected = static_cast<uint64_t>(element_count(tensor.shape)) * sizeof(float);
+      if (offsets.size() != 2 || offsets[1] < offsets[0] || offsets[1] - offsets[0] != expected ||
+          data_start + offsets[1] > bytes.size())
+        throw InputError(at_place(
+            path, 0,
+            "tensor '" + name + "': byte range does not match its shape or the file size"));
+      tensor.values.resize(expected / sizeof(float));
+      std::memcpy(tensor.values.data(), bytes.data() + data_start + offsets[0], expected);
+      file.tensors.emplace(name, std::move(tensor));
+    } catch (const nlohmann::json::exception& error) {
+      throw InputError(at_place(path, 0, "tensor '" + name + "': " + error.what()));
+    }
+  }
+  return file;
+}
+
+}  // namespace reactgan

@@ -1,0 +1,21 @@
+# The LibTorch side of the model: modules, losses, trainer, evaluation. The headers the
+# CLI includes (model_config.h, trainer.h, reaction_model.h, evaluation.h) are free of
+# torch includes, so only this library's translation units pay LibTorch's compile time.
+add_library(reactgan_train
+  attention.cpp
+  batch.cpp
+  classifier.cpp
+  discriminator.cpp
+  evaluation.cpp
+  generator.cpp
+  generator_io.cpp
+  losses.cpp
+  model_config.cpp
+  nearest_neighbour.cpp
+  reaction_model.cpp
+  trainer.cpp)
+target_include_directories(reactgan_train PUBLIC ${PROJECT_SOURCE_DIR}/model)
+target_link_libraries(reactgan_train
+  PUBLIC reactgan_core reactgan_datasets reactgan_runtime ${TORCH_LIBRARIES}
+  PRIVATE nlohmann_json::nlohmann_json reactgan_warnings)
+target_compile_options(reactgan_train PRIVATE ${TORCH_CXX_FLAGS})

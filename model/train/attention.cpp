@@ -1,0 +1,31 @@
+#include "train/attention.h"
+
+namespace reactgan {
+
+BahdanauAttentionImpl::BahdanauAttentionImpl(int64_t encoder_dim, int64_t decoder_dim,
+                                             int64_t attention_dim) {
+  key_projection = register_module("key_projection", torch::nn::Linear(encoder_dim, attention_dim));
+  query_projection = register_module(
+      "query_projection",
+      torch::nn::Linear(torch::nn::LinearOptions(decoder_dim, attention_dim).bias(false)));
+  score = register_module(
+      "score", torch::nn::Linear(torch::nn::LinearOptions(attention_dim, 1).bias(false)));
+}
+
+torch::Tensor BahdanauAttentionImpl::project_keys(const torch::Tensor& encoder_states) {
+  return key_projection->forward(encoder_states);
+}
+
+std::pair<torch::Tensor, torch::Tensor> BahdanauAttentionImpl::forward(
+    const torch::Tensor& keys, const torch::Tensor& encoder_states,
+    const torch::Tensor& decoder_state, const torch::Tensor& mask) {
+  const torch::Tensor query = query_projection->forward(decoder_state).unsqueeze(1);  // [B, 1, A]
+  torch::Tensor energy = score->forward(torch::tanh(keys + query)).squeeze(-1);       // [B, S]
+  energy = energy.masked_fill(mask <= 0, -1e9);
+  const torch::Tensor weights = torch::softmax(energy, 1);
+  const torch::Tensor context =
+      torch::bmm(weights.unsqueeze(1), encoder_states).squeeze(1);  // [B, E]
+  return {context, weights};
+}
+
+}  // namespace reactgan

@@ -1,0 +1,39 @@
+#pragma once
+// The prototype classifier of section 4: a two-layer LSTM (512 units each) and a linear
+// layer over the joint positions of both characters, trained on real interactions.
+// No LibTorch in this header.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/interaction.h"
+
+namespace reactgan {
+
+struct ClassifierOptions {
+  int units = 512;
+  int layers = 2;
+  int epochs = 40;
+  float learning_rate = 1e-3f;  // Adam; the paper does not state the classifier's optimiser
+  int batch_size = 32;
+  uint64_t seed = 1;
+};
+
+class InteractionClassifier {
+ public:
+  // Normalised interactions; class_ids: the labels it can answer, in output order.
+  static InteractionClassifier train(
+      const std::vector<const Interaction*>& data, const std::vector<int>& class_ids,
+      const ClassifierOptions& options,
+      const std::function<void(int epoch, double loss)>& on_epoch = {});
+  // The class id it sees in A and B (normalised, equal lengths).
+  std::vector<int> predict(const std::vector<const Motion*>& a,
+                           const std::vector<const Motion*>& b) const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace reactgan

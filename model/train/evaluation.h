@@ -1,0 +1,47 @@
+#pragma once
+// Evaluation as in section 4: AFD and MPJPE of the generated reactions per class, the
+// nearest-neighbour baseline's AFD, and the prototype classifier's accuracy on real A +
+// real B (prototype) and on real A + generated B. No LibTorch in this header.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/interaction.h"
+#include "train/classifier.h"
+#include "train/reaction_model.h"
+
+namespace reactgan {
+
+struct ClassScores {
+  int sequences = 0;
+  double afd = 0;                 // generated B vs real B, m^2 (mean over sequences)
+  double afd_nn = 0;              // nearest-neighbour baseline
+  double mpjpe_cm = 0;            // generated B
+  double accuracy = 0;            // classifier on real A + generated B
+  double accuracy_prototype = 0;  // classifier on real A + real B
+};
+
+struct EvaluationReport {
+  std::vector<std::pair<std::string, ClassScores>> per_class;  // by class name
+  ClassScores mean;  // the mean over classes (each class counts once)
+  std::string to_json() const;
+  std::string to_table() const;
+};
+
+// Scores given reactions (generated[i] answers test[i].a): the core of evaluate_model,
+// separate so that a perfect prediction can be checked to score AFD 0.
+EvaluationReport score_reactions(const std::vector<const Interaction*>& test,
+                                 const std::vector<Motion>& generated,
+                                 const std::vector<const Interaction*>& train,
+                                 const std::vector<int>& class_ids,
+                                 const ClassifierOptions& classifier,
+                                 const std::function<void(const std::string&)>& progress = {});
+
+// train and test: normalised interactions (test: the held-out sets). Only classes of the
+// model count. progress(stage) reports long stages.
+EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<Interaction>& train,
+                                const std::vector<Interaction>& test,
+                                const ClassifierOptions& classifier,
+                                const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace reactgan

@@ -1,0 +1,84 @@
+#include "train/generator.h"
+
+#include "core/skeleton.h"
+
+namespace reactgan {
+
+torch::Tensor last_valid(const torch::Tensor& states, const torch::Tensor& lengths) {
+  const torch::Tensor index =
+      (lengths - 1).clamp_min(0).view({-1, 1, 1}).expand({states.size(0), 1, states.size(2)});
+  return states.gather(1, index).squeeze(1);
+}
+
+ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
+    : config(model_config) {
+  const int64_t dims = config.joints * 3;
+  const Skeleton& skeleton = sbu_skeleton();
+  encoders = register_module("encoders", torch::nn::ModuleList());
+  if (config.generator == "seq2seq") {
+    encoder_dim = kBodyPartCount * config.part_units;
+    encoders->push_back(
+        torch::nn::LSTM(torch::nn::LSTMOptions(dims, encoder_dim).batch_first(true)));
+  } else {
+    for (int p = 0; p < kBodyPartCount; ++p) {
+      std::vector<int64_t> coordinates;
+      for (int joint : skeleton.part_joints(static_cast<BodyPart>(p)))
+        for (int axis = 0; axis < 3; ++axis) coordinates.push_back(joint * 3 + axis);
+      part_indices.push_back(torch::tensor(coordinates, torch::kLong));
+      encoders->push_back(torch::nn::LSTM(
+          torch::nn::LSTMOptions(static_cast<int64_t>(coordinates.size()), config.part_units)
+              .batch_first(true)));
+    }
+    encoder_dim = kBodyPartCount * config.part_units;
+  }
+  if (config.generator == "part_attentive")
+    attention = register_module(
+        "attention", BahdanauAttention(encoder_dim, config.decoder_units, config.decoder_units));
+  decoder =
+      register_module("decoder", torch::nn::LSTMCell(dims + encoder_dim, config.decoder_units));
+  output = register_module("output", torch::nn::Linear(config.decoder_units, dims));
+}
+
+torch::Tensor ReactionGeneratorImpl::encode(const torch::Tensor& a) {
+  if (part_indices.empty()) return std::get<0>(encoders[0]->as<torch::nn::LSTM>()->forward(a));
+  std::vector<torch::Tensor> states;
+  for (size_t p = 0; p < part_indices.size(); ++p) {
+    const torch::Tensor part = a.index_select(2, part_indices[p].to(a.device()));
+    states.push_back(std::get<0>(encoders[p]->as<torch::nn::LSTM>()->forward(part)));
+  }
+  return torch::cat(states, 2);  // h_s = h_s^1 (+) ... (+) h_s^5
+}
+
+GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const torch::Tensor& mask,
+                                               const torch::Tensor& lengths) {
+  const int64_t batch = a.size(0), frames = a.size(1), dims = a.size(2);
+  const torch::Tensor states = encode(a);
+  torch::Tensor keys, fixed_context;
+  if (attention)
+    keys = attention->project_keys(states);
+  else
+    fixed_context = last_valid(states, lengths);
+
+  torch::Tensor h = torch::zeros({batch, config.decoder_units}, a.options());
+  torch::Tensor c = torch::zeros_like(h);
+  torch::Tensor previous = torch::zeros({batch, dims}, a.options());  // x_hat(-1)
+  std::vector<torch::Tensor> poses, weights;
+  poses.reserve(frames);
+  for (int64_t t = 0; t < frames; ++t) {
+    torch::Tensor context = fixed_context;
+    if (attention) {
+      auto [r, alpha] = attention->forward(keys, states, h, mask);  // uses h_dec(t-1)
+      context = r;
+      weights.push_back(alpha);
+    }
+    std::tie(h, c) = decoder->forward(torch::cat({previous, context}, 1), std::make_tuple(h, c));
+    previous = output->forward(h);
+    poses.push_back(previous);
+  }
+  GeneratorOutput out;
+  out.poses = torch::stack(poses, 1);
+  if (!weights.empty()) out.attention = torch::stack(weights, 1);
+  return out;
+}
+
+}  // namespace reactgan

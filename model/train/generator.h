@@ -1,0 +1,43 @@
+#pragma once
+// The reaction generator G (paper 3.1): a part-based encoder (one LSTM per body part over
+// A's joints of that part, states concatenated per frame) and an attentive LSTM decoder
+// whose input is [x_hat(t-1); r_t], followed by a linear layer that outputs B's pose. The
+// output has as many frames as the input. The "seq2seq" and "part" variants of Fig. 4 drop
+// the part split or the attention (their context is the last encoder state).
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "train/attention.h"
+#include "train/model_config.h"
+
+namespace reactgan {
+
+struct GeneratorOutput {
+  torch::Tensor poses;      // [B, T, J*3], normalised space
+  torch::Tensor attention;  // [B, T, T] (decoder step x encoder step); empty without attention
+};
+
+struct ReactionGeneratorImpl : torch::nn::Module {
+  explicit ReactionGeneratorImpl(const ModelConfig& config);
+
+  // a [B, T, J*3], mask [B, T], lengths [B].
+  GeneratorOutput forward(const torch::Tensor& a, const torch::Tensor& mask,
+                          const torch::Tensor& lengths);
+  // Per-frame encoder states h_s [B, T, E].
+  torch::Tensor encode(const torch::Tensor& a);
+
+  ModelConfig config;
+  std::vector<torch::Tensor> part_indices;  // coordinate indices of each part (not parameters)
+  torch::nn::ModuleList encoders;
+  BahdanauAttention attention{nullptr};
+  torch::nn::LSTMCell decoder{nullptr};
+  torch::nn::Linear output{nullptr};
+  int64_t encoder_dim = 0;
+};
+TORCH_MODULE(ReactionGenerator);
+
+// The last real frame of each sequence: states [B, T, E], lengths [B] -> [B, E].
+torch::Tensor last_valid(const torch::Tensor& states, const torch::Tensor& lengths);
+
+}  // namespace reactgan

@@ -1,0 +1,95 @@
+#include "train/losses.h"
+
+#include "core/skeleton.h"
+
+namespace reactgan {
+
+namespace {
+torch::Tensor frame_mean(const torch::Tensor& per_frame, const torch::Tensor& mask) {
+  return (per_frame * mask).sum() / mask.sum().clamp_min(1.0f);
+}
+torch::Tensor joints_of(const torch::Tensor& poses) {  // [B, T, J*3] -> [B, T, J, 3]
+  return poses.view({poses.size(0), poses.size(1), -1, 3});
+}
+}  // namespace
+
+std::vector<std::pair<int, int>> skeleton_bones() {
+  const Skeleton& skeleton = sbu_skeleton();
+  std::vector<std::pair<int, int>> bones;
+  for (int j = 0; j < skeleton.joint_count(); ++j)
+    if (skeleton.parents[j] >= 0) bones.emplace_back(j, skeleton.parents[j]);
+  return bones;
+}
+
+torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                      const torch::Tensor& mask) {
+  return frame_mean((predicted - truth).abs().sum(2), mask);
+}
+
+torch::Tensor bone_loss(const torch::Tensor& predicted, const torch::Tensor& mask,
+                        const std::vector<std::pair<int, int>>& bones,
+                        const torch::Tensor& reference) {
+  std::vector<int64_t> children, parents;
+  for (const auto& [child, parent] : bones) children.push_back(child), parents.push_back(parent);
+  const torch::Tensor joints = joints_of(predicted);
+  const torch::Tensor child_index = torch::tensor(children, torch::kLong).to(predicted.device());
+  const torch::Tensor parent_index = torch::tensor(parents, torch::kLong).to(predicted.device());
+  const torch::Tensor lengths =
+      (joints.index_select(2, child_index) - joints.index_select(2, parent_index)).norm(2, 3);
+  return frame_mean((lengths - reference.to(predicted.device())).abs().sum(2), mask);
+}
+
+torch::Tensor continuity_loss(const torch::Tensor& predicted, const torch::Tensor& mask, int k,
+                              int dt, float lambda) {
+  const int64_t frames = predicted.size(1), reach = static_cast<int64_t>(k) * dt;
+  if (frames <= reach || dt <= 0) return predicted.sum() * 0.0f;
+  const int64_t count = frames - reach;
+  const torch::Tensor start = predicted.slice(1, 0, count);
+  const torch::Tensor near = predicted.slice(1, dt, dt + count) - start;
+  const torch::Tensor far = predicted.slice(1, reach, reach + count) - start;
+  const torch::Tensor gap = (near.pow(2).sum(2) - far.pow(2).sum(2) + lambda).abs().clamp_min(0.0f);
+  return frame_mean(gap, mask.slice(1, reach, reach + count));  // t + k dt must be a real frame
+}
+
+torch::Tensor discriminator_unsupervised_loss(const DiscriminatorOutput& real,
+                                              const DiscriminatorOutput& fake, float real_label) {
+  namespace F = torch::nn::functional;
+  return F::binary_cross_entropy_with_logits(real.real_logit,
+                                             torch::full_like(real.real_logit, real_label)) +
+         F::binary_cross_entropy_with_logits(fake.real_logit, torch::zeros_like(fake.real_logit));
+}
+
+torch::Tensor discriminator_supervised_loss(const DiscriminatorOutput& real,
+                                            const DiscriminatorOutput& fake,
+                                            const torch::Tensor& labels, float real_label) {
+  const int64_t synthetic = real.class_logits.size(1) - 1;
+  const torch::Tensor real_log_p = torch::log_softmax(real.class_logits, 1);
+  const torch::Tensor fake_log_p = torch::log_softmax(fake.class_logits, 1);
+  // One-sided smoothing: a real reaction's target is real_label on its class and the rest
+  // on "synthetic"; generated reactions keep the hard target.
+  const torch::Tensor real_nll =
+      -(real_label * real_log_p.gather(1, labels.unsqueeze(1)).squeeze(1) +
+        (1.0f - real_label) * real_log_p.select(1, synthetic));
+  const torch::Tensor fake_nll = -fake_log_p.select(1, synthetic);
+  return real_nll.mean() + fake_nll.mean();
+}
+
+torch::Tensor generator_unsupervised_loss(const DiscriminatorOutput& fake) {
+  namespace F = torch::nn::functional;
+  return F::binary_cross_entropy_with_logits(fake.real_logit, torch::ones_like(fake.real_logit));
+}
+
+torch::Tensor generator_supervised_loss(const DiscriminatorOutput& fake,
+                                        const torch::Tensor& labels) {
+  const int64_t synthetic = fake.class_logits.size(1) - 1;
+  const torch::Tensor log_p = torch::log_softmax(fake.class_logits, 1);
+  // log p(y | y < N+1) - log p(N+1): the class-conditional normaliser cancels in the
+  // ratio's numerator up to log(1 - p(N+1)); it is kept so the value follows eq. (9).
+  const torch::Tensor log_real_mass =
+      torch::log1p(-log_p.select(1, synthetic).exp().clamp_max(1.0f - 1e-6f));
+  const torch::Tensor log_p_class = log_p.gather(1, labels.unsqueeze(1)).squeeze(1) - log_real_mass;
+  // The synthetic log-probability is floored so the loss stays bounded once D_m is fooled.
+  return (log_p.select(1, synthetic).clamp_min(-10.0f) - log_p_class).mean();
+}
+
+}  // namespace reactgan

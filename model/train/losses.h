@@ -1,0 +1,46 @@
+#pragma once
+// The losses of section 3.3 on padded batches. Every loss takes the frame mask: padded
+// frames contribute nothing. Sums over joints/bones follow the paper's equations; sums
+// over time are normalised by the number of real frames so that the weights alpha, beta,
+// gamma mean the same for short and long sequences.
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "train/discriminator.h"
+
+namespace reactgan {
+
+// L_1 = sum_t |x_hat_t - x_t| (all coordinates), per real frame.
+torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                      const torch::Tensor& mask);
+
+// L_skl = sum_t sum_j |skl(x_hat_t, j) - skl_ref(j)|, per real frame. bones: (child,
+// parent) joint pairs; reference [bones] metres.
+torch::Tensor bone_loss(const torch::Tensor& predicted, const torch::Tensor& mask,
+                        const std::vector<std::pair<int, int>>& bones,
+                        const torch::Tensor& reference);
+
+// L_con = sum_t max(| ||x_{t+dt}-x_t||^2 - ||x_{t+k dt}-x_t||^2 + lambda |, 0), over the t
+// where t + k dt is a real frame, per such t.
+torch::Tensor continuity_loss(const torch::Tensor& predicted, const torch::Tensor& mask, int k,
+                              int dt, float lambda);
+
+// Discriminator side of L_unsup (binary cross-entropy, real targets smoothed to
+// real_label, synthetic targets 0) and of L_sup (real: class y, smoothed the same way
+// toward "synthetic"; generated: class N).
+torch::Tensor discriminator_unsupervised_loss(const DiscriminatorOutput& real,
+                                              const DiscriminatorOutput& fake, float real_label);
+torch::Tensor discriminator_supervised_loss(const DiscriminatorOutput& real,
+                                            const DiscriminatorOutput& fake,
+                                            const torch::Tensor& labels, float real_label);
+// Generator side: -log D_b(G(x)) (the non-saturating form of E log(1 - D_b(G(x)))), and
+// the paper's -E log p(y|x, y<N+1) / p(y=N+1|x) for generated x with A's class y.
+torch::Tensor generator_unsupervised_loss(const DiscriminatorOutput& fake);
+torch::Tensor generator_supervised_loss(const DiscriminatorOutput& fake,
+                                        const torch::Tensor& labels);
+
+// The skeleton's bones as (child, parent) pairs.
+std::vector<std::pair<int, int>> skeleton_bones();
+
+}  // namespace reactgan

@@ -1,0 +1,74 @@
+#include "train/model_config.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+
+namespace reactgan {
+
+#define REACTGAN_CONFIG_FIELDS(X)                                                                \
+  X(preset)                                                                                      \
+  X(generator) X(part_units) X(decoder_units) X(discriminator_units) X(joints) X(class_ids)      \
+      X(reference_bones) X(adversarial) X(multiclass) X(bone_loss) X(continuity_loss) X(l1_loss) \
+          X(alpha) X(beta) X(gamma) X(real_label) X(continuity_k) X(continuity_dt)               \
+              X(continuity_lambda) X(learning_rate) X(batch_size) X(seed) X(fps) X(window)       \
+                  X(window_stride)
+
+std::string ModelConfig::to_json() const {
+  nlohmann::json j;
+#define WRITE_FIELD(name) j[#name] = name;
+  REACTGAN_CONFIG_FIELDS(WRITE_FIELD)
+#undef WRITE_FIELD
+  return j.dump(2);
+}
+
+ModelConfig ModelConfig::from_json(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(at_place(source, 0, std::string("not valid JSON: ") + error.what()));
+  }
+  ModelConfig config;
+  std::string field;
+  try {
+#define READ_FIELD(name) \
+  field = #name;         \
+  if (j.contains(#name)) j.at(#name).get_to(config.name);
+    REACTGAN_CONFIG_FIELDS(READ_FIELD)
+#undef READ_FIELD
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(at_place(source, 0, "field '" + field + "': " + error.what()));
+  }
+  if (config.generator != "seq2seq" && config.generator != "part" &&
+      config.generator != "part_attentive")
+    throw InputError(at_place(source, 0,
+                              "field 'generator' is '" + config.generator +
+                                  "'; expected seq2seq, part or part_attentive"));
+  return config;
+}
+
+int ModelConfig::class_index(int class_id) const {
+  for (int i = 0; i < class_count(); ++i)
+    if (class_ids[i] == class_id) return i;
+  return -1;
+}
+
+ModelConfig preset_config(const std::string& name) {
+  ModelConfig config;
+  config.preset = name;
+  if (name == "sbu") {
+    config.part_units = 40, config.decoder_units = 200;
+  } else if (name == "hhoi") {
+    config.part_units = 60, config.decoder_units = 300;
+  } else if (name == "2c") {
+    config.part_units = 200, config.decoder_units = 1000;
+  } else if (name == "tiny") {
+    config.part_units = 8, config.decoder_units = 32, config.discriminator_units = 8;
+  } else {
+    throw InputError("unknown preset '" + name + "'; expected sbu, hhoi, 2c or tiny");
+  }
+  return config;
+}
+
+}  // namespace reactgan

@@ -1,0 +1,57 @@
+#pragma once
+// Everything that defines a reactgan model and its training, saved as config.json in the
+// model folder and in the metadata of generator.safetensors. No LibTorch here, so the CLI
+// and the runtime can read it cheaply.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace reactgan {
+
+struct ModelConfig {
+  std::string preset = "sbu";
+  // Generator architecture (the ablation of Fig. 4): "seq2seq", "part" or "part_attentive".
+  std::string generator = "part_attentive";
+  int part_units = 40;           // LSTM units per body part (seq2seq: 5x this in one LSTM)
+  int decoder_units = 200;       // the attentive decoder LSTM
+  int discriminator_units = 64;  // per direction of the bidirectional LSTM
+  int joints = 15;
+  std::vector<int> class_ids;          // SBU class ids in the order of D_m's outputs
+  std::vector<float> reference_bones;  // skl_ref: one uniform reference skeleton (metres)
+
+  // Losses (section 3.3). Ablations switch terms off.
+  bool adversarial = true;  // L_unsup through D_b
+  bool multiclass = true;   // L_sup through D_m
+  bool bone_loss = true;
+  bool continuity_loss = true;
+  bool l1_loss = true;
+  float alpha = 0.01f;      // bone
+  float beta = 0.01f;       // continuity
+  float gamma = 1.0f;       // L1
+  float real_label = 0.9f;  // one-sided label smoothing of real targets
+  int continuity_k = 2;     // k = 1 makes the loss constant (the two norms coincide)
+  int continuity_dt = 1;
+  float continuity_lambda = 0.001f;
+
+  // Optimisation.
+  // RMSprop. The paper's 0.01 diverges here (SBU fold 1, sbu preset: validation AFD
+  // 17 m^2 after one epoch, 46 after five); 0.001 reaches 0.19 (epoch 49). See the README.
+  float learning_rate = 0.001f;
+  int batch_size = 32;
+  uint64_t seed = 1;
+  float fps = 15.0f;
+  int window = 0;  // sliding windows of this many frames (0: whole sequences)
+  int window_stride = 5;
+
+  std::string to_json() const;
+  // Throws InputError naming `source` when a field is missing or has the wrong type.
+  static ModelConfig from_json(const std::string& text, const std::string& source);
+  int class_count() const { return static_cast<int>(class_ids.size()); }
+  int class_index(int class_id) const;  // -1 when not a class of the model
+};
+
+// The paper's sizes: "sbu" (40 per part, 200 attentive), "hhoi" (60, 300), "2c" (200,
+// 1000); "tiny" is for tests. Throws InputError for other names.
+ModelConfig preset_config(const std::string& name);
+
+}  // namespace reactgan

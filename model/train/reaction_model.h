@@ -1,0 +1,35 @@
+#pragma once
+// A trained model folder, loaded for reacting: A's motion in world space in, B's out.
+// No LibTorch in this header.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/motion.h"
+#include "train/model_config.h"
+
+namespace reactgan {
+
+struct Reaction {
+  Motion b;             // world space, the inverse of A's normalisation
+  Motion b_normalised;  // A's frame: A faces +Z, A's pelvis at the origin at frame 0
+  // attention[t * frames + s]: weight of A's frame s for B's frame t (rows sum to 1);
+  // empty for generators without attention.
+  std::vector<float> attention;
+};
+
+class ReactionModel {
+ public:
+  // Reads model_dir/generator.safetensors (config in its metadata). Throws InputError.
+  static ReactionModel load(const std::string& model_dir);
+  Reaction react(const Motion& a_world) const;
+  // Several already-normalised motions at once (evaluation); returns normalised B's.
+  std::vector<Motion> react_normalised(const std::vector<const Motion*>& a) const;
+  const ModelConfig& config() const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace reactgan

@@ -1,0 +1,294 @@
+#include "train/trainer.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/metrics.h"
+#include "datasets/random.h"
+#include "train/batch.h"
+#include "train/discriminator.h"
+#include "train/generator.h"
+#include "train/generator_io.h"
+#include "train/losses.h"
+
+namespace fs = std::filesystem;
+
+namespace reactgan {
+
+std::vector<float> reference_bone_lengths(const std::vector<Interaction>& interactions) {
+  const auto bones = skeleton_bones();
+  std::vector<std::vector<float>> samples(bones.size());
+  for (const Interaction& interaction : interactions)
+    for (int f = 0; f < interaction.b.frames; ++f)
+      for (size_t i = 0; i < bones.size(); ++i)
+        samples[i].push_back(
+            (interaction.b.at(f, bones[i].first) - interaction.b.at(f, bones[i].second)).norm());
+  std::vector<float> reference;
+  for (auto& values : samples) {
+    if (values.empty()) throw InputError("no frames to measure reference bone lengths on");
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    reference.push_back(values[values.size() / 2]);
+  }
+  return reference;
+}
+
+std::vector<Interaction> sliding_windows(const std::vector<Interaction>& interactions, int window,
+                                         int stride) {
+  if (window <= 0) return interactions;
+  std::vector<Interaction> out;
+  for (const Interaction& interaction : interactions) {
+    if (interaction.a.frames <= window) {
+      out.push_back(interaction);
+      continue;
+    }
+    for (int begin = 0; begin + window <= interaction.a.frames; begin += std::max(stride, 1)) {
+      Interaction piece = interaction;
+      piece.a = interaction.a.slice(begin, window);
+      piece.b = interaction.b.slice(begin, window);
+      out.push_back(std::move(piece));
+    }
+  }
+  return out;
+}
+
+namespace {
+
+template <typename Module>
+Module on_device(Module module, const torch::Device& device) {
+  module->to(device);
+  return module;
+}
+
+struct TrainingState {
+  torch::Device device;
+  ReactionGenerator generator;
+  DualDiscriminator discriminator;
+  torch::optim::RMSprop generator_optimizer;
+  torch::optim::RMSprop discriminator_optimizer;
+  int epoch = 0;
+  int best_epoch = 0;
+  double best_validation_afd = 1e30;
+
+  TrainingState(const ModelConfig& config, const torch::Device& training_device)
+      : device(training_device),
+        generator(on_device(ReactionGenerator(config), device)),
+        discriminator(on_device(DualDiscriminator(config), device)),
+        generator_optimizer(generator->parameters(),
+                            torch::optim::RMSpropOptions(config.learning_rate)),
+        discriminator_optimizer(discriminator->parameters(),
+                                torch::optim::RMSpropOptions(config.learning_rate)) {}
+};
+
+void save_checkpoint(TrainingState& state, const std::string& path) {
+  torch::serialize::OutputArchive archive, generator, discriminator, g_optimizer, d_optimizer;
+  state.generator->save(generator);
+  state.discriminator->save(discriminator);
+  state.generator_optimizer.save(g_optimizer);
+  state.discriminator_optimizer.save(d_optimizer);
+  archive.write("generator", generator);
+  archive.write("discriminator", discriminator);
+  archive.write("generator_optimizer", g_optimizer);
+  archive.write("discriminator_optimizer", d_optimizer);
+  archive.write("epoch", torch::tensor(static_cast<int64_t>(state.epoch)));
+  archive.write("best_epoch", torch::tensor(static_cast<int64_t>(state.best_epoch)));
+  archive.write("best_validation_afd", torch::tensor(state.best_validation_afd, torch::kDouble));
+  std::ostringstream bytes;
+  archive.save_to(bytes);
+  write_file_atomically(path, bytes.str());
+}
+
+void load_checkpoint(TrainingState& state, const std::string& path) {
+  torch::serialize::InputArchive archive, generator, discriminator, g_optimizer, d_optimizer;
+  try {
+    archive.load_from(path, state.device);
+    archive.read("generator", generator);
+    archive.read("discriminator", discriminator);
+    archive.read("generator_optimizer", g_optimizer);
+    archive.read("discriminator_optimizer", d_optimizer);
+    state.generator->load(generator);
+    state.discriminator->load(discriminator);
+    state.generator_optimizer.load(g_optimizer);
+    state.discriminator_optimizer.load(d_optimizer);
+    torch::Tensor value;
+    archive.read("epoch", value);
+    state.epoch = static_cast<int>(value.item<int64_t>());
+    archive.read("best_epoch", value);
+    state.best_epoch = static_cast<int>(value.item<int64_t>());
+    archive.read("best_validation_afd", value);
+    state.best_validation_afd = value.item<double>();
+  } catch (const c10::Error& error) {
+    throw InputError(at_place(
+        path, 0,
+        std::string("cannot resume from this checkpoint: ") + error.what_without_backtrace()));
+  }
+}
+
+std::vector<const Interaction*> usable(const std::vector<Interaction>& interactions,
+                                       const ModelConfig& config) {
+  std::vector<const Interaction*> out;
+  for (const Interaction& interaction : interactions)
+    if (config.class_index(interaction.label) >= 0 && interaction.a.frames > 0)
+      out.push_back(&interaction);
+  return out;
+}
+
+double validation_afd(ReactionGenerator& generator, const std::vector<const Interaction*>& items,
+                      const ModelConfig& config, const torch::Device& device) {
+  if (items.empty()) return 0.0;
+  torch::NoGradGuard no_grad;
+  generator->eval();
+  double sum = 0.0;
+  for (size_t begin = 0; begin < items.size(); begin += 64) {
+    const std::vector<const Interaction*> chunk(items.begin() + begin,
+                                                items.begin() + std::min(items.size(), begin + 64));
+    const Batch batch = to_device(make_batch(chunk, config), device);
+    const torch::Tensor poses = generator->forward(batch.a, batch.mask, batch.lengths).poses;
+    for (size_t i = 0; i < chunk.size(); ++i)
+      sum += average_frame_distance(tensor_to_motion(poses, static_cast<int>(i), chunk[i]->b.frames,
+                                                     config.joints, config.fps),
+                                    chunk[i]->b);
+  }
+  generator->train();
+  return sum / items.size();
+}
+
+}  // namespace
+
+TrainResult train_reaction_gan(const TrainRequest& request,
+                               const std::vector<Interaction>& train_data,
+                               const std::vector<Interaction>& validation_data) {
+  ModelConfig config = request.config;
+  const fs::path dir(request.model_dir);
+  const std::string checkpoint_path = (dir / kCheckpointFile).string();
+  if (request.resume) {
+    const ModelConfig saved = read_model_config(request.model_dir);
+    config = saved;  // the checkpoint's architecture and losses win over the request's
+  } else {
+    if (config.class_ids.empty()) {
+      std::set<int> labels;
+      for (const Interaction& interaction : train_data) labels.insert(interaction.label);
+      config.class_ids.assign(labels.begin(), labels.end());
+    }
+    if (config.reference_bones.empty()) config.reference_bones = reference_bone_lengths(train_data);
+  }
+  const std::vector<Interaction> windows =
+      sliding_windows(train_data, config.window, config.window_stride);
+  const std::vector<const Interaction*> train = usable(windows, config);
+  const std::vector<const Interaction*> validation = usable(validation_data, config);
+  if (train.empty()) throw InputError("no training sequences of the model's classes");
+
+  torch::manual_seed(config.seed);
+  TrainingState state(config, preferred_device());
+  if (request.resume) {
+    if (!fs::exists(checkpoint_path))
+      throw InputError(at_place(checkpoint_path, 0, "no checkpoint to resume from"));
+    load_checkpoint(state, checkpoint_path);
+  } else {
+    write_file_atomically((dir / kConfigFile).string(), config.to_json());
+  }
+
+  const auto bones = skeleton_bones();
+  const torch::Tensor reference = torch::tensor(config.reference_bones).to(state.device);
+  const bool adversarial = config.adversarial || config.multiclass;
+  TrainResult result;
+  state.generator->train();
+  state.discriminator->train();
+  while (state.epoch < request.epochs) {
+    const auto start = std::chrono::steady_clock::now();
+    // The shuffle depends only on (seed, epoch), so a resumed run sees the same batches.
+    std::vector<const Interaction*> order = train;
+    Random rng(derive_seed(config.seed, "epoch" + std::to_string(state.epoch)));
+    for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.next() % i]);
+
+    EpochReport report;
+    report.epoch = state.epoch + 1;
+    report.epochs = request.epochs;
+    int batches = 0;
+    for (size_t begin = 0; begin < order.size(); begin += config.batch_size) {
+      const std::vector<const Interaction*> items(
+          order.begin() + begin, order.begin() + std::min(order.size(), begin + config.batch_size));
+      const Batch batch = to_device(make_batch(items, config), state.device);
+      const torch::Tensor fake = state.generator->forward(batch.a, batch.mask, batch.lengths).poses;
+
+      if (adversarial) {
+        const DiscriminatorOutput real_out =
+            state.discriminator->forward(batch.b, batch.mask, batch.lengths);
+        const DiscriminatorOutput fake_out =
+            state.discriminator->forward(fake.detach(), batch.mask, batch.lengths);
+        torch::Tensor d_loss = torch::zeros({}, fake.options());
+        if (config.adversarial)
+          d_loss = d_loss + discriminator_unsupervised_loss(real_out, fake_out, config.real_label);
+        if (config.multiclass)
+          d_loss = d_loss + discriminator_supervised_loss(real_out, fake_out, batch.labels,
+                                                          config.real_label);
+        state.discriminator_optimizer.zero_grad();
+        d_loss.backward();
+        state.discriminator_optimizer.step();
+        report.discriminator_loss += d_loss.item<double>();
+      }
+
+      torch::Tensor g_loss = torch::zeros({}, fake.options());
+      if (adversarial) {
+        const DiscriminatorOutput judged =
+            state.discriminator->forward(fake, batch.mask, batch.lengths);
+        if (config.adversarial) g_loss = g_loss + generator_unsupervised_loss(judged);
+        if (config.multiclass) g_loss = g_loss + generator_supervised_loss(judged, batch.labels);
+      }
+      const torch::Tensor l1 = l1_loss(fake, batch.b, batch.mask);
+      const torch::Tensor bone = bone_loss(fake, batch.mask, bones, reference);
+      const torch::Tensor continuity = continuity_loss(
+          fake, batch.mask, config.continuity_k, config.continuity_dt, config.continuity_lambda);
+      if (config.l1_loss) g_loss = g_loss + config.gamma * l1;
+      if (config.bone_loss) g_loss = g_loss + config.alpha * bone;
+      if (config.continuity_loss) g_loss = g_loss + config.beta * continuity;
+      state.generator_optimizer.zero_grad();
+      g_loss.backward();
+      state.generator_optimizer.step();
+
+      report.generator_loss += g_loss.item<double>();
+      report.l1 += l1.item<double>();
+      report.bone += bone.item<double>();
+      report.continuity += continuity.item<double>();
+      ++batches;
+    }
+    for (double* value : {&report.generator_loss, &report.discriminator_loss, &report.l1,
+                          &report.bone, &report.continuity})
+      *value /= std::max(batches, 1);
+
+    ++state.epoch;
+    report.validation_afd = validation.empty()
+                                ? report.l1
+                                : validation_afd(state.generator, validation, config, state.device);
+    if (report.validation_afd < state.best_validation_afd) {
+      state.best_validation_afd = report.validation_afd;
+      state.best_epoch = state.epoch;
+      report.improved = true;
+      save_generator_safetensors(state.generator, (dir / kGeneratorFile).string());
+    }
+    const bool stopping = request.stop && request.stop->load();
+    if (stopping || state.epoch % std::max(request.checkpoint_every, 1) == 0 ||
+        state.epoch == request.epochs)
+      save_checkpoint(state, checkpoint_path);
+    report.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.history.push_back(report);
+    if (request.on_epoch) request.on_epoch(report);
+    if (stopping) {
+      result.interrupted = true;
+      break;
+    }
+  }
+  result.epochs_done = state.epoch;
+  result.best_epoch = state.best_epoch;
+  result.best_validation_afd = state.best_validation_afd;
+  return result;
+}
+
+}  // namespace reactgan

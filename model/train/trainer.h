@@ -1,0 +1,54 @@
+#pragma once
+// Adversarial training of the reaction generator against the dual discriminator, with
+// checkpoints, resume and validation-based model selection. No LibTorch in this header.
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/interaction.h"
+#include "train/model_config.h"
+
+namespace reactgan {
+
+struct EpochReport {
+  int epoch = 0;  // 1-based, the epoch just finished
+  int epochs = 0;
+  double generator_loss = 0, discriminator_loss = 0;
+  double l1 = 0, bone = 0, continuity = 0;  // unweighted generator terms, epoch means
+  double validation_afd = 0;                // AFD on the validation split (m^2)
+  bool improved = false;                    // a new best on validation, saved
+  double seconds = 0;                       // this epoch's wall time
+};
+
+struct TrainRequest {
+  ModelConfig config;     // class_ids empty: every class in the training data
+  std::string model_dir;  // written: config.json, checkpoint.pt, generator.safetensors
+  int epochs = 200;       // total, counting epochs done before a resume
+  int checkpoint_every = 10;
+  bool resume = false;  // continue from model_dir/checkpoint.pt
+  std::function<void(const EpochReport&)> on_epoch;
+  const std::atomic<bool>* stop = nullptr;  // set (e.g. by Ctrl-C): checkpoint and return
+};
+
+struct TrainResult {
+  int epochs_done = 0;
+  int best_epoch = 0;
+  double best_validation_afd = 0;
+  bool interrupted = false;
+  std::vector<EpochReport> history;  // epochs run by this call
+};
+
+// train and validation hold normalised interactions; interactions whose class is not in
+// config.class_ids are left out. Throws InputError when there is nothing to train on or a
+// resume does not match the checkpoint.
+TrainResult train_reaction_gan(const TrainRequest& request, const std::vector<Interaction>& train,
+                               const std::vector<Interaction>& validation);
+
+// skl_ref: per bone, the median over all frames of B in the data (metres).
+std::vector<float> reference_bone_lengths(const std::vector<Interaction>& interactions);
+// Windows of `window` frames every `stride` frames; shorter sequences are kept whole.
+std::vector<Interaction> sliding_windows(const std::vector<Interaction>& interactions, int window,
+                                         int stride);
+
+}  // namespace reactgan

@@ -1,0 +1,83 @@
+#include "cli/experiment_data.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "core/error.h"
+#include "core/normalisation.h"
+#include "datasets/folds.h"
+#include "datasets/sbu_format.h"
+
+namespace reactgan::cli {
+
+void add_split_options(CLI::App& command, SplitOptions& split) {
+  command.add_option("--fold", split.fold, "official SBU fold held out for testing (1-5)")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  command.add_option("--loso", split.subject, "leave this subject (1-7) out instead of a fold")
+      ->check(CLI::PositiveNumber);
+  command
+      .add_option("--classes", split.classes,
+                  "classes to use, e.g. kick,push,punch (default: kick, push, punch, hug, shake "
+                  "hands, exchange, "
+                  "as far as the data holds them)")
+      ->delimiter(',');
+}
+
+std::vector<int> parse_class_list(const std::vector<std::string>& names) {
+  std::vector<int> ids;
+  for (const std::string& name : names) {
+    const int id = sbu_format::class_id_from_name(name);
+    if (id == 0) throw InputError("--classes: unknown class '" + name + "'");
+    ids.push_back(id);
+  }
+  return ids;
+}
+
+ExperimentData prepare_experiment(const DataSource& source, const SplitOptions& split) {
+  DatasetScan scan = load_data_source(source);
+  for (const BadFile& bad : scan.bad_files)
+    std::fprintf(stderr, "skipped %s\n", bad.reason.c_str());
+  ExperimentData data;
+  std::set<int> present;
+  for (const Interaction& interaction : scan.interactions) present.insert(interaction.label);
+  const std::vector<int> wanted =
+      split.classes.empty() ? sbu_format::paper_class_ids() : parse_class_list(split.classes);
+  for (int id : wanted)
+    if (present.count(id))
+      data.class_ids.push_back(id);
+    else if (!split.classes.empty())
+      throw InputError("--classes: the data has no '" + sbu_format::class_name(id) + "' sequences");
+  std::sort(data.class_ids.begin(), data.class_ids.end());
+  if (data.class_ids.empty())
+    throw InputError(scan.root + ": none of the requested classes are in the data");
+
+  std::vector<Interaction> kept;
+  for (Interaction& interaction : scan.interactions)
+    if (std::count(data.class_ids.begin(), data.class_ids.end(), interaction.label)) {
+      normalise(interaction);
+      kept.push_back(std::move(interaction));
+    }
+  const Split held_out = split.subject > 0 ? split_leave_subject_out(kept, split.subject)
+                                           : split_by_official_fold(kept, split.fold);
+  const Split carved = carve_validation(kept, held_out.train, split.validation_every);
+  for (int i : carved.train) data.train.push_back(kept[i]);
+  for (int i : carved.test) data.validation.push_back(kept[i]);
+  for (int i : held_out.test) data.test.push_back(kept[i]);
+  if (data.train.empty() || data.test.empty())
+    throw InputError(scan.root + ": the split leaves no training or no test sequences");
+  std::string classes;
+  for (int id : data.class_ids)
+    classes += (classes.empty() ? "" : ", ") + sbu_format::class_name(id);
+  data.description = source.describe() + "; " +
+                     (split.subject > 0 ? "subject " + std::to_string(split.subject)
+                                        : "fold " + std::to_string(split.fold)) +
+                     " held out; " + std::to_string(data.train.size()) + " train, " +
+                     std::to_string(data.validation.size()) + " validation, " +
+                     std::to_string(data.test.size()) + " test sequences; classes: " + classes;
+  return data;
+}
+
+}  // namespace reactgan::cli

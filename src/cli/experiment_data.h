@@ -1,0 +1,34 @@
+#pragma once
+// The data of a training or evaluation run: the source, the classes, the held-out fold (or
+// subject), a validation split carved from the training sets, all normalised.
+#include <string>
+#include <vector>
+
+#include "cli/data_source.h"
+#include "core/interaction.h"
+
+namespace CLI {
+class App;
+}
+
+namespace reactgan::cli {
+
+struct SplitOptions {
+  int fold = 1;                      // official fold held out (1-5)
+  int subject = 0;                   // > 0: leave this subject out instead
+  std::vector<std::string> classes;  // empty: the paper's six, as far as the data holds them
+  int validation_every = 6;
+};
+
+struct ExperimentData {
+  std::vector<Interaction> train, validation, test;  // normalised
+  std::vector<int> class_ids;
+  std::string description;
+};
+
+void add_split_options(CLI::App& command, SplitOptions& split);
+// Prints the bad files it skipped to stderr. Throws InputError when a split is empty.
+ExperimentData prepare_experiment(const DataSource& source, const SplitOptions& split);
+std::vector<int> parse_class_list(const std::vector<std::string>& names);
+
+}  // namespace reactgan::cli

@@ -1,0 +1,81 @@
+#include "cli/model_options.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+
+#include "core/error.h"
+
+namespace reactgan::cli {
+
+void add_model_options(CLI::App& command, ModelOptions& o) {
+  command
+      .add_option("--preset", o.preset,
+                  "paper sizes: sbu (40/200), hhoi (60/300), 2c (200/1000), tiny (tests)")
+      ->check(CLI::IsMember({"sbu", "hhoi", "2c", "tiny"}))
+      ->capture_default_str();
+  command
+      .add_option("--generator", o.generator, "ablation of Fig. 4: seq2seq, part or part_attentive")
+      ->check(CLI::IsMember({"seq2seq", "part", "part_attentive"}))
+      ->capture_default_str();
+  command
+      .add_option("--losses", o.losses,
+                  "loss terms (Tables 1-2): adv (D_b), dm (D_m), skl (bone), con (continuity), l1; "
+                  "e.g. --losses l1")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1"}));
+  command.add_flag("--no-dm", o.no_dm,
+                   "train without the multi-class discriminator D_m (Table 4's ablation)");
+  command.add_option(
+      "--lr", o.learning_rate,
+      "RMSprop learning rate (default 0.001; the paper's 0.01 diverges, see README)");
+  command.add_option("--batch-size", o.batch_size, "sequences per batch")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_flag("--windows", o.windows,
+                   "train on sliding windows (the paper's 40 frames every 5)");
+  command.add_option("--window", o.window, "window length with --windows")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--stride", o.stride, "window stride with --windows")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--continuity-k", o.continuity_k,
+                     "continuity loss k (default 2; k = 1 makes it constant)");
+  command.add_option("--continuity-dt", o.continuity_dt,
+                     "continuity loss dt in frames (default 1)");
+  command.add_option("--continuity-lambda", o.continuity_lambda,
+                     "continuity loss lambda (default 0.001)");
+  command.add_option("--alpha", o.alpha, "bone loss weight (default 0.01)");
+  command.add_option("--beta", o.beta, "continuity loss weight (default 0.01)");
+  command.add_option("--gamma", o.gamma, "L1 loss weight (default 1)");
+}
+
+ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
+  ModelConfig config = preset_config(o.preset);
+  config.generator = o.generator;
+  auto has = [&](const char* name) {
+    return std::find(o.losses.begin(), o.losses.end(), name) != o.losses.end();
+  };
+  config.adversarial = has("adv");
+  config.multiclass = has("dm") && !o.no_dm;
+  config.bone_loss = has("skl");
+  config.continuity_loss = has("con");
+  config.l1_loss = has("l1");
+  if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
+      !config.l1_loss)
+    throw InputError("--losses: at least one loss term is needed");
+  if (o.learning_rate > 0) config.learning_rate = o.learning_rate;
+  config.batch_size = o.batch_size;
+  if (o.windows) config.window = o.window, config.window_stride = o.stride;
+  if (o.continuity_k > 0) config.continuity_k = o.continuity_k;
+  if (o.continuity_dt > 0) config.continuity_dt = o.continuity_dt;
+  if (o.continuity_lambda >= 0) config.continuity_lambda = o.continuity_lambda;
+  if (o.alpha >= 0) config.alpha = o.alpha;
+  if (o.beta >= 0) config.beta = o.beta;
+  if (o.gamma >= 0) config.gamma = o.gamma;
+  config.seed = source.seed;
+  config.fps = source.fps;
+  return config;
+}
+
+}  // namespace reactgan::cli

@@ -1,0 +1,31 @@
+#pragma once
+// The model and training options of `train` (presets, ablations, loss weights).
+#include <string>
+#include <vector>
+
+#include "cli/data_source.h"
+#include "train/model_config.h"
+
+namespace CLI {
+class App;
+}
+
+namespace reactgan::cli {
+
+struct ModelOptions {
+  std::string preset = "sbu";
+  std::string generator = "part_attentive";
+  std::vector<std::string> losses = {"adv", "dm", "skl", "con", "l1"};
+  bool no_dm = false;
+  float learning_rate = -1;  // < 0: the config's default
+  int batch_size = 32;
+  bool windows = false;
+  int window = 40, stride = 5;
+  int continuity_k = -1, continuity_dt = -1;
+  float continuity_lambda = -1, alpha = -1, beta = -1, gamma = -1;
+};
+
+void add_model_options(CLI::App& command, ModelOptions& options);
+ModelConfig make_model_config(const ModelOptions& options, const DataSource& source);
+
+}  // namespace reactgan::cli

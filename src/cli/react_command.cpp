@@ -1,0 +1,82 @@
+// reactgan react: B's reaction to A's motion, with a trained model.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <memory>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "datasets/motion_io.h"
+#include "datasets/sbu_writer.h"
+#include "exporters/attention_map.h"
+#include "train/reaction_model.h"
+
+namespace reactgan::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+// The model shipped with the repository, found from the working folder or the build's source tree.
+std::string default_model_dir() {
+  const fs::path local = fs::path("models") / "sbu-fold1";
+  if (fs::exists(local / "generator.safetensors")) return local.string();
+  return (fs::path(REACTGAN_SOURCE_DIR) / "models" / "sbu-fold1").string();
+}
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+}  // namespace
+
+void add_react_command(CLI::App& app) {
+  struct Options {
+    std::string model = default_model_dir();
+    std::string input, out, attention;
+    float fps = 15.0f;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command =
+      app.add_subcommand("react", "Synthesise B's reaction to A's motion with a trained model");
+  command->add_option("--model", options->model, "model folder (default: the shipped SBU model)")
+      ->capture_default_str();
+  command
+      ->add_option("--input", options->input,
+                   "A's motion: SBU skeleton_pos.txt, .csv or .json of 15 joints (metres)")
+      ->required();
+  command->add_option("--out", options->out, "where to write A and B: .txt (SBU layout) or .json")
+      ->required();
+  command->add_option("--attention", options->attention,
+                      "also write the attention map as FILE.csv and FILE.png");
+  command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->callback([options] {
+    const std::string out_ext = lowercase_extension(options->out);
+    if (out_ext != ".txt" && out_ext != ".json")
+      throw InputError(options->out + ": unknown output format '" + out_ext +
+                       "'; use .txt (SBU) or .json");
+    const ReactionModel model = ReactionModel::load(options->model);
+    Interaction interaction = read_interaction_input(options->input, options->fps);
+    const Reaction reaction = model.react(interaction.a);
+    interaction.b = reaction.b;
+    if (out_ext == ".txt")
+      write_sbu_file(options->out, interaction);
+    else
+      write_interaction_json(options->out, interaction);
+    std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
+                options->input.c_str(), options->out.c_str());
+    if (!options->attention.empty()) {
+      if (reaction.attention.empty())
+        throw InputError("--attention: this model's generator (" + model.config().generator +
+                         ") has no attention");
+      fs::path base(options->attention);
+      if (base.extension() == ".csv" || base.extension() == ".png") base.replace_extension();
+      write_attention_csv(base.string() + ".csv", reaction.attention, interaction.a.frames);
+      write_attention_png(base.string() + ".png", reaction.attention, interaction.a.frames);
+      std::printf("attention map: %s.csv, %s.png\n", base.c_str(), base.c_str());
+    }
+  });
+}
+
+}  // namespace reactgan::cli

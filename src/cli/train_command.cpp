@@ -1,0 +1,94 @@
+// reactgan train: train the reactive GAN on SBU or the synthetic default.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <memory>
+
+#include "cli/commands.h"
+#include "cli/experiment_data.h"
+#include "cli/model_options.h"
+#include "cli/progress.h"
+#include "train/trainer.h"
+
+namespace reactgan::cli {
+
+namespace {
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted = true; }
+}  // namespace
+
+void add_train_command(CLI::App& app) {
+  struct Options {
+    DataSource source;
+    SplitOptions split;
+    ModelOptions model;
+    std::string out;
+    int epochs = 200;
+    int checkpoint_every = 10;
+    bool resume = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("train",
+                                         "Train the reactive GAN (part-based attentive generator, "
+                                         "dual discriminator) into a model folder");
+  add_data_source_options(*command, options->source);
+  add_split_options(*command, options->split);
+  add_model_options(*command, options->model);
+  command
+      ->add_option("--out", options->out,
+                   "model folder to write (config.json, checkpoint.pt, generator.safetensors)")
+      ->required();
+  command
+      ->add_option("--epochs", options->epochs,
+                   "total epochs (a resumed run counts the earlier ones)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
+      ->add_option("--checkpoint-every", options->checkpoint_every,
+                   "write checkpoint.pt every N epochs")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_flag("--resume", options->resume,
+                    "continue the run in --out exactly where it stopped");
+  command->callback([options] {
+    const ExperimentData data = prepare_experiment(options->source, options->split);
+    std::printf("data: %s\n", data.description.c_str());
+    TrainRequest request;
+    request.config = make_model_config(options->model, options->source);
+    request.config.class_ids = data.class_ids;
+    request.model_dir = options->out;
+    request.epochs = options->epochs;
+    request.checkpoint_every = options->checkpoint_every;
+    request.resume = options->resume;
+    request.stop = &interrupted;
+    std::signal(SIGINT, on_interrupt);
+    std::printf("model: %s generator, %d units per part, %d decoder units; %s\n",
+                request.config.generator.c_str(), request.config.part_units,
+                request.config.decoder_units, options->out.c_str());
+    std::unique_ptr<ProgressBar> bar;
+    // The bar counts epochs of this call; report.epoch is absolute.
+    int first_epoch = -1;
+    request.on_epoch = [&](const EpochReport& report) {
+      if (first_epoch < 0) {
+        first_epoch = report.epoch;
+        bar = std::make_unique<ProgressBar>("training", report.epochs - report.epoch + 1);
+      }
+      char detail[200];
+      std::snprintf(detail, sizeof detail, "epoch %d/%d  G %.3f  D %.3f  L1 %.3f  val AFD %.4f%s",
+                    report.epoch, report.epochs, report.generator_loss, report.discriminator_loss,
+                    report.l1, report.validation_afd, report.improved ? " *" : "");
+      bar->update(report.epoch - first_epoch + 1, detail);
+    };
+    const TrainResult result = train_reaction_gan(request, data.train, data.validation);
+    std::signal(SIGINT, SIG_DFL);
+    if (bar) bar->finish();
+    if (result.interrupted)
+      std::printf("interrupted at epoch %d: checkpoint written; continue with --resume\n",
+                  result.epochs_done);
+    std::printf("best validation AFD %.4f at epoch %d; model in %s\n", result.best_validation_afd,
+                result.best_epoch, options->out.c_str());
+  });
+}
+
+}  // namespace reactgan::cli

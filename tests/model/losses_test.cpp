@@ -1,0 +1,90 @@
+#include "train/losses.h"
+
+#include <catch2/catch.hpp>
+
+using namespace reactgan;
+
+namespace {
+// One batch row of `frames` frames, 15 joints, filled by fn(frame, joint) -> (x,y,z).
+template <typename Fn>
+torch::Tensor poses(int frames, Fn fn) {
+  torch::Tensor out = torch::zeros({1, frames, 45});
+  for (int t = 0; t < frames; ++t)
+    for (int j = 0; j < 15; ++j) {
+      const auto [x, y, z] = fn(t, j);
+      out[0][t][3 * j] = x, out[0][t][3 * j + 1] = y, out[0][t][3 * j + 2] = z;
+    }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("L1 loss by hand, padding ignored", "[model][losses]") {
+  const torch::Tensor truth = torch::zeros({1, 3, 45});
+  torch::Tensor predicted = torch::zeros({1, 3, 45});
+  predicted[0][0][0] = 0.3f;  // frame 0: |0.3| + |-0.1| = 0.4
+  predicted[0][0][5] = -0.1f;
+  predicted[0][1][7] = 0.2f;  // frame 1: 0.2
+  predicted[0][2][0] = 9.0f;  // padding
+  const torch::Tensor mask = torch::tensor({{1.f, 1.f, 0.f}});
+  CHECK(l1_loss(predicted, truth, mask).item<float>() == Approx(0.3f));  // (0.4 + 0.2) / 2
+}
+
+TEST_CASE("bone loss against one uniform reference skeleton", "[model][losses]") {
+  const auto bones = skeleton_bones();
+  REQUIRE(bones.size() == 14);
+  // Every joint 0.1 m further along x than... all joints at x = 0.1 * joint index: each bone
+  // length is 0.1 * |child - parent|.
+  const torch::Tensor predicted = poses(2, [](int, int j) {
+    return std::tuple{0.1f * j, 0.f, 0.f};
+  });
+  std::vector<float> expected_lengths;
+  for (const auto& [child, parent] : bones)
+    expected_lengths.push_back(0.1f * std::abs(child - parent));
+  const torch::Tensor mask = torch::ones({1, 2});
+  CHECK(bone_loss(predicted, mask, bones, torch::tensor(expected_lengths)).item<float>() ==
+        Approx(0.0f).margin(1e-6));
+  // Each reference 0.05 m longer: 14 bones x 0.05 per frame.
+  std::vector<float> longer = expected_lengths;
+  for (float& length : longer) length += 0.05f;
+  CHECK(bone_loss(predicted, mask, bones, torch::tensor(longer)).item<float>() ==
+        Approx(0.7f).epsilon(1e-4));
+}
+
+TEST_CASE("continuity loss by hand; k = 1 is constant", "[model][losses]") {
+  // Joint 0 moves 0.1 m per frame along x, the rest stay: ||x_{t+1}-x_t||^2 = 0.01,
+  // ||x_{t+2}-x_t||^2 = 0.04, so each term is |0.01 - 0.04 + lambda|.
+  const torch::Tensor moving = poses(5, [](int t, int j) {
+    return std::tuple{j == 0 ? 0.1f * t : 0.f, 0.f, 0.f};
+  });
+  const torch::Tensor mask = torch::ones({1, 5});
+  CHECK(continuity_loss(moving, mask, 2, 1, 0.001f).item<float>() == Approx(0.029f).epsilon(1e-4));
+  CHECK(continuity_loss(moving, mask, 2, 1, 0.05f).item<float>() == Approx(0.02f).epsilon(1e-4));
+  CHECK(continuity_loss(moving, mask, 1, 1, 0.1f).item<float>() == Approx(0.1f).epsilon(1e-5));
+  // A jittering joint costs more than a smooth one.
+  const torch::Tensor jitter = poses(5, [](int t, int j) {
+    return std::tuple{j == 0 ? 0.1f * (t % 2) : 0.f, 0.f, 0.f};
+  });
+  CHECK(continuity_loss(jitter, mask, 2, 1, 0.001f).item<float>() == Approx(0.011f).epsilon(1e-4));
+  // Only t with t + k dt a real frame count: with 3 real frames, only t = 0.
+  const torch::Tensor short_mask = torch::tensor({{1.f, 1.f, 1.f, 0.f, 0.f}});
+  CHECK(continuity_loss(jitter, short_mask, 2, 1, 0.001f).item<float>() ==
+        Approx(0.011f).epsilon(1e-4));
+}
+
+TEST_CASE("adversarial losses match the formulas", "[model][losses]") {
+  // Two classes + synthetic. Logits chosen so probabilities are easy to write down.
+  DiscriminatorOutput real{torch::tensor({0.0f}), torch::log(torch::tensor({{0.6f, 0.3f, 0.1f}}))};
+  DiscriminatorOutput fake{torch::tensor({0.0f}), torch::log(torch::tensor({{0.2f, 0.3f, 0.5f}}))};
+  const torch::Tensor labels = torch::tensor({0}, torch::kLong);
+  // D_b: sigmoid(0) = 0.5; BCE(0.5, 0.9) + BCE(0.5, 0) = 2 log 2.
+  CHECK(discriminator_unsupervised_loss(real, fake, 0.9f).item<float>() ==
+        Approx(2 * std::log(2.0)).epsilon(1e-5));
+  // D_m: -(0.9 log 0.6 + 0.1 log 0.1) - log 0.5.
+  CHECK(discriminator_supervised_loss(real, fake, labels, 0.9f).item<float>() ==
+        Approx(-(0.9 * std::log(0.6) + 0.1 * std::log(0.1)) - std::log(0.5)).epsilon(1e-5));
+  // G: -log sigmoid(0) = log 2.
+  CHECK(generator_unsupervised_loss(fake).item<float>() == Approx(std::log(2.0)).epsilon(1e-5));
+  // G: -log [p(y | y < N+1) / p(N+1)] = -log[(0.2 / 0.5) / 0.5].
+  CHECK(generator_supervised_loss(fake, labels).item<float>() ==
+        Approx(-std::log(0.4 / 0.5)).epsilon(1e-5));
+}

@@ -1,0 +1,179 @@
+#include "train/trainer.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/metrics.h"
+#include "core/normalisation.h"
+#include "datasets/synthetic.h"
+#include "temp_dir.h"
+#include "train/evaluation.h"
+#include "train/nearest_neighbour.h"
+#include "train/reaction_model.h"
+
+using namespace reactgan;
+
+namespace {
+std::vector<Interaction> synthetic(int per_class, std::vector<int> classes,
+                                   std::vector<std::string> sets) {
+  SynthOptions options;
+  options.sequences_per_class = per_class;
+  options.classes = std::move(classes);
+  options.sets = std::move(sets);
+  options.max_frames = 30;
+  std::vector<Interaction> out = synthesise_dataset(options);
+  for (Interaction& interaction : out) normalise(interaction);
+  return out;
+}
+
+TrainRequest tiny_request(const std::string& dir, int epochs) {
+  TrainRequest request;
+  request.config = preset_config("tiny");
+  request.config.batch_size = 4;
+  request.model_dir = dir;
+  request.epochs = epochs;
+  return request;
+}
+}  // namespace
+
+TEST_CASE("a tiny model overfits one synthetic sequence", "[model][training]") {
+  TempDir dir;
+  const std::vector<Interaction> one = synthetic(1, {8}, {"s01s02"});
+  TrainRequest request = tiny_request(dir.path().string(), 300);
+  request.config.adversarial = request.config.multiclass = false;
+  request.config.learning_rate = 0.003f;
+  const TrainResult result = train_reaction_gan(request, one, {});
+  const double first = result.history.front().l1, last = result.history.back().l1;
+  INFO("L1 first " << first << " last " << last);
+  CHECK(last < first / 10.0);
+}
+
+TEST_CASE("the model folder round-trips: the loaded generator reproduces training's validation AFD",
+          "[model][training]") {
+  TempDir dir;
+  const auto train = synthetic(1, {3, 5}, {"s01s02", "s02s03"});
+  const auto validation = synthetic(1, {3, 5}, {"s03s04"});
+  const TrainResult result =
+      train_reaction_gan(tiny_request(dir.path().string(), 3), train, validation);
+  REQUIRE(result.epochs_done == 3);
+  CHECK(std::filesystem::exists(dir.path() / "checkpoint.pt"));
+  CHECK(std::filesystem::exists(dir.path() / "config.json"));
+  const ReactionModel model = ReactionModel::load(dir.path().string());
+  CHECK(model.config().class_ids == std::vector<int>{3, 5});
+  CHECK(model.config().reference_bones.size() == 14);
+  std::vector<const Motion*> a;
+  for (const Interaction& interaction : validation) a.push_back(&interaction.a);
+  const std::vector<Motion> b = model.react_normalised(a);
+  double afd = 0;
+  for (size_t i = 0; i < b.size(); ++i) afd += average_frame_distance(b[i], validation[i].b);
+  CHECK(afd / b.size() == Approx(result.best_validation_afd).epsilon(1e-4));
+  // Reacting in world space undoes the normalisation of A.
+  SynthOptions options;
+  const Interaction world = synthesise_interaction(options, "s03s04", 3, 0);
+  const Reaction reaction = model.react(world.a);
+  CHECK(reaction.b.frames == world.a.frames);
+  CHECK(reaction.attention.size() == size_t(world.a.frames) * world.a.frames);
+  const NormalisingTransform transform = normalising_transform(world.a);
+  CHECK((transform.apply(reaction.b.at(0, 0)) - reaction.b_normalised.at(0, 0)).norm() < 1e-5f);
+}
+
+TEST_CASE(
+    "resume gives the same next epochs as an uninterrupted run, and the same seed the same run",
+    "[model][training]") {
+  const auto train = synthetic(1, {4, 6}, {"s01s02", "s02s03"});
+  TempDir whole, parts, again;
+  const TrainResult uninterrupted =
+      train_reaction_gan(tiny_request(whole.path().string(), 4), train, {});
+  TrainRequest first = tiny_request(parts.path().string(), 2);
+  first.checkpoint_every = 1;
+  train_reaction_gan(first, train, {});
+  TrainRequest rest = tiny_request(parts.path().string(), 4);
+  rest.resume = true;
+  const TrainResult resumed = train_reaction_gan(rest, train, {});
+  REQUIRE(resumed.history.size() == 2);
+  REQUIRE(resumed.history[0].epoch == 3);
+  for (int i = 0; i < 2; ++i) {
+    CHECK(resumed.history[i].generator_loss ==
+          Approx(uninterrupted.history[2 + i].generator_loss).epsilon(1e-6));
+    CHECK(resumed.history[i].discriminator_loss ==
+          Approx(uninterrupted.history[2 + i].discriminator_loss).epsilon(1e-6));
+    CHECK(resumed.history[i].l1 == Approx(uninterrupted.history[2 + i].l1).epsilon(1e-6));
+  }
+  const TrainResult repeat = train_reaction_gan(tiny_request(again.path().string(), 4), train, {});
+  for (int i = 0; i < 4; ++i)
+    CHECK(repeat.history[i].generator_loss == uninterrupted.history[i].generator_loss);
+}
+
+TEST_CASE("Ctrl-C stops training with a checkpoint that resumes", "[model][training]") {
+  const auto train = synthetic(1, {4}, {"s01s02"});
+  TempDir dir;
+  std::atomic<bool> stop{false};
+  TrainRequest request = tiny_request(dir.path().string(), 50);
+  request.checkpoint_every = 100;
+  request.stop = &stop;
+  request.on_epoch = [&](const EpochReport& report) {
+    if (report.epoch == 1) stop = true;  // as if Ctrl-C arrived during epoch 2
+  };
+  const TrainResult result = train_reaction_gan(request, train, {});
+  CHECK(result.interrupted);
+  CHECK(result.epochs_done == 2);
+  TrainRequest rest = tiny_request(dir.path().string(), 3);
+  rest.resume = true;
+  CHECK(train_reaction_gan(rest, train, {}).history.front().epoch == 3);
+}
+
+TEST_CASE("a perfect prediction scores AFD 0; the baseline on its own training data too",
+          "[model][eval]") {
+  const auto data = synthetic(1, {3, 4}, {"s01s02", "s02s03", "s03s04"});
+  std::vector<const Interaction*> items;
+  std::vector<Motion> perfect;
+  for (const Interaction& interaction : data)
+    items.push_back(&interaction), perfect.push_back(interaction.b);
+  ClassifierOptions classifier;
+  classifier.units = 8;
+  classifier.layers = 1;
+  classifier.epochs = 2;
+  const EvaluationReport report = score_reactions(items, perfect, items, {3, 4}, classifier);
+  CHECK(report.mean.afd == 0.0);
+  CHECK(report.mean.mpjpe_cm == 0.0);
+  CHECK(report.mean.afd_nn == Approx(0.0).margin(1e-12));  // each frame finds itself
+  CHECK(report.per_class.size() == 2);
+  CHECK(report.mean.accuracy == report.mean.accuracy_prototype);  // same inputs, same answers
+  const NearestNeighbourBaseline baseline(items);
+  CHECK(average_frame_distance(baseline.react(data[1].a), data[1].b) == 0.0);
+  CHECK_THAT(report.to_json(), Catch::Contains("\"kicking\"") &&
+                                   Catch::Contains("\"accuracy_prototype\"") &&
+                                   Catch::Contains("\"mean\"") && Catch::Contains("\"afd_nn\""));
+}
+
+TEST_CASE("the prototype classifier learns to tell synthetic classes apart", "[model][eval]") {
+  const auto train = synthetic(2, {3, 5}, {"s01s02", "s02s03", "s03s04", "s04s06"});
+  const auto test = synthetic(1, {3, 5}, {"s05s02", "s06s04"});
+  std::vector<const Interaction*> items;
+  for (const Interaction& interaction : train) items.push_back(&interaction);
+  ClassifierOptions options;
+  options.units = 16;
+  options.layers = 1;
+  options.epochs = 25;
+  options.learning_rate = 0.01f;
+  const InteractionClassifier classifier = InteractionClassifier::train(items, {3, 5}, options);
+  std::vector<const Motion*> a, b;
+  for (const Interaction& interaction : test)
+    a.push_back(&interaction.a), b.push_back(&interaction.b);
+  const std::vector<int> predicted = classifier.predict(a, b);
+  int correct = 0;
+  for (size_t i = 0; i < test.size(); ++i) correct += predicted[i] == test[i].label;
+  CHECK(correct >= 3);  // of 4
+}
+
+TEST_CASE("sliding windows of 40 frames every 5", "[model][training]") {
+  Interaction long_one;
+  long_one.a = Motion(52, 15, 15.0f);
+  long_one.b = Motion(52, 15, 15.0f);
+  Interaction short_one = long_one;
+  short_one.a = Motion(20, 15, 15.0f);
+  short_one.b = Motion(20, 15, 15.0f);
+  const auto windows = sliding_windows({long_one, short_one}, 40, 5);
+  REQUIRE(windows.size() == 4);  // starts 0, 5, 10 and the short one whole
+  CHECK(windows[2].a.frames == 40);
+  CHECK(windows[3].a.frames == 20);
+}
