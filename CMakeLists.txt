@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(REACTGAN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(REACTGAN_BUILD_BENCHMARKS "Build the Google Benchmark suite (bench/)" ON)
 
 # All executables in one place: build/bin/reactgan and the test binaries.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -29,6 +30,10 @@ add_subdirectory(model/runtime)
 add_subdirectory(model/train)
 add_subdirectory(exporters)
 add_subdirectory(src/cli)
+
+if(REACTGAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(REACTGAN_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)

@@ -7,6 +7,7 @@ add_library(reactgan_train
   classifier.cpp
   discriminator.cpp
   evaluation.cpp
+  flops.cpp
   generator.cpp
   generator_io.cpp
   losses.cpp

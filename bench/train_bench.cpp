@@ -1,0 +1,123 @@
+// Training and LibTorch inference speed of the reactive GAN, beside the model's FLOPs and
+// the machine's measured GEMM rate. Real data (SBU fold 1) when REACTGAN_SBU_DIR or
+// ../shared/data/sbu has it, the synthetic default otherwise.
+#include <benchmark/benchmark.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+
+#include "core/normalisation.h"
+#include "datasets/folds.h"
+#include "datasets/sbu_reader.h"
+#include "datasets/synthetic.h"
+#include "train/batch.h"
+#include "train/flops.h"
+#include "train/generator.h"
+#include "train/trainer.h"
+
+using namespace reactgan;
+
+namespace {
+
+struct FoldData {
+  std::vector<Interaction> train, test;
+  std::string source;
+};
+
+const FoldData& fold1() {
+  static const FoldData data = [] {
+    const char* env = std::getenv("REACTGAN_SBU_DIR");
+    const std::string dir = env && *env ? env : REACTGAN_DEFAULT_SBU_DIR;
+    std::vector<Interaction> all;
+    FoldData out;
+    if (std::filesystem::is_directory(dir)) {
+      all = scan_sbu_dataset(dir, 15.0f).interactions;
+      out.source = "sbu";
+    } else {
+      all = synthesise_dataset(SynthOptions{});
+      out.source = "synthetic";
+    }
+    std::vector<Interaction> kept;
+    for (Interaction& interaction : all)
+      if (interaction.label >= 3) {  // the paper's classes
+        normalise(interaction);
+        kept.push_back(std::move(interaction));
+      }
+    const Split split = split_by_official_fold(kept, 1);
+    for (int i : split.train) out.train.push_back(kept[i]);
+    for (int i : split.test) out.test.push_back(kept[i]);
+    return out;
+  }();
+  return data;
+}
+
+// The machine's dense GEMM rate through LibTorch's BLAS (the ceiling for LSTM gates).
+void BM_Gemm(benchmark::State& state) {
+  const int64_t n = state.range(0);
+  const torch::Tensor a = torch::randn({n, n}), b = torch::randn({n, n});
+  for (auto _ : state) benchmark::DoNotOptimize(torch::mm(a, b));
+  state.counters["GFLOP/s"] = benchmark::Counter(
+      2.0 * n * n * n, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
+}
+BENCHMARK(BM_Gemm)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond);
+
+// LibTorch eager forward of the sbu-preset generator: args (frames, batch).
+void BM_ReactLibTorch(benchmark::State& state) {
+  const int64_t frames = state.range(0), batch = state.range(1);
+  ModelConfig config = preset_config("sbu");
+  config.class_ids = {3, 4, 5, 7, 8};
+  torch::manual_seed(1);
+  ReactionGenerator generator(config);
+  generator->eval();
+  torch::NoGradGuard no_grad;
+  const torch::Tensor a = torch::randn({batch, frames, 45}) * 0.3;
+  const torch::Tensor mask = torch::ones({batch, frames});
+  const torch::Tensor lengths = torch::full({batch}, frames, torch::kLong);
+  for (auto _ : state) benchmark::DoNotOptimize(generator->forward(a, mask, lengths).poses);
+  const double flops = generator_forward_flops(config, static_cast<int>(frames)) * batch;
+  state.counters["interactions/s"] =
+      benchmark::Counter(double(batch), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["GFLOP/s"] = benchmark::Counter(
+      flops, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
+  state.counters["MFLOP/interaction"] =
+      generator_forward_flops(config, static_cast<int>(frames)) / 1e6;
+}
+BENCHMARK(BM_ReactLibTorch)
+    ->ArgsProduct({{20, 40, 80}, {1, 32}})
+    ->ArgNames({"T", "batch"})
+    ->Unit(benchmark::kMillisecond);
+
+// One training epoch (sbu preset, default losses, batch 32) on fold 1's training sets,
+// including the validation pass and the checkpoint write of that epoch.
+void BM_TrainEpoch(benchmark::State& state) {
+  const FoldData& data = fold1();
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "reactgan-bench-train";
+  int epochs = 0;
+  double frames = 0;
+  for (const Interaction& interaction : data.train) frames += interaction.a.frames;
+  ModelConfig config = preset_config("sbu");
+  for (auto _ : state) {
+    std::filesystem::remove_all(dir);
+    TrainRequest request;
+    request.config = config;
+    request.model_dir = dir.string();
+    request.epochs = 1;
+    train_reaction_gan(request, data.train, {});
+    ++epochs;
+  }
+  std::filesystem::remove_all(dir);
+  const double mean_frames = frames / data.train.size();
+  const double flops =
+      generator_training_flops(config, static_cast<int>(mean_frames)) * data.train.size();
+  state.counters["sequences/s"] =
+      benchmark::Counter(double(data.train.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["generator GFLOP/s"] = benchmark::Counter(
+      flops, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
+  state.counters["generator GFLOP/epoch"] = flops / 1e9;
+  state.SetLabel(data.source + " fold 1, " + std::to_string(data.train.size()) + " sequences");
+}
+BENCHMARK(BM_TrainEpoch)->Unit(benchmark::kSecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
