@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(REACTGAN_RUNTIME_ONLY "Build only the LibTorch-free runtime library (for game engines)" OFF)
 option(REACTGAN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(REACTGAN_BUILD_BENCHMARKS "Build the Google Benchmark suite (bench/)" ON)
 
@@ -16,20 +17,25 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Every dependency is a Debian 12 package found here; nothing is vendored or downloaded.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); an official CUDA LibTorch works too
 
 # Warnings apply to our own targets only (third-party headers are SYSTEM includes).
 add_library(reactgan_warnings INTERFACE)
 target_compile_options(reactgan_warnings INTERFACE -Wall -Wextra)
 
 add_subdirectory(src/core)
-add_subdirectory(src/datasets)
 add_subdirectory(model/runtime)
+if(REACTGAN_RUNTIME_ONLY)
+  return()  # core + runtime: Eigen and nlohmann_json only, no LibTorch
+endif()
+
+find_package(CLI11 REQUIRED)
+find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); an official CUDA LibTorch works too
+add_subdirectory(src/datasets)
 add_subdirectory(model/train)
 add_subdirectory(exporters)
 add_subdirectory(src/cli)
+add_subdirectory(examples)
 
 if(REACTGAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -12,9 +12,10 @@ add_executable(reactgan_tests
   datasets/synthetic_test.cpp
   cli/cli_test.cpp)
 target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets Catch2::Catch2 reactgan_warnings)
-target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE:reactgan>")
-add_dependencies(reactgan_tests reactgan)
+target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
+target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE:reactgan>"
+  REACTGAN_RUNTIME_EXAMPLE="$<TARGET_FILE:runtime_react>" REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(reactgan_tests reactgan runtime_react)
 catch_discover_tests(reactgan_tests)
 
 # Model tests: LibTorch modules, losses, training, evaluation (tiny models, few epochs).
@@ -23,10 +24,13 @@ add_executable(reactgan_model_tests
   model/generator_test.cpp
   model/losses_test.cpp
   model/model_io_test.cpp
+  model/runtime_equivalence_test.cpp
   model/training_test.cpp)
 target_include_directories(reactgan_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reactgan_model_tests PRIVATE reactgan_train Catch2::Catch2 reactgan_warnings)
 target_compile_options(reactgan_model_tests PRIVATE ${TORCH_CXX_FLAGS})
+target_compile_definitions(reactgan_model_tests PRIVATE
+  REACTGAN_DEFAULT_SBU_DIR="${PROJECT_SOURCE_DIR}/../shared/data/sbu")
 catch_discover_tests(reactgan_model_tests)
 
 # Tests on the real SBU copy. When the data is absent the binary says so and exits 77,
@@ -38,3 +42,6 @@ target_compile_definitions(reactgan_sbu_tests PRIVATE
   REACTGAN_DEFAULT_SBU_DIR="${PROJECT_SOURCE_DIR}/../shared/data/sbu")
 add_test(NAME sbu_real_data COMMAND reactgan_sbu_tests)
 set_tests_properties(sbu_real_data PROPERTIES SKIP_RETURN_CODE 77)
+
+# The LibTorch-free runtime builds on its own (the CMake option for game engines).
+add_test(NAME runtime_only_build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_only_build.sh ${PROJECT_SOURCE_DIR})

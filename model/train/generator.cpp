@@ -64,10 +64,16 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   torch::Tensor previous = torch::zeros({batch, dims}, a.options());  // x_hat(-1)
   std::vector<torch::Tensor> poses, weights;
   poses.reserve(frames);
+  const torch::Tensor steps = torch::arange(frames, a.options()).unsqueeze(0);  // [1, S]
   for (int64_t t = 0; t < frames; ++t) {
     torch::Tensor context = fixed_context;
     if (attention) {
-      auto [r, alpha] = attention->forward(keys, states, h, mask);  // uses h_dec(t-1)
+      // Streaming models see A only up to t + lookahead.
+      const torch::Tensor visible =
+          config.causal
+              ? mask * (steps <= static_cast<double>(t + config.lookahead)).to(mask.dtype())
+              : mask;
+      auto [r, alpha] = attention->forward(keys, states, h, visible);  // uses h_dec(t-1)
       context = r;
       weights.push_back(alpha);
     }

@@ -6,13 +6,15 @@
 
 namespace reactgan {
 
-#define REACTGAN_CONFIG_FIELDS(X)                                                                 \
-  X(preset)                                                                                       \
-  X(generator)                                                                                    \
-  X(part_units) X(decoder_units) X(discriminator_units) X(joints) X(class_ids) X(reference_bones) \
-      X(adversarial) X(multiclass) X(bone_loss) X(continuity_loss) X(l1_loss) X(alpha) X(beta)    \
-          X(gamma) X(real_label) X(continuity_k) X(continuity_dt) X(continuity_lambda)            \
-              X(learning_rate) X(batch_size) X(seed) X(fps) X(window) X(window_stride)
+#define REACTGAN_CONFIG_FIELDS(X)                                                                \
+  X(preset)                                                                                      \
+  X(generator)                                                                                   \
+  X(part_units)                                                                                  \
+  X(decoder_units) X(discriminator_units) X(joints) X(causal) X(lookahead) X(class_ids)          \
+      X(reference_bones) X(adversarial) X(multiclass) X(bone_loss) X(continuity_loss) X(l1_loss) \
+          X(alpha) X(beta) X(gamma) X(real_label) X(continuity_k) X(continuity_dt)               \
+              X(continuity_lambda) X(learning_rate) X(batch_size) X(seed) X(fps) X(window)       \
+                  X(window_stride)
 
 std::string ModelConfig::to_json() const {
   nlohmann::json j;
@@ -63,10 +65,14 @@ ModelConfig preset_config(const std::string& name) {
     config.part_units = 60, config.decoder_units = 300;
   } else if (name == "2c") {
     config.part_units = 200, config.decoder_units = 1000;
+  } else if (name == "sbu_streaming") {
+    config.part_units = 40, config.decoder_units = 200;
+    config.causal = true, config.lookahead = 2;
   } else if (name == "tiny") {
     config.part_units = 8, config.decoder_units = 32, config.discriminator_units = 8;
   } else {
-    throw InputError("unknown preset '" + name + "'; expected sbu, hhoi, 2c or tiny");
+    throw InputError("unknown preset '" + name +
+                     "'; expected sbu, sbu_streaming, hhoi, 2c or tiny");
   }
   return config;
 }

@@ -16,6 +16,10 @@ struct ModelConfig {
   int decoder_units = 200;       // the attentive decoder LSTM
   int discriminator_units = 64;  // per direction of the bidirectional LSTM
   int joints = 15;
+  // Streaming variant: decoder step t attends only to A's frames s <= t + lookahead, so B's
+  // frame t is ready once A's frame t + lookahead has arrived (the encoder is causal).
+  bool causal = false;
+  int lookahead = 0;
   std::vector<int> class_ids;          // SBU class ids in the order of D_m's outputs
   std::vector<float> reference_bones;  // skl_ref: one uniform reference skeleton (metres)
 
@@ -51,7 +55,8 @@ struct ModelConfig {
 };
 
 // The paper's sizes: "sbu" (40 per part, 200 attentive), "hhoi" (60, 300), "2c" (200,
-// 1000); "tiny" is for tests. Throws InputError for other names.
+// 1000); "sbu_streaming" is sbu with causal attention and a 2-frame look-ahead; "tiny"
+// is for tests. Throws InputError for other names.
 ModelConfig preset_config(const std::string& name);
 
 }  // namespace reactgan

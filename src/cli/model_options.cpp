@@ -10,8 +10,9 @@ namespace reactgan::cli {
 void add_model_options(CLI::App& command, ModelOptions& o) {
   command
       .add_option("--preset", o.preset,
-                  "paper sizes: sbu (40/200), hhoi (60/300), 2c (200/1000), tiny (tests)")
-      ->check(CLI::IsMember({"sbu", "hhoi", "2c", "tiny"}))
+                  "paper sizes: sbu (40/200), hhoi (60/300), 2c (200/1000); sbu_streaming (causal "
+                  "attention with a 2-frame look-ahead, for live use); tiny (tests)")
+      ->check(CLI::IsMember({"sbu", "sbu_streaming", "hhoi", "2c", "tiny"}))
       ->capture_default_str();
   command
       .add_option("--generator", o.generator, "ablation of Fig. 4: seq2seq, part or part_attentive")

@@ -5,10 +5,11 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/normalisation.h"
 #include "datasets/motion_io.h"
 #include "datasets/sbu_writer.h"
 #include "exporters/attention_map.h"
-#include "train/reaction_model.h"
+#include "runtime/runtime_generator.h"
 
 namespace reactgan::cli {
 
@@ -56,10 +57,22 @@ void add_react_command(CLI::App& app) {
     if (out_ext != ".txt" && out_ext != ".json")
       throw InputError(options->out + ": unknown output format '" + out_ext +
                        "'; use .txt (SBU) or .json");
-    const ReactionModel model = ReactionModel::load(options->model);
+    // The Eigen runtime: no LibTorch is needed to react (it matches LibTorch to 1e-5 m).
+    const fs::path weights = fs::path(options->model) / "generator.safetensors";
+    if (!fs::exists(weights))
+      throw InputError(weights.string() + ": no generator weights; train a model into " +
+                       options->model + " first");
+    const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(weights.string());
     Interaction interaction = read_interaction_input(options->input, options->fps);
-    const Reaction reaction = model.react(interaction.a);
-    interaction.b = reaction.b;
+    if (interaction.a.joints != model.shape().joints)
+      throw InputError(options->input + ": the model expects " +
+                       std::to_string(model.shape().joints) + " joints");
+    const NormalisingTransform transform = normalising_transform(interaction.a);
+    const Motion a = apply_transform(transform, interaction.a);
+    std::vector<float> attention;
+    Motion b(a.frames, a.joints, a.fps);
+    b.positions = model.forward(a.positions.data(), a.frames, &attention);
+    interaction.b = invert_transform(transform, b);
     if (out_ext == ".txt")
       write_sbu_file(options->out, interaction);
     else
@@ -67,13 +80,13 @@ void add_react_command(CLI::App& app) {
     std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
                 options->input.c_str(), options->out.c_str());
     if (!options->attention.empty()) {
-      if (reaction.attention.empty())
-        throw InputError("--attention: this model's generator (" + model.config().generator +
+      if (model.shape().generator != "part_attentive")
+        throw InputError("--attention: this model's generator (" + model.shape().generator +
                          ") has no attention");
       fs::path base(options->attention);
       if (base.extension() == ".csv" || base.extension() == ".png") base.replace_extension();
-      write_attention_csv(base.string() + ".csv", reaction.attention, interaction.a.frames);
-      write_attention_png(base.string() + ".png", reaction.attention, interaction.a.frames);
+      write_attention_csv(base.string() + ".csv", attention, interaction.a.frames);
+      write_attention_png(base.string() + ".png", attention, interaction.a.frames);
       std::printf("attention map: %s.csv, %s.png\n", base.c_str(), base.c_str());
     }
   });

@@ -4,6 +4,10 @@
 #include <cstdio>
 #include <string>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include "temp_dir.h"
 
 namespace {
@@ -12,8 +16,8 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result run(const std::string& arguments) {
-  const std::string command = std::string(REACTGAN_BINARY) + " " + arguments + " 2>&1";
+Result run_program(const std::string& program, const std::string& arguments) {
+  const std::string command = program + " " + arguments + " 2>&1";
   Result result{-1, ""};
   std::FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe);
@@ -24,6 +28,8 @@ Result run(const std::string& arguments) {
   result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
 }
+
+Result run(const std::string& arguments) { return run_program(REACTGAN_BINARY, arguments); }
 }  // namespace
 
 TEST_CASE("every subcommand has --help", "[cli]") {
@@ -130,4 +136,46 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   CHECK_THAT(eval.output,
              Catch::Contains("kicking") && Catch::Contains("punching") && Catch::Contains("mean"));
   CHECK(std::filesystem::exists(dir.file("r.json")));
+}
+
+TEST_CASE("the shipped model reacts out of the box, and the runtime example needs no LibTorch",
+          "[cli][runtime]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes shake").status == 0);
+  const std::string input = dir.file("d/s01s02/05/001/skeleton_pos.txt");
+  const Result react =
+      run("react --input " + input + " --out " + dir.file("ab.json"));  // the default model
+  INFO(react.output);
+  REQUIRE(react.status == 0);
+  std::ifstream json_file(dir.file("ab.json"));
+  const nlohmann::json reaction = nlohmann::json::parse(json_file);
+  {
+    std::ofstream csv(dir.file("a.csv"));
+    for (const auto& frame : reaction["a"]) {
+      for (size_t i = 0; i < frame.size(); ++i) csv << (i ? "," : "") << frame[i].get<double>();
+      csv << "\n";
+    }
+  }
+  // The LibTorch-free example on the same A gives the same B.
+  const std::string model =
+      std::string(REACTGAN_SOURCE_DIR) + "/models/sbu-fold1/generator.safetensors";
+  const Result example = run_program(REACTGAN_RUNTIME_EXAMPLE, model + " " + dir.file("a.csv"));
+  REQUIRE(example.status == 0);
+  std::istringstream rows(example.output);
+  std::string row;
+  double worst = 0;
+  size_t frame = 0;
+  while (std::getline(rows, row)) {
+    std::istringstream values(row);
+    std::string value;
+    for (size_t i = 0; std::getline(values, value, ','); ++i)
+      worst = std::max(worst, std::abs(std::stod(value) - reaction["b"][frame][i].get<double>()));
+    ++frame;
+  }
+  CHECK(frame == reaction["b"].size());
+  CHECK(worst < 1e-4);  // the example prints 6 decimals; inputs went through text
+  const Result libraries = run_program("ldd", REACTGAN_RUNTIME_EXAMPLE);
+  CHECK(libraries.status == 0);
+  CHECK(libraries.output.find("torch") == std::string::npos);
+  CHECK(libraries.output.find("c10") == std::string::npos);
 }

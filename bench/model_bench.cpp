@@ -1,18 +1,23 @@
-// Training and LibTorch inference speed of the reactive GAN, beside the model's FLOPs and
-// the machine's measured GEMM rate. Real data (SBU fold 1) when REACTGAN_SBU_DIR or
+// Training speed, and react latency of LibTorch eager and of the Eigen runtime on the same
+// model, beside the model's FLOPs and the machine's measured GEMM rate. Real data (SBU fold 1) when
+// REACTGAN_SBU_DIR or
 // ../shared/data/sbu has it, the synthetic default otherwise.
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <map>
 
 #include "core/normalisation.h"
 #include "datasets/folds.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
+#include "runtime/runtime_generator.h"
+#include "runtime/streaming_reactor.h"
 #include "train/batch.h"
 #include "train/flops.h"
 #include "train/generator.h"
+#include "train/generator_io.h"
 #include "train/trainer.h"
 
 using namespace reactgan;
@@ -61,31 +66,87 @@ void BM_Gemm(benchmark::State& state) {
 }
 BENCHMARK(BM_Gemm)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond);
 
-// LibTorch eager forward of the sbu-preset generator: args (frames, batch).
+ModelConfig bench_config(const std::string& preset) {
+  ModelConfig config = preset_config(preset);
+  config.class_ids = {3, 4, 5, 7, 8};
+  return config;
+}
+
+// The same weights for LibTorch and the runtime.
+const std::string& bench_weights(const std::string& preset) {
+  static std::map<std::string, std::string> paths;
+  std::string& path = paths[preset];
+  if (path.empty()) {
+    torch::manual_seed(1);
+    ReactionGenerator generator(bench_config(preset));
+    path = (std::filesystem::temp_directory_path() / ("reactgan-bench-" + preset + ".safetensors"))
+               .string();
+    save_generator_safetensors(generator, path);
+  }
+  return path;
+}
+
+void add_rate_counters(benchmark::State& state, const ModelConfig& config, int64_t frames,
+                       int64_t batch) {
+  const double flops = generator_forward_flops(config, static_cast<int>(frames));
+  state.counters["interactions/s"] =
+      benchmark::Counter(double(batch), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["GFLOP/s"] = benchmark::Counter(
+      flops * batch, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
+  state.counters["MFLOP/interaction"] = flops / 1e6;
+}
+
+// LibTorch eager forward of the sbu-preset generator: args (frames, batch, threads).
 void BM_ReactLibTorch(benchmark::State& state) {
   const int64_t frames = state.range(0), batch = state.range(1);
-  ModelConfig config = preset_config("sbu");
-  config.class_ids = {3, 4, 5, 7, 8};
-  torch::manual_seed(1);
-  ReactionGenerator generator(config);
-  generator->eval();
+  const int threads_before = torch::get_num_threads();
+  torch::set_num_threads(static_cast<int>(state.range(2)));
+  const ModelConfig config = bench_config("sbu");
+  ReactionGenerator generator = load_generator_safetensors(bench_weights("sbu"));
   torch::NoGradGuard no_grad;
   const torch::Tensor a = torch::randn({batch, frames, 45}) * 0.3;
   const torch::Tensor mask = torch::ones({batch, frames});
   const torch::Tensor lengths = torch::full({batch}, frames, torch::kLong);
   for (auto _ : state) benchmark::DoNotOptimize(generator->forward(a, mask, lengths).poses);
-  const double flops = generator_forward_flops(config, static_cast<int>(frames)) * batch;
-  state.counters["interactions/s"] =
-      benchmark::Counter(double(batch), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["GFLOP/s"] = benchmark::Counter(
-      flops, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
-  state.counters["MFLOP/interaction"] =
-      generator_forward_flops(config, static_cast<int>(frames)) / 1e6;
+  add_rate_counters(state, config, frames, batch);
+  torch::set_num_threads(threads_before);
 }
 BENCHMARK(BM_ReactLibTorch)
+    ->ArgsProduct({{20, 40, 80}, {1, 32}, {1, 2}})
+    ->ArgNames({"T", "batch", "threads"})
+    ->Unit(benchmark::kMillisecond);
+
+// The Eigen runtime (single-threaded): args (frames, batch).
+void BM_ReactRuntime(benchmark::State& state) {
+  const int64_t frames = state.range(0), batch = state.range(1);
+  const runtime::RuntimeGenerator generator = runtime::RuntimeGenerator::load(bench_weights("sbu"));
+  torch::manual_seed(2);
+  const torch::Tensor a = (torch::randn({batch, frames, 45}) * 0.3).contiguous();
+  std::vector<const float*> inputs;
+  for (int64_t k = 0; k < batch; ++k) inputs.push_back(a[k].data_ptr<float>());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(generator.forward(inputs, static_cast<int>(frames)));
+  add_rate_counters(state, bench_config("sbu"), frames, batch);
+}
+BENCHMARK(BM_ReactRuntime)
     ->ArgsProduct({{20, 40, 80}, {1, 32}})
     ->ArgNames({"T", "batch"})
     ->Unit(benchmark::kMillisecond);
+
+// Live use: the latency of one frame through the streaming reactor (sbu_streaming preset),
+// over 40-frame clips.
+void BM_StreamingFrame(benchmark::State& state) {
+  const runtime::RuntimeGenerator generator =
+      runtime::RuntimeGenerator::load(bench_weights("sbu_streaming"));
+  const Interaction clip = synthesise_interaction(SynthOptions{}, "s01s02", 8, 0);
+  runtime::StreamingReactor reactor(generator);
+  int frame = 0;
+  for (auto _ : state) {
+    if (frame == 40 || frame == clip.a.frames) reactor.reset(), frame = 0;
+    benchmark::DoNotOptimize(reactor.push(&clip.a.positions[static_cast<size_t>(frame++) * 45]));
+  }
+}
+BENCHMARK(BM_StreamingFrame)->Unit(benchmark::kMicrosecond);
 
 // One training epoch (sbu preset, default losses, batch 32) on fold 1's training sets,
 // including the validation pass and the checkpoint write of that epoch.

@@ -1,0 +1,20 @@
+#pragma once
+// One LSTM layer's weights in PyTorch's layout (gates i, f, g, o stacked in rows), with the
+// input and recurrent matrices fused side by side so a step is one matrix product.
+#include <Eigen/Core>
+
+namespace reactgan::runtime {
+
+using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+struct LstmWeights {
+  RowMatrix input;       // [4H, in]
+  RowMatrix recurrent;   // [4H, H]
+  Eigen::VectorXf bias;  // bias_ih + bias_hh, [4H]
+  int units() const { return static_cast<int>(recurrent.cols()); }
+};
+
+// Gate pre-activations z [4H, B] -> new (h, c) [H, B] in place.
+void lstm_cell_update(const Eigen::MatrixXf& z, Eigen::MatrixXf& h, Eigen::MatrixXf& c);
+
+}  // namespace reactgan::runtime

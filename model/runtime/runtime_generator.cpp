@@ -1,0 +1,191 @@
+#include "runtime/runtime_generator.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "core/skeleton.h"
+#include "runtime/safetensors.h"
+
+namespace reactgan::runtime {
+
+namespace {
+
+const NamedTensor& tensor(const SafetensorsFile& file, const std::string& path,
+                          const std::string& name, std::vector<int64_t> shape) {
+  const auto found = file.tensors.find(name);
+  if (found == file.tensors.end())
+    throw InputError(at_place(path, 0, "missing tensor '" + name + "'"));
+  if (found->second.shape != shape)
+    throw InputError(at_place(path, 0, "tensor '" + name + "' has an unexpected shape"));
+  return found->second;
+}
+
+RowMatrix matrix(const NamedTensor& t) {
+  return Eigen::Map<const RowMatrix>(t.values.data(), t.shape[0], t.shape[1]);
+}
+Eigen::VectorXf vector(const NamedTensor& t) {
+  return Eigen::Map<const Eigen::VectorXf>(t.values.data(),
+                                           static_cast<Eigen::Index>(t.values.size()));
+}
+
+LstmWeights lstm(const SafetensorsFile& file, const std::string& path, const std::string& prefix,
+                 const std::string& suffix, int64_t input, int64_t units) {
+  LstmWeights w;
+  w.input = matrix(tensor(file, path, prefix + "weight_ih" + suffix, {4 * units, input}));
+  w.recurrent = matrix(tensor(file, path, prefix + "weight_hh" + suffix, {4 * units, units}));
+  w.bias = vector(tensor(file, path, prefix + "bias_ih" + suffix, {4 * units})) +
+           vector(tensor(file, path, prefix + "bias_hh" + suffix, {4 * units}));
+  return w;
+}
+
+GeneratorShape read_shape(const std::string& json, const std::string& path) {
+  GeneratorShape shape;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(json);
+    shape.generator = j.value("generator", shape.generator);
+    shape.joints = j.value("joints", shape.joints);
+    shape.part_units = j.value("part_units", shape.part_units);
+    shape.decoder_units = j.value("decoder_units", shape.decoder_units);
+    shape.causal = j.value("causal", shape.causal);
+    shape.lookahead = j.value("lookahead", shape.lookahead);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(at_place(path, 0, std::string("bad config in the metadata: ") + error.what()));
+  }
+  return shape;
+}
+
+}  // namespace
+
+RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
+  const SafetensorsFile file = read_safetensors(path);
+  const auto config = file.metadata.find("config");
+  if (config == file.metadata.end())
+    throw InputError(at_place(path, 0, "no reactgan config in the metadata"));
+  RuntimeGenerator g;
+  g.config_json_ = config->second;
+  g.shape_ = read_shape(config->second, path);
+  const GeneratorShape& s = g.shape_;
+  const int64_t dims = s.dims(), encoder = s.encoder_dim(), decoder = s.decoder_units;
+  Weights& w = g.weights_;
+  if (s.generator == "seq2seq") {
+    w.encoders.push_back(lstm(file, path, "encoders.0.", "_l0", dims, encoder));
+  } else {
+    for (int p = 0; p < 5; ++p) {
+      std::vector<int> coordinates;
+      for (int joint : sbu_skeleton().part_joints(static_cast<BodyPart>(p)))
+        for (int axis = 0; axis < 3; ++axis) coordinates.push_back(joint * 3 + axis);
+      w.part_coordinates.push_back(coordinates);
+      w.encoders.push_back(lstm(file, path, "encoders." + std::to_string(p) + ".", "_l0",
+                                static_cast<int64_t>(coordinates.size()), s.part_units));
+    }
+  }
+  if (s.generator == "part_attentive") {
+    w.key_projection =
+        matrix(tensor(file, path, "attention.key_projection.weight", {decoder, encoder}));
+    w.key_bias = vector(tensor(file, path, "attention.key_projection.bias", {decoder}));
+    w.query_projection =
+        matrix(tensor(file, path, "attention.query_projection.weight", {decoder, decoder}));
+    w.score = vector(tensor(file, path, "attention.score.weight", {1, decoder}));
+  }
+  const LstmWeights cell = lstm(file, path, "decoder.", "", dims + encoder, decoder);
+  w.decoder.resize(4 * decoder, dims + encoder + decoder);
+  w.decoder << cell.input, cell.recurrent;
+  w.decoder_bias = cell.bias;
+  w.output = matrix(tensor(file, path, "output.weight", {dims, decoder}));
+  w.output_bias = vector(tensor(file, path, "output.bias", {dims}));
+  return g;
+}
+
+std::vector<std::vector<float>> RuntimeGenerator::forward(const std::vector<const float*>& a,
+                                                          int frames,
+                                                          std::vector<float>* attention) const {
+  const int batch = static_cast<int>(a.size()), dims = shape_.dims(),
+            encoder_dim = shape_.encoder_dim();
+  const int decoder_dim = shape_.decoder_units;
+  const Weights& w = weights_;
+  const Eigen::Index columns = static_cast<Eigen::Index>(frames) * batch;
+
+  // A, step-major: column t * batch + k is sequence k's frame t.
+  Eigen::MatrixXf input(dims, columns);
+  for (int k = 0; k < batch; ++k)
+    for (int t = 0; t < frames; ++t)
+      input.col(static_cast<Eigen::Index>(t) * batch + k) =
+          Eigen::Map<const Eigen::VectorXf>(a[k] + static_cast<size_t>(t) * dims, dims);
+
+  // Encoder: input projections of all frames in one product, then the recurrence.
+  Eigen::MatrixXf states(encoder_dim, columns);  // sequence-major after the loop below
+  Eigen::MatrixXf step_states(encoder_dim, columns);
+  int row = 0;
+  for (size_t p = 0; p < w.encoders.size(); ++p) {
+    const LstmWeights& lstm = w.encoders[p];
+    Eigen::MatrixXf part_input;
+    if (w.part_coordinates.empty()) {
+      part_input = input;
+    } else {
+      part_input.resize(static_cast<Eigen::Index>(w.part_coordinates[p].size()), columns);
+      for (size_t i = 0; i < w.part_coordinates[p].size(); ++i)
+        part_input.row(i) = input.row(w.part_coordinates[p][i]);
+    }
+    const Eigen::MatrixXf projected = (lstm.input * part_input).colwise() + lstm.bias;
+    const int units = lstm.units();
+    Eigen::MatrixXf h = Eigen::MatrixXf::Zero(units, batch), c = h;
+    for (int t = 0; t < frames; ++t) {
+      const Eigen::MatrixXf z =
+          projected.middleCols(static_cast<Eigen::Index>(t) * batch, batch) + lstm.recurrent * h;
+      lstm_cell_update(z, h, c);
+      step_states.block(row, static_cast<Eigen::Index>(t) * batch, units, batch) = h;
+    }
+    row += units;
+  }
+  for (int k = 0; k < batch; ++k)
+    for (int t = 0; t < frames; ++t)
+      states.col(static_cast<Eigen::Index>(k) * frames + t) =
+          step_states.col(static_cast<Eigen::Index>(t) * batch + k);
+
+  const bool attentive = w.key_projection.size() > 0;
+  Eigen::MatrixXf keys;
+  if (attentive)
+    keys = (w.key_projection * states).colwise() + w.key_bias;  // [A, B*T], sequence-major
+
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(decoder_dim, batch), c = h;
+  Eigen::MatrixXf step_input =
+      Eigen::MatrixXf::Zero(dims + encoder_dim + decoder_dim, batch);  // [x_prev ; r ; h]
+  if (!attentive)
+    for (int k = 0; k < batch; ++k)
+      step_input.col(k).segment(dims, encoder_dim) =
+          states.col(static_cast<Eigen::Index>(k) * frames + frames - 1);
+  if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);
+  std::vector<std::vector<float>> out(batch,
+                                      std::vector<float>(static_cast<size_t>(frames) * dims));
+  Eigen::VectorXf energy(frames);
+  for (int t = 0; t < frames; ++t) {
+    if (attentive) {
+      const Eigen::MatrixXf query = w.query_projection * h;  // uses h_dec(t-1)
+      const int visible = shape_.causal ? std::min(frames, t + shape_.lookahead + 1) : frames;
+      for (int k = 0; k < batch; ++k) {
+        const auto key = keys.middleCols(static_cast<Eigen::Index>(k) * frames, visible);
+        energy.head(visible).noalias() =
+            ((key.colwise() + query.col(k)).array().tanh().matrix().transpose() * w.score);
+        const float peak = energy.head(visible).maxCoeff();
+        Eigen::VectorXf alpha = (energy.head(visible).array() - peak).exp();
+        alpha /= alpha.sum();
+        step_input.col(k).segment(dims, encoder_dim).noalias() =
+            states.middleCols(static_cast<Eigen::Index>(k) * frames, visible) * alpha;
+        if (attention && k == 0)
+          std::copy(alpha.data(), alpha.data() + visible,
+                    attention->data() + static_cast<size_t>(t) * frames);
+      }
+    }
+    step_input.bottomRows(decoder_dim) = h;
+    const Eigen::MatrixXf z = (w.decoder * step_input).colwise() + w.decoder_bias;
+    lstm_cell_update(z, h, c);
+    const Eigen::MatrixXf pose = (w.output * h).colwise() + w.output_bias;
+    step_input.topRows(dims) = pose;
+    for (int k = 0; k < batch; ++k)
+      Eigen::Map<Eigen::VectorXf>(out[k].data() + static_cast<size_t>(t) * dims, dims) =
+          pose.col(k);
+  }
+  return out;
+}
+
+}  // namespace reactgan::runtime

@@ -1,0 +1,63 @@
+#pragma once
+// The trained generator's forward pass in Eigen alone, from the model's
+// generator.safetensors: no LibTorch at build or run time, for game engines (the CMake
+// option REACTGAN_RUNTIME_ONLY builds just this and its dependencies). Read-only after
+// loading; one instance can serve many threads.
+#include <string>
+#include <vector>
+
+#include "runtime/lstm_weights.h"
+
+namespace reactgan::runtime {
+
+struct GeneratorShape {
+  std::string generator = "part_attentive";  // seq2seq | part | part_attentive
+  int joints = 15;
+  int part_units = 40;
+  int decoder_units = 200;
+  bool causal = false;
+  int lookahead = 0;
+  int dims() const { return joints * 3; }
+  int encoder_dim() const { return 5 * part_units; }
+};
+
+class RuntimeGenerator {
+ public:
+  // Throws InputError naming the file when a tensor is missing or mis-shaped.
+  static RuntimeGenerator load(const std::string& safetensors_path);
+
+  // A batch of normalised sequences of equal length: a[k] is frames x dims (row-major,
+  // frame after frame). Returns B for each, same layout. attention (optional) receives,
+  // for sequence 0, frames x frames weights (row t: B's frame t over A's frames).
+  std::vector<std::vector<float>> forward(const std::vector<const float*>& a, int frames,
+                                          std::vector<float>* attention = nullptr) const;
+  std::vector<float> forward(const float* a, int frames,
+                             std::vector<float>* attention = nullptr) const {
+    return std::move(forward(std::vector<const float*>{a}, frames, attention)[0]);
+  }
+
+  const GeneratorShape& shape() const { return shape_; }
+  const std::string& config_json() const { return config_json_; }
+
+  // The pieces, for the streaming reactor.
+  struct Weights {
+    std::vector<LstmWeights> encoders;  // 5 parts, or 1 for seq2seq
+    std::vector<std::vector<int>> part_coordinates;
+    RowMatrix key_projection;    // [A, E]
+    Eigen::VectorXf key_bias;    // [A]
+    RowMatrix query_projection;  // [A, D]
+    Eigen::VectorXf score;       // [A]
+    RowMatrix decoder;           // [4D, dims + E + D]: [x_prev ; r ; h] fused
+    Eigen::VectorXf decoder_bias;
+    RowMatrix output;  // [dims, D]
+    Eigen::VectorXf output_bias;
+  };
+  const Weights& weights() const { return weights_; }
+
+ private:
+  GeneratorShape shape_;
+  Weights weights_;
+  std::string config_json_;
+};
+
+}  // namespace reactgan::runtime

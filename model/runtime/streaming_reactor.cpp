@@ -1,0 +1,90 @@
+#include "runtime/streaming_reactor.h"
+
+#include "core/error.h"
+
+namespace reactgan::runtime {
+
+StreamingReactor::StreamingReactor(const RuntimeGenerator& generator) : generator_(generator) {
+  if (!generator.shape().causal || generator.shape().generator != "part_attentive")
+    throw InputError(
+        "this model attends to the whole of A and cannot stream; train one with --preset "
+        "sbu_streaming");
+  reset();
+}
+
+void StreamingReactor::reset() {
+  const GeneratorShape& s = generator_.shape();
+  part_h_.assign(generator_.weights().encoders.size(), Eigen::VectorXf::Zero(s.part_units));
+  part_c_ = part_h_;
+  states_.resize(s.encoder_dim(), 64);
+  keys_.resize(s.decoder_units, 64);
+  h_ = Eigen::VectorXf::Zero(s.decoder_units);
+  c_ = h_;
+  step_input_ = Eigen::VectorXf::Zero(s.dims() + s.encoder_dim() + s.decoder_units);
+  frames_ = decoded_ = 0;
+}
+
+std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
+  const GeneratorShape& s = generator_.shape();
+  const auto& w = generator_.weights();
+  Motion frame(1, s.joints, 15.0f);
+  std::copy(a_world, a_world + s.dims(), frame.positions.begin());
+  if (frames_ == 0) transform_ = normalising_transform(frame);
+  Eigen::VectorXf a(s.dims());
+  for (int j = 0; j < s.joints; ++j) a.segment<3>(3 * j) = transform_.apply(frame.at(0, j));
+
+  if (frames_ == states_.cols()) {  // grow the history
+    states_.conservativeResize(Eigen::NoChange, 2 * states_.cols());
+    keys_.conservativeResize(Eigen::NoChange, 2 * keys_.cols());
+  }
+  int row = 0;
+  for (size_t p = 0; p < w.encoders.size(); ++p) {
+    const LstmWeights& lstm = w.encoders[p];
+    Eigen::VectorXf x(static_cast<Eigen::Index>(w.part_coordinates[p].size()));
+    for (size_t i = 0; i < w.part_coordinates[p].size(); ++i) x[i] = a[w.part_coordinates[p][i]];
+    Eigen::MatrixXf z = lstm.input * x + lstm.recurrent * part_h_[p] + lstm.bias;
+    Eigen::MatrixXf h = part_h_[p], c = part_c_[p];
+    lstm_cell_update(z, h, c);
+    part_h_[p] = h, part_c_[p] = c;
+    states_.col(frames_).segment(row, lstm.units()) = part_h_[p];
+    row += lstm.units();
+  }
+  keys_.col(frames_) = w.key_projection * states_.col(frames_) + w.key_bias;
+  ++frames_;
+  if (frames_ - 1 - s.lookahead < decoded_) return std::nullopt;
+  return decode_step(frames_);
+}
+
+std::vector<std::vector<float>> StreamingReactor::finish() {
+  std::vector<std::vector<float>> out;
+  while (decoded_ < frames_) out.push_back(decode_step(frames_));
+  return out;
+}
+
+std::vector<float> StreamingReactor::decode_step(int visible) {
+  const GeneratorShape& s = generator_.shape();
+  const auto& w = generator_.weights();
+  visible = std::min(visible, decoded_ + s.lookahead + 1);
+  const Eigen::VectorXf query = w.query_projection * h_;
+  Eigen::VectorXf energy =
+      ((keys_.leftCols(visible).colwise() + query).array().tanh().matrix().transpose() * w.score);
+  Eigen::VectorXf alpha = (energy.array() - energy.maxCoeff()).exp();
+  alpha /= alpha.sum();
+  step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha;
+  step_input_.tail(s.decoder_units) = h_;
+  Eigen::MatrixXf z = w.decoder * step_input_ + w.decoder_bias;
+  Eigen::MatrixXf h = h_, c = c_;
+  lstm_cell_update(z, h, c);
+  h_ = h, c_ = c;
+  const Eigen::VectorXf pose = w.output * h_ + w.output_bias;
+  step_input_.head(s.dims()) = pose;
+  ++decoded_;
+  std::vector<float> world(s.dims());
+  for (int j = 0; j < s.joints; ++j) {
+    const Eigen::Vector3f p = transform_.invert(pose.segment<3>(3 * j));
+    world[3 * j] = p.x(), world[3 * j + 1] = p.y(), world[3 * j + 2] = p.z();
+  }
+  return world;
+}
+
+}  // namespace reactgan::runtime

@@ -1,0 +1,38 @@
+#pragma once
+// Live reactions: A arrives one frame at a time and B's frame comes back at once (after
+// the model's look-ahead). Needs a streaming model (causal attention, e.g. the
+// sbu_streaming preset): the paper's attention over the whole of A cannot stream.
+#include <optional>
+#include <vector>
+
+#include "core/normalisation.h"
+#include "runtime/runtime_generator.h"
+
+namespace reactgan::runtime {
+
+class StreamingReactor {
+ public:
+  // Throws InputError when the generator is not causal.
+  explicit StreamingReactor(const RuntimeGenerator& generator);
+
+  // A's next frame in world space (joints x 3, metres). The first frame fixes the
+  // normalisation (A faces +Z at its pelvis). Returns B's frame in world space when one
+  // became ready: frame (frames pushed - 1 - lookahead).
+  std::optional<std::vector<float>> push(const float* a_world);
+  // B's remaining frames once A has ended (the look-ahead's worth).
+  std::vector<std::vector<float>> finish();
+  void reset();
+  int frames_pushed() const { return frames_; }
+
+ private:
+  std::vector<float> decode_step(int visible);
+
+  const RuntimeGenerator& generator_;
+  NormalisingTransform transform_;
+  std::vector<Eigen::VectorXf> part_h_, part_c_;
+  Eigen::MatrixXf states_, keys_;  // columns: A's frames so far (capacity grows)
+  Eigen::VectorXf h_, c_, step_input_;
+  int frames_ = 0, decoded_ = 0;
+};
+
+}  // namespace reactgan::runtime
