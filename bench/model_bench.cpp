@@ -59,12 +59,18 @@ const FoldData& fold1() {
 // The machine's dense GEMM rate through LibTorch's BLAS (the ceiling for LSTM gates).
 void BM_Gemm(benchmark::State& state) {
   const int64_t n = state.range(0);
+  const int threads_before = torch::get_num_threads();
+  torch::set_num_threads(static_cast<int>(state.range(1)));
   const torch::Tensor a = torch::randn({n, n}), b = torch::randn({n, n});
   for (auto _ : state) benchmark::DoNotOptimize(torch::mm(a, b));
+  torch::set_num_threads(threads_before);
   state.counters["GFLOP/s"] = benchmark::Counter(
       2.0 * n * n * n, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
 }
-BENCHMARK(BM_Gemm)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Gemm)
+    ->ArgsProduct({{256, 512}, {1, 2}})
+    ->ArgNames({"n", "threads"})
+    ->Unit(benchmark::kMillisecond);
 
 ModelConfig bench_config(const std::string& preset) {
   ModelConfig config = preset_config(preset);

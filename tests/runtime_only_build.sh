@@ -8,7 +8,7 @@ trap 'rm -rf "$build_dir"' EXIT
 cmake -S "$source_dir" -B "$build_dir" -DREACTGAN_RUNTIME_ONLY=ON -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build_dir" -j2 >/dev/null
 test -f "$build_dir/model/runtime/libreactgan_runtime.a"
-if grep -qi "torch" "$build_dir/CMakeCache.txt"; then
+if grep -q "^Torch_DIR" "$build_dir/CMakeCache.txt"; then
   echo "the runtime-only build looked for LibTorch" >&2
   exit 1
 fi

@@ -158,14 +158,21 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(const std::vector<cons
   std::vector<std::vector<float>> out(batch,
                                       std::vector<float>(static_cast<size_t>(frames) * dims));
   Eigen::VectorXf energy(frames);
+  Eigen::VectorXf hidden(attentive ? w.key_projection.rows() : 0);
   for (int t = 0; t < frames; ++t) {
     if (attentive) {
       const Eigen::MatrixXf query = w.query_projection * h;  // uses h_dec(t-1)
       const int visible = shape_.causal ? std::min(frames, t + shape_.lookahead + 1) : frames;
       for (int k = 0; k < batch; ++k) {
-        const auto key = keys.middleCols(static_cast<Eigen::Index>(k) * frames, visible);
-        energy.head(visible).noalias() =
-            ((key.colwise() + query.col(k)).array().tanh().matrix().transpose() * w.score);
+        // One contiguous column at a time: the tanh and the dot product vectorise.
+        const float* key = keys.data() + static_cast<Eigen::Index>(k) * frames * keys.rows();
+        const Eigen::VectorXf q = query.col(k);
+        for (int s = 0; s < visible; ++s) {
+          hidden = Eigen::Map<const Eigen::VectorXf>(
+                       key + static_cast<Eigen::Index>(s) * keys.rows(), keys.rows()) +
+                   q;
+          energy[s] = hidden.array().tanh().matrix().dot(w.score);
+        }
         const float peak = energy.head(visible).maxCoeff();
         Eigen::VectorXf alpha = (energy.head(visible).array() - peak).exp();
         alpha /= alpha.sum();

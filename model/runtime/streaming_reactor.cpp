@@ -66,8 +66,9 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   const auto& w = generator_.weights();
   visible = std::min(visible, decoded_ + s.lookahead + 1);
   const Eigen::VectorXf query = w.query_projection * h_;
-  Eigen::VectorXf energy =
-      ((keys_.leftCols(visible).colwise() + query).array().tanh().matrix().transpose() * w.score);
+  Eigen::VectorXf energy(visible);
+  for (int col = 0; col < visible; ++col)  // column by column: tanh and dot vectorise
+    energy[col] = (keys_.col(col) + query).array().tanh().matrix().dot(w.score);
   Eigen::VectorXf alpha = (energy.array() - energy.maxCoeff()).exp();
   alpha /= alpha.sum();
   step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha;
