@@ -41,6 +41,7 @@ find_package(CLI11 REQUIRED)
 find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); an official CUDA LibTorch works too
 add_subdirectory(src/datasets)
 add_subdirectory(model/train)
+add_subdirectory(retarget)
 add_subdirectory(exporters)
 add_subdirectory(src/cli)
 add_subdirectory(examples)

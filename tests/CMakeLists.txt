@@ -10,9 +10,11 @@ add_executable(reactgan_tests
   datasets/folds_test.cpp
   datasets/sbu_reader_test.cpp
   datasets/synthetic_test.cpp
+  retarget/humanoid_fit_test.cpp
+  exporters/bvh_test.cpp
   cli/cli_test.cpp)
 target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
+target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets reactgan_retarget reactgan_exporters nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE:reactgan>"
   REACTGAN_RUNTIME_EXAMPLE="$<TARGET_FILE:runtime_react>" REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(reactgan_tests reactgan runtime_react)
@@ -35,9 +37,9 @@ catch_discover_tests(reactgan_model_tests)
 
 # Tests on the real SBU copy. When the data is absent the binary says so and exits 77,
 # which ctest shows as skipped.
-add_executable(reactgan_sbu_tests sbu_main.cpp datasets/sbu_real_data_test.cpp)
+add_executable(reactgan_sbu_tests sbu_main.cpp datasets/sbu_real_data_test.cpp retarget/sbu_retarget_test.cpp)
 target_include_directories(reactgan_sbu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reactgan_sbu_tests PRIVATE reactgan_datasets Catch2::Catch2 reactgan_warnings)
+target_link_libraries(reactgan_sbu_tests PRIVATE reactgan_datasets reactgan_retarget reactgan_exporters Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_sbu_tests PRIVATE
   REACTGAN_DEFAULT_SBU_DIR="${PROJECT_SOURCE_DIR}/../shared/data/sbu")
 add_test(NAME sbu_real_data COMMAND reactgan_sbu_tests)

@@ -1,9 +1,11 @@
 # The subcommands as a library, so tests can drive them without spawning the binary.
 add_library(reactgan_cli_commands
+  character_files.cpp
   data_source.cpp
   demo_command.cpp
   eval_command.cpp
   experiment_data.cpp
+  export_command.cpp
   info_command.cpp
   model_options.cpp
   progress.cpp
@@ -13,7 +15,7 @@ add_library(reactgan_cli_commands
   train_command.cpp)
 target_include_directories(reactgan_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reactgan_cli_commands
-  PUBLIC reactgan_datasets reactgan_train reactgan_exporters CLI11::CLI11 PRIVATE reactgan_warnings)
+  PUBLIC reactgan_datasets reactgan_train reactgan_retarget reactgan_exporters CLI11::CLI11 PRIVATE reactgan_warnings)
 target_compile_definitions(reactgan_cli_commands PRIVATE REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(reactgan main.cpp)

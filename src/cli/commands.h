@@ -12,5 +12,6 @@ void add_demo_command(CLI::App& app);
 void add_train_command(CLI::App& app);
 void add_react_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 
 }  // namespace reactgan::cli

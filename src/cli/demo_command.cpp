@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/character_files.h"
 #include "cli/commands.h"
 #include "cli/experiment_data.h"
 #include "cli/progress.h"
@@ -142,15 +143,16 @@ void add_demo_command(CLI::App& app) {
       if (written == 6) break;
       Interaction reacted = held_out;
       reacted.b = model.react(held_out.a).b;
-      write_interaction_json(
-          (reactions / (held_out.set_name + "_" + std::to_string(held_out.label) + "_" +
-                        held_out.sequence + ".json"))
-              .string(),
-          reacted);
+      const std::string name =
+          held_out.set_name + "_" + std::to_string(held_out.label) + "_" + held_out.sequence;
+      write_interaction_json((reactions / (name + ".json")).string(), reacted);
+      write_bvh_pair(reacted, (reactions / (name + ".bvh")).string());  // name_A.bvh, name_B.bvh
       ++written;
     }
-    std::printf("6. reacted to held-out fold-1 sequences; %d written to %s\n", written,
-                reactions.c_str());
+    std::printf(
+        "6. reacted to held-out fold-1 sequences; %d written to %s (.json, and _A/_B.bvh per "
+        "character)\n",
+        written, reactions.c_str());
 
     std::vector<Interaction> train = data.train;
     train.insert(train.end(), data.validation.begin(), data.validation.end());

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/character_files.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/normalisation.h"
@@ -45,7 +46,10 @@ void add_react_command(CLI::App& app) {
       ->add_option("--input", options->input,
                    "A's motion: SBU skeleton_pos.txt, .csv or .json of 15 joints (metres)")
       ->required();
-  command->add_option("--out", options->out, "where to write A and B: .txt (SBU layout) or .json")
+  command
+      ->add_option("--out", options->out,
+                   "where to write A and B: .txt (SBU layout), .json, or .bvh (FILE_A.bvh and "
+                   "FILE_B.bvh, fitted by IK)")
       ->required();
   command->add_option("--attention", options->attention,
                       "also write the attention map as FILE.csv and FILE.png");
@@ -54,9 +58,9 @@ void add_react_command(CLI::App& app) {
       ->capture_default_str();
   command->callback([options] {
     const std::string out_ext = lowercase_extension(options->out);
-    if (out_ext != ".txt" && out_ext != ".json")
+    if (out_ext != ".txt" && out_ext != ".json" && out_ext != ".bvh")
       throw InputError(options->out + ": unknown output format '" + out_ext +
-                       "'; use .txt (SBU) or .json");
+                       "'; use .txt (SBU), .json or .bvh");
     // The Eigen runtime: no LibTorch is needed to react (it matches LibTorch to 1e-5 m).
     const fs::path weights = fs::path(options->model) / "generator.safetensors";
     if (!fs::exists(weights))
@@ -75,8 +79,12 @@ void add_react_command(CLI::App& app) {
     interaction.b = invert_transform(transform, b);
     if (out_ext == ".txt")
       write_sbu_file(options->out, interaction);
-    else
+    else if (out_ext == ".json")
       write_interaction_json(options->out, interaction);
+    else
+      for (const WrittenCharacter& file : write_bvh_pair(interaction, options->out))
+        std::printf("wrote %s (IK error: mean %.1f mm)\n", file.path.c_str(),
+                    1000 * file.mean_error_m);
     std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
                 options->input.c_str(), options->out.c_str());
     if (!options->attention.empty()) {

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "bvh.h"
+#include "datasets/sbu_reader.h"
 #include "temp_dir.h"
 
 namespace {
@@ -35,7 +37,7 @@ Result run(const std::string& arguments) { return run_program(REACTGAN_BINARY, a
 TEST_CASE("every subcommand has --help", "[cli]") {
   const Result top = run("--help");
   CHECK(top.status == 0);
-  for (const char* command : {"info", "synth", "demo", "train", "react", "eval"}) {
+  for (const char* command : {"info", "synth", "demo", "train", "react", "eval", "export"}) {
     CHECK_THAT(top.output, Catch::Contains(command));
     const Result help = run(std::string(command) + " --help");
     INFO(help.output);
@@ -178,4 +180,25 @@ TEST_CASE("the shipped model reacts out of the box, and the runtime example need
   CHECK(libraries.status == 0);
   CHECK(libraries.output.find("torch") == std::string::npos);
   CHECK(libraries.output.find("c10") == std::string::npos);
+}
+
+TEST_CASE("export and react write one BVH per character that reads back", "[cli][bvh]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes push").status == 0);
+  const std::string input = dir.file("d/s01s02/04/001/skeleton_pos.txt");
+  const Result exported = run("export --input " + input + " --out " + dir.file("push.bvh"));
+  INFO(exported.output);
+  REQUIRE(exported.status == 0);
+  CHECK_THAT(exported.output, Catch::Contains("push_A.bvh") && Catch::Contains("push_B.bvh") &&
+                                  Catch::Contains("IK error"));
+  const reactgan::BvhFile a = reactgan::read_bvh(dir.file("push_A.bvh"));
+  CHECK(a.rig.joint_count() == 16);
+  CHECK(a.rig.joint_names[0] == "pelvis");
+  CHECK(a.animation.frames == reactgan::read_sbu_file(input, 15.0f).a.frames);
+  REQUIRE(run("react --input " + input + " --out " + dir.file("r.bvh")).status == 0);
+  CHECK(std::filesystem::exists(dir.file("r_A.bvh")));
+  CHECK(std::filesystem::exists(dir.file("r_B.bvh")));
+  const Result wrong = run("export --input " + input + " --out " + dir.file("x.fbx"));
+  CHECK(wrong.status == 1);
+  CHECK_THAT(wrong.output, Catch::Contains("x.fbx"));
 }

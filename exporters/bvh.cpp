@@ -1,0 +1,254 @@
+#include "bvh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace reactgan {
+
+namespace {
+
+constexpr float kDegrees = 57.29577951308232f;
+
+float unwrap(float angle, float previous) {
+  while (angle - previous > 180.0f) angle -= 360.0f;
+  while (angle - previous < -180.0f) angle += 360.0f;
+  return angle;
+}
+
+void write_joint(const Rig& rig, int joint, int depth, std::string& out, std::vector<int>& order) {
+  const std::string indent(2 * depth, ' ');
+  char line[256];
+  const bool root = rig.parents[joint] < 0;
+  out += indent + (root ? "ROOT " : "JOINT ") + rig.joint_names[joint] + "\n" + indent + "{\n";
+  const Eigen::Vector3f offset =
+      root ? Eigen::Vector3f::Zero() : rig.offsets[joint];  // Blender: root is absolute
+  std::snprintf(line, sizeof line, "%s  OFFSET %.6f %.6f %.6f\n", indent.c_str(), offset.x(),
+                offset.y(), offset.z());
+  out += line;
+  out +=
+      indent + (root ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+                     : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+  order.push_back(joint);
+  const std::vector<int> children = rig.children(joint);
+  for (int child : children) write_joint(rig, child, depth + 1, out, order);
+  if (children.empty()) {
+    Eigen::Vector3f end = rig.end_sites[joint];
+    if (end.isZero())
+      end = Eigen::Vector3f(0.0f, 0.05f, 0.0f);  // End Site offsets must not be zero
+    std::snprintf(line, sizeof line, "%s  End Site\n%s  {\n%s    OFFSET %.6f %.6f %.6f\n%s  }\n",
+                  indent.c_str(), indent.c_str(), indent.c_str(), end.x(), end.y(), end.z(),
+                  indent.c_str());
+    out += line;
+  }
+  out += indent + "}\n";
+}
+
+struct Tokens {
+  std::vector<std::pair<std::string, long>> items;  // token, line
+  size_t next = 0;
+  std::string path;
+  const std::string& peek() const {
+    static const std::string none;
+    return next < items.size() ? items[next].first : none;
+  }
+  long line() const {
+    return next < items.size() ? items[next].second : (items.empty() ? 0 : items.back().second);
+  }
+  std::string take() {
+    if (next >= items.size()) throw InputError(at_place(path, line(), "the file ends early"));
+    return items[next++].first;
+  }
+  void expect(const std::string& word) {
+    const long where = line();
+    const std::string got = take();
+    if (got != word)
+      throw InputError(at_place(path, where, "expected '" + word + "', found '" + got + "'"));
+  }
+  float number() {
+    const long where = line();
+    const std::string text = take();
+    char* end = nullptr;
+    const float value = std::strtof(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(value))
+      throw InputError(at_place(path, where, "'" + text + "' is not a finite number"));
+    return value;
+  }
+};
+
+struct Channels {
+  int position_axes[3] = {-1, -1, -1};  // index within the joint's channels, per axis
+  std::vector<int> rotation_axes;       // axis (0 x, 1 y, 2 z) of each rotation channel, in order
+  std::vector<int> kinds;               // per channel: 0-2 position x/y/z, 3-5 rotation x/y/z
+};
+
+void parse_joint(Tokens& t, BvhFile& bvh, std::vector<Channels>& channels, int parent) {
+  const int joint = bvh.rig.joint_count();
+  bvh.rig.joint_names.push_back(t.take());
+  bvh.rig.parents.push_back(parent);
+  bvh.rig.end_sites.push_back(Eigen::Vector3f::Zero());
+  t.expect("{");
+  t.expect("OFFSET");
+  const float x = t.number(), y = t.number(), z = t.number();
+  bvh.rig.offsets.emplace_back(x, y, z);
+  Channels c;
+  if (t.peek() == "CHANNELS") {
+    t.take();
+    const long where = t.line();
+    const int count = static_cast<int>(t.number());
+    if (count < 0 || count > 6)
+      throw InputError(at_place(t.path, where, "CHANNELS count must be 0 to 6"));
+    for (int i = 0; i < count; ++i) {
+      const long at = t.line();
+      const std::string name = t.take();
+      static const char* kNames[] = {"Xposition", "Yposition", "Zposition",
+                                     "Xrotation", "Yrotation", "Zrotation"};
+      int kind = -1;
+      for (int k = 0; k < 6; ++k)
+        if (name == kNames[k]) kind = k;
+      if (kind < 0) throw InputError(at_place(t.path, at, "unknown channel '" + name + "'"));
+      c.kinds.push_back(kind);
+    }
+  }
+  channels.push_back(c);
+  while (t.peek() != "}") {
+    const long where = t.line();
+    const std::string word = t.take();
+    if (word == "JOINT") {
+      parse_joint(t, bvh, channels, joint);
+    } else if (word == "End") {
+      t.expect("Site");
+      t.expect("{");
+      t.expect("OFFSET");
+      const float ex = t.number(), ey = t.number(), ez = t.number();
+      bvh.rig.end_sites[joint] = Eigen::Vector3f(ex, ey, ez);
+      t.expect("}");
+    } else {
+      throw InputError(
+          at_place(t.path, where, "expected JOINT, End Site or '}', found '" + word + "'"));
+    }
+  }
+  t.expect("}");
+}
+
+}  // namespace
+
+Eigen::Vector3f zxy_degrees(const Eigen::Quaternionf& rotation, const Eigen::Vector3f& previous) {
+  const Eigen::Matrix3f r = rotation.normalized().toRotationMatrix();
+  const float x = std::asin(std::clamp(r(2, 1), -1.0f, 1.0f));
+  const float y = std::atan2(-r(2, 0), r(2, 2));
+  const float z = std::atan2(-r(0, 1), r(1, 1));
+  return {unwrap(z * kDegrees, previous.x()), x * kDegrees, unwrap(y * kDegrees, previous.z())};
+}
+
+std::string format_bvh(const Rig& rig, const RigAnimation& animation) {
+  std::string out = "HIERARCHY\n";
+  std::vector<int> order;  // the depth-first order MOTION follows
+  for (int j = 0; j < rig.joint_count(); ++j)
+    if (rig.parents[j] < 0) {
+      write_joint(rig, j, 0, out, order);
+      break;  // one root per file
+    }
+  char line[128];
+  std::snprintf(line, sizeof line, "MOTION\nFrames: %d\nFrame Time: %.8f\n", animation.frames,
+                1.0 / animation.fps);
+  out += line;
+  std::vector<Eigen::Vector3f> previous(rig.joint_count(), Eigen::Vector3f::Zero());
+  for (int f = 0; f < animation.frames; ++f) {
+    std::string row;
+    for (int joint : order) {
+      if (rig.parents[joint] < 0) {
+        const Eigen::Vector3f p = animation.root_translation[f] + rig.offsets[joint];
+        std::snprintf(line, sizeof line, "%.6f %.6f %.6f ", p.x(), p.y(), p.z());
+        row += line;
+      }
+      const Eigen::Vector3f zxy = zxy_degrees(animation.rotations[f][joint], previous[joint]);
+      previous[joint] = zxy;
+      std::snprintf(line, sizeof line, "%.6f %.6f %.6f ", zxy.x(), zxy.y(), zxy.z());
+      row += line;
+    }
+    row.back() = '\n';
+    out += row;
+  }
+  return out;
+}
+
+void write_bvh(const std::string& path, const Rig& rig, const RigAnimation& animation) {
+  write_file_atomically(path, format_bvh(rig, animation));
+}
+
+BvhFile parse_bvh(const std::string& text, const std::string& path) {
+  Tokens t;
+  t.path = path;
+  std::istringstream lines(text);
+  std::string line_text;
+  long line_number = 0;
+  while (std::getline(lines, line_text)) {
+    ++line_number;
+    std::istringstream words(line_text);
+    std::string word;
+    while (words >> word) {
+      // "Frame Time:" and "Frames:" keep their colon as part of the word.
+      t.items.emplace_back(word, line_number);
+    }
+  }
+  BvhFile bvh;
+  std::vector<Channels> channels;
+  t.expect("HIERARCHY");
+  t.expect("ROOT");
+  parse_joint(t, bvh, channels, -1);
+  t.expect("MOTION");
+  t.expect("Frames:");
+  const long frames_line = t.line();
+  const float frames = t.number();
+  if (frames < 1 || frames != std::floor(frames))
+    throw InputError(at_place(path, frames_line, "Frames must be a positive integer"));
+  t.expect("Frame");
+  t.expect("Time:");
+  const long time_line = t.line();
+  const float frame_time = t.number();
+  if (!(frame_time > 0)) throw InputError(at_place(path, time_line, "Frame Time must be positive"));
+  bvh.animation.fps = 1.0f / frame_time;
+  bvh.animation.frames = static_cast<int>(frames);
+  const int joints = bvh.rig.joint_count();
+  for (int f = 0; f < bvh.animation.frames; ++f) {
+    Eigen::Vector3f root = Eigen::Vector3f::Zero();
+    std::vector<Eigen::Quaternionf> rotations(joints, Eigen::Quaternionf::Identity());
+    for (int j = 0; j < joints; ++j) {  // joints were numbered in file (depth-first) order
+      Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
+      Eigen::Vector3f position = bvh.rig.offsets[j];
+      bool has_position = false;
+      for (int kind : channels[j].kinds) {
+        const float value = t.number();
+        if (kind < 3) {
+          position[kind] = value;
+          has_position = true;
+        } else {
+          const Eigen::Vector3f axis = Eigen::Vector3f::Unit(kind - 3);
+          q = q * Eigen::Quaternionf(Eigen::AngleAxisf(value / kDegrees, axis));
+        }
+      }
+      rotations[j] = q.normalized();
+      // The root's position channels are absolute (Blender's reading), so FK puts it there.
+      if (bvh.rig.parents[j] < 0 && has_position) root = position - bvh.rig.offsets[j];
+    }
+    bvh.animation.root_translation.push_back(root);
+    bvh.animation.rotations.push_back(rotations);
+  }
+  return bvh;
+}
+
+BvhFile read_bvh(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(at_place(path, 0, "no such file"));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_bvh(text.str(), path);
+}
+
+}  // namespace reactgan

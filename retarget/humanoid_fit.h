@@ -1,0 +1,33 @@
+#pragma once
+// Joint positions of SBU's 15-joint layout onto a humanoid rig by inverse kinematics.
+// The rig: a root "pelvis" at the centre of the hips (SBU has none) and the 15 joints, in
+// a T-pose (Y up, facing +Z, the character's left at +X) with bone lengths fitted per
+// character from its motion (median over frames).
+#include "core/motion.h"
+#include "rig.h"
+
+namespace reactgan {
+
+struct IkOptions {
+  bool quaternion_continuity = true;  // flip signs so consecutive frames stay close
+};
+
+struct IkResult {
+  Rig rig;
+  RigAnimation animation;
+  std::vector<int> rig_to_motion;  // rig joint -> SBU joint index (-1: the pelvis)
+  double mean_error_m = 0;         // FK of the fit against the input, over the 15 joints
+  double max_error_m = 0;
+};
+
+// Root orientation from the hip line and spine by least squares (Kabsch, never a
+// reflection); each limb's swing from its bone direction and its twist from the bend
+// plane (elbow, knee) or the shoulder line (spine, neck), so forearms and shins do not spin.
+IkResult fit_humanoid(const Motion& motion, const IkOptions& options = {});
+
+// The rig joint names, in rig order: pelvis, then SBU's 15 (torso first).
+const std::vector<std::string>& humanoid_joint_names();
+// The positions of the 15 SBU joints from the fitted rig (FK), as a Motion.
+Motion motion_from_rig(const IkResult& fit);
+
+}  // namespace reactgan

@@ -1,0 +1,43 @@
+#include "rig.h"
+
+namespace reactgan {
+
+std::vector<int> Rig::children(int joint) const {
+  std::vector<int> out;
+  for (int j = 0; j < joint_count(); ++j)
+    if (parents[j] == joint) out.push_back(j);
+  return out;
+}
+
+int Rig::find(const std::string& name) const {
+  for (int j = 0; j < joint_count(); ++j)
+    if (joint_names[j] == name) return j;
+  return -1;
+}
+
+std::vector<Eigen::Vector3f> forward_kinematics(const Rig& rig, const RigAnimation& animation,
+                                                int frame,
+                                                std::vector<Eigen::Vector3f>* end_sites) {
+  const int n = rig.joint_count();
+  std::vector<Eigen::Vector3f> positions(n);
+  std::vector<Eigen::Quaternionf> world(n);
+  for (int j = 0; j < n; ++j) {
+    const Eigen::Quaternionf& local = animation.rotations[frame][j];
+    if (rig.parents[j] < 0) {
+      positions[j] = animation.root_translation[frame] + rig.offsets[j];
+      world[j] = local;
+    } else {
+      const int p = rig.parents[j];
+      positions[j] = positions[p] + world[p] * rig.offsets[j];
+      world[j] = world[p] * local;
+    }
+  }
+  if (end_sites) {
+    end_sites->assign(n, Eigen::Vector3f::Zero());
+    for (int j = 0; j < n; ++j)
+      if (!rig.end_sites[j].isZero()) (*end_sites)[j] = positions[j] + world[j] * rig.end_sites[j];
+  }
+  return positions;
+}
+
+}  // namespace reactgan

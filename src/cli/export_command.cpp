@@ -1,0 +1,43 @@
+// reactgan export: one interaction to animators' files.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <memory>
+
+#include "cli/character_files.h"
+#include "cli/commands.h"
+#include "core/error.h"
+#include "datasets/motion_io.h"
+
+namespace reactgan::cli {
+
+void add_export_command(CLI::App& app) {
+  struct Options {
+    std::string input, out;
+    float fps = 15.0f;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand("export",
+                                         "Fit an interaction's characters onto a humanoid rig by "
+                                         "IK and write them as BVH (one file each)");
+  command
+      ->add_option("--input", options->input,
+                   "the interaction: SBU skeleton_pos.txt, or .json with a (and b)")
+      ->required();
+  command->add_option("--out", options->out, "FILE.bvh: writes FILE_A.bvh and FILE_B.bvh")
+      ->required();
+  command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->callback([options] {
+    const std::string ext = std::filesystem::path(options->out).extension().string();
+    if (ext != ".bvh")
+      throw InputError(options->out +
+                       ": export writes .bvh so far (glTF and EXR are not implemented yet)");
+    const Interaction interaction = read_interaction_input(options->input, options->fps);
+    for (const WrittenCharacter& file : write_bvh_pair(interaction, options->out))
+      std::printf("wrote %s (IK error: mean %.1f mm, max %.1f mm)\n", file.path.c_str(),
+                  1000 * file.mean_error_m, 1000 * file.max_error_m);
+  });
+}
+
+}  // namespace reactgan::cli

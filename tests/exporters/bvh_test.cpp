@@ -1,0 +1,80 @@
+#include "bvh.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "datasets/synthetic.h"
+#include "retarget/humanoid_fit.h"
+#include "temp_dir.h"
+
+using namespace reactgan;
+
+namespace {
+IkResult fitted() {
+  SynthOptions options;
+  return fit_humanoid(synthesise_interaction(options, "s02s03", 8, 0).a);
+}
+}  // namespace
+
+TEST_CASE("BVH is written the way Blender and three.js read it", "[exporters][bvh]") {
+  const IkResult fit = fitted();
+  const std::string text = format_bvh(fit.rig, fit.animation);
+  CHECK(text.rfind("HIERARCHY\nROOT pelvis\n{\n  OFFSET 0.000000 0.000000 0.000000\n", 0) == 0);
+  CHECK_THAT(text, Catch::Contains(
+                       "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"));
+  CHECK_THAT(text, Catch::Contains("Frame Time: 0.06666667\n"));
+  CHECK_THAT(text, Catch::Contains("End Site"));
+  CHECK(text.find("OFFSET 0.000000 0.000000 0.000000", 60) ==
+        std::string::npos);  // only the root's is zero
+  // Each MOTION line: 6 root channels + 3 per other joint, depth-first.
+  const size_t motion = text.find("Frame Time:");
+  const std::string first_frame =
+      text.substr(text.find('\n', motion) + 1,
+                  text.find('\n', text.find('\n', motion) + 1) - text.find('\n', motion) - 1);
+  std::istringstream values(first_frame);
+  int count = 0;
+  for (std::string v; values >> v;) ++count;
+  CHECK(count == 6 + 3 * 15);
+}
+
+TEST_CASE("BVH write then read round-trips positions to 1e-5 m", "[exporters][bvh]") {
+  TempDir dir;
+  const IkResult fit = fitted();
+  write_bvh(dir.file("a.bvh"), fit.rig, fit.animation);
+  const BvhFile read = read_bvh(dir.file("a.bvh"));
+  REQUIRE(read.rig.joint_names == fit.rig.joint_names);
+  REQUIRE(read.animation.frames == fit.animation.frames);
+  CHECK(read.animation.fps == Approx(15.0f));
+  double worst = 0;
+  for (int f = 0; f < fit.animation.frames; ++f) {
+    std::vector<Eigen::Vector3f> ends_written, ends_read;
+    const auto written = forward_kinematics(fit.rig, fit.animation, f, &ends_written);
+    const auto back = forward_kinematics(read.rig, read.animation, f, &ends_read);
+    for (size_t j = 0; j < written.size(); ++j)
+      worst = std::max<double>(worst, (written[j] - back[j]).norm());
+  }
+  CHECK(worst < 1e-5);
+}
+
+TEST_CASE("bad BVH names the file and line", "[exporters][bvh]") {
+  CHECK_THROWS_WITH(parse_bvh("HIERARCHY\nROOT hips\n{\n  OFFSET 0 0 x\n", "m.bvh"),
+                    Catch::Contains("m.bvh:4:") && Catch::Contains("'x'"));
+  CHECK_THROWS_WITH(
+      parse_bvh(
+          "HIERARCHY\nROOT hips\n{\n OFFSET 0 0 0\n CHANNELS 3 Xposition Yposition Wrotation\n}\n",
+          "m.bvh"),
+      Catch::Contains("m.bvh:5:") && Catch::Contains("Wrotation"));
+  CHECK_THROWS_WITH(parse_bvh("HIERARCHY\nROOT hips\n{\n OFFSET 0 0 0\n CHANNELS 1 "
+                              "Xrotation\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n5\n",
+                              "m.bvh"),
+                    Catch::Contains("ends early"));
+  CHECK_THROWS_AS(read_bvh("/nonexistent/x.bvh"), InputError);
+}
+
+TEST_CASE("Z-X-Y Euler angles stay continuous across the 180-degree wrap", "[exporters][bvh]") {
+  const Eigen::Vector3f a =
+      zxy_degrees(Eigen::Quaternionf(Eigen::AngleAxisf(3.1f, Eigen::Vector3f::UnitY())), {0, 0, 0});
+  const Eigen::Vector3f b =
+      zxy_degrees(Eigen::Quaternionf(Eigen::AngleAxisf(-3.1f, Eigen::Vector3f::UnitY())), a);
+  CHECK(std::abs(b.z() - a.z()) < 10.0f);  // 177.6 then 182.4, not -177.6
+}
