@@ -38,6 +38,7 @@ if(REACTGAN_RUNTIME_ONLY)
 endif()
 
 find_package(CLI11 REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian ships it as a shared library: never define TINYGLTF_IMPLEMENTATION
 find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); an official CUDA LibTorch works too
 add_subdirectory(src/datasets)
 add_subdirectory(model/train)

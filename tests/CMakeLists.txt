@@ -12,9 +12,10 @@ add_executable(reactgan_tests
   datasets/synthetic_test.cpp
   retarget/humanoid_fit_test.cpp
   exporters/bvh_test.cpp
+  exporters/gltf_test.cpp
   cli/cli_test.cpp)
 target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets reactgan_retarget reactgan_exporters nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
+target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets reactgan_retarget reactgan_exporters TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE:reactgan>"
   REACTGAN_RUNTIME_EXAMPLE="$<TARGET_FILE:runtime_react>" REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(reactgan_tests reactgan runtime_react)
@@ -47,3 +48,6 @@ set_tests_properties(sbu_real_data PROPERTIES SKIP_RETURN_CODE 77)
 
 # The LibTorch-free runtime builds on its own (the CMake option for game engines).
 add_test(NAME runtime_only_build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_only_build.sh ${PROJECT_SOURCE_DIR})
+
+# The Khronos glTF Validator (npm gltf-validator, installed by scripts/setup.sh) is the judge.
+add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh $<TARGET_FILE:reactgan> ${PROJECT_SOURCE_DIR})

@@ -147,6 +147,7 @@ void add_demo_command(CLI::App& app) {
           held_out.set_name + "_" + std::to_string(held_out.label) + "_" + held_out.sequence;
       write_interaction_json((reactions / (name + ".json")).string(), reacted);
       write_bvh_pair(reacted, (reactions / (name + ".bvh")).string());  // name_A.bvh, name_B.bvh
+      write_gltf_file(reacted, (reactions / (name + ".glb")).string());
       ++written;
     }
     std::printf(

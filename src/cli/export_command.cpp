@@ -23,20 +23,22 @@ void add_export_command(CLI::App& app) {
       ->add_option("--input", options->input,
                    "the interaction: SBU skeleton_pos.txt, or .json with a (and b)")
       ->required();
-  command->add_option("--out", options->out, "FILE.bvh: writes FILE_A.bvh and FILE_B.bvh")
+  command
+      ->add_option(
+          "--out", options->out,
+          "FILE.glb or FILE.gltf (both characters), or FILE.bvh (writes FILE_A.bvh and FILE_B.bvh)")
       ->required();
   command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->callback([options] {
-    const std::string ext = std::filesystem::path(options->out).extension().string();
-    if (ext != ".bvh")
+    if (!is_character_format(options->out))
       throw InputError(options->out +
-                       ": export writes .bvh so far (glTF and EXR are not implemented yet)");
+                       ": export writes .glb, .gltf or .bvh (EXR is not implemented yet)");
     const Interaction interaction = read_interaction_input(options->input, options->fps);
-    for (const WrittenCharacter& file : write_bvh_pair(interaction, options->out))
-      std::printf("wrote %s (IK error: mean %.1f mm, max %.1f mm)\n", file.path.c_str(),
-                  1000 * file.mean_error_m, 1000 * file.max_error_m);
+    for (const WrittenCharacter& file : write_character_files(interaction, options->out))
+      std::printf("wrote %s: %s (IK error: mean %.1f mm, max %.1f mm)\n", file.path.c_str(),
+                  file.character.c_str(), 1000 * file.mean_error_m, 1000 * file.max_error_m);
   });
 }
 

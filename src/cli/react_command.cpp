@@ -58,9 +58,9 @@ void add_react_command(CLI::App& app) {
       ->capture_default_str();
   command->callback([options] {
     const std::string out_ext = lowercase_extension(options->out);
-    if (out_ext != ".txt" && out_ext != ".json" && out_ext != ".bvh")
+    if (out_ext != ".txt" && out_ext != ".json" && !is_character_format(options->out))
       throw InputError(options->out + ": unknown output format '" + out_ext +
-                       "'; use .txt (SBU), .json or .bvh");
+                       "'; use .txt (SBU), .json, .glb, .gltf or .bvh");
     // The Eigen runtime: no LibTorch is needed to react (it matches LibTorch to 1e-5 m).
     const fs::path weights = fs::path(options->model) / "generator.safetensors";
     if (!fs::exists(weights))
@@ -82,9 +82,9 @@ void add_react_command(CLI::App& app) {
     else if (out_ext == ".json")
       write_interaction_json(options->out, interaction);
     else
-      for (const WrittenCharacter& file : write_bvh_pair(interaction, options->out))
-        std::printf("wrote %s (IK error: mean %.1f mm)\n", file.path.c_str(),
-                    1000 * file.mean_error_m);
+      for (const WrittenCharacter& file : write_character_files(interaction, options->out))
+        std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
+                    file.character.c_str(), 1000 * file.mean_error_m);
     std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
                 options->input.c_str(), options->out.c_str());
     if (!options->attention.empty()) {
