@@ -3,7 +3,9 @@
 #include <filesystem>
 
 #include "bvh.h"
+#include "bvh_motion.h"
 #include "core/error.h"
+#include "datasets/motion_io.h"
 #include "gltf_writer.h"
 #include "retarget/humanoid_fit.h"
 
@@ -51,6 +53,14 @@ std::vector<WrittenCharacter> write_character_files(const Interaction& interacti
   if (ext == ".bvh") return write_bvh_pair(interaction, out);
   if (ext == ".glb" || ext == ".gltf") return write_gltf_file(interaction, out);
   throw InputError(out + ": unknown format '" + ext + "'; use .glb, .gltf or .bvh");
+}
+
+Interaction read_any_input(const std::string& path, float fps) {
+  if (std::filesystem::path(path).extension() != ".bvh") return read_interaction_input(path, fps);
+  Interaction interaction;
+  interaction.a = sbu_motion_from_bvh(read_bvh(path), path);
+  interaction.source_path = path;
+  return interaction;
 }
 
 }  // namespace reactgan::cli

@@ -25,5 +25,7 @@ std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
 std::vector<WrittenCharacter> write_character_files(const Interaction& interaction,
                                                     const std::string& out);
 bool is_character_format(const std::string& path);
+// Like read_interaction_input, and also .bvh (a user's mocap as A).
+Interaction read_any_input(const std::string& path, float fps);
 
 }  // namespace reactgan::cli

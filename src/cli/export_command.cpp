@@ -35,7 +35,7 @@ void add_export_command(CLI::App& app) {
     if (!is_character_format(options->out))
       throw InputError(options->out +
                        ": export writes .glb, .gltf or .bvh (EXR is not implemented yet)");
-    const Interaction interaction = read_interaction_input(options->input, options->fps);
+    const Interaction interaction = read_any_input(options->input, options->fps);
     for (const WrittenCharacter& file : write_character_files(interaction, options->out))
       std::printf("wrote %s: %s (IK error: mean %.1f mm, max %.1f mm)\n", file.path.c_str(),
                   file.character.c_str(), 1000 * file.mean_error_m, 1000 * file.max_error_m);

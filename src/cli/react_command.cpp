@@ -44,7 +44,7 @@ void add_react_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--input", options->input,
-                   "A's motion: SBU skeleton_pos.txt, .csv or .json of 15 joints (metres)")
+                   "A's motion: SBU skeleton_pos.txt, .csv or .json of 15 joints (metres), or .bvh")
       ->required();
   command
       ->add_option("--out", options->out,
@@ -67,7 +67,7 @@ void add_react_command(CLI::App& app) {
       throw InputError(weights.string() + ": no generator weights; train a model into " +
                        options->model + " first");
     const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(weights.string());
-    Interaction interaction = read_interaction_input(options->input, options->fps);
+    Interaction interaction = read_any_input(options->input, options->fps);
     if (interaction.a.joints != model.shape().joints)
       throw InputError(options->input + ": the model expects " +
                        std::to_string(model.shape().joints) + " joints");

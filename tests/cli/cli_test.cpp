@@ -198,6 +198,11 @@ TEST_CASE("export and react write one BVH per character that reads back", "[cli]
   REQUIRE(run("react --input " + input + " --out " + dir.file("r.bvh")).status == 0);
   CHECK(std::filesystem::exists(dir.file("r_A.bvh")));
   CHECK(std::filesystem::exists(dir.file("r_B.bvh")));
+  // A BVH (here our own) is an input A.
+  const Result from_bvh =
+      run("react --input " + dir.file("push_A.bvh") + " --out " + dir.file("from_bvh.glb"));
+  INFO(from_bvh.output);
+  CHECK(from_bvh.status == 0);
   const Result wrong = run("export --input " + input + " --out " + dir.file("x.fbx"));
   CHECK(wrong.status == 1);
   CHECK_THAT(wrong.output, Catch::Contains("x.fbx"));

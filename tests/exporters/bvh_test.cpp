@@ -1,4 +1,5 @@
 #include "bvh.h"
+#include "bvh_motion.h"
 
 #include <catch2/catch.hpp>
 
@@ -77,4 +78,43 @@ TEST_CASE("Z-X-Y Euler angles stay continuous across the 180-degree wrap", "[exp
   const Eigen::Vector3f b =
       zxy_degrees(Eigen::Quaternionf(Eigen::AngleAxisf(-3.1f, Eigen::Vector3f::UnitY())), a);
   CHECK(std::abs(b.z() - a.z()) < 10.0f);  // 177.6 then 182.4, not -177.6
+}
+
+TEST_CASE("a BVH is an input A: ours, or Mixamo-named in centimetres", "[exporters][bvh]") {
+  SynthOptions options;
+  const Motion original = synthesise_interaction(options, "s02s03", 8, 0).a;
+  const IkResult fit = fit_humanoid(original);
+  const Motion expected = motion_from_rig(fit);
+  BvhFile ours = parse_bvh(format_bvh(fit.rig, fit.animation), "ours.bvh");
+  Motion read = sbu_motion_from_bvh(ours, "ours.bvh");
+  double worst = 0;
+  for (size_t i = 0; i < read.positions.size(); ++i)
+    worst = std::max<double>(worst, std::abs(read.positions[i] - expected.positions[i]));
+  CHECK(worst < 1e-4);
+
+  // The same figure with Mixamo's names, in centimetres.
+  const std::vector<std::string> mixamo = {"Hips",         "Spine1",      "Neck",      "Head",
+                                           "LeftArm",      "LeftForeArm", "LeftHand",  "RightArm",
+                                           "RightForeArm", "RightHand",   "LeftUpLeg", "LeftLeg",
+                                           "LeftFoot",     "RightUpLeg",  "RightLeg",  "RightFoot"};
+  Rig renamed = fit.rig;
+  RigAnimation centimetres = fit.animation;
+  for (int j = 0; j < renamed.joint_count(); ++j) {
+    renamed.joint_names[j] = "mixamorig:" + mixamo[j];
+    renamed.offsets[j] *= 100.0f;
+    renamed.end_sites[j] *= 100.0f;
+  }
+  for (auto& t : centimetres.root_translation) t *= 100.0f;
+  read =
+      sbu_motion_from_bvh(parse_bvh(format_bvh(renamed, centimetres), "mixamo.bvh"), "mixamo.bvh");
+  worst = 0;
+  for (size_t i = 0; i < read.positions.size(); ++i)
+    worst = std::max<double>(worst, std::abs(read.positions[i] - expected.positions[i]));
+  CHECK(worst < 1e-4);
+
+  Rig unknown = fit.rig;
+  unknown.joint_names[5] = "gizmo";  // left_elbow
+  CHECK_THROWS_WITH(
+      sbu_motion_from_bvh(parse_bvh(format_bvh(unknown, fit.animation), "odd.bvh"), "odd.bvh"),
+      Catch::Contains("odd.bvh") && Catch::Contains("left_elbow") && Catch::Contains("gizmo"));
 }
