@@ -151,7 +151,7 @@ void add_demo_command(CLI::App& app) {
       ++written;
     }
     std::printf(
-        "6. reacted to held-out fold-1 sequences; %d written to %s (.json, and _A/_B.bvh per "
+        "6. reacted to held-out fold-1 sequences; %d written to %s (.json, .glb and _A/_B.bvh per "
         "character)\n",
         written, reactions.c_str());
 
