@@ -10,7 +10,8 @@ auto sigmoid(const Block& x) {
 }
 }  // namespace
 
-void lstm_cell_update(const Eigen::MatrixXf& z, Eigen::MatrixXf& h, Eigen::MatrixXf& c) {
+void lstm_cell_update(const Eigen::Ref<const Eigen::MatrixXf>& z, Eigen::Ref<Eigen::MatrixXf> h,
+                      Eigen::Ref<Eigen::MatrixXf> c) {
   const Eigen::Index n = h.rows();
   const auto i = sigmoid(z.topRows(n));
   const auto f = sigmoid(z.middleRows(n, n));

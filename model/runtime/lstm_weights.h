@@ -14,7 +14,8 @@ struct LstmWeights {
   int units() const { return static_cast<int>(recurrent.cols()); }
 };
 
-// Gate pre-activations z [4H, B] -> new (h, c) [H, B] in place.
-void lstm_cell_update(const Eigen::MatrixXf& z, Eigen::MatrixXf& h, Eigen::MatrixXf& c);
+// Gate pre-activations z [4H, B] -> new (h, c) [H, B] in place (vectors bind as B = 1).
+void lstm_cell_update(const Eigen::Ref<const Eigen::MatrixXf>& z, Eigen::Ref<Eigen::MatrixXf> h,
+                      Eigen::Ref<Eigen::MatrixXf> c);
 
 }  // namespace reactgan::runtime

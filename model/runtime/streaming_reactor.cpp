@@ -42,10 +42,8 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
     const LstmWeights& lstm = w.encoders[p];
     Eigen::VectorXf x(static_cast<Eigen::Index>(w.part_coordinates[p].size()));
     for (size_t i = 0; i < w.part_coordinates[p].size(); ++i) x[i] = a[w.part_coordinates[p][i]];
-    Eigen::MatrixXf z = lstm.input * x + lstm.recurrent * part_h_[p] + lstm.bias;
-    Eigen::MatrixXf h = part_h_[p], c = part_c_[p];
-    lstm_cell_update(z, h, c);
-    part_h_[p] = h, part_c_[p] = c;
+    const Eigen::VectorXf z = lstm.input * x + lstm.recurrent * part_h_[p] + lstm.bias;
+    lstm_cell_update(z, part_h_[p], part_c_[p]);
     states_.col(frames_).segment(row, lstm.units()) = part_h_[p];
     row += lstm.units();
   }
@@ -73,10 +71,8 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   alpha /= alpha.sum();
   step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha;
   step_input_.tail(s.decoder_units) = h_;
-  Eigen::MatrixXf z = w.decoder * step_input_ + w.decoder_bias;
-  Eigen::MatrixXf h = h_, c = c_;
-  lstm_cell_update(z, h, c);
-  h_ = h, c_ = c;
+  const Eigen::VectorXf z = w.decoder * step_input_ + w.decoder_bias;
+  lstm_cell_update(z, h_, c_);
   const Eigen::VectorXf pose = w.output * h_ + w.output_bias;
   step_input_.head(s.dims()) = pose;
   ++decoded_;

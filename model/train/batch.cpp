@@ -4,32 +4,41 @@
 
 namespace reactgan {
 
-Batch make_batch(const std::vector<const Interaction*>& items, const ModelConfig& config) {
-  const int64_t count = static_cast<int64_t>(items.size());
+namespace {
+// Zero-padded [B, T, dims] positions of the motions (T: the longest).
+torch::Tensor pad(const std::vector<const Motion*>& motions, int64_t frames, int64_t dims) {
+  torch::Tensor out = torch::zeros({static_cast<int64_t>(motions.size()), frames, dims});
+  for (size_t i = 0; i < motions.size(); ++i)
+    std::copy(motions[i]->positions.begin(), motions[i]->positions.end(),
+              out[static_cast<int64_t>(i)].data_ptr<float>());
+  return out;
+}
+}  // namespace
+
+Batch make_input_batch(const std::vector<const Motion*>& a) {
+  const int64_t count = static_cast<int64_t>(a.size());
   int64_t frames = 0;
-  for (const Interaction* item : items) frames = std::max<int64_t>(frames, item->a.frames);
-  const int64_t dims = static_cast<int64_t>(config.joints) * 3;
+  for (const Motion* motion : a) frames = std::max<int64_t>(frames, motion->frames);
+  const int64_t dims = static_cast<int64_t>(a.front()->joints) * 3;
   Batch batch;
-  batch.a = torch::zeros({count, frames, dims});
-  batch.b = torch::zeros({count, frames, dims});
+  batch.a = pad(a, frames, dims);
   batch.mask = torch::zeros({count, frames});
   batch.lengths = torch::zeros({count}, torch::kLong);
-  batch.labels = torch::zeros({count}, torch::kLong);
-  auto a = batch.a.accessor<float, 3>();
-  auto b = batch.b.accessor<float, 3>();
-  auto mask = batch.mask.accessor<float, 2>();
   for (int64_t i = 0; i < count; ++i) {
-    const Interaction& item = *items[i];
-    for (int64_t t = 0; t < item.a.frames; ++t) {
-      mask[i][t] = 1.0f;
-      for (int64_t d = 0; d < dims; ++d) {
-        a[i][t][d] = item.a.positions[t * dims + d];
-        b[i][t][d] = item.b.positions[t * dims + d];
-      }
-    }
-    batch.lengths[i] = item.a.frames;
-    batch.labels[i] = config.class_index(item.label);
+    batch.mask[i].slice(0, 0, a[i]->frames).fill_(1.0f);
+    batch.lengths[i] = a[i]->frames;
   }
+  return batch;
+}
+
+Batch make_batch(const std::vector<const Interaction*>& items, const ModelConfig& config) {
+  std::vector<const Motion*> a, b;
+  for (const Interaction* item : items) a.push_back(&item->a), b.push_back(&item->b);
+  Batch batch = make_input_batch(a);
+  batch.b = pad(b, batch.a.size(1), batch.a.size(2));
+  batch.labels = torch::zeros({static_cast<int64_t>(items.size())}, torch::kLong);
+  for (size_t i = 0; i < items.size(); ++i)
+    batch.labels[static_cast<int64_t>(i)] = config.class_index(items[i]->label);
   return batch;
 }
 
@@ -49,14 +58,7 @@ torch::Device preferred_device() {
   return torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
 }
 
-Batch make_input_batch(const Motion& a) {
-  Batch batch;
-  const int64_t dims = static_cast<int64_t>(a.joints) * 3;
-  batch.a = torch::from_blob(const_cast<float*>(a.positions.data()), {1, a.frames, dims}).clone();
-  batch.mask = torch::ones({1, a.frames});
-  batch.lengths = torch::full({1}, a.frames, torch::kLong);
-  return batch;
-}
+Batch make_input_batch(const Motion& a) { return make_input_batch(std::vector<const Motion*>{&a}); }
 
 Motion tensor_to_motion(const torch::Tensor& poses, int row, int frames, int joints, float fps) {
   Motion motion(frames, joints, fps);

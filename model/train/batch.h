@@ -25,6 +25,8 @@ Batch to_device(const Batch& batch, const torch::Device& device);
 torch::Device preferred_device();
 // A single motion of A (for reacting), batch of one.
 Batch make_input_batch(const Motion& a);
+// Several motions of A (no B, no labels), padded to the longest.
+Batch make_input_batch(const std::vector<const Motion*>& a);
 // Row b of a [B, T, J*3] tensor, cut to its length, as a Motion.
 Motion tensor_to_motion(const torch::Tensor& poses, int row, int frames, int joints, float fps);
 

@@ -53,22 +53,14 @@ Reaction ReactionModel::react(const Motion& a_world) const {
 std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Motion*>& a) const {
   torch::NoGradGuard no_grad;
   std::vector<Motion> out;
-  std::vector<Interaction> holders;
   for (size_t begin = 0; begin < a.size(); begin += 64) {
-    holders.clear();
-    for (size_t i = begin; i < std::min(a.size(), begin + 64); ++i) {
-      Interaction holder;
-      holder.a = *a[i];
-      holder.b = *a[i];
-      holders.push_back(std::move(holder));
-    }
-    std::vector<const Interaction*> items;
-    for (const Interaction& holder : holders) items.push_back(&holder);
-    const Batch batch = to_device(make_batch(items, config()), impl_->device);
+    const std::vector<const Motion*> chunk(a.begin() + begin,
+                                           a.begin() + std::min(a.size(), begin + 64));
+    const Batch batch = to_device(make_input_batch(chunk), impl_->device);
     const torch::Tensor poses = impl_->generator->forward(batch.a, batch.mask, batch.lengths).poses;
-    for (size_t i = 0; i < holders.size(); ++i)
-      out.push_back(tensor_to_motion(poses, static_cast<int>(i), holders[i].a.frames,
-                                     config().joints, holders[i].a.fps));
+    for (size_t i = 0; i < chunk.size(); ++i)
+      out.push_back(tensor_to_motion(poses, static_cast<int>(i), chunk[i]->frames, config().joints,
+                                     chunk[i]->fps));
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include "cli/character_files.h"
 #include "cli/commands.h"
 #include "cli/experiment_data.h"
+#include "cli/model_options.h"
 #include "cli/progress.h"
 #include "cli/summary_table.h"
 #include "core/normalisation.h"
@@ -76,16 +77,8 @@ void add_demo_command(CLI::App& app) {
       ->capture_default_str();
   options->classifier.units = 128;
   options->classifier.epochs = 20;
-  command
-      ->add_option("--classifier-epochs", options->classifier.epochs,
-                   "epochs of the evaluation's classifier")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  command
-      ->add_option("--classifier-units", options->classifier.units,
-                   "LSTM units of the evaluation's classifier (the paper's 512 is slower)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  add_classifier_options(*command,
+                         options->classifier);  // demo default: a smaller, faster classifier
   command->callback([options] {
     namespace fs = std::filesystem;
     SynthOptions synth;
@@ -155,13 +148,12 @@ void add_demo_command(CLI::App& app) {
         "character)\n",
         written, reactions.c_str());
 
-    std::vector<Interaction> train = data.train;
-    train.insert(train.end(), data.validation.begin(), data.validation.end());
     options->classifier.seed = options->seed;
     std::printf(
         "7. evaluation on the %zu held-out sequences (AFD in m^2, as the paper reports it)\n",
         data.test.size());
-    const EvaluationReport report = evaluate_model(model, train, data.test, options->classifier);
+    const EvaluationReport report =
+        evaluate_model(model, data.all_training(), data.test, options->classifier);
     std::printf("%s", report.to_table().c_str());
   });
 }

@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "cli/experiment_data.h"
+#include "cli/model_options.h"
 #include "core/atomic_file.h"
 #include "train/evaluation.h"
 
@@ -24,27 +25,16 @@ void add_eval_command(CLI::App& app) {
   add_data_source_options(*command, options->source);
   add_split_options(*command, options->split);
   command->add_option("--report", options->report, "write the report as JSON here");
-  command
-      ->add_option("--classifier-epochs", options->classifier.epochs,
-                   "epochs of the prototype classifier")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  command
-      ->add_option("--classifier-units", options->classifier.units,
-                   "LSTM units of the prototype classifier (paper: 512)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  add_classifier_options(*command, options->classifier);
   command->callback([options] {
     const ReactionModel model = ReactionModel::load(options->model);
     if (options->split.classes.empty())
       for (int id : model.config().class_ids) options->split.classes.push_back(std::to_string(id));
     const ExperimentData data = prepare_experiment(options->source, options->split);
     std::printf("data: %s\n", data.description.c_str());
-    std::vector<Interaction> train = data.train;  // the classifier and NN see all training sets
-    train.insert(train.end(), data.validation.begin(), data.validation.end());
     options->classifier.seed = options->source.seed;
     const EvaluationReport report = evaluate_model(
-        model, train, data.test, options->classifier,
+        model, data.all_training(), data.test, options->classifier,
         [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); });
     std::printf("%s", report.to_table().c_str());
     if (!options->report.empty()) {

@@ -26,6 +26,12 @@ void add_split_options(CLI::App& command, SplitOptions& split) {
       ->delimiter(',');
 }
 
+std::vector<Interaction> ExperimentData::all_training() const {
+  std::vector<Interaction> out = train;
+  out.insert(out.end(), validation.begin(), validation.end());
+  return out;
+}
+
 std::vector<int> parse_class_list(const std::vector<std::string>& names) {
   std::vector<int> ids;
   for (const std::string& name : names) {

@@ -24,6 +24,8 @@ struct ExperimentData {
   std::vector<Interaction> train, validation, test;  // normalised
   std::vector<int> class_ids;
   std::string description;
+  // train + validation: what the classifier and the nearest-neighbour baseline learn from.
+  std::vector<Interaction> all_training() const;
 };
 
 void add_split_options(CLI::App& command, SplitOptions& split);

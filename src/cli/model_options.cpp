@@ -79,4 +79,15 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   return config;
 }
 
+void add_classifier_options(CLI::App& command, ClassifierOptions& options) {
+  command.add_option("--classifier-epochs", options.epochs, "epochs of the prototype classifier")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
+      .add_option("--classifier-units", options.units,
+                  "LSTM units of the prototype classifier (paper: 512)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
 }  // namespace reactgan::cli

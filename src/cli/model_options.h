@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/data_source.h"
+#include "train/classifier.h"
 #include "train/model_config.h"
 
 namespace CLI {
@@ -27,5 +28,7 @@ struct ModelOptions {
 
 void add_model_options(CLI::App& command, ModelOptions& options);
 ModelConfig make_model_config(const ModelOptions& options, const DataSource& source);
+// --classifier-epochs and --classifier-units, for the commands that evaluate.
+void add_classifier_options(CLI::App& command, ClassifierOptions& options);
 
 }  // namespace reactgan::cli
