@@ -2,6 +2,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/skeleton.h"
@@ -121,6 +122,14 @@ float median(std::vector<float> values) {
   return values[values.size() / 2];
 }
 
+// The pelvis's world rotation: the rest hip line and spine onto the observed ones.
+Mat pelvis_rotation(const Rig& rig, const Motion& m, int f) {
+  const Vec pelvis = observed(m, f, kPelvis);
+  return kabsch({rig.offsets[kTorso], rig.offsets[kLHip], rig.offsets[kRHip]},
+                {observed(m, f, kTorso) - pelvis, observed(m, f, kLHip) - pelvis,
+                 observed(m, f, kRHip) - pelvis});
+}
+
 // World rotations of every rig joint at one frame, for the rig's current offsets.
 // previous_references: each joint's twist reference at the previous frame (empty at the
 // first), so a bend normal keeps its side from frame to frame; updated in place.
@@ -129,19 +138,22 @@ std::vector<Mat> world_rotations(const Rig& rig, const Motion& m, int f,
   const bool first = previous_references.empty();
   if (first) previous_references.assign(kRigJoints, Vec::Zero());
   std::vector<Mat> world(kRigJoints, Mat::Identity());
-  const Vec pelvis = observed(m, f, kPelvis);
-  world[kPelvis] = kabsch({rig.offsets[kTorso], rig.offsets[kLHip], rig.offsets[kRHip]},
-                          {observed(m, f, kTorso) - pelvis, observed(m, f, kLHip) - pelvis,
-                           observed(m, f, kRHip) - pelvis});
+  world[kPelvis] = pelvis_rotation(rig, m, f);
   const Vec shoulder_line = observed(m, f, kLShoulder) - observed(m, f, kRShoulder);
+  // Each bone aims from where the rig has put its joint (FK so far) at the observed child,
+  // so errors do not add up along a limb: a hand or a planted foot lands on its target
+  // whenever the bone lengths allow.
+  std::vector<Vec> fk(kRigJoints);
+  fk[kPelvis] = observed(m, f, kPelvis);
   for (int j = 1; j < kRigJoints; ++j) {
     const JointRule r = rule(j);
     const Mat& parent = world[kParents[j]];
+    fk[j] = fk[kParents[j]] + parent * rig.offsets[j];
     if (r.primary < 0) {
       world[j] = parent;  // leaves keep their parent's orientation
       continue;
     }
-    const Vec bone = observed(m, f, r.primary) - observed(m, f, j);
+    const Vec bone = observed(m, f, r.primary) - fk[j];
     const Vec rest_bone = rig.offsets[r.primary];
     // No twist: the rest reference carried along by the shortest swing from the rest bone
     // to this bone, in the parent's frame.
@@ -190,10 +202,12 @@ const std::vector<std::string>& humanoid_joint_names() {
   return names;
 }
 
-IkResult fit_humanoid(const Motion& m, const IkOptions& options) {
-  if (m.joints != sbu::kJointCount || m.frames == 0)
+IkResult fit_humanoid(const Motion& input, const IkOptions& options) {
+  if (input.joints != sbu::kJointCount || input.frames == 0)
     throw std::invalid_argument("fit_humanoid: expects a non-empty motion of SBU's 15 joints");
   IkResult fit;
+  // The positions the rig follows: the input, optionally smoothed (feet pinned below).
+  Motion m = smooth_motion(input, options.smoothing);
   Rig& rig = fit.rig;
   rig.joint_names = humanoid_joint_names();
   rig.parents.assign(kParents, kParents + kRigJoints);
@@ -233,18 +247,44 @@ IkResult fit_humanoid(const Motion& m, const IkOptions& options) {
       rig.offsets[j] = sums[j] / static_cast<float>(m.frames);
   }
 
+  if (options.foot_contacts) {
+    // Re-solve the planted legs for the rig's own hips and bone lengths, so that the
+    // rig's feet (not just the target positions) stay on their spots.
+    const FootContacts contacts = detect_foot_contacts(m, options.contact_options);
+    fit.planted_foot_frames = contacts.planted_frames();
+    const LegLengths legs[2] = {{rig.offsets[kLKnee].norm(), rig.offsets[kLFoot].norm()},
+                                {rig.offsets[kRKnee].norm(), rig.offsets[kRFoot].norm()}};
+    const Motion unpinned = std::move(m);
+    m = pin_foot_contacts(
+        unpinned, contacts,
+        [&rig, &unpinned](int frame, int side) -> Vec {
+          return observed(unpinned, frame, kPelvis) +
+                 pelvis_rotation(rig, unpinned, frame) * rig.offsets[side == 0 ? kLHip : kRHip];
+        },
+        legs);
+  }
+
   RigAnimation& animation = fit.animation;
   animation.fps = m.fps;
   animation.frames = m.frames;
   std::vector<Vec> references;
+  // A hair under the limit, so that rounding never lets a capped turn exceed it.
+  const float max_turn = options.max_turn_degrees * 0.9999f * static_cast<float>(M_PI) / 180.0f;
   for (int f = 0; f < m.frames; ++f) {
     const std::vector<Mat> world = world_rotations(rig, m, f, references);
     std::vector<Eigen::Quaternionf> local(kRigJoints);
     for (int j = 0; j < kRigJoints; ++j) {
       const Mat parent = kParents[j] < 0 ? Mat::Identity() : world[kParents[j]];
       local[j] = Eigen::Quaternionf(parent.transpose() * world[j]).normalized();
-      if (options.quaternion_continuity && f > 0 && local[j].dot(animation.rotations[f - 1][j]) < 0)
+      if (f == 0) continue;
+      const Eigen::Quaternionf& before = animation.rotations[f - 1][j];
+      if (options.quaternion_continuity && local[j].dot(before) < 0)
         local[j].coeffs() = -local[j].coeffs();
+      const float turn = before.angularDistance(local[j]);
+      if (options.max_turn_degrees > 0 && turn > max_turn) {
+        local[j] = before.slerp(max_turn / turn, local[j]).normalized();
+        ++fit.limited_turns;
+      }
     }
     animation.rotations.push_back(local);
     animation.root_translation.push_back(observed(m, f, kPelvis));
@@ -254,7 +294,7 @@ IkResult fit_humanoid(const Motion& m, const IkOptions& options) {
   for (int f = 0; f < m.frames; ++f) {
     const std::vector<Vec> positions = forward_kinematics(rig, animation, f);
     for (int j = 1; j < kRigJoints; ++j) {
-      const double error = (positions[j] - m.at(f, kToSbu[j])).norm();
+      const double error = (positions[j] - input.at(f, kToSbu[j])).norm();
       sum += error;
       fit.max_error_m = std::max(fit.max_error_m, error);
     }

@@ -4,12 +4,23 @@
 // a T-pose (Y up, facing +Z, the character's left at +X) with bone lengths fitted per
 // character from its motion (median over frames).
 #include "core/motion.h"
+#include "foot_contacts.h"
 #include "rig.h"
+#include "smoothing.h"
 
 namespace reactgan {
 
 struct IkOptions {
   bool quaternion_continuity = true;  // flip signs so consecutive frames stay close
+  // A joint's local rotation may change at most this much between two frames (0: no
+  // limit). Real motion stays far below it at 15 fps or more; Kinect glitches (a joint
+  // that jumps half a metre for a frame, a bend plane that flips) do not, and would spin a
+  // rigged arm round. Past the limit the rotation moves the limit's way towards the data
+  // and catches up over the next frames.
+  float max_turn_degrees = 89.0f;
+  SmoothingOptions smoothing;  // off by default: the fit then reproduces the input
+  bool foot_contacts = false;  // pin planted feet and re-solve the legs
+  FootContactOptions contact_options;
 };
 
 struct IkResult {
@@ -18,6 +29,8 @@ struct IkResult {
   std::vector<int> rig_to_motion;  // rig joint -> SBU joint index (-1: the pelvis)
   double mean_error_m = 0;         // FK of the fit against the input, over the 15 joints
   double max_error_m = 0;
+  int planted_foot_frames = 0;  // with foot_contacts: frames a foot was pinned (both feet)
+  int limited_turns = 0;        // joint-frames whose turn max_turn_degrees capped
 };
 
 // Root orientation from the hip line and spine by least squares (Kabsch, never a

@@ -11,7 +11,10 @@ add_executable(reactgan_tests
   datasets/sbu_reader_test.cpp
   datasets/synthetic_test.cpp
   retarget/humanoid_fit_test.cpp
+  retarget/smoothing_test.cpp
+  retarget/foot_contacts_test.cpp
   exporters/bvh_test.cpp
+  exporters/exr_test.cpp
   exporters/gltf_test.cpp
   cli/cli_test.cpp)
 target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 # The subcommands as a library, so tests can drive them without spawning the binary.
 add_library(reactgan_cli_commands
+  batch_convert.cpp
   character_files.cpp
+  convert_command.cpp
   data_source.cpp
   demo_command.cpp
   eval_command.cpp

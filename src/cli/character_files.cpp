@@ -1,40 +1,99 @@
 #include "cli/character_files.h"
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 
 #include "bvh.h"
 #include "bvh_motion.h"
 #include "core/error.h"
 #include "datasets/motion_io.h"
+#include "exr.h"
 #include "gltf_writer.h"
 #include "retarget/humanoid_fit.h"
 
 namespace reactgan::cli {
 
-std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction,
-                                             const std::string& out) {
+namespace {
+
+// The rig's joint positions per frame (FK), in rig order: what a joint texture stores.
+Motion rig_positions(const IkResult& fit) {
+  Motion out(fit.animation.frames, fit.rig.joint_count(), fit.animation.fps);
+  for (int f = 0; f < fit.animation.frames; ++f) {
+    const std::vector<Eigen::Vector3f> positions = forward_kinematics(fit.rig, fit.animation, f);
+    for (int j = 0; j < fit.rig.joint_count(); ++j) out.at(f, j) = positions[j];
+  }
+  return out;
+}
+
+// One file per character: stem_A.ext, stem_B.ext.
+template <typename WriteOne>
+std::vector<WrittenCharacter> write_per_character(const Interaction& interaction,
+                                                  const std::string& out,
+                                                  const ExportOptions& options,
+                                                  WriteOne write_one) {
   namespace fs = std::filesystem;
   const fs::path base(out);
   const fs::path stem = base.parent_path() / base.stem();
   std::vector<WrittenCharacter> written;
   for (const auto& [motion, name] : {std::pair{&interaction.a, "A"}, {&interaction.b, "B"}}) {
     if (motion->empty()) continue;
-    const IkResult fit = fit_humanoid(*motion);
-    const std::string path = stem.string() + "_" + name + ".bvh";
-    write_bvh(path, fit.rig, fit.animation);
+    const IkResult fit = fit_humanoid(*motion, options.ik);
+    const std::string path = stem.string() + "_" + name + base.extension().string();
+    write_one(path, fit);
     written.push_back({path, name, fit.mean_error_m, fit.max_error_m});
   }
   return written;
 }
 
+}  // namespace
+
+void add_ik_options(CLI::App& command, IkOptions& options) {
+  command.add_option_function<std::string>(
+      "--smooth",
+      [&options](const std::string& name) { options.smoothing.method = parse_smoothing(name); },
+      "temporal smoothing of the joint positions before IK: none (exact), savgol "
+      "(Savitzky-Golay, offline) or one-euro (causal) [default: none]");
+  command
+      .add_option("--smooth-window", options.smoothing.window,
+                  "Savitzky-Golay window in frames (odd)")
+      ->capture_default_str();
+  command.add_flag("--foot-contacts", options.foot_contacts,
+                   "pin feet while they are planted (from foot speed and height) and re-solve "
+                   "the legs, so feet do not slide");
+  command
+      .add_option("--max-turn", options.max_turn_degrees,
+                  "most a joint may turn between two frames, in degrees (0: no limit); caps "
+                  "capture glitches")
+      ->check(CLI::Range(0.0f, 180.0f))
+      ->capture_default_str();
+}
+
+std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction, const std::string& out,
+                                             const ExportOptions& options) {
+  return write_per_character(interaction, out, options,
+                             [](const std::string& path, const IkResult& fit) {
+                               write_bvh(path, fit.rig, fit.animation);
+                             });
+}
+
+std::vector<WrittenCharacter> write_exr_pair(const Interaction& interaction, const std::string& out,
+                                             const ExportOptions& options) {
+  return write_per_character(
+      interaction, out, options, [](const std::string& path, const IkResult& fit) {
+        write_joint_texture_exr(path, rig_positions(fit), fit.rig.joint_names);
+      });
+}
+
 std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
-                                              const std::string& out) {
+                                              const std::string& out,
+                                              const ExportOptions& options) {
   std::vector<GltfCharacter> characters;
   std::vector<WrittenCharacter> written;
   for (const auto& [motion, name, color] :
-       {std::tuple{&interaction.a, "A", kColorA}, std::tuple{&interaction.b, "B", kColorB}}) {
-    if (motion->empty()) continue;
-    const IkResult fit = fit_humanoid(*motion);
+       {std::tuple{&interaction.a, "A", kColorA}, std::tuple{&interaction.b, "B", kColorB},
+        std::tuple{options.ground_truth, "ground_truth", kColorTruth}}) {
+    if (!motion || motion->empty()) continue;
+    const IkResult fit = fit_humanoid(*motion, options.ik);
     characters.push_back({name, fit.rig, fit.animation, color});
     written.push_back({out, name, fit.mean_error_m, fit.max_error_m});
   }
@@ -44,15 +103,17 @@ std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
 
 bool is_character_format(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  return ext == ".bvh" || ext == ".glb" || ext == ".gltf";
+  return ext == ".bvh" || ext == ".glb" || ext == ".gltf" || ext == ".exr";
 }
 
 std::vector<WrittenCharacter> write_character_files(const Interaction& interaction,
-                                                    const std::string& out) {
+                                                    const std::string& out,
+                                                    const ExportOptions& options) {
   const std::string ext = std::filesystem::path(out).extension().string();
-  if (ext == ".bvh") return write_bvh_pair(interaction, out);
-  if (ext == ".glb" || ext == ".gltf") return write_gltf_file(interaction, out);
-  throw InputError(out + ": unknown format '" + ext + "'; use .glb, .gltf or .bvh");
+  if (ext == ".bvh") return write_bvh_pair(interaction, out, options);
+  if (ext == ".exr") return write_exr_pair(interaction, out, options);
+  if (ext == ".glb" || ext == ".gltf") return write_gltf_file(interaction, out, options);
+  throw InputError(out + ": unknown format '" + ext + "'; use .glb, .gltf, .bvh or .exr");
 }
 
 Interaction read_any_input(const std::string& path, float fps) {

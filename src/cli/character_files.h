@@ -1,29 +1,49 @@
 #pragma once
 // Writes an interaction's characters as animators' files: fits each onto the humanoid rig
-// by IK and writes one BVH per character (BVH has one root per file).
+// by IK, then writes one BVH or EXR joint texture per character, or both characters (and
+// optionally the ground truth) in one glTF file.
 #include <string>
 #include <vector>
 
 #include "core/interaction.h"
+#include "retarget/humanoid_fit.h"
+
+namespace CLI {
+class App;
+}
 
 namespace reactgan::cli {
 
 struct WrittenCharacter {
   std::string path;
-  std::string character;                     // "A" or "B"
+  std::string character;                     // "A", "B" or "ground_truth"
   double mean_error_m = 0, max_error_m = 0;  // IK fit against the input positions
 };
 
+struct ExportOptions {
+  IkOptions ik;
+  // glTF only: B's recorded motion, drawn green beside the generated B (react --truth).
+  const Motion* ground_truth = nullptr;
+};
+// --smooth, --smooth-window, --foot-contacts, --max-turn: the IK options of export,
+// react and convert.
+void add_ik_options(CLI::App& command, IkOptions& options);
+
 // out: "clip.bvh" writes clip_A.bvh and clip_B.bvh (B only when the interaction has one).
-std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction,
-                                             const std::string& out);
-// out: .glb or .gltf: both characters in one file (A red, B blue). Returns one entry per
-// character, all with the same path.
+std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction, const std::string& out,
+                                             const ExportOptions& options = {});
+// out: "clip.exr" writes clip_A.exr and clip_B.exr: joint textures of the fitted rig.
+std::vector<WrittenCharacter> write_exr_pair(const Interaction& interaction, const std::string& out,
+                                             const ExportOptions& options = {});
+// out: .glb or .gltf: both characters in one file (A red, B blue, ground truth green).
+// Returns one entry per character, all with the same path.
 std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
-                                              const std::string& out);
-// By extension: .bvh, .glb or .gltf. Throws InputError for others.
+                                              const std::string& out,
+                                              const ExportOptions& options = {});
+// By extension: .bvh, .exr, .glb or .gltf. Throws InputError for others.
 std::vector<WrittenCharacter> write_character_files(const Interaction& interaction,
-                                                    const std::string& out);
+                                                    const std::string& out,
+                                                    const ExportOptions& options = {});
 bool is_character_format(const std::string& path);
 // Like read_interaction_input, and also .bvh (a user's mocap as A).
 Interaction read_any_input(const std::string& path, float fps);

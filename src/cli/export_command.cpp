@@ -14,11 +14,12 @@ void add_export_command(CLI::App& app) {
   struct Options {
     std::string input, out;
     float fps = 15.0f;
+    ExportOptions exporting;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("export",
                                          "Fit an interaction's characters onto a humanoid rig by "
-                                         "IK and write them as BVH (one file each)");
+                                         "IK and write them as glTF, BVH or EXR");
   command
       ->add_option("--input", options->input,
                    "the interaction: SBU skeleton_pos.txt, or .json with a (and b)")
@@ -26,17 +27,20 @@ void add_export_command(CLI::App& app) {
   command
       ->add_option(
           "--out", options->out,
-          "FILE.glb or FILE.gltf (both characters), or FILE.bvh (writes FILE_A.bvh and FILE_B.bvh)")
+          "FILE.glb or FILE.gltf (both characters), FILE.bvh (writes FILE_A.bvh and FILE_B.bvh) "
+          "or FILE.exr (joint textures FILE_A.exr and FILE_B.exr: width joints, height frames, "
+          "RGB = xyz metres)")
       ->required();
   command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  add_ik_options(*command, options->exporting.ik);
   command->callback([options] {
     if (!is_character_format(options->out))
-      throw InputError(options->out +
-                       ": export writes .glb, .gltf or .bvh (EXR is not implemented yet)");
+      throw InputError(options->out + ": export writes .glb, .gltf, .bvh or .exr");
     const Interaction interaction = read_any_input(options->input, options->fps);
-    for (const WrittenCharacter& file : write_character_files(interaction, options->out))
+    for (const WrittenCharacter& file :
+         write_character_files(interaction, options->out, options->exporting))
       std::printf("wrote %s: %s (IK error: mean %.1f mm, max %.1f mm)\n", file.path.c_str(),
                   file.character.c_str(), 1000 * file.mean_error_m, 1000 * file.max_error_m);
   });

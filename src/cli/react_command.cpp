@@ -10,6 +10,7 @@
 #include "datasets/motion_io.h"
 #include "datasets/sbu_writer.h"
 #include "exporters/attention_map.h"
+#include "exporters/exr.h"
 #include "runtime/runtime_generator.h"
 
 namespace reactgan::cli {
@@ -36,6 +37,8 @@ void add_react_command(CLI::App& app) {
     std::string model = default_model_dir();
     std::string input, out, attention;
     float fps = 15.0f;
+    bool truth = false;
+    ExportOptions exporting;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command =
@@ -48,11 +51,14 @@ void add_react_command(CLI::App& app) {
       ->required();
   command
       ->add_option("--out", options->out,
-                   "where to write A and B: .txt (SBU layout), .json, or .bvh (FILE_A.bvh and "
-                   "FILE_B.bvh, fitted by IK)")
+                   "where to write A and B: .txt (SBU layout), .json, .glb/.gltf (both, rigged "
+                   "by IK), .bvh (FILE_A.bvh and FILE_B.bvh) or .exr (joint textures)")
       ->required();
   command->add_option("--attention", options->attention,
-                      "also write the attention map as FILE.csv and FILE.png");
+                      "also write the attention map as FILE.csv, FILE.png and FILE.exr (float)");
+  command->add_flag("--truth", options->truth,
+                    "glTF: also show the input's recorded B (when it has one) in green");
+  add_ik_options(*command, options->exporting.ik);
   command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -60,7 +66,7 @@ void add_react_command(CLI::App& app) {
     const std::string out_ext = lowercase_extension(options->out);
     if (out_ext != ".txt" && out_ext != ".json" && !is_character_format(options->out))
       throw InputError(options->out + ": unknown output format '" + out_ext +
-                       "'; use .txt (SBU), .json, .glb, .gltf or .bvh");
+                       "'; use .txt (SBU), .json, .glb, .gltf, .bvh or .exr");
     // The Eigen runtime: no LibTorch is needed to react (it matches LibTorch to 1e-5 m).
     const fs::path weights = fs::path(options->model) / "generator.safetensors";
     if (!fs::exists(weights))
@@ -68,6 +74,12 @@ void add_react_command(CLI::App& app) {
                        options->model + " first");
     const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(weights.string());
     Interaction interaction = read_any_input(options->input, options->fps);
+    const Motion recorded_b = interaction.b;
+    if (options->truth) {
+      if (recorded_b.empty())
+        throw InputError("--truth: " + options->input + " has no recorded B to show");
+      options->exporting.ground_truth = &recorded_b;
+    }
     if (interaction.a.joints != model.shape().joints)
       throw InputError(options->input + ": the model expects " +
                        std::to_string(model.shape().joints) + " joints");
@@ -82,7 +94,8 @@ void add_react_command(CLI::App& app) {
     else if (out_ext == ".json")
       write_interaction_json(options->out, interaction);
     else
-      for (const WrittenCharacter& file : write_character_files(interaction, options->out))
+      for (const WrittenCharacter& file :
+           write_character_files(interaction, options->out, options->exporting))
         std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
                     file.character.c_str(), 1000 * file.mean_error_m);
     std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
@@ -92,10 +105,13 @@ void add_react_command(CLI::App& app) {
         throw InputError("--attention: this model's generator (" + model.shape().generator +
                          ") has no attention");
       fs::path base(options->attention);
-      if (base.extension() == ".csv" || base.extension() == ".png") base.replace_extension();
+      if (base.extension() == ".csv" || base.extension() == ".png" || base.extension() == ".exr")
+        base.replace_extension();
       write_attention_csv(base.string() + ".csv", attention, interaction.a.frames);
       write_attention_png(base.string() + ".png", attention, interaction.a.frames);
-      std::printf("attention map: %s.csv, %s.png\n", base.c_str(), base.c_str());
+      write_attention_exr(base.string() + ".exr", attention, interaction.a.frames);
+      std::printf("attention map: %s.csv, %s.png, %s.exr\n", base.c_str(), base.c_str(),
+                  base.c_str());
     }
   });
 }

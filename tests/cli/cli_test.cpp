@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "bvh.h"
+#include "core/skeleton.h"
 #include "datasets/sbu_reader.h"
+#include "exr.h"
 #include "temp_dir.h"
 
 namespace {
@@ -37,7 +39,8 @@ Result run(const std::string& arguments) { return run_program(REACTGAN_BINARY, a
 TEST_CASE("every subcommand has --help", "[cli]") {
   const Result top = run("--help");
   CHECK(top.status == 0);
-  for (const char* command : {"info", "synth", "demo", "train", "react", "eval", "export"}) {
+  for (const char* command :
+       {"info", "synth", "demo", "train", "react", "eval", "export", "convert"}) {
     CHECK_THAT(top.output, Catch::Contains(command));
     const Result help = run(std::string(command) + " --help");
     INFO(help.output);
@@ -206,4 +209,76 @@ TEST_CASE("export and react write one BVH per character that reads back", "[cli]
   const Result wrong = run("export --input " + input + " --out " + dir.file("x.fbx"));
   CHECK(wrong.status == 1);
   CHECK_THAT(wrong.output, Catch::Contains("x.fbx"));
+}
+
+TEST_CASE("convert turns a whole dataset into files, skipping and listing the bad ones",
+          "[cli][convert]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes kick,punch").status == 0);
+  const int sequences =
+      static_cast<int>(reactgan::scan_sbu_dataset(dir.file("d"), 15).interactions.size());
+  REQUIRE(sequences == 42);
+  {
+    std::FILE* f = std::fopen(dir.file("d/s01s02/08/001/skeleton_pos.txt").c_str(), "w");
+    std::fputs("1,x\n", f);
+    std::fclose(f);
+  }
+  const Result converted = run("convert --data " + dir.file("d") + " --out " + dir.file("out") +
+                               " --formats glb,bvh,exr --jobs 2");
+  INFO(converted.output);
+  CHECK(converted.status == 1);  // something failed: scripts must be able to tell
+  CHECK_THAT(converted.output, Catch::Contains("converted 41 of 42 sequences") &&
+                                   Catch::Contains("1 failed") &&
+                                   Catch::Contains("s01s02/08/001/skeleton_pos.txt:1:"));
+  // Every good sequence has its glb, two BVH and two EXR, mirroring the input's folders.
+  int files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir.file("out")))
+    files += entry.is_regular_file();
+  CHECK(files == 41 * 5);
+  CHECK_FALSE(std::filesystem::exists(dir.file("out/s01s02/08/001.glb")));
+  const std::string kick = dir.file("out/s01s02/03/001");
+  const reactgan::Interaction source =
+      reactgan::read_sbu_file(dir.file("d/s01s02/03/001/skeleton_pos.txt"), 15.0f);
+  CHECK(reactgan::read_bvh(kick + "_B.bvh").animation.frames == source.b.frames);
+  // The EXR holds the rig's 16 joints (pelvis first) per frame; at frame 0 the rig's
+  // joints sit on the input's to within the IK error.
+  const reactgan::ExrImage texture = reactgan::read_exr(kick + "_A.exr");
+  CHECK(texture.width == 16);
+  CHECK(texture.height == source.a.frames);
+  const reactgan::Motion joints = reactgan::motion_from_joint_texture(texture, kick + "_A.exr");
+  CHECK((joints.at(0, 3) - source.a.at(0, reactgan::sbu::kHead)).norm() < 0.05f);  // rig 3: head
+  // A folder of BVH files converts too.
+  std::filesystem::create_directories(dir.path() / "mocap");
+  std::filesystem::copy_file(kick + "_A.bvh", dir.path() / "mocap" / "take1.bvh");
+  const Result from_bvh = run("convert --data " + dir.file("mocap") + " --out " +
+                              dir.file("mocap_out") + " --formats glb");
+  INFO(from_bvh.output);
+  CHECK(from_bvh.status == 0);
+  CHECK(std::filesystem::exists(dir.file("mocap_out/take1.glb")));
+  CHECK(run("convert --data " + dir.file("d") + " --out " + dir.file("x") + " --formats fbx")
+            .output.find("unknown format 'fbx'") != std::string::npos);
+}
+
+TEST_CASE("export writes EXR joint textures; react adds the recorded B in green on request",
+          "[cli][exr]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes hug").status == 0);
+  const std::string input = dir.file("d/s01s02/06/001/skeleton_pos.txt");
+  const Result exported = run("export --input " + input + " --out " + dir.file("hug.exr") +
+                              " --smooth savgol --foot-contacts");
+  INFO(exported.output);
+  REQUIRE(exported.status == 0);
+  CHECK(reactgan::read_exr(dir.file("hug_A.exr")).width == 16);
+  CHECK(reactgan::read_exr(dir.file("hug_B.exr")).height ==
+        reactgan::read_sbu_file(input, 15.0f).b.frames);
+  const Result truth = run("react --input " + input + " --out " + dir.file("r.glb") +
+                           " --truth --attention " + dir.file("att"));
+  INFO(truth.output);
+  REQUIRE(truth.status == 0);
+  CHECK_THAT(truth.output, Catch::Contains("ground_truth"));
+  CHECK(reactgan::read_exr(dir.file("att.exr")).channels.count("Y") == 1);
+  const Result bad =
+      run("export --input " + input + " --out " + dir.file("x.glb") + " --smooth gaussian");
+  CHECK(bad.status != 0);
+  CHECK_THAT(bad.output, Catch::Contains("none, savgol or one-euro"));
 }

@@ -8,19 +8,21 @@
 
 using namespace reactgan;
 
-// The issue asks for no turn over 90 degrees at all; Kinect glitches (a joint that jumps
-// between frames) still cause a few (46 of 188,000 joint-frames), so this pins today's level.
+// Kinect glitches (a joint that jumps half a metre for a frame, a bend plane that flips)
+// would turn some joints by more than 90 degrees in a frame (46 of 188,000 joint-frames
+// without IkOptions::max_turn_degrees); the turn limit caps them.
 TEST_CASE(
-    "on real SBU, retargeting errs at most 3 cm on average and almost no joint turns over 90 "
-    "degrees a frame",
+    "on real SBU, retargeting errs at most 3 cm on average and no joint turns over 90 degrees "
+    "a frame",
     "[sbu][retarget]") {
   const DatasetScan scan = scan_sbu_dataset(sbu_test_dir(), 15.0f);
   double error_sum = 0, worst_turn = 0;
-  int characters = 0, turns = 0, large_turns = 0;
+  int characters = 0, turns = 0, large_turns = 0, limited = 0;
   for (const Interaction& interaction : scan.interactions)
     for (const Motion* motion : {&interaction.a, &interaction.b}) {
       const IkResult fit = fit_humanoid(*motion);
       error_sum += fit.mean_error_m;
+      limited += fit.limited_turns;
       ++characters;
       for (int f = 1; f < fit.animation.frames; ++f)
         for (int j = 0; j < fit.rig.joint_count(); ++j) {
@@ -35,6 +37,9 @@ TEST_CASE(
   INFO("mean joint error " << error_sum / characters << " m over " << characters
                            << " characters; largest turn " << worst_turn << " degrees");
   CHECK(error_sum / characters <= 0.03);
-  INFO(large_turns << " of " << turns << " joint-frames turn more than 90 degrees");
-  CHECK(large_turns <= turns / 2000);
+  INFO(large_turns << " of " << turns << " joint-frames turn more than 90 degrees; the limit "
+                   << "capped " << limited);
+  CHECK(large_turns == 0);
+  CHECK(worst_turn <= 90.0);
+  CHECK(limited <= turns / 1000);  // the cap acts on glitches only, not on the motion
 }
