@@ -19,7 +19,7 @@ if ((${#missing[@]})); then
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# Node tools for the tests (the Khronos glTF Validator), from the npm registry.
+# Node tools for the tests (the Khronos glTF Validator, three.js), from the npm registry.
 if ! command -v npm >/dev/null 2>&1; then
   echo "setup: installing Debian's nodejs and npm"
   sudo_cmd=()
@@ -28,7 +28,7 @@ if ! command -v npm >/dev/null 2>&1; then
   "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
 fi
-if [ ! -d tools/node_modules/gltf-validator ]; then
+if [ ! -d tools/node_modules/gltf-validator ] || [ ! -d tools/node_modules/three ]; then
   echo "setup: installing the npm test tools (tools/package.json)"
   (cd tools && npm install --no-audit --no-fund --loglevel=error >/dev/null)
 fi

@@ -16,6 +16,7 @@ add_executable(reactgan_tests
   exporters/bvh_test.cpp
   exporters/exr_test.cpp
   exporters/gltf_test.cpp
+  exporters/threejs_bvh_test.cpp
   cli/cli_test.cpp)
 target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets reactgan_retarget reactgan_exporters TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
@@ -54,3 +55,6 @@ add_test(NAME runtime_only_build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runtime_onl
 
 # The Khronos glTF Validator (npm gltf-validator, installed by scripts/setup.sh) is the judge.
 add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh $<TARGET_FILE:reactgan> ${PROJECT_SOURCE_DIR})
+
+# Assimp (Debian's assimp-utils) reads our .glb and .bvh.
+add_test(NAME assimp_info COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/assimp_info_test.sh $<TARGET_FILE:reactgan>)

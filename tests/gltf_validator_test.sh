@@ -21,7 +21,10 @@ if [ -d "$sbu" ]; then
   done
   "$reactgan" export --input "$sbu/s06s04/08/001/skeleton_pos.txt" --out "$work/punch.gltf" >/dev/null
   "$reactgan" react --input "$sbu/s01s02/08/001/skeleton_pos.txt" --out "$work/reaction.glb" >/dev/null
-  files+=("$work/punch.gltf" "$work/reaction.glb")
+  # Three characters (the recorded B in green), smoothed, with planted feet.
+  "$reactgan" react --input "$sbu/s02s03/03/001/skeleton_pos.txt" --out "$work/truth.glb" \
+    --truth --smooth savgol --foot-contacts >/dev/null
+  files+=("$work/punch.gltf" "$work/reaction.glb" "$work/truth.glb")
 else
   echo "no SBU data at $sbu: validating synthetic files only"
 fi
