@@ -41,6 +41,7 @@ find_package(CLI11 REQUIRED)
 find_package(TinyGLTF REQUIRED)  # Debian ships it as a shared library: never define TINYGLTF_IMPLEMENTATION
 find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); an official CUDA LibTorch works too
 find_package(OpenEXR 3 CONFIG REQUIRED)  # float32 joint textures and attention maps
+find_package(assimp 5 CONFIG REQUIRED)  # users' rigs: glTF, FBX, BVH, Collada
 add_subdirectory(src/datasets)
 add_subdirectory(model/train)
 add_subdirectory(retarget)

@@ -99,7 +99,8 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
   gltf_mesh.primitives.push_back(primitive);
   model.meshes.push_back(gltf_mesh);
 
-  // Joint nodes in the rest pose (T-pose: translations only).
+  // Joint nodes in the rest pose (the bind pose: a T-pose for reactgan's humanoid, the
+  // user's own for an imported rig).
   const int first_joint = static_cast<int>(model.nodes.size());
   for (int j = 0; j < joints; ++j) {
     tinygltf::Node node;
@@ -109,6 +110,9 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
                                                                        : anim.root_translation[0])
                                                  : rig.offsets[j];
     node.translation = {t.x(), t.y(), t.z()};
+    const Eigen::Quaternionf r = rig.rest_rotation(j).normalized();
+    if (!r.isApprox(Eigen::Quaternionf::Identity(), 1e-7f))
+      node.rotation = {r.x(), r.y(), r.z(), r.w()};
     model.nodes.push_back(node);
   }
   int root_joint = first_joint;
@@ -119,14 +123,17 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
       root_joint = first_joint + j;
   }
 
-  // Skin: inverse bind matrices invert each joint's rest transform (a translation).
-  const std::vector<Eigen::Vector3f> rest = rest_positions(rig);
+  // Skin: inverse bind matrices invert each joint's rest (world) transform.
+  const RestPose rest = rest_pose(rig);
   std::vector<float> inverse_bind;
   tinygltf::Skin skin;
   skin.name = character.name;
   for (int j = 0; j < joints; ++j) {
+    const Eigen::Matrix3f inverse_rotation =
+        rest.rotations[j].normalized().toRotationMatrix().transpose();
     Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
-    m.block<3, 1>(0, 3) = -rest[j];
+    m.block<3, 3>(0, 0) = inverse_rotation;
+    m.block<3, 1>(0, 3) = -inverse_rotation * rest.positions[j];
     inverse_bind.insert(inverse_bind.end(), m.data(),
                         m.data() + 16);  // column-major, as glTF wants
     skin.joints.push_back(first_joint + j);

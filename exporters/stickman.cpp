@@ -56,16 +56,9 @@ void add_sphere(SkinnedMesh& mesh, const Eigen::Vector3f& centre, float radius, 
 }
 }  // namespace
 
-std::vector<Eigen::Vector3f> rest_positions(const Rig& rig) {
-  std::vector<Eigen::Vector3f> out(rig.joint_count());
-  for (int j = 0; j < rig.joint_count(); ++j)
-    out[j] = rig.parents[j] < 0 ? rig.offsets[j] : out[rig.parents[j]] + rig.offsets[j];
-  return out;
-}
-
 SkinnedMesh make_stickman(const Rig& rig, float bone_radius, float joint_radius) {
   SkinnedMesh mesh;
-  const std::vector<Eigen::Vector3f> rest = rest_positions(rig);
+  const std::vector<Eigen::Vector3f> rest = rest_pose(rig).positions;
   for (int j = 0; j < rig.joint_count(); ++j) {
     add_sphere(mesh, rest[j], joint_radius, j);
     if (rig.parents[j] >= 0 && rig.offsets[j].norm() > 1e-4f)

@@ -17,8 +17,6 @@ struct SkinnedMesh {
   std::vector<uint32_t> indices;                    // triangles
 };
 
-// Rest-pose world positions of the rig's joints (identity rotations).
-std::vector<Eigen::Vector3f> rest_positions(const Rig& rig);
 SkinnedMesh make_stickman(const Rig& rig, float bone_radius = 0.025f, float joint_radius = 0.04f);
 
 }  // namespace reactgan

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "bone_frame.h"
 #include "core/skeleton.h"
 
 namespace reactgan {
@@ -33,8 +34,10 @@ enum RigJoint {
   kRFoot,
   kRigJoints
 };
-constexpr int kParents[kRigJoints] = {-1,      kPelvis, kTorso,     kNeck,   kNeck,   kLShoulder,
-                                      kLElbow, kNeck,   kRShoulder, kRElbow, kPelvis, kLHip,
+// The shoulders hang from the torso (the upper spine), not the neck: a nodding head must
+// not swing the arms.
+constexpr int kParents[kRigJoints] = {-1,      kPelvis, kTorso,     kNeck,   kTorso,  kLShoulder,
+                                      kLElbow, kTorso,  kRShoulder, kRElbow, kPelvis, kLHip,
                                       kLKnee,  kPelvis, kRHip,      kRKnee};
 constexpr int kToSbu[kRigJoints] = {-1,
                                     sbu::kTorso,
@@ -96,15 +99,6 @@ Vec observed(const Motion& m, int frame, int rig_joint) {
   if (rig_joint == kPelvis)
     return 0.5f * (m.at(frame, sbu::kLeftHip) + m.at(frame, sbu::kRightHip));
   return m.at(frame, kToSbu[rig_joint]);
-}
-
-// Orthonormal frame with x along `primary` and y along the part of `reference` orthogonal to it.
-Mat frame_of(const Vec& primary, const Vec& reference) {
-  const Vec x = primary.normalized();
-  const Vec y = (reference - reference.dot(x) * x).normalized();
-  Mat f;
-  f << x, y, x.cross(y);
-  return f;
 }
 
 // Least-squares rotation taking rest vectors onto observed ones, never a reflection.
@@ -311,6 +305,14 @@ Motion motion_from_rig(const IkResult& fit) {
       if (fit.rig_to_motion[j] >= 0) out.at(f, fit.rig_to_motion[j]) = positions[j];
   }
   return out;
+}
+
+Eigen::Matrix3f humanoid_rest_frame(const Rig& rig, int rig_joint) {
+  if (rig_joint == kPelvis)
+    return frame_of(rig.offsets[kTorso], rig.offsets[kLHip] - rig.offsets[kRHip]);
+  const JointRule r = rule(rig_joint);
+  if (r.primary < 0) return Mat::Identity();
+  return frame_of(rig.offsets[r.primary], r.rest_reference);
 }
 
 }  // namespace reactgan

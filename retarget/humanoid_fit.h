@@ -40,6 +40,11 @@ IkResult fit_humanoid(const Motion& motion, const IkOptions& options = {});
 
 // The rig joint names, in rig order: pelvis, then SBU's 15 (torso first).
 const std::vector<std::string>& humanoid_joint_names();
+// The rest-pose frame (bone direction, twist reference; see bone_frame.h) that the fit
+// rotates onto the observed one, per humanoid rig joint: retargeting onto another rig
+// maps that rig's rest frames onto these. For the pelvis: spine up and hip line; for
+// joints the fit gives no bone of their own (head, hands, feet): identity.
+Eigen::Matrix3f humanoid_rest_frame(const Rig& rig, int rig_joint);
 // The positions of the 15 SBU joints from the fitted rig (FK), as a Motion.
 Motion motion_from_rig(const IkResult& fit);
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/skeleton.h"
@@ -13,6 +15,9 @@ namespace {
 // Lower case without prefixes and separators: "mixamorig:LeftArm" -> "leftarm",
 // "upper_arm.L" -> "upperarml".
 std::string canonical(std::string name) {
+  // Namespaces (FBX/Maya "Character1:LeftArm", "mixamorig:LeftArm") say nothing of the joint.
+  if (const size_t colon = name.rfind(':'); colon != std::string::npos && colon + 1 < name.size())
+    name = name.substr(colon + 1);
   for (const char* prefix : {"mixamorig:", "mixamorig_", "mixamorig", "bip01 ", "bip01_", "def-"}) {
     std::string lower;
     for (char c : name) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -58,21 +63,46 @@ const std::vector<std::vector<std::string>>& candidates() {
 
 }  // namespace
 
-std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names,
-                                   const std::string& source) {
+std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const std::string& source,
+                                   const JointMapOverride& overrides) {
   std::vector<std::string> given;
   for (const std::string& name : names) given.push_back(canonical(name));
   // reactgan's own files name the upper-arm joint "left_shoulder"; CMU's "LeftShoulder" is
   // a clavicle, so "LeftArm" comes first and "left_shoulder" only when there is none.
   const Skeleton& skeleton = sbu_skeleton();
   std::vector<int> mapping(skeleton.joint_count(), -1);
+  for (const auto& [sbu_name, file_name] : overrides) {
+    const auto joint =
+        std::find(skeleton.joint_names.begin(), skeleton.joint_names.end(), sbu_name);
+    if (joint == skeleton.joint_names.end()) {
+      std::string known;
+      for (const std::string& name : skeleton.joint_names)
+        known += (known.empty() ? "" : ", ") + name;
+      throw InputError(at_place(
+          source, 0,
+          "joint map: '" + sbu_name + "' is not one of reactgan's joints (" + known + ")"));
+    }
+    const auto match = std::find(names.begin(), names.end(), file_name);
+    if (match == names.end())
+      throw InputError(at_place(
+          source, 0,
+          "joint map: '" + file_name + "' (for " + sbu_name + ") is not a joint of this file"));
+    mapping[joint - skeleton.joint_names.begin()] = static_cast<int>(match - names.begin());
+  }
   std::string missing;
   for (int j = 0; j < skeleton.joint_count(); ++j) {
-    for (const std::string& candidate : candidates()[j]) {
-      for (size_t i = 0; i < given.size() && mapping[j] < 0; ++i)
-        if (given[i] == candidate) mapping[j] = static_cast<int>(i);
-      if (mapping[j] >= 0) break;
-    }
+    if (mapping[j] >= 0) continue;  // given by the override
+    // Exact names first; then names that end with one ("a_lefthip", "char_leftupleg").
+    for (const bool suffix : {false, true})
+      for (const std::string& candidate : candidates()[j]) {
+        for (size_t i = 0; i < given.size() && mapping[j] < 0; ++i)
+          if (suffix ? given[i].size() > candidate.size() &&
+                           given[i].compare(given[i].size() - candidate.size(), candidate.size(),
+                                            candidate) == 0
+                     : given[i] == candidate)
+            mapping[j] = static_cast<int>(i);
+        if (mapping[j] >= 0) break;
+      }
     if (mapping[j] < 0) missing += (missing.empty() ? "" : ", ") + skeleton.joint_names[j];
   }
   if (!missing.empty()) {
@@ -82,6 +112,27 @@ std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names,
         source, 0, "cannot map these joints: " + missing + " (the file's joints: " + all + ")"));
   }
   return mapping;
+}
+
+JointMapOverride read_joint_map(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the joint map");
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(path + ": not valid JSON (" + error.what() + ")");
+  }
+  if (!json.is_object())
+    throw InputError(path +
+                     ": a joint map is a JSON object {\"left_shoulder\": \"upperarm_L\", ...}");
+  JointMapOverride map;
+  for (const auto& [key, value] : json.items()) {
+    if (!value.is_string())
+      throw InputError(path + ": \"" + key + "\" must name a joint of the rig (a string)");
+    map[key] = value.get<std::string>();
+  }
+  return map;
 }
 
 }  // namespace reactgan

@@ -15,6 +15,18 @@ int Rig::find(const std::string& name) const {
   return -1;
 }
 
+RestPose rest_pose(const Rig& rig) {
+  const int n = rig.joint_count();
+  RestPose pose{std::vector<Eigen::Vector3f>(n), std::vector<Eigen::Quaternionf>(n)};
+  for (int j = 0; j < n; ++j) {
+    const int p = rig.parents[j];
+    pose.positions[j] =
+        p < 0 ? rig.offsets[j] : pose.positions[p] + pose.rotations[p] * rig.offsets[j];
+    pose.rotations[j] = p < 0 ? rig.rest_rotation(j) : pose.rotations[p] * rig.rest_rotation(j);
+  }
+  return pose;
+}
+
 std::vector<Eigen::Vector3f> forward_kinematics(const Rig& rig, const RigAnimation& animation,
                                                 int frame,
                                                 std::vector<Eigen::Vector3f>* end_sites) {

@@ -13,7 +13,14 @@ struct Rig {
   std::vector<int> parents;                // -1 for the root; parents come before children
   std::vector<Eigen::Vector3f> offsets;    // rest offset from the parent (root: zero)
   std::vector<Eigen::Vector3f> end_sites;  // for joints without children (zero otherwise)
+  // Local rotations of the bind pose (a user's rig in its A- or T-pose); empty means
+  // identity for all, as for BVH files and reactgan's humanoid. An animation's rotation
+  // replaces the rest rotation (glTF's convention), so FK does not use these.
+  std::vector<Eigen::Quaternionf> rest_rotations;
   int joint_count() const { return static_cast<int>(joint_names.size()); }
+  Eigen::Quaternionf rest_rotation(int joint) const {
+    return rest_rotations.empty() ? Eigen::Quaternionf::Identity() : rest_rotations[joint];
+  }
   std::vector<int> children(int joint) const;
   int find(const std::string& name) const;
 };
@@ -24,6 +31,13 @@ struct RigAnimation {
   std::vector<Eigen::Vector3f> root_translation;           // [frame]
   std::vector<std::vector<Eigen::Quaternionf>> rotations;  // [frame][joint], local, unit
 };
+
+// World positions and rotations of the joints in the bind pose (root at the origin).
+struct RestPose {
+  std::vector<Eigen::Vector3f> positions;
+  std::vector<Eigen::Quaternionf> rotations;
+};
+RestPose rest_pose(const Rig& rig);
 
 // World positions of every rig joint at a frame (forward kinematics), and of the end sites.
 std::vector<Eigen::Vector3f> forward_kinematics(const Rig& rig, const RigAnimation& animation,

@@ -11,6 +11,7 @@ add_executable(reactgan_tests
   datasets/sbu_reader_test.cpp
   datasets/synthetic_test.cpp
   retarget/humanoid_fit_test.cpp
+  retarget/rig_retarget_test.cpp
   retarget/smoothing_test.cpp
   retarget/foot_contacts_test.cpp
   exporters/bvh_test.cpp

@@ -31,4 +31,8 @@ fi
 "$reactgan" synth --out "$work/synthetic" --per-class 1 --classes hug >/dev/null
 "$reactgan" export --input "$work/synthetic/s01s02/06/001/skeleton_pos.txt" --out "$work/hug.glb" >/dev/null
 files+=("$work/hug.glb")
+# Retargeted onto another rig (here reactgan's own, read back from the GLB through Assimp).
+"$reactgan" export --input "$work/synthetic/s01s02/06/001/skeleton_pos.txt" --out "$work/on_rig.glb" \
+  --rig "$work/hug.glb" >/dev/null
+files+=("$work/on_rig.glb")
 node "$validator" "${files[@]}"

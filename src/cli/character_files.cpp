@@ -10,6 +10,7 @@
 #include "exr.h"
 #include "gltf_writer.h"
 #include "retarget/humanoid_fit.h"
+#include "retarget/rig_retarget.h"
 
 namespace reactgan::cli {
 
@@ -37,7 +38,7 @@ std::vector<WrittenCharacter> write_per_character(const Interaction& interaction
   std::vector<WrittenCharacter> written;
   for (const auto& [motion, name] : {std::pair{&interaction.a, "A"}, {&interaction.b, "B"}}) {
     if (motion->empty()) continue;
-    const IkResult fit = fit_humanoid(*motion, options.ik);
+    const IkResult fit = fit_character(*motion, options);
     const std::string path = stem.string() + "_" + name + base.extension().string();
     write_one(path, fit);
     written.push_back({path, name, fit.mean_error_m, fit.max_error_m});
@@ -47,7 +48,14 @@ std::vector<WrittenCharacter> write_per_character(const Interaction& interaction
 
 }  // namespace
 
-void add_ik_options(CLI::App& command, IkOptions& options) {
+void add_export_options(CLI::App& command, ExportOptions& exporting) {
+  command.add_option("--rig", exporting.rig_path,
+                     "retarget onto this rig (.glb/.gltf, .fbx, .bvh, .dae: joints mapped by "
+                     "Mixamo, Rigify, CMU, Unreal-style names) instead of reactgan's humanoid");
+  command.add_option("--map", exporting.map_path,
+                     "JSON joint map overriding the automatic one: {\"left_shoulder\": "
+                     "\"upperarm_L\", ...} (reactgan's joint names as keys)");
+  IkOptions& options = exporting.ik;
   command.add_option_function<std::string>(
       "--smooth",
       [&options](const std::string& name) { options.smoothing.method = parse_smoothing(name); },
@@ -66,6 +74,21 @@ void add_ik_options(CLI::App& command, IkOptions& options) {
                   "capture glitches")
       ->check(CLI::Range(0.0f, 180.0f))
       ->capture_default_str();
+}
+
+void load_export_rig(ExportOptions& options) {
+  if (options.rig_path.empty()) {
+    if (!options.map_path.empty()) throw InputError("--map needs --rig (the rig it maps)");
+    return;
+  }
+  const JointMapOverride map =
+      options.map_path.empty() ? JointMapOverride{} : read_joint_map(options.map_path);
+  options.rig = std::make_shared<const UserRig>(load_user_rig(options.rig_path, map));
+}
+
+IkResult fit_character(const Motion& motion, const ExportOptions& options) {
+  return options.rig ? retarget_to_rig(motion, *options.rig, options.ik)
+                     : fit_humanoid(motion, options.ik);
 }
 
 std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction, const std::string& out,
@@ -93,7 +116,7 @@ std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
        {std::tuple{&interaction.a, "A", kColorA}, std::tuple{&interaction.b, "B", kColorB},
         std::tuple{options.ground_truth, "ground_truth", kColorTruth}}) {
     if (!motion || motion->empty()) continue;
-    const IkResult fit = fit_humanoid(*motion, options.ik);
+    const IkResult fit = fit_character(*motion, options);
     characters.push_back({name, fit.rig, fit.animation, color});
     written.push_back({out, name, fit.mean_error_m, fit.max_error_m});
   }

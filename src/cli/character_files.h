@@ -2,11 +2,13 @@
 // Writes an interaction's characters as animators' files: fits each onto the humanoid rig
 // by IK, then writes one BVH or EXR joint texture per character, or both characters (and
 // optionally the ground truth) in one glTF file.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/interaction.h"
 #include "retarget/humanoid_fit.h"
+#include "retarget/rig_import.h"
 
 namespace CLI {
 class App;
@@ -22,12 +24,18 @@ struct WrittenCharacter {
 
 struct ExportOptions {
   IkOptions ik;
+  // The user's rig to retarget onto (--rig, --map); none: reactgan's humanoid.
+  std::shared_ptr<const UserRig> rig;
+  std::string rig_path, map_path;  // as given; load_export_rig reads them
   // glTF only: B's recorded motion, drawn green beside the generated B (react --truth).
   const Motion* ground_truth = nullptr;
 };
-// --smooth, --smooth-window, --foot-contacts, --max-turn: the IK options of export,
-// react and convert.
-void add_ik_options(CLI::App& command, IkOptions& options);
+// --rig, --map, --smooth, --smooth-window, --foot-contacts, --max-turn: the rig and IK
+// options of export, react and convert. Call load_export_rig after parsing.
+void add_export_options(CLI::App& command, ExportOptions& options);
+void load_export_rig(ExportOptions& options);
+// The character fitted onto the chosen rig.
+IkResult fit_character(const Motion& motion, const ExportOptions& options);
 
 // out: "clip.bvh" writes clip_A.bvh and clip_B.bvh (B only when the interaction has one).
 std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction, const std::string& out,

@@ -33,8 +33,9 @@ void add_convert_command(CLI::App& app) {
   command->add_option("--fps", options->request.fps, "frame rate of inputs that do not state one")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  add_ik_options(*command, options->request.exporting.ik);
+  add_export_options(*command, options->request.exporting);
   command->callback([options] {
+    load_export_rig(options->request.exporting);
     ConvertRequest& request = options->request;
     request.formats = parse_formats(options->formats);
     std::unique_ptr<ProgressBar> bar;

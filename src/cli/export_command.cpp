@@ -34,8 +34,9 @@ void add_export_command(CLI::App& app) {
   command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  add_ik_options(*command, options->exporting.ik);
+  add_export_options(*command, options->exporting);
   command->callback([options] {
+    load_export_rig(options->exporting);
     if (!is_character_format(options->out))
       throw InputError(options->out + ": export writes .glb, .gltf, .bvh or .exr");
     const Interaction interaction = read_any_input(options->input, options->fps);

@@ -58,11 +58,12 @@ void add_react_command(CLI::App& app) {
                       "also write the attention map as FILE.csv, FILE.png and FILE.exr (float)");
   command->add_flag("--truth", options->truth,
                     "glTF: also show the input's recorded B (when it has one) in green");
-  add_ik_options(*command, options->exporting.ik);
+  add_export_options(*command, options->exporting);
   command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command->callback([options] {
+    load_export_rig(options->exporting);
     const std::string out_ext = lowercase_extension(options->out);
     if (out_ext != ".txt" && out_ext != ".json" && !is_character_format(options->out))
       throw InputError(options->out + ": unknown output format '" + out_ext +

@@ -282,3 +282,51 @@ TEST_CASE("export writes EXR joint textures; react adds the recorded B in green 
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Catch::Contains("none, savgol or one-euro"));
 }
+
+TEST_CASE("export, react and convert retarget onto a user's rig with --rig and --map",
+          "[cli][rig]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes push").status == 0);
+  const std::string input = dir.file("d/s01s02/04/001/skeleton_pos.txt");
+  // A rig file of someone else's: here a BVH of reactgan's humanoid scaled to centimetres
+  // and renamed the Mixamo way.
+  REQUIRE(run("export --input " + input + " --out " + dir.file("rig.bvh")).status == 0);
+  {
+    std::ifstream in(dir.file("rig_A.bvh"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string bvh = text.str();
+    for (const auto& [ours, theirs] :
+         std::vector<std::pair<std::string, std::string>>{{"left_shoulder", "LeftArm"},
+                                                          {"left_elbow", "LeftForeArm"},
+                                                          {"left_knee", "LeftLeg"},
+                                                          {"left_hip", "LeftUpLeg"}})
+      for (size_t at = bvh.find(ours); at != std::string::npos; at = bvh.find(ours))
+        bvh.replace(at, ours.size(), "mixamorig:" + theirs);
+    std::ofstream(dir.file("mixamo.bvh")) << bvh;
+  }
+  const Result on_rig = run("export --input " + input + " --out " + dir.file("on_rig.glb") +
+                            " --rig " + dir.file("mixamo.bvh"));
+  INFO(on_rig.output);
+  REQUIRE(on_rig.status == 0);
+  CHECK_THAT(on_rig.output, Catch::Contains("IK error"));
+  const Result bvh = run("react --input " + input + " --out " + dir.file("r.bvh") + " --rig " +
+                         dir.file("mixamo.bvh"));
+  INFO(bvh.output);
+  REQUIRE(bvh.status == 0);
+  const reactgan::BvhFile b = reactgan::read_bvh(dir.file("r_B.bvh"));
+  CHECK(b.rig.find("mixamorig:LeftForeArm") >= 0);
+  CHECK(b.animation.frames == reactgan::read_sbu_file(input, 15.0f).a.frames);
+  // A map naming a joint the rig lacks is refused, naming both.
+  std::ofstream(dir.file("map.json")) << R"({"left_elbow": "forearm.L"})";
+  const Result bad_map = run("export --input " + input + " --out " + dir.file("x.glb") + " --rig " +
+                             dir.file("mixamo.bvh") + " --map " + dir.file("map.json"));
+  CHECK(bad_map.status == 1);
+  CHECK_THAT(bad_map.output, Catch::Contains("forearm.L") && Catch::Contains("mixamo.bvh"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("x.glb")));
+  const Result converted = run("convert --data " + dir.file("d") + " --out " + dir.file("out") +
+                               " --formats bvh --rig " + dir.file("mixamo.bvh"));
+  INFO(converted.output);
+  CHECK(converted.status == 0);
+  CHECK(reactgan::read_bvh(dir.file("out/s01s02/04/001_A.bvh")).rig.find("mixamorig:LeftLeg") >= 0);
+}

@@ -18,16 +18,16 @@ Quat about(const Vec& axis, float degrees) {
 Rig known_rig() {
   Rig rig;
   rig.joint_names = humanoid_joint_names();
-  rig.parents = {-1, 0, 1, 2, 2, 4, 5, 2, 7, 8, 0, 10, 11, 0, 13, 14};
+  rig.parents = {-1, 0, 1, 2, 1, 4, 5, 1, 7, 8, 0, 10, 11, 0, 13, 14};
   const Vec up = Vec::UnitY(), left = Vec::UnitX();
   rig.offsets = {Vec::Zero(),
                  0.22f * up,
                  0.3f * up,
                  0.2f * up,
-                 0.18f * left - 0.04f * up,
+                 0.18f * left + 0.26f * up,
                  0.28f * left,
                  0.26f * left,
-                 -0.18f * left - 0.04f * up,
+                 -0.18f * left + 0.26f * up,
                  -0.28f * left,
                  -0.26f * left,
                  0.1f * left,
