@@ -42,6 +42,7 @@ find_package(TinyGLTF REQUIRED)  # Debian ships it as a shared library: never de
 find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); an official CUDA LibTorch works too
 find_package(OpenEXR 3 CONFIG REQUIRED)  # float32 joint textures and attention maps
 find_package(assimp 5 CONFIG REQUIRED)  # users' rigs: glTF, FBX, BVH, Collada
+find_package(Ceres 2 REQUIRED)  # optional IK refinement (robust, smooth, joint limits)
 add_subdirectory(src/datasets)
 add_subdirectory(model/train)
 add_subdirectory(retarget)

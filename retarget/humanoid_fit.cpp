@@ -284,6 +284,14 @@ IkResult fit_humanoid(const Motion& input, const IkOptions& options) {
     animation.root_translation.push_back(observed(m, f, kPelvis));
   }
 
+  if (options.refine)
+    refine_fit(rig, animation, fit.rig_to_motion, m,
+               {{kLElbow, kLHand, 1.0f},
+                {kRElbow, kRHand, 1.0f},
+                {kLKnee, kLFoot, -1.0f},
+                {kRKnee, kRFoot, -1.0f}},
+               options.refine_options);
+
   double sum = 0;
   for (int f = 0; f < m.frames; ++f) {
     const std::vector<Vec> positions = forward_kinematics(rig, animation, f);

@@ -3,6 +3,7 @@
 // The rig: a root "pelvis" at the centre of the hips (SBU has none) and the 15 joints, in
 // a T-pose (Y up, facing +Z, the character's left at +X) with bone lengths fitted per
 // character from its motion (median over frames).
+#include "ceres_refine.h"
 #include "core/motion.h"
 #include "foot_contacts.h"
 #include "rig.h"
@@ -21,6 +22,8 @@ struct IkOptions {
   SmoothingOptions smoothing;  // off by default: the fit then reproduces the input
   bool foot_contacts = false;  // pin planted feet and re-solve the legs
   FootContactOptions contact_options;
+  bool refine = false;  // Ceres: robust positions, smoothness, elbow and knee limits
+  RefineOptions refine_options;
 };
 
 struct IkResult {

@@ -68,6 +68,9 @@ void add_export_options(CLI::App& command, ExportOptions& exporting) {
   command.add_flag("--foot-contacts", options.foot_contacts,
                    "pin feet while they are planted (from foot speed and height) and re-solve "
                    "the legs, so feet do not slide");
+  command.add_flag("--refine", options.refine,
+                   "refine the IK with Ceres: robust to capture glitches, smoother, elbows and "
+                   "knees never bend backwards (slower)");
   command
       .add_option("--max-turn", options.max_turn_degrees,
                   "most a joint may turn between two frames, in degrees (0: no limit); caps "

@@ -86,6 +86,11 @@ TEST_CASE("IK recovers a known rig's positions to 1 mm and rotations to 0.5 degr
       worst = std::max<double>(
           worst, fit.animation.rotations[f][j].angularDistance(truth.rotations[f][j]) * 57.2957795);
   CHECK(worst < 0.5);
+  // Ceres refinement keeps an exact fit within 3 mm: its smoothness term trades a little
+  // exactness (these joints turn 5 degrees a frame) for steadier motion.
+  IkOptions refine;
+  refine.refine = true;
+  CHECK(fit_humanoid(motion, refine).max_error_m < 3e-3);
 }
 
 TEST_CASE("IK on synthetic Kinect-like motion: small error, unit and continuous quaternions",

@@ -43,3 +43,41 @@ TEST_CASE(
   CHECK(worst_turn <= 90.0);
   CHECK(limited <= turns / 1000);  // the cap acts on glitches only, not on the motion
 }
+
+namespace {
+// Elbows and knees bent the wrong way (the bend's sine against the hinge under -0.1).
+int backward_hinges(const IkResult& fit) {
+  int backward = 0;
+  for (int f = 0; f < fit.animation.frames; ++f)
+    for (const auto& [joint, child, direction] :
+         {std::tuple{5, 6, 1.0f}, {8, 9, 1.0f}, {11, 12, -1.0f}, {14, 15, -1.0f}}) {
+      const Eigen::Vector3f bone = fit.animation.rotations[f][joint] * fit.rig.offsets[child];
+      backward += direction * bone.z() / bone.norm() < -0.1f;
+    }
+  return backward;
+}
+}  // namespace
+
+TEST_CASE("on real SBU, Ceres refinement keeps elbows and knees from bending backwards",
+          "[sbu][retarget][refine]") {
+  const DatasetScan scan = scan_sbu_dataset(sbu_test_dir(), 15.0f);
+  IkOptions refine;
+  refine.refine = true;
+  double plain_error = 0, refined_error = 0;
+  int plain_backward = 0, refined_backward = 0, hinge_frames = 0;
+  for (size_t i = 0; i < scan.interactions.size(); i += 13)  // 21 sequences, all classes
+    for (const Motion* motion : {&scan.interactions[i].a, &scan.interactions[i].b}) {
+      const IkResult plain = fit_humanoid(*motion), refined = fit_humanoid(*motion, refine);
+      plain_error += plain.mean_error_m;
+      refined_error += refined.mean_error_m;
+      plain_backward += backward_hinges(plain);
+      refined_backward += backward_hinges(refined);
+      hinge_frames += 4 * motion->frames;
+    }
+  INFO("backward hinges: " << plain_backward << " plain, " << refined_backward << " refined, of "
+                           << hinge_frames << "; error " << plain_error << " vs " << refined_error
+                           << " (sums of per-character means)");
+  CHECK(plain_backward > hinge_frames / 50);  // Kinect knees and elbows do hyperextend
+  CHECK(refined_backward <= hinge_frames / 1000);
+  CHECK(refined_error <= plain_error * 1.1);  // and the fit stays as close
+}
