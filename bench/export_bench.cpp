@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "bvh.h"
+#include "cli/batch_convert.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
 #include "gltf_writer.h"
@@ -80,5 +81,48 @@ void BM_GlbExport(benchmark::State& state) {
       benchmark::Counter(total_frames(), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_GlbExport)->Unit(benchmark::kMillisecond);
+
+// IK with the optional Ceres refinement, on every 13th sequence (it is ~400x slower).
+void BM_IkFitRefined(benchmark::State& state) {
+  IkOptions refine;
+  refine.refine = true;
+  double frames = 0;
+  for (size_t i = 0; i < interactions().size(); i += 13)
+    frames += interactions()[i].a.frames + interactions()[i].b.frames;
+  for (auto _ : state)
+    for (size_t i = 0; i < interactions().size(); i += 13) {
+      benchmark::DoNotOptimize(fit_humanoid(interactions()[i].a, refine));
+      benchmark::DoNotOptimize(fit_humanoid(interactions()[i].b, refine));
+    }
+  state.counters["frames/s"] =
+      benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_IkFitRefined)->Unit(benchmark::kMillisecond);
+
+// `reactgan convert` of the whole dataset folder to glb, bvh and exr: reading, IK and
+// writing every file, on all cores (the time a user waits).
+void BM_ConvertDataset(benchmark::State& state) {
+  const char* env = std::getenv("REACTGAN_SBU_DIR");
+  std::string data = env && *env ? env : REACTGAN_DEFAULT_SBU_DIR;
+  const std::filesystem::path work =
+      std::filesystem::temp_directory_path() / "reactgan-bench-convert";
+  if (!std::filesystem::is_directory(data)) {  // the synthetic default, written once
+    data = (work / "synthetic").string();
+    if (!std::filesystem::exists(data))
+      write_sbu_dataset(interactions(), data, "synthetic (benchmark)\n");
+  }
+  cli::ConvertRequest request;
+  request.data_dir = data;
+  request.out_dir = (work / "out").string();
+  request.formats = {"glb", "bvh", "exr"};
+  cli::ConvertReport report;
+  for (auto _ : state) report = cli::convert_dataset(request);
+  std::filesystem::remove_all(work);
+  state.counters["sequences"] = report.converted;
+  state.counters["files"] = report.files_written;
+  state.counters["frames/s"] =
+      benchmark::Counter(total_frames(), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ConvertDataset)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -59,3 +59,6 @@ add_test(NAME gltf_validator COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_
 
 # Assimp (Debian's assimp-utils) reads our .glb and .bvh.
 add_test(NAME assimp_info COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/assimp_info_test.sh $<TARGET_FILE:reactgan>)
+
+# The documented scripts in examples/ run.
+add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.sh $<TARGET_FILE:reactgan> ${PROJECT_SOURCE_DIR})
