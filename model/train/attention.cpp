@@ -23,8 +23,9 @@ std::pair<torch::Tensor, torch::Tensor> BahdanauAttentionImpl::forward(
   torch::Tensor energy = score->forward(torch::tanh(keys + query)).squeeze(-1);       // [B, S]
   energy = energy.masked_fill(mask <= 0, -1e9);
   const torch::Tensor weights = torch::softmax(energy, 1);
-  const torch::Tensor context =
-      torch::bmm(weights.unsqueeze(1), encoder_states).squeeze(1);  // [B, E]
+  // sum_s alpha_s h_s as a broadcast multiply and a sum: a batch of 1 x S by S x E
+  // products is too small for BLAS's batched GEMM, which costs ~4x more here.
+  const torch::Tensor context = (weights.unsqueeze(2) * encoder_states).sum(1);  // [B, E]
   return {context, weights};
 }
 
