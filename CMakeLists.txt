@@ -49,6 +49,7 @@ add_subdirectory(retarget)
 add_subdirectory(exporters)
 add_subdirectory(src/cli)
 add_subdirectory(examples)
+add_subdirectory(blender_addon)
 
 if(REACTGAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

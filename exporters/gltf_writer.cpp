@@ -201,6 +201,19 @@ void write_gltf(const std::string& path, const std::vector<GltfCharacter>& chara
   tinygltf::Model model;
   model.asset.version = "2.0";
   model.asset.generator = "reactgan";
+  // The frame rate and characters, for importers (the Blender add-on sets the scene's fps
+  // from it before importing: glTF itself stores seconds only).
+  if (!characters.empty()) {
+    tinygltf::Value::Array names;
+    for (const GltfCharacter& character : characters) names.emplace_back(character.name);
+    tinygltf::Value::Object info;
+    info["fps"] = tinygltf::Value(static_cast<double>(characters[0].animation.fps));
+    info["frames"] = tinygltf::Value(characters[0].animation.frames);
+    info["characters"] = tinygltf::Value(names);
+    tinygltf::Value::Object extras;
+    extras["reactgan"] = tinygltf::Value(info);
+    model.asset.extras = tinygltf::Value(extras);
+  }
   model.scenes.resize(1);
   model.scenes[0].name = "interaction";
   model.defaultScene = 0;

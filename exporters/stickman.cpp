@@ -51,7 +51,8 @@ void add_sphere(SkinnedMesh& mesh, const Eigen::Vector3f& centre, float radius, 
     for (int s = 0; s < segments; ++s) {
       const uint32_t a = base + r * segments + s, b = base + r * segments + (s + 1) % segments;
       const uint32_t c = a + segments, d = b + segments;
-      mesh.indices.insert(mesh.indices.end(), {a, c, b, b, c, d});
+      // Counter-clockwise seen from outside (glTF's front faces), like the cylinders.
+      mesh.indices.insert(mesh.indices.end(), {a, b, c, b, d, c});
     }
 }
 }  // namespace

@@ -4,6 +4,7 @@ include(Catch)
 add_executable(reactgan_tests
   main.cpp
   core/metrics_test.cpp
+  core/motion_test.cpp
   core/normalisation_test.cpp
   core/skeleton_test.cpp
   core/atomic_file_test.cpp
@@ -62,3 +63,7 @@ add_test(NAME assimp_info COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/assimp_info_test.s
 
 # The documented scripts in examples/ run.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.sh $<TARGET_FILE:reactgan> ${PROJECT_SOURCE_DIR})
+
+# The Blender add-on in Debian's Blender, headless (installed by scripts/setup.sh).
+add_test(NAME blender_addon COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_tests.sh
+  $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@ add_library(reactgan_cli_commands
   eval_command.cpp
   experiment_data.cpp
   export_command.cpp
+  named_motion.cpp
   info_command.cpp
   model_options.cpp
   progress.cpp
@@ -17,7 +18,7 @@ add_library(reactgan_cli_commands
   train_command.cpp)
 target_include_directories(reactgan_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reactgan_cli_commands
-  PUBLIC reactgan_datasets reactgan_train reactgan_retarget reactgan_exporters CLI11::CLI11 PRIVATE reactgan_warnings)
+  PUBLIC reactgan_datasets reactgan_train reactgan_retarget reactgan_exporters CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json reactgan_warnings)
 target_compile_definitions(reactgan_cli_commands PRIVATE REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(reactgan main.cpp)

@@ -1,4 +1,5 @@
 #include "cli/character_files.h"
+#include "cli/named_motion.h"
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -143,10 +144,15 @@ std::vector<WrittenCharacter> write_character_files(const Interaction& interacti
 }
 
 Interaction read_any_input(const std::string& path, float fps) {
-  if (std::filesystem::path(path).extension() != ".bvh") return read_interaction_input(path, fps);
+  const std::string ext = std::filesystem::path(path).extension().string();
   Interaction interaction;
-  interaction.a = sbu_motion_from_bvh(read_bvh(path), path);
   interaction.source_path = path;
+  if (ext == ".bvh")
+    interaction.a = sbu_motion_from_bvh(read_bvh(path), path);
+  else if (ext == ".json" && is_named_motion_json(path))
+    interaction.a = read_named_motion(path, fps);
+  else
+    return read_interaction_input(path, fps);
   return interaction;
 }
 

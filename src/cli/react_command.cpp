@@ -1,7 +1,10 @@
 // reactgan react: B's reaction to A's motion, with a trained model.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/character_files.h"
 #include "cli/commands.h"
@@ -23,6 +26,19 @@ std::string default_model_dir() {
   const fs::path local = fs::path("models") / "sbu-fold1";
   if (fs::exists(local / "generator.safetensors")) return local.string();
   return (fs::path(REACTGAN_SOURCE_DIR) / "models" / "sbu-fold1").string();
+}
+
+// The frame rate the model was trained at, from its config.json (15, SBU's, without one).
+float model_frame_rate(const std::string& model_dir) {
+  std::ifstream in(fs::path(model_dir) / "config.json");
+  if (!in) return 15.0f;
+  try {
+    const nlohmann::json config = nlohmann::json::parse(in);
+    return config.value("fps", 15.0f);
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError((fs::path(model_dir) / "config.json").string() + ": not valid JSON (" +
+                     error.what() + ")");
+  }
 }
 
 std::string lowercase_extension(const std::string& path) {
@@ -86,9 +102,18 @@ void add_react_command(CLI::App& app) {
                        std::to_string(model.shape().joints) + " joints");
     const NormalisingTransform transform = normalising_transform(interaction.a);
     const Motion a = apply_transform(transform, interaction.a);
+    // The model sees A at the frame rate it was trained at (SBU: 15 fps), so that a kick
+    // takes as many frames as in training; B comes back at A's own rate and length.
+    const float model_fps = model_frame_rate(options->model);
+    const bool resample = std::abs(a.fps - model_fps) > 0.01f * model_fps;
+    const Motion a_model = resample ? resample_motion(a, model_fps) : a;
     std::vector<float> attention;
-    Motion b(a.frames, a.joints, a.fps);
-    b.positions = model.forward(a.positions.data(), a.frames, &attention);
+    Motion b(a_model.frames, a_model.joints, a_model.fps);
+    b.positions = model.forward(a_model.positions.data(), a_model.frames, &attention);
+    if (resample) {
+      b = resample_motion(b, a.fps, a.frames);
+      std::printf("resampled A from %g to the model's %g fps and B back\n", a.fps, model_fps);
+    }
     interaction.b = invert_transform(transform, b);
     if (out_ext == ".txt")
       write_sbu_file(options->out, interaction);
@@ -108,9 +133,10 @@ void add_react_command(CLI::App& app) {
       fs::path base(options->attention);
       if (base.extension() == ".csv" || base.extension() == ".png" || base.extension() == ".exr")
         base.replace_extension();
-      write_attention_csv(base.string() + ".csv", attention, interaction.a.frames);
-      write_attention_png(base.string() + ".png", attention, interaction.a.frames);
-      write_attention_exr(base.string() + ".exr", attention, interaction.a.frames);
+      // At the model's frame rate: rows and columns are the frames the model saw.
+      write_attention_csv(base.string() + ".csv", attention, a_model.frames);
+      write_attention_png(base.string() + ".png", attention, a_model.frames);
+      write_attention_exr(base.string() + ".exr", attention, a_model.frames);
       std::printf("attention map: %s.csv, %s.png, %s.exr\n", base.c_str(), base.c_str(),
                   base.c_str());
     }

@@ -1,6 +1,7 @@
 #include "core/motion.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace reactgan {
@@ -13,6 +14,26 @@ Motion Motion::slice(int begin, int count) const {
   std::copy(positions.begin() + begin * stride, positions.begin() + (begin + count) * stride,
             out.positions.begin());
   return out;
+}
+
+Motion resample_motion(const Motion& motion, float fps, int frames) {
+  if (motion.empty() || fps <= 0 || frames <= 0)
+    throw std::invalid_argument("resample_motion: needs frames and a positive frame rate");
+  Motion out(frames, motion.joints, fps);
+  for (int i = 0; i < frames; ++i) {
+    const double source = static_cast<double>(i) / fps * motion.fps;
+    const int before = std::min(static_cast<int>(source), motion.frames - 1);
+    const int after = std::min(before + 1, motion.frames - 1);
+    const float weight = static_cast<float>(std::min(source - before, 1.0));
+    for (int j = 0; j < motion.joints; ++j)
+      out.at(i, j) = (1 - weight) * motion.at(before, j) + weight * motion.at(after, j);
+  }
+  return out;
+}
+
+Motion resample_motion(const Motion& motion, float fps) {
+  const double duration = (motion.frames - 1) / static_cast<double>(motion.fps);
+  return resample_motion(motion, fps, 1 + static_cast<int>(std::floor(duration * fps + 1e-6)));
 }
 
 }  // namespace reactgan

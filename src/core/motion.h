@@ -39,4 +39,10 @@ struct Motion {
   }
 };
 
+// The motion at another frame rate: `frames` samples at t = i / fps, linearly interpolated
+// (the last frame held past the end). A model trained at 15 fps must see A at 15 fps.
+Motion resample_motion(const Motion& motion, float fps, int frames);
+// As many frames at `fps` as cover the motion's duration (at least one).
+Motion resample_motion(const Motion& motion, float fps);
+
 }  // namespace reactgan

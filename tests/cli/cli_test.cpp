@@ -330,3 +330,49 @@ TEST_CASE("export, react and convert retarget onto a user's rig with --rig and -
   CHECK(converted.status == 0);
   CHECK(reactgan::read_bvh(dir.file("out/s01s02/04/001_A.bvh")).rig.find("mixamorig:LeftLeg") >= 0);
 }
+
+TEST_CASE("react takes any skeleton's named joints at any frame rate (what Blender sends)",
+          "[cli][named]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes punch").status == 0);
+  const reactgan::Interaction punch =
+      reactgan::read_sbu_file(dir.file("d/s01s02/08/001/skeleton_pos.txt"), 15.0f);
+  // Mixamo names plus joints reactgan does not use, at 30 fps (each frame twice).
+  const std::vector<std::string> names = {
+      "mixamorig:Head",        "mixamorig:Neck",         "mixamorig:Spine1",
+      "mixamorig:LeftArm",     "mixamorig:LeftForeArm",  "mixamorig:LeftHand",
+      "mixamorig:RightArm",    "mixamorig:RightForeArm", "mixamorig:RightHand",
+      "mixamorig:LeftUpLeg",   "mixamorig:LeftLeg",      "mixamorig:LeftFoot",
+      "mixamorig:RightUpLeg",  "mixamorig:RightLeg",     "mixamorig:RightFoot",
+      "mixamorig:LeftToeBase", "mixamorig:Hips"};
+  nlohmann::json json;
+  json["fps"] = 30;
+  json["joint_names"] = names;
+  json["frames"] = nlohmann::json::array();
+  for (int f = 0; f < 2 * punch.a.frames - 1; ++f) {
+    nlohmann::json frame = nlohmann::json::array();
+    for (int j = 0; j < 15; ++j) {
+      const Eigen::Vector3f p = punch.a.at(f / 2, j);
+      frame.push_back({p.x(), p.y(), p.z()});
+    }
+    frame.push_back({0.0, 0.0, 0.0});
+    frame.push_back({0.0, 1.0, 0.0});
+    json["frames"].push_back(frame);
+  }
+  std::ofstream(dir.file("actor.json")) << json.dump();
+  const Result reacted =
+      run("react --input " + dir.file("actor.json") + " --out " + dir.file("b.json"));
+  INFO(reacted.output);
+  REQUIRE(reacted.status == 0);
+  CHECK_THAT(reacted.output, Catch::Contains("resampled A from 30 to the model's 15 fps"));
+  std::ifstream in(dir.file("b.json"));
+  const nlohmann::json out = nlohmann::json::parse(in);
+  CHECK(out["fps"].get<double>() == 30.0);
+  CHECK(out["b"].size() == json["frames"].size());  // B at A's own rate and length
+  json["joint_names"][3] = "arm_thing";
+  std::ofstream(dir.file("bad.json")) << json.dump();
+  const Result bad = run("react --input " + dir.file("bad.json") + " --out " + dir.file("x.json"));
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.output, Catch::Contains("cannot map") && Catch::Contains("left_shoulder") &&
+                             Catch::Contains("bad.json"));
+}

@@ -5,6 +5,7 @@
 #include "datasets/synthetic.h"
 #include "gltf_writer.h"
 #include "retarget/humanoid_fit.h"
+#include "stickman.h"
 #include "temp_dir.h"
 
 using namespace reactgan;
@@ -46,4 +47,23 @@ TEST_CASE("glTF holds both characters with named skins, bind matrices and one an
     CHECK(model.materials[0].pbrMetallicRoughness.baseColorFactor[0] > 0.5);  // A red
     CHECK(model.materials[1].pbrMetallicRoughness.baseColorFactor[2] > 0.5);  // B blue
   }
+}
+
+TEST_CASE("every stickman triangle faces outwards (counter-clockwise, as its normals say)",
+          "[exporters][gltf]") {
+  const SkinnedMesh mesh =
+      make_stickman(fit_humanoid(synthesise_interaction(SynthOptions{}, "s01s02", 3, 0).a).rig);
+  int inward = 0;
+  for (size_t i = 0; i < mesh.indices.size(); i += 3) {
+    const Eigen::Vector3f &a = mesh.positions[mesh.indices[i]],
+                          &b = mesh.positions[mesh.indices[i + 1]],
+                          &c = mesh.positions[mesh.indices[i + 2]];
+    const Eigen::Vector3f face = (b - a).cross(c - a);
+    if (face.norm() < 1e-9f) continue;  // the poles' degenerate triangles
+    const Eigen::Vector3f normal = mesh.normals[mesh.indices[i]] +
+                                   mesh.normals[mesh.indices[i + 1]] +
+                                   mesh.normals[mesh.indices[i + 2]];
+    inward += face.dot(normal) <= 0;
+  }
+  CHECK(inward == 0);
 }

@@ -1,0 +1,64 @@
+#include "cli/named_motion.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/skeleton.h"
+#include "retarget/joint_mapping.h"
+
+namespace reactgan::cli {
+
+namespace {
+nlohmann::json parse(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(path + ": not valid JSON (" + error.what() + ")");
+  }
+}
+}  // namespace
+
+bool is_named_motion_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return false;
+  const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+  return json.is_object() && json.contains("joint_names") && json.contains("frames");
+}
+
+Motion read_named_motion(const std::string& path, float fps) {
+  const nlohmann::json json = parse(path);
+  try {
+    const std::vector<std::string> names = json.at("joint_names").get<std::vector<std::string>>();
+    const std::vector<int> mapping = map_to_sbu_joints(names, path);
+    const nlohmann::json& frames = json.at("frames");
+    if (!frames.is_array() || frames.empty())
+      throw InputError(path + ": 'frames' must be a non-empty array");
+    Motion motion(static_cast<int>(frames.size()), sbu::kJointCount, json.value("fps", fps));
+    if (!(motion.fps > 0)) throw InputError(path + ": 'fps' must be positive");
+    for (int f = 0; f < motion.frames; ++f) {
+      const nlohmann::json& frame = frames[f];
+      if (!frame.is_array() || frame.size() != names.size())
+        throw InputError(path + ": frame " + std::to_string(f) + " has " +
+                         std::to_string(frame.size()) + " joints, 'joint_names' " +
+                         std::to_string(names.size()));
+      for (int j = 0; j < sbu::kJointCount; ++j) {
+        const auto xyz = frame[mapping[j]].get<std::vector<float>>();
+        if (xyz.size() != 3 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) ||
+            !std::isfinite(xyz[2]))
+          throw InputError(path + ": frame " + std::to_string(f) + ", joint " + names[mapping[j]] +
+                           ": expected [x, y, z] of finite numbers");
+        motion.at(f, j) = Eigen::Vector3f(xyz[0], xyz[1], xyz[2]);
+      }
+    }
+    return motion;
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(path + ": " + error.what());
+  }
+}
+
+}  // namespace reactgan::cli

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Runs tests/blender/test_addon.py in Debian's Blender, headless, on files reactgan makes
+# from a real SBU sequence (a synthetic one when the data is not here).
+set -euo pipefail
+reactgan=$1
+addon_zip=$2
+source_dir=$3
+command -v blender >/dev/null || { echo "blender is not installed: run scripts/setup.sh" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+sbu=${REACTGAN_SBU_DIR:-$source_dir/../shared/data/sbu}
+input="$sbu/s01s02/03/001/skeleton_pos.txt"
+if [ ! -f "$input" ]; then
+  "$reactgan" synth --out "$work/synthetic" --per-class 1 --classes kick >/dev/null
+  input="$work/synthetic/s01s02/03/001/skeleton_pos.txt"
+fi
+"$reactgan" export --input "$input" --out "$work/kick.glb" >/dev/null
+"$reactgan" export --input "$input" --out "$work/kick.bvh" >/dev/null
+# What the CLI answers for A's BVH: Generate must give the same reaction.
+"$reactgan" react --input "$work/kick_A.bvh" --out "$work/reference.json" >/dev/null
+frames=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['a']))" "$work/reference.json")
+# The add-on is installed into a private user-scripts folder, never the user's own.
+export BLENDER_USER_SCRIPTS="$work/user-scripts"
+export BLENDER_USER_CONFIG="$work/user-config"
+blender -b --factory-startup -noaudio --python-exit-code 1 \
+  --python "$source_dir/tests/blender/test_addon.py" -- \
+  --zip "$addon_zip" --binary "$reactgan" --work "$work" --glb "$work/kick.glb" \
+  --bvh "$work/kick_A.bvh" --reference "$work/reference.json" --frames "$frames" 2>&1 |
+  grep -E "^(ok|FAIL) |failures|Error|Traceback|File \"|^  " || true
+exit "${PIPESTATUS[0]}"

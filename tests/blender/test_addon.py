@@ -1,0 +1,165 @@
+# The add-on in real Blender, headless: installed from its zip and enabled as a user's
+# Blender would, then import, Generate and every error path.
+# blender -b --factory-startup -noaudio --python-exit-code 1 --python test_addon.py -- \
+#   --zip io_reactgan.zip --binary reactgan --work DIR --glb X.glb --bvh X_A.bvh --reference R.json
+import argparse
+import json
+import os
+import sys
+
+import bpy
+from mathutils import Vector
+
+parser = argparse.ArgumentParser()
+for name in ("zip", "binary", "work", "glb", "bvh", "reference"):
+    parser.add_argument("--" + name, required=True)
+parser.add_argument("--frames", type=int, required=True)
+args = parser.parse_args(sys.argv[sys.argv.index("--") + 1:])
+
+failures = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    if not condition:
+        failures.append(message)
+
+
+def reset():
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    bpy.ops.preferences.addon_enable(module="io_reactgan")
+    prefs = bpy.context.preferences.addons["io_reactgan"].preferences
+    prefs.binary_path = args.binary
+    return prefs
+
+
+def armatures():
+    return sorted((o for o in bpy.data.objects if o.type == "ARMATURE"), key=lambda o: o.name)
+
+
+# Installed from the zip, like "Install add-on" in the preferences.
+bpy.ops.preferences.addon_install(filepath=args.zip, overwrite=True)
+bpy.ops.preferences.addon_enable(module="io_reactgan")
+check("io_reactgan" in bpy.context.preferences.addons, "the add-on installs from its zip and enables")
+check(hasattr(bpy.types, "REACTGAN_PT_generate"), "the Generate panel is registered")
+
+# --- Import a real reactgan .glb of an SBU sequence.
+reset()
+result = bpy.ops.import_scene.reactgan(filepath=args.glb)
+check(result == {"FINISHED"}, f"importing {os.path.basename(args.glb)} finishes")
+names = [o.name for o in armatures()]
+check(names == ["A", "B"], f"two armatures named A and B (got {names})")
+for armature in armatures():
+    check(len(armature.data.bones) == 16, f"{armature.name} has 16 bones ({len(armature.data.bones)})")
+    action = armature.animation_data.action
+    first, last = action.frame_range
+    check(round(last - first) + 1 == args.frames, f"{armature.name}'s action spans {args.frames} frames ({first}-{last})")
+    meshes = [c for c in armature.children if c.type == "MESH"]
+    check(len(meshes) == 1, f"{armature.name} has its stickman mesh")
+    color = meshes[0].material_slots[0].material.diffuse_color if meshes and meshes[0].material_slots else None
+check(bpy.context.scene.render.fps == 15, f"scene fps set from the file ({bpy.context.scene.render.fps})")
+check(bpy.context.scene.frame_end - bpy.context.scene.frame_start + 1 == args.frames, "scene frame range set from the file")
+
+# --- Import a BVH pair (pick A; B comes too).
+reset()
+result = bpy.ops.import_scene.reactgan(filepath=args.bvh)
+check(result == {"FINISHED"}, "importing a BVH pair finishes")
+names = [o.name for o in armatures()]
+check(names == ["A", "B"], f"the pair comes in as A and B (got {names})")
+for armature in armatures():
+    check(len(armature.data.bones) == 16, f"{armature.name} (BVH) has 16 bones")
+    check(any(c.type == "MESH" and c.modifiers.get("Armature") for c in armature.children),
+          f"{armature.name} (BVH) has a stickman skinned to it")
+
+# --- Generate on an armature imported from a reactgan BVH.
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.bvh)
+actor = bpy.data.objects["A"]
+for obj in [bpy.data.objects["B"], *bpy.data.objects["B"].children]:
+    bpy.data.objects.remove(obj, do_unlink=True)
+before = set(bpy.data.objects)
+bpy.context.scene.reactgan_actor = actor
+result = bpy.ops.reactgan.generate()
+status = bpy.context.window_manager.reactgan_status
+check(result == {"FINISHED"}, f"Generate finishes ({status})")
+reaction = bpy.data.objects.get("A_reaction")
+check(reaction is not None and reaction.type == "ARMATURE", "Generate adds the armature A_reaction")
+new = [o.name for o in bpy.data.objects if o not in before]
+check(sorted(new) == ["A_reaction", "A_reaction_stickman"], f"and nothing else ({new})")
+if reaction is not None:
+    # Its motion is the reaction the CLI gives for the same input (react --input A.bvh).
+    with open(args.reference) as f:
+        reference = json.load(f)
+    names = reference["joint_names"]
+    start = int(reaction.animation_data.action.frame_range[0])
+    check(start == int(actor.animation_data.action.frame_range[0]), "the reaction starts with the actor")
+    total, count = 0.0, 0
+    for frame, pose in enumerate(reference["b"]):
+        bpy.context.scene.frame_set(start + frame)
+        for j, name in enumerate(names):
+            bone = reaction.pose.bones.get("B_" + name)
+            p = reaction.matrix_world @ bone.head
+            y_up = Vector((p.x, p.z, -p.y))
+            total += (y_up - Vector(pose[3 * j:3 * j + 3])).length
+            count += 1
+    mean = total / count
+    check(count == 15 * len(reference["b"]), f"all 15 joints compared over {len(reference['b'])} frames")
+    check(mean < 0.03, f"mean joint distance to the CLI's reaction {mean * 1000:.1f} mm (< 30 mm: the IK's error)")
+
+# --- Errors leave the scene as it was.
+def objects_after(call):
+    """Runs an operator expected to fail. From Python, an operator that reports an ERROR
+    raises RuntimeError with the message; the user sees the same message in the UI."""
+    before = sorted(o.name for o in bpy.data.objects)
+    try:
+        result = call()
+    except RuntimeError as error:
+        print("     reported:", str(error).strip())
+        result = {"CANCELLED"}
+    return result, before == sorted(o.name for o in bpy.data.objects)
+
+
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.bvh)
+bpy.context.scene.reactgan_actor = bpy.data.objects["A"]
+prefs = bpy.context.preferences.addons["io_reactgan"].preferences
+prefs.binary_path = os.path.join(args.work, "no-such-reactgan")
+result, same = objects_after(lambda: bpy.ops.reactgan.generate())
+status = bpy.context.window_manager.reactgan_status
+check(result == {"CANCELLED"} and same and "not found" in status, f"a missing binary is reported ({status})")
+prefs.binary_path = args.binary
+
+bad = os.path.join(args.work, "bad.glb")
+with open(bad, "wb") as f:
+    f.write(b"glTF\x02\x00\x00\x00garbage")
+result, same = objects_after(lambda: bpy.ops.import_scene.reactgan(filepath=bad))
+check(result == {"CANCELLED"} and same, "a bad .glb is reported and imports nothing")
+
+bpy.context.scene.reactgan_model = os.path.join(args.work, "no-such-model")
+result, same = objects_after(lambda: bpy.ops.reactgan.generate())
+status = bpy.context.window_manager.reactgan_status
+check(result == {"CANCELLED"} and same and "no-such-model" in status, f"a failing reactgan is reported ({status})")
+bpy.context.scene.reactgan_model = ""
+
+# An armature whose bones say nothing about what they are.
+armature_data = bpy.data.armatures.new("Gizmo")
+gizmo = bpy.data.objects.new("Gizmo", armature_data)
+bpy.context.scene.collection.objects.link(gizmo)
+bpy.context.view_layer.objects.active = gizmo
+bpy.ops.object.mode_set(mode="EDIT")
+for i in range(3):
+    bone = armature_data.edit_bones.new(f"bone{i}")
+    bone.head, bone.tail = (0, 0, i), (0, 0, i + 1)
+bpy.ops.object.mode_set(mode="OBJECT")
+gizmo.animation_data_create()
+gizmo.animation_data.action = bpy.data.actions.new("GizmoAction")
+gizmo.animation_data.action.fcurves.new("location", index=0).keyframe_points.insert(1, 0.0)
+gizmo.animation_data.action.fcurves[0].keyframe_points.insert(10, 1.0)
+bpy.context.scene.reactgan_actor = gizmo
+result, same = objects_after(lambda: bpy.ops.reactgan.generate())
+status = bpy.context.window_manager.reactgan_status
+check(result == {"CANCELLED"} and same and "cannot map" in status and "Gizmo" in status,
+      f"a rig that cannot be mapped is reported, naming it ({status})")
+
+print(f"{len(failures)} failures")
+sys.exit(1 if failures else 0)
