@@ -43,6 +43,14 @@ find_package(Torch REQUIRED)  # Debian's libtorch-dev (CPU); an official CUDA Li
 find_package(OpenEXR 3 CONFIG REQUIRED)  # float32 joint textures and attention maps
 find_package(assimp 5 CONFIG REQUIRED)  # users' rigs: glTF, FBX, BVH, Collada
 find_package(Ceres 2 REQUIRED)  # optional IK refinement (robust, smooth, joint limits)
+# Debian's libceres links ATLAS (libf77blas) directly. Loaded behind it, LibTorch's sgemm_
+# would bind to ATLAS's, 4x slower than OpenBLAS (GEMM 20 instead of 91 GFLOP/s here).
+# Making OpenBLAS a direct dependency of every binary that links Ceres puts it first in the
+# dynamic linker's search order, so every sgemm_ (Ceres's too) is OpenBLAS's.
+find_library(REACTGAN_OPENBLAS NAMES openblas libopenblas.so.0 REQUIRED)  # libopenblas0-openmp
+add_library(reactgan_blas INTERFACE)
+target_link_libraries(reactgan_blas INTERFACE "-Wl,--push-state,--no-as-needed" ${REACTGAN_OPENBLAS}
+                                              "-Wl,--pop-state")
 add_subdirectory(src/datasets)
 add_subdirectory(model/train)
 add_subdirectory(retarget)
