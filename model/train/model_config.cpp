@@ -6,19 +6,37 @@
 
 namespace reactgan {
 
-#define REACTGAN_CONFIG_FIELDS(X)                                                              \
-  X(preset)                                                                                    \
-  X(generator)                                                                                 \
-  X(part_units)                                                                                \
-  X(decoder_units)                                                                             \
-  X(discriminator_units)                                                                       \
-  X(joints)                                                                                    \
-  X(causal)                                                                                    \
-  X(lookahead)                                                                                 \
-  X(class_ids) X(reference_bones) X(adversarial) X(multiclass) X(bone_loss) X(continuity_loss) \
-      X(l1_loss) X(alpha) X(beta) X(gamma) X(real_label) X(continuity_k) X(continuity_dt)      \
-          X(continuity_lambda) X(learning_rate) X(batch_size) X(seed) X(fps) X(window)         \
-              X(window_stride)
+// clang-format off (it cannot settle on a layout for this list)
+#define REACTGAN_CONFIG_FIELDS(X) \
+  X(preset) \
+  X(generator) \
+  X(part_units) \
+  X(decoder_units) \
+  X(discriminator_units) \
+  X(joints) \
+  X(causal) \
+  X(lookahead) \
+  X(class_ids) \
+  X(reference_bones) \
+  X(adversarial) \
+  X(multiclass) \
+  X(bone_loss) \
+  X(continuity_loss) \
+  X(l1_loss) \
+  X(alpha) \
+  X(beta) \
+  X(gamma) \
+  X(real_label) \
+  X(continuity_k) \
+  X(continuity_dt) \
+  X(continuity_lambda) \
+  X(learning_rate) \
+  X(batch_size) \
+  X(seed) \
+  X(fps) \
+  X(window) \
+  X(window_stride)
+// clang-format on
 
 std::string ModelConfig::to_json() const {
   nlohmann::json j;
