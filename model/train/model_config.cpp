@@ -6,7 +6,8 @@
 
 namespace reactgan {
 
-// clang-format off (it cannot settle on a layout for this list)
+// One field per line: clang-format cannot settle on a layout for this list.
+// clang-format off
 #define REACTGAN_CONFIG_FIELDS(X) \
   X(preset) \
   X(generator) \
