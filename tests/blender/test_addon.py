@@ -106,6 +106,21 @@ if reaction is not None:
     check(count == 15 * len(reference["b"]), f"all 15 joints compared over {len(reference['b'])} frames")
     check(mean < 0.03, f"mean joint distance to the CLI's reaction {mean * 1000:.1f} mm (< 30 mm: the IK's error)")
 
+# --- A binary FBX written by Blender is a rig reactgan retargets onto (through Assimp).
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.glb)
+for obj in bpy.data.objects:
+    obj.select_set(obj.name == "A" or (obj.parent is not None and obj.parent.name == "A"))
+fbx = os.path.join(args.work, "character.fbx")
+bpy.ops.export_scene.fbx(filepath=fbx, use_selection=True, add_leaf_bones=False, bake_anim=False)
+import subprocess  # noqa: E402
+
+on_fbx = subprocess.run([args.binary, "export", "--input", args.bvh, "--out",
+                         os.path.join(args.work, "on_fbx.bvh"), "--rig", fbx],
+                        capture_output=True, text=True)
+check(on_fbx.returncode == 0 and os.path.exists(os.path.join(args.work, "on_fbx_A.bvh")),
+      f"reactgan retargets onto a binary FBX from Blender ({(on_fbx.stdout + on_fbx.stderr).strip()[-200:]})")
+
 # --- Errors leave the scene as it was.
 def objects_after(call):
     """Runs an operator expected to fail. From Python, an operator that reports an ERROR
