@@ -67,3 +67,5 @@ add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.sh $<TA
 # The Blender add-on in Debian's Blender, headless (installed by scripts/setup.sh).
 add_test(NAME blender_addon COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_tests.sh
   $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR})
+add_test(NAME blender_addon_ui COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_ui_test.sh
+  $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR})
