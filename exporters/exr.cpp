@@ -12,7 +12,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
@@ -39,15 +38,13 @@ std::string encode_exr(int width, int height, const std::vector<Channel>& channe
         channel.name,
         Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(channel.values)),
                    sizeof(float) * channel.stride, sizeof(float) * channel.stride * width));
-  std::ostringstream bytes;
+  Imf::StdOSStream stream;
   {
-    Imf::StdOSStream stream;
-    Imf::OutputFile file(stream, header);
+    Imf::OutputFile file(stream, header);  // completes the file (offset table) when destroyed
     file.setFrameBuffer(frame_buffer);
     file.writePixels(height);
-    bytes << stream.str();
   }
-  return bytes.str();
+  return stream.str();
 }
 
 }  // namespace

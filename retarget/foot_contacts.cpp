@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/skeleton.h"
+#include "statistics.h"
 
 namespace reactgan {
 
@@ -17,11 +18,6 @@ struct Leg {
 };
 constexpr Leg kLegs[2] = {{sbu::kLeftHip, sbu::kLeftKnee, sbu::kLeftFoot},
                           {sbu::kRightHip, sbu::kRightKnee, sbu::kRightFoot}};
-
-float median(std::vector<float> values) {
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
 
 float bone_length(const Motion& m, int from, int to) {
   std::vector<float> lengths;

@@ -7,6 +7,7 @@
 
 #include "bone_frame.h"
 #include "core/skeleton.h"
+#include "statistics.h"
 
 namespace reactgan {
 
@@ -111,11 +112,6 @@ Mat kabsch(const std::vector<Vec>& rest, const std::vector<Vec>& seen) {
   return svd.matrixV() * correction * svd.matrixU().transpose();
 }
 
-float median(std::vector<float> values) {
-  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-  return values[values.size() / 2];
-}
-
 // The pelvis's world rotation: the rest hip line and spine onto the observed ones.
 Mat pelvis_rotation(const Rig& rig, const Motion& m, int f) {
   const Vec pelvis = observed(m, f, kPelvis);
@@ -175,10 +171,6 @@ std::vector<Mat> world_rotations(const Rig& rig, const Motion& m, int f,
       if (normal.dot(side) < 0) normal = -normal;
       reference = weight * normal.normalized() + (1.0f - weight) * fallback;
       previous_references[j] = reference;
-      if (j == upper) {
-        world[j] = frame_of(bone, reference) * frame_of(rest_bone, r.rest_reference).transpose();
-        continue;
-      }
     }
     world[j] = frame_of(bone, reference) * frame_of(rest_bone, r.rest_reference).transpose();
   }

@@ -28,8 +28,8 @@ RestPose rest_pose(const Rig& rig) {
 }
 
 std::vector<Eigen::Vector3f> forward_kinematics(const Rig& rig, const RigAnimation& animation,
-                                                int frame,
-                                                std::vector<Eigen::Vector3f>* end_sites) {
+                                                int frame, std::vector<Eigen::Vector3f>* end_sites,
+                                                std::vector<Eigen::Quaternionf>* world_rotations) {
   const int n = rig.joint_count();
   std::vector<Eigen::Vector3f> positions(n);
   std::vector<Eigen::Quaternionf> world(n);
@@ -49,6 +49,7 @@ std::vector<Eigen::Vector3f> forward_kinematics(const Rig& rig, const RigAnimati
     for (int j = 0; j < n; ++j)
       if (!rig.end_sites[j].isZero()) (*end_sites)[j] = positions[j] + world[j] * rig.end_sites[j];
   }
+  if (world_rotations) *world_rotations = std::move(world);
   return positions;
 }
 

@@ -39,9 +39,11 @@ struct RestPose {
 };
 RestPose rest_pose(const Rig& rig);
 
-// World positions of every rig joint at a frame (forward kinematics), and of the end sites.
-std::vector<Eigen::Vector3f> forward_kinematics(const Rig& rig, const RigAnimation& animation,
-                                                int frame,
-                                                std::vector<Eigen::Vector3f>* end_sites = nullptr);
+// World positions of every rig joint at a frame (forward kinematics), and optionally of the
+// end sites and the joints' world rotations.
+std::vector<Eigen::Vector3f> forward_kinematics(
+    const Rig& rig, const RigAnimation& animation, int frame,
+    std::vector<Eigen::Vector3f>* end_sites = nullptr,
+    std::vector<Eigen::Quaternionf>* world_rotations = nullptr);
 
 }  // namespace reactgan

@@ -35,16 +35,6 @@ bool is_arm(int sbu_joint) {
          sbu_joint == sbu::kRightShoulder || sbu_joint == sbu::kRightElbow;
 }
 
-// World rotations of every joint of a rig at one frame of its animation.
-std::vector<Mat> world_rotations(const Rig& rig, const RigAnimation& animation, int frame) {
-  std::vector<Mat> world(rig.joint_count());
-  for (int j = 0; j < rig.joint_count(); ++j) {
-    const Mat local = animation.rotations[frame][j].toRotationMatrix();
-    world[j] = rig.parents[j] < 0 ? local : Mat(world[rig.parents[j]] * local);
-  }
-  return world;
-}
-
 }  // namespace
 
 IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOptions& options) {
@@ -99,14 +89,15 @@ IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOp
   // The pelvis joint sits off the hip line's midpoint by this much, in the rest pose.
   const Vec pelvis_from_hip_centre = rest.positions[0] - hip_centre;
   for (int f = 0; f < animation.frames; ++f) {
-    const std::vector<Mat> humanoid_world = world_rotations(humanoid.rig, humanoid.animation, f);
+    std::vector<Quat> humanoid_world;
+    forward_kinematics(humanoid.rig, humanoid.animation, f, nullptr, &humanoid_world);
     std::vector<Mat> world(joints);
     std::vector<Quat> local(joints);
     for (int j = 0; j < joints; ++j) {
       const int parent = rig.parents[j];
       if (follows[j] >= 0)
-        world[j] =
-            humanoid_world[follows[j]] * rest_alignment[j] * rest.rotations[j].toRotationMatrix();
+        world[j] = humanoid_world[follows[j]].toRotationMatrix() * rest_alignment[j] *
+                   rest.rotations[j].toRotationMatrix();
       else
         world[j] = world[parent] * rig.rest_rotation(j).toRotationMatrix();
       local[j] =

@@ -68,8 +68,9 @@ def remove_objects(objects):
             bpy.data.objects.remove(obj, do_unlink=True)
 
 
-def _run_importer(call, new_objects_out):
-    """Runs a Blender import operator; on failure removes what it made and raises."""
+def _run_importer(call):
+    """Runs a Blender import operator and returns the objects it made; on failure removes
+    them and raises."""
     before = set(bpy.data.objects)
     try:
         result = call()
@@ -80,7 +81,6 @@ def _run_importer(call, new_objects_out):
     if "FINISHED" not in result:
         remove_objects(created)
         raise ReactganError("the importer gave up")
-    new_objects_out.extend(created)
     return created
 
 
@@ -88,14 +88,13 @@ def import_gltf(context, path):
     info = gltf_info(path)
     if "fps" in info:  # before importing: the glTF importer converts seconds with it
         set_scene_fps(context.scene, info["fps"])
-    created = []
     with compat.numpy_bool_alias():
-        _run_importer(lambda: bpy.ops.import_scene.gltf(filepath=path), created)
+        created = _run_importer(lambda: bpy.ops.import_scene.gltf(filepath=path))
     armatures = [o for o in created if o.type == "ARMATURE"]
     if not armatures:
         remove_objects(created)
         raise ReactganError(f"{path}: no skinned characters in it")
-    return armatures, created
+    return armatures
 
 
 def bvh_pair(path):
@@ -110,12 +109,11 @@ def bvh_pair(path):
 def import_bvh(context, path, name=None):
     """One BVH as an armature named `name` with a stickman. Returns (armature, objects)."""
     set_scene_fps(context.scene, bvh_frame_rate(path))
-    created = []
     with compat.bvh_open_mode():
         # reactgan's BVH files are Y-up, facing +Z: Blender's importer turns them Z-up.
-        _run_importer(lambda: bpy.ops.import_anim.bvh(filepath=path, axis_forward="-Z", axis_up="Y",
-                                                      update_scene_fps=False,
-                                                      update_scene_duration=False), created)
+        created = _run_importer(lambda: bpy.ops.import_anim.bvh(
+            filepath=path, axis_forward="-Z", axis_up="Y", update_scene_fps=False,
+            update_scene_duration=False))
     armature = next((o for o in created if o.type == "ARMATURE"), None)
     if armature is None:
         remove_objects(created)
@@ -134,7 +132,7 @@ def import_reaction(context, path):
         raise ReactganError(f"{path}: no such file")
     extension = os.path.splitext(path)[1].lower()
     if extension in (".glb", ".gltf"):
-        armatures, created = import_gltf(context, path)
+        armatures = import_gltf(context, path)
     elif extension == ".bvh":
         armatures, created = [], []
         try:

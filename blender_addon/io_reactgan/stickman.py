@@ -61,7 +61,7 @@ def add_stickman(armature_object, name, color, radius=0.025):
             ball(Vector(bone.tail_local), bone.name)
     mesh = bpy.data.meshes.new(name)
     mesh.from_pydata([armature_object.matrix_world @ v for v in vertices], [], faces)
-    mesh.materials.append(material(name.split("_")[0] + "_stickman", color))
+    mesh.materials.append(material(name, color))
     obj = bpy.data.objects.new(name, mesh)
     armature_object.users_collection[0].objects.link(obj)
     for bone_name, indices in groups:

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "datasets/sbu_format.h"
 #include "datasets/sbu_reader.h"
 
 namespace reactgan::cli {
@@ -23,9 +24,10 @@ struct Job {
 };
 
 bool is_sbu_layout(const fs::path& root) {
+  int subject_a, subject_b;
   for (const auto& entry : fs::directory_iterator(root))
-    if (entry.is_directory() && entry.path().filename().string().size() == 6 &&
-        entry.path().filename().string()[0] == 's')
+    if (entry.is_directory() &&
+        sbu_format::parse_set_name(entry.path().filename().string(), subject_a, subject_b))
       return true;
   return false;
 }

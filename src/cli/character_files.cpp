@@ -149,8 +149,9 @@ Interaction read_any_input(const std::string& path, float fps) {
   interaction.source_path = path;
   if (ext == ".bvh")
     interaction.a = sbu_motion_from_bvh(read_bvh(path), path);
-  else if (ext == ".json" && is_named_motion_json(path))
-    interaction.a = read_named_motion(path, fps);
+  else if (std::optional<Motion> named =
+               ext == ".json" ? read_named_motion(path, fps) : std::nullopt)
+    interaction.a = std::move(*named);
   else
     return read_interaction_input(path, fps);
   return interaction;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -11,27 +12,12 @@
 
 namespace reactgan::cli {
 
-namespace {
-nlohmann::json parse(const std::string& path) {
+std::optional<Motion> read_named_motion(const std::string& path, float fps) {
   std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(path + ": not valid JSON (" + error.what() + ")");
-  }
-}
-}  // namespace
-
-bool is_named_motion_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return false;
+  if (!in) return std::nullopt;
   const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
-  return json.is_object() && json.contains("joint_names") && json.contains("frames");
-}
-
-Motion read_named_motion(const std::string& path, float fps) {
-  const nlohmann::json json = parse(path);
+  if (!json.is_object() || !json.contains("joint_names") || !json.contains("frames"))
+    return std::nullopt;  // another format (or not JSON): read_interaction_input says which
   try {
     const std::vector<std::string> names = json.at("joint_names").get<std::vector<std::string>>();
     const std::vector<int> mapping = map_to_sbu_joints(names, path);

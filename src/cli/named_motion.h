@@ -4,15 +4,16 @@
 // when it samples an armature:
 //   {"fps": 24, "joint_names": ["mixamorig:Hips", ...],
 //    "frames": [[[x, y, z] per joint] per frame]}      (metres, +Y up)
+#include <optional>
 #include <string>
 
 #include "core/motion.h"
 
 namespace reactgan::cli {
 
-// True for a JSON object with "joint_names" and "frames" (read_named_motion's format).
-bool is_named_motion_json(const std::string& path);
-// Throws InputError naming the file: bad JSON, frame sizes, or joints it cannot map.
-Motion read_named_motion(const std::string& path, float fps);
+// The motion, or nothing when the file is not a JSON object with "joint_names" and
+// "frames" (the file is read once either way). Throws InputError naming the file for bad
+// frame sizes or joints it cannot map.
+std::optional<Motion> read_named_motion(const std::string& path, float fps);
 
 }  // namespace reactgan::cli
