@@ -1,13 +1,15 @@
 // A game engine's view of reactgan: react with the Eigen runtime alone (no LibTorch),
 // offline for a whole clip and live, frame by frame, with a streaming model.
 //
-//   runtime_react MODEL/generator.safetensors A.csv > B.csv
+//   runtime_react MODEL/generator.safetensors A.csv [B_START.csv] > B.csv
 //
 // A.csv: one frame per line, 45 numbers (x,y,z of SBU's 15 joints, metres, +Y up).
-// Prints B's frames in the same format.
+// B_START.csv (optional): its first line is B's start pose, for start-conditioned models:
+// B starts there and keeps that pose's bone lengths. Prints B's frames like A.csv.
 #include <cstdio>
 #include <exception>
 
+#include "core/body_size.h"
 #include "core/error.h"
 #include "core/normalisation.h"
 #include "datasets/motion_io.h"
@@ -16,17 +18,20 @@
 
 int main(int argc, char** argv) {
   using namespace reactgan;
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: %s MODEL/generator.safetensors A.csv > B.csv\n", argv[0]);
+  if (argc != 3 && argc != 4) {
+    std::fprintf(stderr, "usage: %s MODEL/generator.safetensors A.csv [B_START.csv] > B.csv\n",
+                 argv[0]);
     return 2;
   }
   try {
     const runtime::RuntimeGenerator generator = runtime::RuntimeGenerator::load(argv[1]);
     const Motion a = read_motion_csv(argv[2], 15.0f);
+    const Motion start_world = argc == 4 ? read_motion_csv(argv[3], 15.0f).slice(0, 1) : Motion();
     Motion b(a.frames, a.joints, a.fps);
     if (generator.shape().causal) {
       // Live: one frame in, one frame out (after the model's look-ahead).
       runtime::StreamingReactor reactor(generator);
+      if (!start_world.empty()) reactor.set_start(start_world.positions.data());
       int f = 0;
       for (int t = 0; t < a.frames; ++t)
         if (auto frame = reactor.push(&a.positions[static_cast<size_t>(t) * 45]))
@@ -36,11 +41,16 @@ int main(int argc, char** argv) {
     } else {
       // Offline: the whole clip at once, in A's normalised frame and back.
       const NormalisingTransform transform = normalising_transform(a);
+      const Motion start = start_world.empty() ? Motion() : apply_transform(transform, start_world);
       Motion normalised_b(a.frames, a.joints, a.fps);
       normalised_b.positions =
-          generator.forward(apply_transform(transform, a).positions.data(), a.frames);
+          generator.forward(apply_transform(transform, a).positions.data(), a.frames, nullptr,
+                            start.empty() ? nullptr : start.positions.data());
       b = invert_transform(transform, normalised_b);
     }
+    // B keeps its body: the start pose's bone lengths (what `reactgan react` does too).
+    if (generator.shape().conditioned && !start_world.empty())
+      b = with_bone_lengths(b, bone_lengths_at(start_world, 0));
     for (int f = 0; f < b.frames; ++f)
       for (int i = 0; i < 45; ++i)
         std::printf("%.6f%c", b.positions[static_cast<size_t>(f) * 45 + i], i == 44 ? '\n' : ',');

@@ -6,6 +6,7 @@
 
 #include "core/skeleton.h"
 #include "statistics.h"
+#include "two_bone_ik.h"
 
 namespace reactgan {
 
@@ -42,16 +43,7 @@ void keep_long_runs(std::vector<char>& flags, int min_frames) {
 
 // Knee for a hip at `hip` and a foot at `foot`, bending towards where `old_knee` was.
 Vec solve_knee(const Vec& hip, const Vec& foot, const Vec& old_knee, float thigh, float shin) {
-  Vec reach = foot - hip;
-  const float distance =
-      std::clamp(reach.norm(), std::abs(thigh - shin) + 1e-4f, thigh + shin - 1e-4f);
-  const Vec along = reach.normalized();
-  Vec pole = (old_knee - hip) - (old_knee - hip).dot(along) * along;
-  if (pole.norm() < 1e-6f) pole = along.unitOrthogonal();
-  pole.normalize();
-  const float a = (thigh * thigh - shin * shin + distance * distance) / (2 * distance);
-  const float h = std::sqrt(std::max(thigh * thigh - a * a, 0.0f));
-  return hip + a * along + h * pole;
+  return solve_middle_joint(hip, foot, old_knee, thigh, shin);
 }
 
 }  // namespace

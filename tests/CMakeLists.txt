@@ -4,6 +4,7 @@ include(Catch)
 add_executable(reactgan_tests
   main.cpp
   core/metrics_test.cpp
+  core/contact_metrics_test.cpp
   core/motion_test.cpp
   core/normalisation_test.cpp
   core/skeleton_test.cpp
@@ -15,6 +16,7 @@ add_executable(reactgan_tests
   retarget/rig_retarget_test.cpp
   retarget/smoothing_test.cpp
   retarget/foot_contacts_test.cpp
+  retarget/contact_solver_test.cpp
   exporters/bvh_test.cpp
   exporters/exr_test.cpp
   exporters/gltf_test.cpp
@@ -34,7 +36,8 @@ add_executable(reactgan_model_tests
   model/losses_test.cpp
   model/model_io_test.cpp
   model/runtime_equivalence_test.cpp
-  model/training_test.cpp)
+  model/training_test.cpp
+  model/conditioning_test.cpp)
 target_include_directories(reactgan_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reactgan_model_tests PRIVATE reactgan_train Catch2::Catch2 reactgan_warnings)
 target_compile_options(reactgan_model_tests PRIVATE ${TORCH_CXX_FLAGS})

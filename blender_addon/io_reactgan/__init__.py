@@ -13,10 +13,10 @@ bl_info = {
 if "bpy" in locals():  # Blender's "Reload Scripts": pick up edited submodules
     import importlib
 
-    for module in (compat, importer, stickman, sampling, generate, preferences):  # noqa: F821
+    for module in (compat, importer, stickman, sampling, reactor, generate, preferences):  # noqa: F821
         importlib.reload(module)
 else:
-    from . import compat, importer, stickman, sampling, generate, preferences
+    from . import compat, importer, stickman, sampling, reactor, generate, preferences
 
 import bpy  # noqa: E402
 

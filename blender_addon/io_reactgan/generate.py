@@ -9,7 +9,7 @@ import tempfile
 import bpy
 from bpy.props import PointerProperty, StringProperty
 
-from . import importer, preferences, sampling
+from . import importer, preferences, reactor as reactor_rig, sampling
 
 
 def _is_armature(_self, obj):
@@ -20,6 +20,10 @@ def register_properties():
     bpy.types.Scene.reactgan_actor = PointerProperty(
         name="Actor", type=bpy.types.Object, poll=_is_armature,
         description="The armature whose motion B reacts to (any rig with common joint names)")
+    bpy.types.Scene.reactgan_reactor = PointerProperty(
+        name="Reactor", type=bpy.types.Object, poll=_is_armature,
+        description="Optional: the reacting character's armature. It starts from its pose at the "
+                    "actor's first frame and gets the reaction as a new action on its own rig")
     bpy.types.Scene.reactgan_model = StringProperty(
         name="Model", subtype="DIR_PATH",
         description="Model folder (empty: the add-on preferences' default, else reactgan's own)")
@@ -29,6 +33,7 @@ def register_properties():
 def unregister_properties():
     del bpy.types.WindowManager.reactgan_status
     del bpy.types.Scene.reactgan_model
+    del bpy.types.Scene.reactgan_reactor
     del bpy.types.Scene.reactgan_actor
 
 
@@ -57,6 +62,9 @@ class REACTGAN_OT_generate(bpy.types.Operator):
         if self._timer is not None:
             context.window_manager.event_timer_remove(self._timer)
             self._timer = None
+        log = getattr(self, "_log", None)
+        if log is not None and not log.closed:
+            log.close()
         if getattr(self, "_workdir", None) is not None:
             self._workdir.cleanup()
             self._workdir = None
@@ -81,17 +89,39 @@ class REACTGAN_OT_generate(bpy.types.Operator):
         self._output = os.path.join(self._workdir.name, "reaction.glb")
         sampling.write_sample(motion, sampling.sample_armature(scene, actor, start, end))
         command = [binary, "react", "--input", motion, "--out", self._output]
+        reactor = scene.reactgan_reactor
+        if reactor is not None:
+            if reactor == actor:
+                raise importer.ReactganError("the reactor must be another armature than the actor")
+            # B starts as the reactor stands at the actor's first frame, on the reactor's rig.
+            start_file = os.path.join(self._workdir.name, "start.json")
+            rig_file = os.path.join(self._workdir.name, "reactor.fbx")
+            sampling.write_sample(start_file, reactor_rig.start_sample(scene, reactor, start))
+            reactor_rig.export_rig(context, reactor, rig_file)
+            command += ["--start", start_file, "--rig", rig_file]
+        self._reactor_name = reactor.name if reactor is not None else None
+        self._end_frame = end
         model = bpy.path.abspath(scene.reactgan_model or preferences.get(context).default_model)
         if model:
             command += ["--model", model]
         self._motion = motion
         self._start_frame = start
         self._actor_name = actor.name
-        self._process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        # Output goes to a file, not a pipe: a pipe that nobody reads until the process ends
+        # fills up (64 KB) and both sides wait forever.
+        self._log = open(os.path.join(self._workdir.name, "reactgan.log"), "w+", encoding="utf-8")
+        self._process = subprocess.Popen(command, stdout=self._log, stderr=subprocess.STDOUT, text=True)
         context.window_manager.reactgan_status = f"reacting to {end - start + 1} frames of {actor.name}..."
 
+    def _read_log(self):
+        self._process.wait()
+        self._log.seek(0)
+        output = self._log.read(1 << 20)  # bounded: reactgan's messages are short
+        self._log.close()
+        return output
+
     def _finish(self, context):
-        output, _ = self._process.communicate()
+        output = self._read_log()
         if self._process.returncode != 0:
             # reactgan names its input file; here that file is the sampled armature.
             output = output.replace(self._motion, f"armature '{self._actor_name}'")
@@ -108,12 +138,32 @@ class REACTGAN_OT_generate(bpy.types.Operator):
         importer.remove_objects([o for o in created if o not in keep])
         if reaction is None:
             return self.fail(context, "reactgan's file has no character B")
+        if self._reactor_name is not None:
+            return self._finish_on_reactor(context, reaction, keep)
         reaction.name = self._actor_name + "_reaction"
         shift_action(reaction, self._start_frame)
         for child in reaction.children:
             child.name = reaction.name + "_stickman"
         importer.fit_scene_range(context.scene, [reaction, context.scene.reactgan_actor])
         message = f"{reaction.name}: reaction to {self._actor_name}"
+        context.window_manager.reactgan_status = message
+        self.report({"INFO"}, message)
+        self._cleanup(context)
+        return {"FINISHED"}
+
+    def _finish_on_reactor(self, context, reaction, imported):
+        scene = context.scene
+        reactor = bpy.data.objects.get(self._reactor_name)
+        shift_action(reaction, self._start_frame)
+        try:
+            action = reactor_rig.transfer_action(scene, reaction, reactor, self._start_frame,
+                                                 self._end_frame)
+        except importer.ReactganError as error:
+            importer.remove_objects(list(imported))
+            return self.fail(context, str(error))
+        importer.remove_objects(list(imported))
+        importer.fit_scene_range(scene, [reactor, scene.reactgan_actor])
+        message = f"{reactor.name}: new action {action.name}, reacting to {self._actor_name}"
         context.window_manager.reactgan_status = message
         self.report({"INFO"}, message)
         self._cleanup(context)
@@ -133,7 +183,7 @@ class REACTGAN_OT_generate(bpy.types.Operator):
     def modal(self, context, event):
         if event.type == "ESC":
             self._process.kill()
-            self._process.communicate()
+            self._read_log()
             return self.fail(context, "cancelled")
         if event.type != "TIMER":
             return {"PASS_THROUGH"}
@@ -166,6 +216,7 @@ class REACTGAN_PT_generate(bpy.types.Panel):
     def draw(self, context):
         layout = self.layout
         layout.prop(context.scene, "reactgan_actor")
+        layout.prop(context.scene, "reactgan_reactor")
         layout.prop(context.scene, "reactgan_model")
         layout.operator(REACTGAN_OT_generate.bl_idname, icon="ARMATURE_DATA")
         status = context.window_manager.reactgan_status

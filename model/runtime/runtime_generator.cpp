@@ -48,9 +48,22 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
     shape.decoder_units = j.value("decoder_units", shape.decoder_units);
     shape.causal = j.value("causal", shape.causal);
     shape.lookahead = j.value("lookahead", shape.lookahead);
+    shape.conditioned = j.value("condition", std::string("none")) == "start";
+    shape.residual = j.value("decode", std::string("absolute")) == "residual";
+    shape.decoder_sees_a = j.value("decoder_sees_a", false);
+    shape.default_start = j.value("default_start", std::vector<float>{});
   } catch (const nlohmann::json::exception& error) {
     throw InputError(at_place(path, 0, std::string("bad config in the metadata: ") + error.what()));
   }
+  // Bounds before anything is allocated from them (a hostile config must not crash).
+  if (shape.joints <= 0 || shape.joints > 1000 || shape.part_units <= 0 ||
+      shape.part_units > 100000 || shape.decoder_units <= 0 || shape.decoder_units > 100000 ||
+      shape.lookahead < 0)
+    throw InputError(at_place(path, 0,
+                              "config in the metadata has an impossible size (joints, "
+                              "part_units, decoder_units must be positive, lookahead >= 0)"));
+  if (!shape.default_start.empty() && shape.default_start.size() != size_t(shape.dims()))
+    throw InputError(at_place(path, 0, "config 'default_start' needs joints x 3 values"));
   return shape;
 }
 
@@ -87,8 +100,8 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
         matrix(tensor(file, path, "attention.query_projection.weight", {decoder, decoder}));
     w.score = vector(tensor(file, path, "attention.score.weight", {1, decoder}));
   }
-  const LstmWeights cell = lstm(file, path, "decoder.", "", dims + encoder, decoder);
-  w.decoder.resize(4 * decoder, dims + encoder + decoder);
+  const LstmWeights cell = lstm(file, path, "decoder.", "", s.hidden_offset(), decoder);
+  w.decoder.resize(4 * decoder, s.decoder_input());
   w.decoder << cell.input, cell.recurrent;
   w.decoder_bias = cell.bias;
   w.output = matrix(tensor(file, path, "output.weight", {dims, decoder}));
@@ -96,9 +109,18 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
   return g;
 }
 
-std::vector<std::vector<float>> RuntimeGenerator::forward(const std::vector<const float*>& a,
-                                                          int frames,
-                                                          std::vector<float>* attention) const {
+Eigen::VectorXf RuntimeGenerator::initial_pose(const float* start) const {
+  const int dims = shape_.dims();
+  if (!shape_.conditioned) return Eigen::VectorXf::Zero(dims);
+  if (start) return Eigen::Map<const Eigen::VectorXf>(start, dims);
+  if (!shape_.default_start.empty())
+    return Eigen::Map<const Eigen::VectorXf>(shape_.default_start.data(), dims);
+  return Eigen::VectorXf::Zero(dims);
+}
+
+std::vector<std::vector<float>> RuntimeGenerator::forward(
+    const std::vector<const float*>& a, int frames, std::vector<float>* attention,
+    const std::vector<const float*>& starts) const {
   const int batch = static_cast<int>(a.size()), dims = shape_.dims(),
             encoder_dim = shape_.encoder_dim();
   const int decoder_dim = shape_.decoder_units;
@@ -149,11 +171,14 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(const std::vector<cons
 
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(decoder_dim, batch), c = h;
   Eigen::MatrixXf step_input =
-      Eigen::MatrixXf::Zero(dims + encoder_dim + decoder_dim, batch);  // [x_prev ; r ; h]
+      Eigen::MatrixXf::Zero(shape_.decoder_input(), batch);  // [x_prev ; r ; (a_t) ; h]
   if (!attentive)
     for (int k = 0; k < batch; ++k)
       step_input.col(k).segment(dims, encoder_dim) =
           states.col(static_cast<Eigen::Index>(k) * frames + frames - 1);
+  for (int k = 0; k < batch; ++k)
+    step_input.col(k).head(dims) =
+        initial_pose(k < static_cast<int>(starts.size()) ? starts[k] : nullptr);
   if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);
   std::vector<std::vector<float>> out(batch,
                                       std::vector<float>(static_cast<size_t>(frames) * dims));
@@ -183,10 +208,14 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(const std::vector<cons
                     attention->data() + static_cast<size_t>(t) * frames);
       }
     }
+    if (shape_.decoder_sees_a)
+      step_input.middleRows(shape_.a_offset(), dims) =
+          input.middleCols(static_cast<Eigen::Index>(t) * batch, batch);
     step_input.bottomRows(decoder_dim) = h;
     const Eigen::MatrixXf z = (w.decoder * step_input).colwise() + w.decoder_bias;
     lstm_cell_update(z, h, c);
-    const Eigen::MatrixXf pose = (w.output * h).colwise() + w.output_bias;
+    Eigen::MatrixXf pose = (w.output * h).colwise() + w.output_bias;
+    if (shape_.residual) pose += step_input.topRows(dims);  // a step from the previous pose
     step_input.topRows(dims) = pose;
     for (int k = 0; k < batch; ++k)
       Eigen::Map<Eigen::VectorXf>(out[k].data() + static_cast<size_t>(t) * dims, dims) =

@@ -17,8 +17,16 @@ struct GeneratorShape {
   int decoder_units = 200;
   bool causal = false;
   int lookahead = 0;
+  bool conditioned = false;          // condition "start": x_hat(-1) is B's start pose
+  bool residual = false;             // decode "residual": each frame adds to the previous
+  bool decoder_sees_a = false;       // the decoder's input also holds A's current frame
+  std::vector<float> default_start;  // the start without one given (conditioned models)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
+  // The decoder's fused input [x_prev ; r ; (a_t) ; h] and where its pieces start.
+  int a_offset() const { return dims() + encoder_dim(); }
+  int hidden_offset() const { return a_offset() + (decoder_sees_a ? dims() : 0); }
+  int decoder_input() const { return hidden_offset() + decoder_units; }
 };
 
 class RuntimeGenerator {
@@ -29,12 +37,18 @@ class RuntimeGenerator {
   // A batch of normalised sequences of equal length: a[k] is frames x dims (row-major,
   // frame after frame). Returns B for each, same layout. attention (optional) receives,
   // for sequence 0, frames x frames weights (row t: B's frame t over A's frames).
+  // starts[k]: B's start pose (dims values, normalised) for conditioned models; empty or
+  // null entries use the model's default start.
   std::vector<std::vector<float>> forward(const std::vector<const float*>& a, int frames,
-                                          std::vector<float>* attention = nullptr) const;
-  std::vector<float> forward(const float* a, int frames,
-                             std::vector<float>* attention = nullptr) const {
-    return std::move(forward(std::vector<const float*>{a}, frames, attention)[0]);
+                                          std::vector<float>* attention = nullptr,
+                                          const std::vector<const float*>& starts = {}) const;
+  std::vector<float> forward(const float* a, int frames, std::vector<float>* attention = nullptr,
+                             const float* start = nullptr) const {
+    return std::move(forward(std::vector<const float*>{a}, frames, attention,
+                             std::vector<const float*>{start})[0]);
   }
+  // x_hat(-1) for one sequence: start, the default start, or zeros (the paper's mode).
+  Eigen::VectorXf initial_pose(const float* start) const;
 
   const GeneratorShape& shape() const { return shape_; }
   const std::string& config_json() const { return config_json_; }
@@ -47,7 +61,7 @@ class RuntimeGenerator {
     Eigen::VectorXf key_bias;    // [A]
     RowMatrix query_projection;  // [A, D]
     Eigen::VectorXf score;       // [A]
-    RowMatrix decoder;           // [4D, dims + E + D]: [x_prev ; r ; h] fused
+    RowMatrix decoder;           // [4D, decoder_input()]: [x_prev ; r ; (a_t) ; h] fused
     Eigen::VectorXf decoder_bias;
     RowMatrix output;  // [dims, D]
     Eigen::VectorXf output_bias;

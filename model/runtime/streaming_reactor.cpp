@@ -1,5 +1,7 @@
 #include "runtime/streaming_reactor.h"
 
+#include <stdexcept>
+
 #include "core/error.h"
 
 namespace reactgan::runtime {
@@ -18,10 +20,17 @@ void StreamingReactor::reset() {
   part_c_ = part_h_;
   states_.resize(s.encoder_dim(), 64);
   keys_.resize(s.decoder_units, 64);
+  a_.resize(s.dims(), 64);
   h_ = Eigen::VectorXf::Zero(s.decoder_units);
   c_ = h_;
-  step_input_ = Eigen::VectorXf::Zero(s.dims() + s.encoder_dim() + s.decoder_units);
+  step_input_ = Eigen::VectorXf::Zero(s.decoder_input());
   frames_ = decoded_ = 0;
+  start_world_.clear();
+}
+
+void StreamingReactor::set_start(const float* b_world) {
+  if (frames_ > 0) throw std::logic_error("StreamingReactor::set_start after the first frame");
+  start_world_.assign(b_world, b_world + generator_.shape().dims());
 }
 
 std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
@@ -29,13 +38,23 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
   const auto& w = generator_.weights();
   Motion frame(1, s.joints, 15.0f);
   std::copy(a_world, a_world + s.dims(), frame.positions.begin());
-  if (frames_ == 0) transform_ = normalising_transform(frame);
+  if (frames_ == 0) {
+    transform_ = normalising_transform(frame);
+    // B's start state lives in A's frame, which the first frame of A has just fixed.
+    Eigen::VectorXf start(s.dims());
+    for (int j = 0; j < s.joints && !start_world_.empty(); ++j)
+      start.segment<3>(3 * j) =
+          transform_.apply(Eigen::Map<const Eigen::Vector3f>(start_world_.data() + 3 * j));
+    step_input_.head(s.dims()) =
+        generator_.initial_pose(start_world_.empty() ? nullptr : start.data());
+  }
   Eigen::VectorXf a(s.dims());
   for (int j = 0; j < s.joints; ++j) a.segment<3>(3 * j) = transform_.apply(frame.at(0, j));
 
   if (frames_ == states_.cols()) {  // grow the history
     states_.conservativeResize(Eigen::NoChange, 2 * states_.cols());
     keys_.conservativeResize(Eigen::NoChange, 2 * keys_.cols());
+    a_.conservativeResize(Eigen::NoChange, 2 * a_.cols());
   }
   int row = 0;
   for (size_t p = 0; p < w.encoders.size(); ++p) {
@@ -48,6 +67,7 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
     row += lstm.units();
   }
   keys_.col(frames_) = w.key_projection * states_.col(frames_) + w.key_bias;
+  a_.col(frames_) = a;
   ++frames_;
   if (frames_ - 1 - s.lookahead < decoded_) return std::nullopt;
   return decode_step(frames_);
@@ -70,10 +90,12 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   Eigen::VectorXf alpha = (energy.array() - energy.maxCoeff()).exp();
   alpha /= alpha.sum();
   step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha;
+  if (s.decoder_sees_a) step_input_.segment(s.a_offset(), s.dims()) = a_.col(decoded_);
   step_input_.tail(s.decoder_units) = h_;
   const Eigen::VectorXf z = w.decoder * step_input_ + w.decoder_bias;
   lstm_cell_update(z, h_, c_);
-  const Eigen::VectorXf pose = w.output * h_ + w.output_bias;
+  Eigen::VectorXf pose = w.output * h_ + w.output_bias;
+  if (s.residual) pose += step_input_.head(s.dims());
   step_input_.head(s.dims()) = pose;
   ++decoded_;
   std::vector<float> world(s.dims());

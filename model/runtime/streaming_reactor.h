@@ -19,6 +19,9 @@ class StreamingReactor {
   // normalisation (A faces +Z at its pelvis). Returns B's frame in world space when one
   // became ready: frame (frames pushed - 1 - lookahead).
   std::optional<std::vector<float>> push(const float* a_world);
+  // B's start state (joints x 3, world space) for a start-conditioned model: call before
+  // the first push. Without it the model's default start is used.
+  void set_start(const float* b_world);
   // B's remaining frames once A has ended (the look-ahead's worth).
   std::vector<std::vector<float>> finish();
   void reset();
@@ -30,8 +33,9 @@ class StreamingReactor {
   const RuntimeGenerator& generator_;
   NormalisingTransform transform_;
   std::vector<Eigen::VectorXf> part_h_, part_c_;
-  Eigen::MatrixXf states_, keys_;  // columns: A's frames so far (capacity grows)
+  Eigen::MatrixXf states_, keys_, a_;  // columns: A's frames so far (capacity grows)
   Eigen::VectorXf h_, c_, step_input_;
+  std::vector<float> start_world_;  // empty: none given
   int frames_ = 0, decoded_ = 0;
 };
 

@@ -15,7 +15,8 @@ torch::Tensor pad(const std::vector<const Motion*>& motions, int64_t frames, int
 }
 }  // namespace
 
-Batch make_input_batch(const std::vector<const Motion*>& a) {
+Batch make_input_batch(const std::vector<const Motion*>& a,
+                       const std::vector<const float*>& starts) {
   const int64_t count = static_cast<int64_t>(a.size());
   int64_t frames = 0;
   for (const Motion* motion : a) frames = std::max<int64_t>(frames, motion->frames);
@@ -28,6 +29,11 @@ Batch make_input_batch(const std::vector<const Motion*>& a) {
     batch.mask[i].slice(0, 0, a[i]->frames).fill_(1.0f);
     batch.lengths[i] = a[i]->frames;
   }
+  if (!starts.empty() && starts.front()) {
+    batch.start = torch::zeros({count, dims});
+    for (int64_t i = 0; i < count; ++i)
+      std::copy(starts[i], starts[i] + dims, batch.start[i].data_ptr<float>());
+  }
   return batch;
 }
 
@@ -39,6 +45,7 @@ Batch make_batch(const std::vector<const Interaction*>& items, const ModelConfig
   batch.labels = torch::zeros({static_cast<int64_t>(items.size())}, torch::kLong);
   for (size_t i = 0; i < items.size(); ++i)
     batch.labels[static_cast<int64_t>(i)] = config.class_index(items[i]->label);
+  batch.start = batch.b.select(1, 0).clone();  // the real B's first frame
   return batch;
 }
 
@@ -49,7 +56,8 @@ Batch to_device(const Batch& batch, const torch::Device& device) {
                           {&batch.b, &out.b},
                           {&batch.mask, &out.mask},
                           {&batch.lengths, &out.lengths},
-                          {&batch.labels, &out.labels}})
+                          {&batch.labels, &out.labels},
+                          {&batch.start, &out.start}})
     if (from->defined()) *to = from->to(device);
   return out;
 }

@@ -17,6 +17,7 @@ struct Batch {
   torch::Tensor mask;     // [B, T] float, 1 on real frames
   torch::Tensor lengths;  // [B] int64
   torch::Tensor labels;   // [B] int64, index into config.class_ids (-1: not a model class)
+  torch::Tensor start;    // [B, J*3] B's first pose (the start state); undefined: none given
 };
 
 Batch make_batch(const std::vector<const Interaction*>& items, const ModelConfig& config);
@@ -25,8 +26,10 @@ Batch to_device(const Batch& batch, const torch::Device& device);
 torch::Device preferred_device();
 // A single motion of A (for reacting), batch of one.
 Batch make_input_batch(const Motion& a);
-// Several motions of A (no B, no labels), padded to the longest.
-Batch make_input_batch(const std::vector<const Motion*>& a);
+// Several motions of A (no B, no labels), padded to the longest; with starts (one pose of
+// B each, joints x 3 values, or all null for none), the start states.
+Batch make_input_batch(const std::vector<const Motion*>& a,
+                       const std::vector<const float*>& starts = {});
 // Row b of a [B, T, J*3] tensor, cut to its length, as a Motion.
 Motion tensor_to_motion(const torch::Tensor& poses, int row, int frames, int joints, float fps);
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/body_size.h"
 #include "core/error.h"
 #include "core/metrics.h"
 #include "datasets/sbu_format.h"
@@ -13,10 +14,46 @@
 namespace reactgan {
 
 namespace {
+nlohmann::json contacts_json(const ContactMeasures& m) {
+  nlohmann::json j = {{"bone_std_cm", m.bone_std_cm},   {"bone_error_cm", m.bone_error_cm},
+                      {"foot_skating", m.foot_skating}, {"foot_height_cm", m.foot_height_cm},
+                      {"foot_sink", m.foot_sink},       {"interpenetration", m.interpenetration}};
+  j["closest_approach_cm"] =
+      m.closest_approach_cm >= 0 ? nlohmann::json(m.closest_approach_cm) : nlohmann::json();
+  return j;
+}
+
 nlohmann::json scores_json(const ClassScores& s) {
-  return {{"sequences", s.sequences}, {"afd", s.afd},
-          {"afd_nn", s.afd_nn},       {"mpjpe_cm", s.mpjpe_cm},
-          {"accuracy", s.accuracy},   {"accuracy_prototype", s.accuracy_prototype}};
+  return {{"sequences", s.sequences},
+          {"afd", s.afd},
+          {"afd_nn", s.afd_nn},
+          {"afd_still", s.afd_still},
+          {"mpjpe_cm", s.mpjpe_cm},
+          {"accuracy", s.accuracy},
+          {"accuracy_prototype", s.accuracy_prototype},
+          {"recorded", contacts_json(s.recorded)},
+          {"generated", contacts_json(s.generated)}};
+}
+
+std::vector<double*> contact_fields(ContactMeasures& m) {
+  return {&m.bone_std_cm, &m.bone_error_cm,    &m.foot_skating,       &m.foot_height_cm,
+          &m.foot_sink,   &m.interpenetration, &m.closest_approach_cm};
+}
+void add_contacts(ContactMeasures& sum, ContactMeasures m) {
+  const std::vector<double*> to = contact_fields(sum), from = contact_fields(m);
+  for (size_t i = 0; i < to.size(); ++i) *to[i] += *from[i];
+}
+void divide_contacts(ContactMeasures& m, double count, bool has_approach) {
+  for (double* value : contact_fields(m)) *value /= count;
+  if (!has_approach) m.closest_approach_cm = -1;
+}
+// The "still" baseline: B keeps its first pose for the whole clip.
+Motion still_reaction(const Motion& b) {
+  Motion still = b;
+  for (int f = 1; f < b.frames; ++f)
+    std::copy(b.positions.begin(), b.positions.begin() + b.joints * 3,
+              still.positions.begin() + static_cast<size_t>(f) * b.joints * 3);
+  return still;
 }
 }  // namespace
 
@@ -30,16 +67,42 @@ std::string EvaluationReport::to_json() const {
 std::string EvaluationReport::to_table() const {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-16s %5s %8s %8s %9s %9s %10s\n", "class", "seqs", "AFD",
-                "AFD(NN)", "MPJPE cm", "accuracy", "prototype");
+  std::snprintf(line, sizeof line, "%-16s %5s %8s %8s %9s %9s %9s %10s\n", "class", "seqs", "AFD",
+                "AFD(NN)", "AFD(still)", "MPJPE cm", "accuracy", "prototype");
   out += line;
   auto row = [&](const std::string& name, const ClassScores& s) {
-    std::snprintf(line, sizeof line, "%-16s %5d %8.4f %8.4f %9.2f %9.3f %10.3f\n", name.c_str(),
-                  s.sequences, s.afd, s.afd_nn, s.mpjpe_cm, s.accuracy, s.accuracy_prototype);
+    std::snprintf(line, sizeof line, "%-16s %5d %8.4f %8.4f %9.4f %9.2f %9.3f %10.3f\n",
+                  name.c_str(), s.sequences, s.afd, s.afd_nn, s.afd_still, s.mpjpe_cm, s.accuracy,
+                  s.accuracy_prototype);
     out += line;
   };
   for (const auto& [name, scores] : per_class) row(name, scores);
   row("mean", mean);
+  return out;
+}
+
+std::string EvaluationReport::contacts_table() const {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-16s %-9s %8s %8s %7s %8s %7s %8s %9s\n", "class", "B",
+                "bone sd", "bone err", "skate", "foot cm", "sink", "overlap", "closest");
+  out += line;
+  auto row = [&](const std::string& name, const char* which, const ContactMeasures& m) {
+    char closest[32] = "-";
+    if (m.closest_approach_cm >= 0)
+      std::snprintf(closest, sizeof closest, "%.1f cm", m.closest_approach_cm);
+    std::snprintf(line, sizeof line,
+                  "%-16s %-9s %5.2f cm %5.2f cm %6.1f%% %8.1f %6.1f%% %7.1f%% %9s\n", name.c_str(),
+                  which, m.bone_std_cm, m.bone_error_cm, 100 * m.foot_skating, m.foot_height_cm,
+                  100 * m.foot_sink, 100 * m.interpenetration, closest);
+    out += line;
+  };
+  for (const auto& [name, scores] : per_class) {
+    row(name, "recorded", scores.recorded);
+    row("", "generated", scores.generated);
+  }
+  row("mean", "recorded", mean.recorded);
+  row("", "generated", mean.generated);
   return out;
 }
 
@@ -62,8 +125,12 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
     progress("generating reactions for " + std::to_string(test_items.size()) +
              " held-out sequences");
   std::vector<const Motion*> test_a;
-  for (const Interaction* item : test_items) test_a.push_back(&item->a);
-  const std::vector<Motion> generated = model.react_normalised(test_a);
+  std::vector<const float*> starts;
+  for (const Interaction* item : test_items) {
+    test_a.push_back(&item->a);
+    if (config.conditioned()) starts.push_back(item->b.positions.data());  // B's first frame
+  }
+  const std::vector<Motion> generated = model.react_normalised(test_a, starts);
 
   return score_reactions(test_items, generated, train_items, config.class_ids, classifier_options,
                          progress);
@@ -99,26 +166,52 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
     ++s.sequences;
     s.afd += average_frame_distance(generated[i], item.b);
     s.afd_nn += average_frame_distance(baseline.react(item.a), item.b);
+    s.afd_still += average_frame_distance(still_reaction(item.b), item.b);
+    const Motion start = item.b.slice(0, 1);
+    const float floor = floor_height(item.a, item.b);  // the recording's floor
+    const std::vector<float> own_bones = bone_lengths_at(start, 0);
+    const Approach approach = approach_for_class(item.label);
+    add_contacts(s.recorded, measure_contacts(item.a, item.b, floor, own_bones, approach));
+    add_contacts(s.generated, measure_contacts(item.a, generated[i], floor, own_bones, approach));
     s.mpjpe_cm += mpjpe_cm(generated[i], item.b);
     s.accuracy += on_generated[i] == item.label;
     s.accuracy_prototype += on_real[i] == item.label;
   }
   EvaluationReport report;
+  int with_approach = 0;
   for (auto& [label, s] : by_class) {
-    for (double* value : {&s.afd, &s.afd_nn, &s.mpjpe_cm, &s.accuracy, &s.accuracy_prototype})
+    for (double* value :
+         {&s.afd, &s.afd_nn, &s.afd_still, &s.mpjpe_cm, &s.accuracy, &s.accuracy_prototype})
       *value /= s.sequences;
+    const bool has_approach = approach_for_class(label) != Approach::None;
+    divide_contacts(s.recorded, s.sequences, has_approach);
+    divide_contacts(s.generated, s.sequences, has_approach);
     report.per_class.emplace_back(sbu_format::class_name(label), s);
     report.mean.sequences += s.sequences;
-    report.mean.afd += s.afd;
-    report.mean.afd_nn += s.afd_nn;
-    report.mean.mpjpe_cm += s.mpjpe_cm;
-    report.mean.accuracy += s.accuracy;
-    report.mean.accuracy_prototype += s.accuracy_prototype;
+    for (auto [to, from] : {std::pair{&report.mean.afd, s.afd},
+                            {&report.mean.afd_nn, s.afd_nn},
+                            {&report.mean.afd_still, s.afd_still},
+                            {&report.mean.mpjpe_cm, s.mpjpe_cm},
+                            {&report.mean.accuracy, s.accuracy},
+                            {&report.mean.accuracy_prototype, s.accuracy_prototype}})
+      *to += from;
+    // The mean closest approach is over the classes that have one.
+    ContactMeasures recorded = s.recorded, generated = s.generated;
+    if (!has_approach) recorded.closest_approach_cm = generated.closest_approach_cm = 0;
+    with_approach += has_approach;
+    add_contacts(report.mean.recorded, recorded);
+    add_contacts(report.mean.generated, generated);
   }
   const double classes = static_cast<double>(by_class.size());
-  for (double* value : {&report.mean.afd, &report.mean.afd_nn, &report.mean.mpjpe_cm,
-                        &report.mean.accuracy, &report.mean.accuracy_prototype})
+  for (double* value :
+       {&report.mean.afd, &report.mean.afd_nn, &report.mean.afd_still, &report.mean.mpjpe_cm,
+        &report.mean.accuracy, &report.mean.accuracy_prototype})
     *value /= classes;
+  for (ContactMeasures* m : {&report.mean.recorded, &report.mean.generated}) {
+    const double approach_sum = m->closest_approach_cm;
+    divide_contacts(*m, classes, true);
+    m->closest_approach_cm = with_approach ? approach_sum / with_approach : -1;
+  }
   return report;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/contact_metrics.h"
 #include "core/interaction.h"
 #include "train/classifier.h"
 #include "train/reaction_model.h"
@@ -16,20 +17,26 @@ struct ClassScores {
   int sequences = 0;
   double afd = 0;                 // generated B vs real B, m^2 (mean over sequences)
   double afd_nn = 0;              // nearest-neighbour baseline
+  double afd_still = 0;           // "still" baseline: B keeps its start pose
   double mpjpe_cm = 0;            // generated B
   double accuracy = 0;            // classifier on real A + generated B
   double accuracy_prototype = 0;  // classifier on real A + real B
+  // What an animator sees, for the recorded and the generated B (means over sequences;
+  // closest_approach_cm is -1 for classes without one).
+  ContactMeasures recorded, generated;
 };
 
 struct EvaluationReport {
   std::vector<std::pair<std::string, ClassScores>> per_class;  // by class name
   ClassScores mean;  // the mean over classes (each class counts once)
   std::string to_json() const;
-  std::string to_table() const;
+  std::string to_table() const;        // AFD, baselines, accuracy
+  std::string contacts_table() const;  // bones, feet, overlap, closest approach
 };
 
 // Scores given reactions (generated[i] answers test[i].a): the core of evaluate_model,
-// separate so that a perfect prediction can be checked to score AFD 0.
+// separate so that a perfect prediction can be checked to score AFD 0. Contact measures
+// use the floor under A and the recorded B, and B's own bones at its first frame.
 EvaluationReport score_reactions(const std::vector<const Interaction*>& test,
                                  const std::vector<Motion>& generated,
                                  const std::vector<const Interaction*>& train,
@@ -38,7 +45,8 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test,
                                  const std::function<void(const std::string&)>& progress = {});
 
 // train and test: normalised interactions (test: the held-out sets). Only classes of the
-// model count. progress(stage) reports long stages.
+// model count. A start-conditioned model gets each test clip's recorded first pose of B
+// as its start state. progress(stage) reports long stages.
 EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<Interaction>& train,
                                 const std::vector<Interaction>& test,
                                 const ClassifierOptions& classifier,

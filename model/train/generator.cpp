@@ -34,9 +34,16 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.generator == "part_attentive")
     attention = register_module(
         "attention", BahdanauAttention(encoder_dim, config.decoder_units, config.decoder_units));
-  decoder =
-      register_module("decoder", torch::nn::LSTMCell(dims + encoder_dim, config.decoder_units));
+  const int64_t decoder_input = dims + encoder_dim + (config.decoder_sees_a ? dims : 0);
+  decoder = register_module("decoder", torch::nn::LSTMCell(decoder_input, config.decoder_units));
   output = register_module("output", torch::nn::Linear(config.decoder_units, dims));
+  if (config.residual()) {
+    // A residual decoder starts close to "B stays where it stands": small initial steps,
+    // so that an untrained model does not drift metres away over 40 frames.
+    torch::NoGradGuard no_grad;
+    output->weight.mul_(0.1);
+    output->bias.zero_();
+  }
 }
 
 torch::Tensor ReactionGeneratorImpl::encode(const torch::Tensor& a) {
@@ -49,9 +56,19 @@ torch::Tensor ReactionGeneratorImpl::encode(const torch::Tensor& a) {
   return torch::cat(states, 2);  // h_s = h_s^1 (+) ... (+) h_s^5
 }
 
+torch::Tensor ReactionGeneratorImpl::initial_pose(const torch::Tensor& a,
+                                                  const torch::Tensor& start) const {
+  const int64_t batch = a.size(0), dims = a.size(2);
+  if (!config.conditioned()) return torch::zeros({batch, dims}, a.options());
+  if (start.defined()) return start.to(a.options()).view({batch, dims});
+  if (config.default_start.empty()) return torch::zeros({batch, dims}, a.options());
+  return torch::tensor(config.default_start).to(a.options()).view({1, dims}).expand({batch, dims});
+}
+
 GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const torch::Tensor& mask,
-                                               const torch::Tensor& lengths) {
-  const int64_t batch = a.size(0), frames = a.size(1), dims = a.size(2);
+                                               const torch::Tensor& lengths,
+                                               const torch::Tensor& start) {
+  const int64_t batch = a.size(0), frames = a.size(1);
   const torch::Tensor states = encode(a);
   torch::Tensor keys, fixed_context;
   if (attention)
@@ -61,7 +78,7 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
 
   torch::Tensor h = torch::zeros({batch, config.decoder_units}, a.options());
   torch::Tensor c = torch::zeros_like(h);
-  torch::Tensor previous = torch::zeros({batch, dims}, a.options());  // x_hat(-1)
+  torch::Tensor previous = initial_pose(a, start);  // x_hat(-1)
   std::vector<torch::Tensor> poses, weights;
   poses.reserve(frames);
   const torch::Tensor steps = torch::arange(frames, a.options()).unsqueeze(0);  // [1, S]
@@ -77,8 +94,12 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
       context = r;
       weights.push_back(alpha);
     }
-    std::tie(h, c) = decoder->forward(torch::cat({previous, context}, 1), std::make_tuple(h, c));
-    previous = output->forward(h);
+    const torch::Tensor input = config.decoder_sees_a
+                                    ? torch::cat({previous, context, a.select(1, t)}, 1)
+                                    : torch::cat({previous, context}, 1);
+    std::tie(h, c) = decoder->forward(input, std::make_tuple(h, c));
+    // Residual decoding: the output layer says how B moves from the previous frame.
+    previous = config.residual() ? previous + output->forward(h) : output->forward(h);
     poses.push_back(previous);
   }
   GeneratorOutput out;

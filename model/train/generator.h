@@ -21,9 +21,13 @@ struct GeneratorOutput {
 struct ReactionGeneratorImpl : torch::nn::Module {
   explicit ReactionGeneratorImpl(const ModelConfig& config);
 
-  // a [B, T, J*3], mask [B, T], lengths [B].
+  // a [B, T, J*3], mask [B, T], lengths [B]. start [B, J*3]: B's first pose, for models
+  // with condition "start"; undefined means the model's default start (ignored by
+  // unconditioned models).
   GeneratorOutput forward(const torch::Tensor& a, const torch::Tensor& mask,
-                          const torch::Tensor& lengths);
+                          const torch::Tensor& lengths, const torch::Tensor& start = {});
+  // x_hat(-1): the start pose, the default start, or zeros (the paper).
+  torch::Tensor initial_pose(const torch::Tensor& a, const torch::Tensor& start) const;
   // Per-frame encoder states h_s [B, T, E].
   torch::Tensor encode(const torch::Tensor& a);
 

@@ -26,17 +26,49 @@ torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth
   return frame_mean((predicted - truth).abs().sum(2), mask);
 }
 
+torch::Tensor bone_lengths(const torch::Tensor& poses,
+                           const std::vector<std::pair<int, int>>& bones) {
+  std::vector<int64_t> children, parents;
+  for (const auto& [child, parent] : bones) children.push_back(child), parents.push_back(parent);
+  std::vector<int64_t> shape = poses.sizes().vec();
+  shape.back() = -1;
+  shape.push_back(3);
+  const torch::Tensor joints = poses.reshape(shape);  // [..., J, 3]
+  const int64_t axis = joints.dim() - 2;
+  const torch::Tensor child_index = torch::tensor(children, torch::kLong).to(poses.device());
+  const torch::Tensor parent_index = torch::tensor(parents, torch::kLong).to(poses.device());
+  return (joints.index_select(axis, child_index) - joints.index_select(axis, parent_index))
+      .norm(2, -1);
+}
+
 torch::Tensor bone_loss(const torch::Tensor& predicted, const torch::Tensor& mask,
                         const std::vector<std::pair<int, int>>& bones,
                         const torch::Tensor& reference) {
-  std::vector<int64_t> children, parents;
-  for (const auto& [child, parent] : bones) children.push_back(child), parents.push_back(parent);
-  const torch::Tensor joints = joints_of(predicted);
-  const torch::Tensor child_index = torch::tensor(children, torch::kLong).to(predicted.device());
-  const torch::Tensor parent_index = torch::tensor(parents, torch::kLong).to(predicted.device());
-  const torch::Tensor lengths =
-      (joints.index_select(2, child_index) - joints.index_select(2, parent_index)).norm(2, 3);
+  const torch::Tensor lengths = bone_lengths(predicted, bones);
   return frame_mean((lengths - reference.to(predicted.device())).abs().sum(2), mask);
+}
+
+torch::Tensor interaction_loss(const torch::Tensor& a, const torch::Tensor& predicted,
+                               const torch::Tensor& truth, const torch::Tensor& mask, float reach) {
+  const torch::Tensor a_joints = joints_of(a).unsqueeze(3);  // [B, T, J, 1, 3]
+  const torch::Tensor real = (a_joints - joints_of(truth).unsqueeze(2)).norm(2, 4);  // [B,T,J,J]
+  const torch::Tensor generated = (a_joints - joints_of(predicted).unsqueeze(2)).norm(2, 4);
+  const torch::Tensor near = (real < reach).to(real.dtype());
+  return frame_mean((near * (generated - real).abs()).sum({2, 3}), mask);
+}
+
+torch::Tensor ground_loss(const torch::Tensor& a, const torch::Tensor& predicted,
+                          const torch::Tensor& truth, const torch::Tensor& mask) {
+  const torch::Tensor feet =
+      torch::tensor({sbu::kLeftFoot * 3 + 1, sbu::kRightFoot * 3 + 1}, torch::kLong).to(a.device());
+  const torch::Tensor padding = (1.0f - mask).unsqueeze(2) * 1e6f;  // padded frames never lowest
+  // The floor as evaluation sees it (floor_height in core/contact_metrics.h): the lowest
+  // real foot of A and B over the clip.
+  const torch::Tensor real_feet =
+      torch::cat({a.index_select(2, feet), truth.index_select(2, feet)}, 2) + padding;
+  const torch::Tensor floor = std::get<0>(real_feet.flatten(1).min(1)).view({-1, 1, 1});
+  const torch::Tensor sink = (floor - predicted.index_select(2, feet)).clamp_min(0.0f);
+  return frame_mean(sink.sum(2), mask);
 }
 
 torch::Tensor continuity_loss(const torch::Tensor& predicted, const torch::Tensor& mask, int k,

@@ -21,6 +21,21 @@ torch::Tensor bone_loss(const torch::Tensor& predicted, const torch::Tensor& mas
                         const std::vector<std::pair<int, int>>& bones,
                         const torch::Tensor& reference);
 
+// Bone lengths [..., bones] of poses [..., J*3].
+torch::Tensor bone_lengths(const torch::Tensor& poses,
+                           const std::vector<std::pair<int, int>>& bones);
+
+// Contact: sum over A-B joint pairs of |d_generated - d_real|, weighted where the real
+// distance is below reach (InterGen's masked distance map), per real frame. a, predicted,
+// truth [B, T, J*3].
+torch::Tensor interaction_loss(const torch::Tensor& a, const torch::Tensor& predicted,
+                               const torch::Tensor& truth, const torch::Tensor& mask, float reach);
+
+// Ground: how far the generated feet go below the clip's floor (the lowest real foot of A
+// and B over the clip's real frames), summed over both feet, per real frame. Y is up.
+torch::Tensor ground_loss(const torch::Tensor& a, const torch::Tensor& predicted,
+                          const torch::Tensor& truth, const torch::Tensor& mask);
+
 // L_con = sum_t max(| ||x_{t+dt}-x_t||^2 - ||x_{t+k dt}-x_t||^2 + lambda |, 0), over the t
 // where t + k dt is a real frame, per such t.
 torch::Tensor continuity_loss(const torch::Tensor& predicted, const torch::Tensor& mask, int k,

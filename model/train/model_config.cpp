@@ -19,6 +19,10 @@ namespace reactgan {
   X(lookahead) \
   X(class_ids) \
   X(reference_bones) \
+  X(condition) \
+  X(decode) \
+  X(default_start) \
+  X(decoder_sees_a) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \
@@ -31,10 +35,16 @@ namespace reactgan {
   X(continuity_k) \
   X(continuity_dt) \
   X(continuity_lambda) \
+  X(interaction_loss) \
+  X(ground_loss) \
+  X(interaction_weight) \
+  X(interaction_reach) \
+  X(ground_weight) \
   X(learning_rate) \
   X(batch_size) \
   X(seed) \
   X(fps) \
+  X(mirror) \
   X(window) \
   X(window_stride)
 // clang-format on
@@ -70,6 +80,20 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
     throw InputError(at_place(source, 0,
                               "field 'generator' is '" + config.generator +
                                   "'; expected seq2seq, part or part_attentive"));
+  if (config.lookahead < 0 || config.joints <= 0 || config.part_units <= 0 ||
+      config.decoder_units <= 0)
+    throw InputError(at_place(source, 0,
+                              "fields 'lookahead', 'joints', 'part_units' and 'decoder_units' "
+                              "must be positive (lookahead may be 0)"));
+  if (config.condition != "none" && config.condition != "start")
+    throw InputError(at_place(
+        source, 0, "field 'condition' is '" + config.condition + "'; expected none or start"));
+  if (config.decode != "absolute" && config.decode != "residual")
+    throw InputError(at_place(
+        source, 0, "field 'decode' is '" + config.decode + "'; expected absolute or residual"));
+  if (!config.default_start.empty() &&
+      config.default_start.size() != static_cast<size_t>(config.joints) * 3)
+    throw InputError(at_place(source, 0, "field 'default_start' needs joints x 3 values"));
   return config;
 }
 

@@ -23,6 +23,19 @@ struct ModelConfig {
   std::vector<int> class_ids;          // SBU class ids in the order of D_m's outputs
   std::vector<float> reference_bones;  // skl_ref: one uniform reference skeleton (metres)
 
+  // B's start state. "none" is the paper: the decoder starts from x_hat(-1) = 0 and must
+  // guess where B stands and how big B is. "start": x_hat(-1) is B's first pose (in A's
+  // normalised frame), and the bone loss measures against that pose's bone lengths.
+  std::string condition = "none";
+  // "absolute" (the paper): the output layer gives B's pose. "residual": it gives the
+  // change from the previous pose, so B stays where it stands unless the model moves it.
+  std::string decode = "absolute";
+  // The decoder also sees A's pose at the frame it decodes ([x_hat(t-1); r_t; a_t]), so a
+  // hand can reach for where A's hand is rather than for a summary of A (not in the paper).
+  bool decoder_sees_a = false;
+  // The start pose used when the caller has none: the mean first pose of B in training.
+  std::vector<float> default_start;
+
   // Losses (section 3.3). Ablations switch terms off.
   bool adversarial = true;  // L_unsup through D_b
   bool multiclass = true;   // L_sup through D_m
@@ -36,6 +49,15 @@ struct ModelConfig {
   int continuity_k = 2;     // k = 1 makes the loss constant (the two norms coincide)
   int continuity_dt = 1;
   float continuity_lambda = 0.001f;
+  // Contact and ground (not in the paper; off in its mode). Interaction: generated vs real
+  // A-B joint distances, weighted where the real ones are below interaction_reach
+  // (InterGen's masked distance map). Ground: generated feet below the clip's floor (the
+  // lowest real foot of A and B over the clip).
+  bool interaction_loss = false;
+  bool ground_loss = false;
+  float interaction_weight = 1.0f;
+  float interaction_reach = 0.3f;  // metres
+  float ground_weight = 1.0f;
 
   // Optimisation.
   // RMSprop. The paper's 0.01 diverges here (SBU fold 1, sbu preset: validation AFD
@@ -44,6 +66,9 @@ struct ModelConfig {
   int batch_size = 32;
   uint64_t seed = 1;
   float fps = 15.0f;
+  // Also train on every sequence mirrored left-right (x -> -x, left and right joints
+  // swapped, in A's normalised frame): a push with the left hand is a push all the same.
+  bool mirror = false;
   int window = 0;  // sliding windows of this many frames (0: whole sequences)
   int window_stride = 5;
 
@@ -52,6 +77,8 @@ struct ModelConfig {
   static ModelConfig from_json(const std::string& text, const std::string& source);
   int class_count() const { return static_cast<int>(class_ids.size()); }
   int class_index(int class_id) const;  // -1 when not a class of the model
+  bool conditioned() const { return condition == "start"; }
+  bool residual() const { return decode == "residual"; }
 };
 
 // The paper's sizes: "sbu" (40 per part, 200 attentive), "hhoi" (60, 300), "2c" (200,

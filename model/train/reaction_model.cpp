@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/body_size.h"
 #include "core/error.h"
 #include "core/interaction.h"
 #include "core/normalisation.h"
@@ -30,17 +31,23 @@ ReactionModel ReactionModel::load(const std::string& model_dir) {
 
 const ModelConfig& ReactionModel::config() const { return impl_->generator->config; }
 
-Reaction ReactionModel::react(const Motion& a_world) const {
+Reaction ReactionModel::react(const Motion& a_world, const Motion* start_world) const {
   if (a_world.joints != config().joints)
     throw InputError("the model expects " + std::to_string(config().joints) +
                      " joints, the input has " + std::to_string(a_world.joints));
   const NormalisingTransform transform = normalising_transform(a_world);
   const Motion a = apply_transform(transform, a_world);
   torch::NoGradGuard no_grad;
-  const Batch batch = to_device(make_input_batch(a), impl_->device);
-  const GeneratorOutput out = impl_->generator->forward(batch.a, batch.mask, batch.lengths);
+  Motion start;
+  if (start_world) start = apply_transform(transform, start_world->slice(0, 1));
+  const Batch batch = to_device(
+      make_input_batch({&a}, {start_world ? start.positions.data() : nullptr}), impl_->device);
+  const GeneratorOutput out =
+      impl_->generator->forward(batch.a, batch.mask, batch.lengths, batch.start);
   Reaction reaction;
   reaction.b_normalised = tensor_to_motion(out.poses, 0, a.frames, a.joints, a_world.fps);
+  if (start_world && config().conditioned())
+    reaction.b_normalised = with_bone_lengths(reaction.b_normalised, bone_lengths_at(start, 0));
   reaction.b = invert_transform(transform, reaction.b_normalised);
   if (out.attention.defined()) {
     const torch::Tensor weights = out.attention[0].contiguous().to(torch::kCPU);
@@ -50,17 +57,28 @@ Reaction ReactionModel::react(const Motion& a_world) const {
   return reaction;
 }
 
-std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Motion*>& a) const {
+std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Motion*>& a,
+                                                    const std::vector<const float*>& starts) const {
   torch::NoGradGuard no_grad;
+  const bool keep_bodies = !starts.empty() && config().conditioned();
   std::vector<Motion> out;
   for (size_t begin = 0; begin < a.size(); begin += 64) {
-    const std::vector<const Motion*> chunk(a.begin() + begin,
-                                           a.begin() + std::min(a.size(), begin + 64));
-    const Batch batch = to_device(make_input_batch(chunk), impl_->device);
-    const torch::Tensor poses = impl_->generator->forward(batch.a, batch.mask, batch.lengths).poses;
-    for (size_t i = 0; i < chunk.size(); ++i)
-      out.push_back(tensor_to_motion(poses, static_cast<int>(i), chunk[i]->frames, config().joints,
-                                     chunk[i]->fps));
+    const size_t end = std::min(a.size(), begin + 64);
+    const std::vector<const Motion*> chunk(a.begin() + begin, a.begin() + end);
+    const std::vector<const float*> chunk_starts =
+        starts.empty() ? std::vector<const float*>{}
+                       : std::vector<const float*>(starts.begin() + begin, starts.begin() + end);
+    const Batch batch = to_device(make_input_batch(chunk, chunk_starts), impl_->device);
+    const torch::Tensor poses =
+        impl_->generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
+    for (size_t i = 0; i < chunk.size(); ++i) {
+      Motion b = tensor_to_motion(poses, static_cast<int>(i), chunk[i]->frames, config().joints,
+                                  chunk[i]->fps);
+      if (keep_bodies)
+        b = with_bone_lengths(
+            b, bone_lengths_at(pose_motion(chunk_starts[i], config().joints, b.fps), 0));
+      out.push_back(std::move(b));
+    }
   }
   return out;
 }

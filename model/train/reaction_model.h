@@ -22,9 +22,13 @@ class ReactionModel {
  public:
   // Reads model_dir/generator.safetensors (config in its metadata). Throws InputError.
   static ReactionModel load(const std::string& model_dir);
-  Reaction react(const Motion& a_world) const;
+  // start_world: B's start pose (one frame, world space) for start-conditioned models;
+  // null uses the model's default start. With a start, B keeps its bone lengths.
+  Reaction react(const Motion& a_world, const Motion* start_world = nullptr) const;
   // Several already-normalised motions at once (evaluation); returns normalised B's.
-  std::vector<Motion> react_normalised(const std::vector<const Motion*>& a) const;
+  // starts: B's start pose for each (normalised, joints x 3), or empty for none.
+  std::vector<Motion> react_normalised(const std::vector<const Motion*>& a,
+                                       const std::vector<const float*>& starts = {}) const;
   const ModelConfig& config() const;
 
  private:

@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/metrics.h"
+#include "core/skeleton.h"
 #include "datasets/random.h"
 #include "train/batch.h"
 #include "train/discriminator.h"
@@ -37,6 +38,50 @@ std::vector<float> reference_bone_lengths(const std::vector<Interaction>& intera
     reference.push_back(values[values.size() / 2]);
   }
   return reference;
+}
+
+std::vector<float> mean_start_pose(const std::vector<Interaction>& interactions) {
+  std::vector<double> sum;
+  int count = 0;
+  for (const Interaction& interaction : interactions) {
+    if (interaction.b.frames == 0) continue;
+    if (sum.empty()) sum.assign(static_cast<size_t>(interaction.b.joints) * 3, 0.0);
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] += interaction.b.positions[i];
+    ++count;
+  }
+  if (count == 0) throw InputError("no frames of B to take a default start pose from");
+  std::vector<float> mean(sum.size());
+  for (size_t i = 0; i < sum.size(); ++i) mean[i] = static_cast<float>(sum[i] / count);
+  return mean;
+}
+
+namespace {
+Motion mirrored(const Motion& motion) {
+  using namespace sbu;
+  static const int kOther[kJointCount] = {kHead,       kNeck,      kTorso,        kRightShoulder,
+                                          kRightElbow, kRightHand, kLeftShoulder, kLeftElbow,
+                                          kLeftHand,   kRightHip,  kRightKnee,    kRightFoot,
+                                          kLeftHip,    kLeftKnee,  kLeftFoot};
+  Motion out = motion;
+  for (int f = 0; f < motion.frames; ++f)
+    for (int j = 0; j < motion.joints; ++j) {
+      out.at(f, kOther[j]) = motion.at(f, j);
+      out.at(f, kOther[j]).x() = -motion.at(f, j).x();
+    }
+  return out;
+}
+}  // namespace
+
+std::vector<Interaction> with_mirrored(const std::vector<Interaction>& interactions) {
+  std::vector<Interaction> out = interactions;
+  for (const Interaction& interaction : interactions) {
+    if (interaction.a.joints != sbu::kJointCount) continue;
+    Interaction mirror = interaction;
+    mirror.a = mirrored(interaction.a);
+    mirror.b = mirrored(interaction.b);
+    out.push_back(std::move(mirror));
+  }
+  return out;
 }
 
 std::vector<Interaction> sliding_windows(const std::vector<Interaction>& interactions, int window,
@@ -149,7 +194,8 @@ double validation_afd(ReactionGenerator& generator, const std::vector<const Inte
     const std::vector<const Interaction*> chunk(items.begin() + begin,
                                                 items.begin() + std::min(items.size(), begin + 64));
     const Batch batch = to_device(make_batch(chunk, config), device);
-    const torch::Tensor poses = generator->forward(batch.a, batch.mask, batch.lengths).poses;
+    const torch::Tensor poses =
+        generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
     for (size_t i = 0; i < chunk.size(); ++i)
       sum += average_frame_distance(tensor_to_motion(poses, static_cast<int>(i), chunk[i]->b.frames,
                                                      config.joints, config.fps),
@@ -177,9 +223,11 @@ TrainResult train_reaction_gan(const TrainRequest& request,
       config.class_ids.assign(labels.begin(), labels.end());
     }
     if (config.reference_bones.empty()) config.reference_bones = reference_bone_lengths(train_data);
+    if (config.conditioned() && config.default_start.empty())
+      config.default_start = mean_start_pose(train_data);
   }
-  const std::vector<Interaction> windows =
-      sliding_windows(train_data, config.window, config.window_stride);
+  const std::vector<Interaction> windows = sliding_windows(
+      config.mirror ? with_mirrored(train_data) : train_data, config.window, config.window_stride);
   const std::vector<const Interaction*> train = usable(windows, config);
   const std::vector<const Interaction*> validation = usable(validation_data, config);
   if (train.empty()) throw InputError("no training sequences of the model's classes");
@@ -215,7 +263,8 @@ TrainResult train_reaction_gan(const TrainRequest& request,
       const std::vector<const Interaction*> items(
           order.begin() + begin, order.begin() + std::min(order.size(), begin + config.batch_size));
       const Batch batch = to_device(make_batch(items, config), state.device);
-      const torch::Tensor fake = state.generator->forward(batch.a, batch.mask, batch.lengths).poses;
+      const torch::Tensor fake =
+          state.generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
 
       if (adversarial) {
         const DiscriminatorOutput real_out =
@@ -242,12 +291,21 @@ TrainResult train_reaction_gan(const TrainRequest& request,
         if (config.multiclass) g_loss = g_loss + generator_supervised_loss(judged, batch.labels);
       }
       const torch::Tensor l1 = l1_loss(fake, batch.b, batch.mask);
-      const torch::Tensor bone = bone_loss(fake, batch.mask, bones, reference);
+      // A start-conditioned B keeps its own body: the bones of its first pose.
+      const torch::Tensor bone_reference =
+          config.conditioned() ? bone_lengths(batch.start, bones).unsqueeze(1) : reference;
+      const torch::Tensor bone = bone_loss(fake, batch.mask, bones, bone_reference);
       const torch::Tensor continuity = continuity_loss(
           fake, batch.mask, config.continuity_k, config.continuity_dt, config.continuity_lambda);
       if (config.l1_loss) g_loss = g_loss + config.gamma * l1;
       if (config.bone_loss) g_loss = g_loss + config.alpha * bone;
       if (config.continuity_loss) g_loss = g_loss + config.beta * continuity;
+      if (config.interaction_loss)
+        g_loss = g_loss + config.interaction_weight * interaction_loss(batch.a, fake, batch.b,
+                                                                       batch.mask,
+                                                                       config.interaction_reach);
+      if (config.ground_loss)
+        g_loss = g_loss + config.ground_weight * ground_loss(batch.a, fake, batch.b, batch.mask);
       state.generator_optimizer.zero_grad();
       g_loss.backward();
       state.generator_optimizer.step();

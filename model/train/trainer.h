@@ -47,6 +47,10 @@ TrainResult train_reaction_gan(const TrainRequest& request, const std::vector<In
 
 // skl_ref: per bone, the median over all frames of B in the data (metres).
 std::vector<float> reference_bone_lengths(const std::vector<Interaction>& interactions);
+// The default start state: the mean first pose of B over the data (normalised frame).
+std::vector<float> mean_start_pose(const std::vector<Interaction>& interactions);
+// The interactions and their left-right mirror images (in A's normalised frame).
+std::vector<Interaction> with_mirrored(const std::vector<Interaction>& interactions);
 // Windows of `window` frames every `stride` frames; shorter sequences are kept whole.
 std::vector<Interaction> sliding_windows(const std::vector<Interaction>& interactions, int window,
                                          int stride);

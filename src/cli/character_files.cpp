@@ -10,6 +10,7 @@
 #include "datasets/motion_io.h"
 #include "exr.h"
 #include "gltf_writer.h"
+#include "retarget/contact_solver.h"
 #include "retarget/humanoid_fit.h"
 #include "retarget/rig_retarget.h"
 
@@ -69,6 +70,9 @@ void add_export_options(CLI::App& command, ExportOptions& exporting) {
   command.add_flag("--foot-contacts", options.foot_contacts,
                    "pin feet while they are planted (from foot speed and height) and re-solve "
                    "the legs, so feet do not slide");
+  command.add_flag("--contacts", exporting.contacts,
+                   "contacts between the characters: where A's and B's hands come within 10 cm "
+                   "B's arm is re-solved so the hands meet; B's feet never sink below the floor");
   command.add_flag("--refine", options.refine,
                    "refine the IK with Ceres: robust to capture glitches, smoother, elbows and "
                    "knees never bend backwards (slower)");
@@ -133,9 +137,17 @@ bool is_character_format(const std::string& path) {
   return ext == ".bvh" || ext == ".glb" || ext == ".gltf" || ext == ".exr";
 }
 
-std::vector<WrittenCharacter> write_character_files(const Interaction& interaction,
+Interaction with_contacts(const Interaction& interaction, const ExportOptions& options) {
+  if (!options.contacts || interaction.b.empty()) return interaction;
+  Interaction out = interaction;
+  out.b = solve_contacts(interaction.a, interaction.b);
+  return out;
+}
+
+std::vector<WrittenCharacter> write_character_files(const Interaction& original,
                                                     const std::string& out,
                                                     const ExportOptions& options) {
+  const Interaction interaction = with_contacts(original, options);
   const std::string ext = std::filesystem::path(out).extension().string();
   if (ext == ".bvh") return write_bvh_pair(interaction, out, options);
   if (ext == ".exr") return write_exr_pair(interaction, out, options);

@@ -27,6 +27,8 @@ struct ExportOptions {
   // The user's rig to retarget onto (--rig, --map); none: reactgan's humanoid.
   std::shared_ptr<const UserRig> rig;
   std::string rig_path, map_path;  // as given; load_export_rig reads them
+  // --contacts: B's hands meet A's where they come within 10 cm, B's feet stay on the floor.
+  bool contacts = false;
   // glTF only: B's recorded motion, drawn green beside the generated B (react --truth).
   const Motion* ground_truth = nullptr;
 };
@@ -48,7 +50,9 @@ std::vector<WrittenCharacter> write_exr_pair(const Interaction& interaction, con
 std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
                                               const std::string& out,
                                               const ExportOptions& options = {});
-// By extension: .bvh, .exr, .glb or .gltf. Throws InputError for others.
+// B with --contacts applied (unchanged without it or without a B).
+Interaction with_contacts(const Interaction& interaction, const ExportOptions& options);
+// By extension: .bvh, .exr, .glb or .gltf, after with_contacts. Throws InputError for others.
 std::vector<WrittenCharacter> write_character_files(const Interaction& interaction,
                                                     const std::string& out,
                                                     const ExportOptions& options = {});

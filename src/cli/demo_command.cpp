@@ -112,8 +112,9 @@ void add_demo_command(CLI::App& app) {
     std::printf("5. training the reactive GAN (%s preset, %d epochs): %s\n",
                 options->preset.c_str(), options->epochs, data.description.c_str());
     TrainRequest request;
-    request.config = preset_config(options->preset);
-    request.config.seed = options->seed;
+    ModelOptions model_options;  // train's defaults: B's start state, residual decoding
+    model_options.preset = options->preset;
+    request.config = make_model_config(model_options, source);
     request.config.class_ids = data.class_ids;
     request.model_dir = (fs::path(options->out) / "model").string();
     request.epochs = options->epochs;
@@ -135,7 +136,8 @@ void add_demo_command(CLI::App& app) {
     for (const Interaction& held_out : data.test) {
       if (written == 6) break;
       Interaction reacted = held_out;
-      reacted.b = model.react(held_out.a).b;
+      const Motion start = held_out.b.slice(0, 1);  // B stands where it stood
+      reacted.b = model.react(held_out.a, &start).b;
       const std::string name =
           held_out.set_name + "_" + std::to_string(held_out.label) + "_" + held_out.sequence;
       write_interaction_json((reactions / (name + ".json")).string(), reacted);
@@ -154,7 +156,7 @@ void add_demo_command(CLI::App& app) {
         data.test.size());
     const EvaluationReport report =
         evaluate_model(model, data.all_training(), data.test, options->classifier);
-    std::printf("%s", report.to_table().c_str());
+    std::printf("%s\n%s", report.to_table().c_str(), report.contacts_table().c_str());
   });
 }
 

@@ -36,7 +36,7 @@ void add_eval_command(CLI::App& app) {
     const EvaluationReport report = evaluate_model(
         model, data.all_training(), data.test, options->classifier,
         [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); });
-    std::printf("%s", report.to_table().c_str());
+    std::printf("%s\n%s", report.to_table().c_str(), report.contacts_table().c_str());
     if (!options->report.empty()) {
       write_file_atomically(options->report, report.to_json());
       std::printf("report: %s\n", options->report.c_str());

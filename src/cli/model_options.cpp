@@ -20,10 +20,27 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->capture_default_str();
   command
       .add_option("--losses", o.losses,
-                  "loss terms (Tables 1-2): adv (D_b), dm (D_m), skl (bone), con (continuity), l1; "
-                  "e.g. --losses l1")
+                  "loss terms: the paper's adv (D_b), dm (D_m), skl (bone), con (continuity), l1, "
+                  "and contact (A-B joint distances where they are close) and ground (feet "
+                  "below the floor); e.g. --losses l1")
       ->delimiter(',')
-      ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1"}));
+      ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "contact", "ground"}))
+      ->capture_default_str();
+  command
+      .add_option("--condition", o.condition,
+                  "start: the decoder starts from B's first pose (B's start state); none: from "
+                  "zeros, as in the paper")
+      ->check(CLI::IsMember({"none", "start"}))
+      ->capture_default_str();
+  command
+      .add_option("--decode", o.decode,
+                  "residual: each frame is a step from the previous one; absolute: the pose "
+                  "itself, as in the paper")
+      ->check(CLI::IsMember({"absolute", "residual"}))
+      ->capture_default_str();
+  command.add_flag("--paper", o.paper,
+                   "the paper's own mode: --condition none --decode absolute --losses "
+                   "adv,dm,skl,con,l1 --no-mirror --no-decoder-a");
   command.add_flag("--no-dm", o.no_dm,
                    "train without the multi-class discriminator D_m (Table 4's ablation)");
   command.add_option(
@@ -32,6 +49,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--batch-size", o.batch_size, "sequences per batch")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command.add_flag("--decoder-a,!--no-decoder-a", o.decoder_sees_a,
+                   "the decoder also sees A's pose at the frame it decodes (default; the paper's "
+                   "decoder sees A only through attention)");
+  command.add_flag("!--no-mirror", o.mirror,
+                   "do not add left-right mirrored copies of the training sequences (the paper "
+                   "trains without them)");
   command.add_flag("--windows", o.windows,
                    "train on sliding windows (the paper's 40 frames every 5)");
   command.add_option("--window", o.window, "window length with --windows")
@@ -49,6 +72,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--alpha", o.alpha, "bone loss weight (default 0.01)");
   command.add_option("--beta", o.beta, "continuity loss weight (default 0.01)");
   command.add_option("--gamma", o.gamma, "L1 loss weight (default 1)");
+  command.add_option("--contact-weight", o.contact_weight, "contact loss weight (default 1)");
+  command.add_option("--contact-reach", o.contact_reach,
+                     "A-B joint distances below this count in the contact loss, metres "
+                     "(default 0.3)");
+  command.add_option("--ground-weight", o.ground_weight, "ground loss weight (default 1)");
 }
 
 ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
@@ -62,11 +90,21 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.bone_loss = has("skl");
   config.continuity_loss = has("con");
   config.l1_loss = has("l1");
+  config.interaction_loss = has("contact");
+  config.ground_loss = has("ground");
+  config.condition = o.condition;
+  config.decode = o.decode;
+  if (o.paper) {
+    config.condition = "none", config.decode = "absolute";
+    config.interaction_loss = config.ground_loss = false;
+  }
   if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
       !config.l1_loss)
     throw InputError("--losses: at least one loss term is needed");
   if (o.learning_rate > 0) config.learning_rate = o.learning_rate;
   config.batch_size = o.batch_size;
+  config.mirror = o.mirror && !o.paper;
+  config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   if (o.windows) config.window = o.window, config.window_stride = o.stride;
   if (o.continuity_k > 0) config.continuity_k = o.continuity_k;
   if (o.continuity_dt > 0) config.continuity_dt = o.continuity_dt;
@@ -74,6 +112,9 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.alpha >= 0) config.alpha = o.alpha;
   if (o.beta >= 0) config.beta = o.beta;
   if (o.gamma >= 0) config.gamma = o.gamma;
+  if (o.contact_weight >= 0) config.interaction_weight = o.contact_weight;
+  if (o.contact_reach >= 0) config.interaction_reach = o.contact_reach;
+  if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;
   config.seed = source.seed;
   config.fps = source.fps;
   return config;

@@ -8,6 +8,7 @@
 
 #include "cli/character_files.h"
 #include "cli/commands.h"
+#include "core/body_size.h"
 #include "core/error.h"
 #include "core/normalisation.h"
 #include "datasets/motion_io.h"
@@ -41,6 +42,20 @@ float model_frame_rate(const std::string& model_dir) {
   }
 }
 
+// B's start state in world space (one frame), or an empty motion for none: --start FILE's
+// B (or its only character), else the input's own recorded B unless --no-start.
+Motion start_state(const std::string& start_file, bool no_start, const Interaction& input,
+                   float fps) {
+  if (!start_file.empty()) {
+    const Interaction source = read_any_input(start_file, fps);
+    const Motion& character = source.b.empty() ? source.a : source.b;
+    if (character.empty()) throw InputError(start_file + ": no frames to take B's start from");
+    return character.slice(0, 1);
+  }
+  if (no_start || input.b.empty()) return Motion();
+  return input.b.slice(0, 1);
+}
+
 std::string lowercase_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -51,9 +66,9 @@ std::string lowercase_extension(const std::string& path) {
 void add_react_command(CLI::App& app) {
   struct Options {
     std::string model = default_model_dir();
-    std::string input, out, attention;
+    std::string input, out, attention, start;
     float fps = 15.0f;
-    bool truth = false;
+    bool truth = false, no_start = false;
     ExportOptions exporting;
   };
   auto options = std::make_shared<Options>();
@@ -72,6 +87,11 @@ void add_react_command(CLI::App& app) {
       ->required();
   command->add_option("--attention", options->attention,
                       "also write the attention map as FILE.csv, FILE.png and FILE.exr (float)");
+  command->add_option("--start", options->start,
+                      "B's start state: the first frame of B (or of the only character) in any "
+                      "file --input takes; default: the input's own B, when it has one");
+  command->add_flag("--no-start", options->no_start,
+                    "ignore the input's recorded B: the model places B by itself");
   command->add_flag("--truth", options->truth,
                     "glTF: also show the input's recorded B (when it has one) in green");
   add_export_options(*command, options->exporting);
@@ -102,6 +122,21 @@ void add_react_command(CLI::App& app) {
                        std::to_string(model.shape().joints) + " joints");
     const NormalisingTransform transform = normalising_transform(interaction.a);
     const Motion a = apply_transform(transform, interaction.a);
+    const Motion start_world =
+        start_state(options->start, options->no_start, interaction, options->fps);
+    if (!start_world.empty() && start_world.joints != model.shape().joints)
+      throw InputError((options->start.empty() ? options->input : options->start) +
+                       ": B's start state needs " + std::to_string(model.shape().joints) +
+                       " joints");
+    const Motion start = start_world.empty() ? Motion() : apply_transform(transform, start_world);
+    if (model.shape().conditioned && start.empty())
+      std::fprintf(stderr,
+                   "no start state for B (the input has no B; give --start FILE): the model "
+                   "places B where it learned B usually stands\n");
+    if (!model.shape().conditioned && !options->start.empty())
+      std::fprintf(stderr,
+                   "--start: this model is not start-conditioned (condition none); it places B "
+                   "by itself\n");
     // The model sees A at the frame rate it was trained at (SBU: 15 fps), so that a kick
     // takes as many frames as in training; B comes back at A's own rate and length.
     const float model_fps = model_frame_rate(options->model);
@@ -109,16 +144,20 @@ void add_react_command(CLI::App& app) {
     const Motion a_model = resample ? resample_motion(a, model_fps) : a;
     std::vector<float> attention;
     Motion b(a_model.frames, a_model.joints, a_model.fps);
-    b.positions = model.forward(a_model.positions.data(), a_model.frames, &attention);
+    b.positions = model.forward(a_model.positions.data(), a_model.frames, &attention,
+                                start.empty() ? nullptr : start.positions.data());
     if (resample) {
       b = resample_motion(b, a.fps, a.frames);
       std::printf("resampled A from %g to the model's %g fps and B back\n", a.fps, model_fps);
     }
+    // B keeps its body: the start pose's bone lengths on every frame.
+    if (model.shape().conditioned && !start.empty())
+      b = with_bone_lengths(b, bone_lengths_at(start, 0));
     interaction.b = invert_transform(transform, b);
     if (out_ext == ".txt")
-      write_sbu_file(options->out, interaction);
+      write_sbu_file(options->out, with_contacts(interaction, options->exporting));
     else if (out_ext == ".json")
-      write_interaction_json(options->out, interaction);
+      write_interaction_json(options->out, with_contacts(interaction, options->exporting));
     else
       for (const WrittenCharacter& file :
            write_character_files(interaction, options->out, options->exporting))

@@ -1,5 +1,7 @@
 add_library(reactgan_core
   atomic_file.cpp
+  body_size.cpp
+  contact_metrics.cpp
   error.cpp
   metrics.cpp
   motion.cpp

@@ -16,15 +16,27 @@ if [ ! -f "$input" ]; then
 fi
 "$reactgan" export --input "$input" --out "$work/kick.glb" >/dev/null
 "$reactgan" export --input "$input" --out "$work/kick.bvh" >/dev/null
+# A handshake for the reactor tests (fold 1, held out from the shipped model's training).
+shake="$sbu/s01s02/05/001/skeleton_pos.txt"
+if [ ! -f "$shake" ]; then
+  "$reactgan" synth --out "$work/synthetic-shake" --per-class 1 --classes shake >/dev/null
+  shake="$work/synthetic-shake/s01s02/05/001/skeleton_pos.txt"
+fi
+"$reactgan" export --input "$shake" --out "$work/shake.glb" >/dev/null
 # What the CLI answers for A's BVH: Generate must give the same reaction.
 "$reactgan" react --input "$work/kick_A.bvh" --out "$work/reference.json" >/dev/null
 frames=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['a']))" "$work/reference.json")
 # The add-on is installed into a private user-scripts folder, never the user's own.
 export BLENDER_USER_SCRIPTS="$work/user-scripts"
 export BLENDER_USER_CONFIG="$work/user-config"
+# Blender's exit code does not carry sys.exit() from a --python script: the verdict is the
+# script's own "N failures" line.
+status=0
 blender -b --factory-startup -noaudio --python-exit-code 1 \
   --python "$source_dir/tests/blender/test_addon.py" -- \
   --zip "$addon_zip" --binary "$reactgan" --work "$work" --glb "$work/kick.glb" \
-  --bvh "$work/kick_A.bvh" --reference "$work/reference.json" --frames "$frames" 2>&1 |
-  grep -E "^(ok|FAIL) |failures|Error|Traceback|File \"|^  " || true
-exit "${PIPESTATUS[0]}"
+  --bvh "$work/kick_A.bvh" --reference "$work/reference.json" --shake_glb "$work/shake.glb" \
+  --frames "$frames" >"$work/blender.log" 2>&1 || status=$?
+grep -E "^(ok|FAIL) |failures|Error|Traceback|File \"|^  " "$work/blender.log" || true
+grep -qx "0 failures" "$work/blender.log" || status=${status/#0/1}
+exit "$status"

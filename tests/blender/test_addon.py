@@ -11,7 +11,7 @@ import bpy
 from mathutils import Vector
 
 parser = argparse.ArgumentParser()
-for name in ("zip", "binary", "work", "glb", "bvh", "reference"):
+for name in ("zip", "binary", "work", "glb", "bvh", "reference", "shake_glb"):
     parser.add_argument("--" + name, required=True)
 parser.add_argument("--frames", type=int, required=True)
 args = parser.parse_args(sys.argv[sys.argv.index("--") + 1:])
@@ -105,6 +105,100 @@ if reaction is not None:
     mean = total / count
     check(count == 15 * len(reference["b"]), f"all 15 joints compared over {len(reference['b'])} frames")
     check(mean < 0.03, f"mean joint distance to the CLI's reaction {mean * 1000:.1f} mm (< 30 mm: the IK's error)")
+
+# --- Generate onto the reactor's own character: an imported SBU handshake, A acting and B
+# reacting on its own rig; then a Mixamo-named rig standing where B stood.
+def heads(armature, names):
+    return {n: armature.matrix_world @ armature.pose.bones[n].head for n in names if n in armature.pose.bones}
+
+
+def closest_hands(actor, reactor, actor_hands, reactor_hands, first, last):
+    best = 1e9
+    for frame in range(first, last + 1):
+        bpy.context.scene.frame_set(frame)
+        a, b = heads(actor, actor_hands), heads(reactor, reactor_hands)
+        best = min([best] + [(p - q).length for p in a.values() for q in b.values()])
+    return best
+
+
+def generate_on_reactor(actor, reactor, hands, label):
+    first = int(actor.animation_data.action.frame_range[0])
+    last = int(actor.animation_data.action.frame_range[1])
+    bpy.context.scene.frame_set(first)
+    stood = heads(reactor, [b.name for b in reactor.pose.bones])
+    previous = reactor.animation_data.action if reactor.animation_data else None
+    objects_before = sorted(o.name for o in bpy.data.objects)
+    bpy.context.scene.reactgan_actor = actor
+    bpy.context.scene.reactgan_reactor = reactor
+    result = bpy.ops.reactgan.generate()
+    status = bpy.context.window_manager.reactgan_status
+    check(result == {"FINISHED"}, f"{label}: Generate with a reactor finishes ({status})")
+    action = reactor.animation_data.action if reactor.animation_data else None
+    check(action is not None and action.name.startswith(reactor.name + "_reaction"),
+          f"{label}: the reactor gets a new action named after it ({action.name if action else None})")
+    if previous is not None:
+        check(previous.name in bpy.data.actions and previous != action,
+              f"{label}: its previous action {previous.name} stays in the file")
+    check(sorted(o.name for o in bpy.data.objects) == objects_before,
+          f"{label}: no new objects (the reaction is on the reactor itself)")
+    if action is None:
+        return
+    bpy.context.scene.frame_set(first)
+    now = heads(reactor, list(stood))
+    drift = max((now[n] - stood[n]).length for n in stood)
+    check(drift < 0.05, f"{label}: the reactor starts within 5 cm of where it stood ({drift * 100:.1f} cm)")
+    approach = closest_hands(actor, reactor, ["A_left_hand", "A_right_hand"], hands, first, last)
+    check(approach < 0.15, f"{label}: its hand comes within 15 cm of the actor's ({approach * 100:.1f} cm)")
+
+
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.shake_glb)
+generate_on_reactor(bpy.data.objects["A"], bpy.data.objects["B"], ["B_left_hand", "B_right_hand"],
+                    "reactgan's rig")
+
+# A Mixamo-named rig whose rest pose is B's first pose (no action of its own).
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.shake_glb)
+recorded_b = bpy.data.objects["B"]
+bpy.context.scene.frame_set(int(recorded_b.animation_data.action.frame_range[0]))
+joint = {n: recorded_b.matrix_world @ recorded_b.pose.bones["B_" + n].head for n in
+         ("pelvis", "torso", "neck", "head", "left_shoulder", "left_elbow", "left_hand", "right_shoulder",
+          "right_elbow", "right_hand", "left_hip", "left_knee", "left_foot", "right_hip", "right_knee",
+          "right_foot")}
+for obj in [recorded_b, *recorded_b.children]:
+    bpy.data.objects.remove(obj, do_unlink=True)
+forward = (joint["head"] - joint["neck"]).normalized().cross(joint["left_shoulder"] - joint["right_shoulder"]).normalized()
+mixamo_bones = [  # name, head, tail (or child joint), parent
+    ("Hips", joint["pelvis"], joint["torso"], None),
+    ("Spine", joint["torso"], joint["torso"].lerp(joint["neck"], 0.33), "Hips"),
+    ("Spine1", joint["torso"].lerp(joint["neck"], 0.33), joint["torso"].lerp(joint["neck"], 0.66), "Spine"),
+    ("Spine2", joint["torso"].lerp(joint["neck"], 0.66), joint["neck"], "Spine1"),
+    ("Neck", joint["neck"], joint["head"], "Spine2"),
+    ("Head", joint["head"], joint["head"] + (joint["head"] - joint["neck"]) * 0.5, "Neck"),
+]
+for side, Side in (("left", "Left"), ("right", "Right")):
+    mixamo_bones += [
+        (Side + "Shoulder", joint["neck"].lerp(joint[side + "_shoulder"], 0.3), joint[side + "_shoulder"], "Spine2"),
+        (Side + "Arm", joint[side + "_shoulder"], joint[side + "_elbow"], Side + "Shoulder"),
+        (Side + "ForeArm", joint[side + "_elbow"], joint[side + "_hand"], Side + "Arm"),
+        (Side + "Hand", joint[side + "_hand"], joint[side + "_hand"] + (joint[side + "_hand"] - joint[side + "_elbow"]) * 0.3, Side + "ForeArm"),
+        (Side + "UpLeg", joint[side + "_hip"], joint[side + "_knee"], "Hips"),
+        (Side + "Leg", joint[side + "_knee"], joint[side + "_foot"], Side + "UpLeg"),
+        (Side + "Foot", joint[side + "_foot"], joint[side + "_foot"] + forward * 0.12, Side + "Leg"),
+    ]
+data = bpy.data.armatures.new("mixamo")
+mixamo = bpy.data.objects.new("Mixamo", data)
+bpy.context.scene.collection.objects.link(mixamo)
+bpy.context.view_layer.objects.active = mixamo
+bpy.ops.object.mode_set(mode="EDIT")
+for name, head, tail, parent in mixamo_bones:
+    bone = data.edit_bones.new("mixamorig:" + name)
+    bone.head, bone.tail = head, tail
+    if parent:
+        bone.parent = data.edit_bones["mixamorig:" + parent]
+bpy.ops.object.mode_set(mode="OBJECT")
+generate_on_reactor(bpy.data.objects["A"], mixamo, ["mixamorig:LeftHand", "mixamorig:RightHand"],
+                    "a Mixamo-named rig")
 
 # --- A binary FBX written by Blender is a rig reactgan retargets onto (through Assimp).
 reset()

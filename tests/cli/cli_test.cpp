@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "bvh.h"
+#include "core/body_size.h"
+#include "core/normalisation.h"
 #include "core/skeleton.h"
 #include "datasets/sbu_reader.h"
 #include "exr.h"
@@ -154,17 +156,25 @@ TEST_CASE("the shipped model reacts out of the box, and the runtime example need
   REQUIRE(react.status == 0);
   std::ifstream json_file(dir.file("ab.json"));
   const nlohmann::json reaction = nlohmann::json::parse(json_file);
-  {
-    std::ofstream csv(dir.file("a.csv"));
-    for (const auto& frame : reaction["a"]) {
+  auto write_csv = [](const std::string& path, const nlohmann::json& frames) {
+    std::ofstream csv(path);
+    for (const auto& frame : frames) {
       for (size_t i = 0; i < frame.size(); ++i) csv << (i ? "," : "") << frame[i].get<double>();
       csv << "\n";
     }
-  }
-  // The LibTorch-free example on the same A gives the same B.
+  };
+  write_csv(dir.file("a.csv"), reaction["a"]);
+  // The input's recorded B: its first frame is B's start state, as react used it.
+  const reactgan::Interaction recorded = reactgan::read_sbu_file(input, 15.0f);
+  nlohmann::json start = nlohmann::json::array();
+  start.push_back(
+      std::vector<float>(recorded.b.positions.begin(), recorded.b.positions.begin() + 45));
+  write_csv(dir.file("start.csv"), start);
+  // The LibTorch-free example on the same A and start gives the same B.
   const std::string model =
       std::string(REACTGAN_SOURCE_DIR) + "/models/sbu-fold1/generator.safetensors";
-  const Result example = run_program(REACTGAN_RUNTIME_EXAMPLE, model + " " + dir.file("a.csv"));
+  const Result example = run_program(REACTGAN_RUNTIME_EXAMPLE,
+                                     model + " " + dir.file("a.csv") + " " + dir.file("start.csv"));
   REQUIRE(example.status == 0);
   std::istringstream rows(example.output);
   std::string row;
@@ -375,4 +385,79 @@ TEST_CASE("react takes any skeleton's named joints at any frame rate (what Blend
   CHECK(bad.status == 1);
   CHECK_THAT(bad.output, Catch::Contains("cannot map") && Catch::Contains("left_shoulder") &&
                              Catch::Contains("bad.json"));
+}
+
+TEST_CASE("react starts B where the input's B stands, or where --start says, and keeps its body",
+          "[cli][condition]") {
+  using namespace reactgan;
+  TempDir dir;
+  const std::string model = dir.file("model");
+  const Result train =
+      run("train --preset tiny --epochs 2 --per-class 1 --classes shake,punch --out " + model);
+  INFO(train.output);
+  REQUIRE(train.status == 0);
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 2 --classes shake").status == 0);
+  const std::string input = dir.file("d/s01s02/05/001/skeleton_pos.txt");
+  const std::string other = dir.file("d/s03s04/05/002/skeleton_pos.txt");
+  auto react = [&](const std::string& extra, const std::string& out) {
+    const Result result =
+        run("react --model " + model + " --input " + input + " --out " + out + " " + extra);
+    INFO(result.output);
+    REQUIRE(result.status == 0);
+    return std::make_pair(result.output, read_sbu_file(out, 15.0f).b);
+  };
+  const Interaction recorded = read_sbu_file(input, 15.0f);
+  const Motion other_b = read_sbu_file(other, 15.0f).b;
+  auto distance_to = [](const Motion& b, const Motion& start) {
+    return (pelvis(b, 0) - pelvis(start, 0)).norm();
+  };
+
+  const auto [own_log, own] = react("", dir.file("own.txt"));
+  CHECK(own_log.find("no start state") == std::string::npos);
+  const std::vector<float> bones = bone_lengths_at(recorded.b, 0);
+  for (int f = 0; f < own.frames; ++f)
+    for (size_t i = 0; i < bones.size(); ++i)
+      CHECK(std::abs(bone_lengths_at(own, f)[i] - bones[i]) < 1e-3f);
+
+  const auto [moved_log, moved] = react("--start " + other, dir.file("moved.txt"));
+  CHECK(distance_to(moved, other_b) < distance_to(moved, recorded.b));
+  CHECK(distance_to(own, recorded.b) < distance_to(own, other_b));
+
+  const auto [free_log, unplaced] = react("--no-start", dir.file("free.txt"));
+  CHECK_THAT(free_log, Catch::Contains("no start state"));
+  (void)unplaced;
+
+  const Result contacts = run("react --model " + model + " --input " + input +
+                              " --contacts --out " + dir.file("c.glb"));
+  INFO(contacts.output);
+  CHECK(contacts.status == 0);
+  const Result bad_start = run("react --model " + model + " --input " + input + " --start " +
+                               dir.file("missing.txt") + " --out " + dir.file("x.txt"));
+  CHECK(bad_start.status == 1);
+  CHECK_THAT(bad_start.output, Catch::Contains("missing.txt"));
+}
+
+TEST_CASE("eval reports the still baseline and what animators see", "[cli][condition]") {
+  TempDir dir;
+  const std::string model = dir.file("model");
+  REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake,kick --out " + model)
+              .status == 0);
+  const Result eval = run("eval --model " + model +
+                          " --per-class 1 --classifier-epochs 1 --classifier-units 8 --report " +
+                          dir.file("r.json"));
+  INFO(eval.output);
+  REQUIRE(eval.status == 0);
+  CHECK_THAT(eval.output, Catch::Contains("AFD(still)") && Catch::Contains("bone err") &&
+                              Catch::Contains("overlap") && Catch::Contains("closest"));
+  std::ifstream in(dir.file("r.json"));
+  const nlohmann::json report = nlohmann::json::parse(in);
+  for (const char* key : {"afd", "afd_nn", "afd_still"}) CHECK(report["mean"][key].is_number());
+  for (const char* who : {"recorded", "generated"})
+    for (const char* key : {"bone_std_cm", "bone_error_cm", "foot_skating", "foot_height_cm",
+                            "foot_sink", "interpenetration"})
+      CHECK(report["shaking_hands"][who][key].is_number());
+  CHECK(report["shaking_hands"]["generated"]["closest_approach_cm"].is_number());
+  // Recorded B is its own skeleton at frame 0 and never below its own floor.
+  CHECK(report["kicking"]["recorded"]["foot_sink"].get<double>() == 0.0);
+  CHECK(report["kicking"]["generated"]["bone_error_cm"].get<double>() < 0.1);
 }

@@ -1,0 +1,21 @@
+#pragma once
+// B keeps its body: a generated motion is put onto the bone lengths of a given pose (B's
+// start state), so a reaction never shrinks or stretches the character it animates.
+#include <vector>
+
+#include "core/motion.h"
+
+namespace reactgan {
+
+// Lengths of the skeleton's bones at one frame, in skeleton joint order of the child
+// (joints without a parent are skipped). The built-in 15-joint skeleton.
+std::vector<float> bone_lengths_at(const Motion& motion, int frame);
+
+// Every frame with each bone scaled to lengths (as bone_lengths_at gives them), keeping
+// the root where it is and each bone's direction; children move with their parent.
+Motion with_bone_lengths(const Motion& motion, const std::vector<float>& lengths);
+
+// A pose (joints x 3 floats) as a one-frame motion.
+Motion pose_motion(const float* pose, int joints, float fps);
+
+}  // namespace reactgan
