@@ -1,5 +1,7 @@
 #include "bvh.h"
 
+#include <cerrno>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -75,11 +77,35 @@ struct Tokens {
     const std::string text = take();
     char* end = nullptr;
     const float value = std::strtof(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !std::isfinite(value))
-      throw InputError(at_place(path, where, "'" + text + "' is not a finite number"));
+    // Past 1e6 (cm or degrees) a unit conversion or a rotation could overflow to inf.
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(value) || std::abs(value) > 1e6f)
+      throw InputError(
+          at_place(path, where, "'" + text.substr(0, 40) + "' is not a number from -1e6 to 1e6"));
     return value;
   }
+  // A whole number in [low, high]: "2.9" or "1e12" is an error, never a truncation.
+  long integer(long low, long high, const char* what) {
+    const long where = line();
+    const std::string text = take();
+    char* end = nullptr;
+    errno = 0;
+    const long long value = std::strtoll(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0' || errno == ERANGE || value < low || value > high)
+      throw InputError(at_place(path, where,
+                                std::string(what) + " must be a whole number from " +
+                                    std::to_string(low) + " to " + std::to_string(high) +
+                                    ", found '" + text.substr(0, 40) + "'"));
+    return static_cast<long>(value);
+  }
+  size_t remaining() const { return items.size() - next; }
 };
+
+// Limits checked before anything is allocated from what a file claims: generous for real
+// capture (two hours at 120 fps is 864,000 frames), and far below what would exhaust
+// memory or the stack.
+constexpr long kMaxFrames = 2'000'000;
+constexpr int kMaxJoints = 10'000;
+constexpr int kMaxDepth = 256;
 
 struct Channels {
   int position_axes[3] = {-1, -1, -1};  // index within the joint's channels, per axis
@@ -87,8 +113,14 @@ struct Channels {
   std::vector<int> kinds;               // per channel: 0-2 position x/y/z, 3-5 rotation x/y/z
 };
 
-void parse_joint(Tokens& t, BvhFile& bvh, std::vector<Channels>& channels, int parent) {
+void parse_joint(Tokens& t, BvhFile& bvh, std::vector<Channels>& channels, int parent, int depth) {
   const int joint = bvh.rig.joint_count();
+  if (depth > kMaxDepth)
+    throw InputError(at_place(
+        t.path, t.line(), "the hierarchy is deeper than " + std::to_string(kMaxDepth) + " joints"));
+  if (joint >= kMaxJoints)
+    throw InputError(
+        at_place(t.path, t.line(), "more than " + std::to_string(kMaxJoints) + " joints"));
   bvh.rig.joint_names.push_back(t.take());
   bvh.rig.parents.push_back(parent);
   bvh.rig.end_sites.push_back(Eigen::Vector3f::Zero());
@@ -99,10 +131,7 @@ void parse_joint(Tokens& t, BvhFile& bvh, std::vector<Channels>& channels, int p
   Channels c;
   if (t.peek() == "CHANNELS") {
     t.take();
-    const long where = t.line();
-    const int count = static_cast<int>(t.number());
-    if (count < 0 || count > 6)
-      throw InputError(at_place(t.path, where, "CHANNELS count must be 0 to 6"));
+    const int count = static_cast<int>(t.integer(0, 6, "the CHANNELS count"));
     for (int i = 0; i < count; ++i) {
       const long at = t.line();
       const std::string name = t.take();
@@ -120,7 +149,7 @@ void parse_joint(Tokens& t, BvhFile& bvh, std::vector<Channels>& channels, int p
     const long where = t.line();
     const std::string word = t.take();
     if (word == "JOINT") {
-      parse_joint(t, bvh, channels, joint);
+      parse_joint(t, bvh, channels, joint, depth + 1);
     } else if (word == "End") {
       t.expect("Site");
       t.expect("{");
@@ -201,18 +230,28 @@ BvhFile parse_bvh(const std::string& text, const std::string& path) {
   std::vector<Channels> channels;
   t.expect("HIERARCHY");
   t.expect("ROOT");
-  parse_joint(t, bvh, channels, -1);
+  parse_joint(t, bvh, channels, -1, 0);
   t.expect("MOTION");
   t.expect("Frames:");
   const long frames_line = t.line();
-  const float frames = t.number();
-  if (frames < 1 || frames != std::floor(frames))
-    throw InputError(at_place(path, frames_line, "Frames must be a positive integer"));
+  const long frames = t.integer(1, kMaxFrames, "Frames");
   t.expect("Frame");
   t.expect("Time:");
   const long time_line = t.line();
   const float frame_time = t.number();
-  if (!(frame_time > 0)) throw InputError(at_place(path, time_line, "Frame Time must be positive"));
+  // 0.1 ms to 10 s a frame: a denormal or huge Frame Time would make the rate inf or 0.
+  if (!(frame_time >= 1e-4f && frame_time <= 10.0f))
+    throw InputError(at_place(path, time_line, "Frame Time must be from 0.0001 to 10 seconds"));
+  size_t values_per_frame = 0;
+  for (const Channels& c : channels) values_per_frame += c.kinds.size();
+  // The values must be there before frames are allocated for them, and no more than that.
+  const size_t needed = values_per_frame * static_cast<size_t>(frames);
+  if (t.remaining() != needed)
+    throw InputError(at_place(path, frames_line,
+                              "Frames says " + std::to_string(frames) + " frames of " +
+                                  std::to_string(values_per_frame) + " values (" +
+                                  std::to_string(needed) + "), but the file has " +
+                                  std::to_string(t.remaining()) + " values after it"));
   bvh.animation.fps = 1.0f / frame_time;
   bvh.animation.frames = static_cast<int>(frames);
   const int joints = bvh.rig.joint_count();

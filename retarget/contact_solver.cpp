@@ -57,7 +57,14 @@ void meet_hands(const Motion& a, Motion& b, const Arm& arm, const ContactOptions
     const Eigen::Vector3f shoulder = b.at(f, arm.shoulder), elbow = b.at(f, arm.elbow),
                           hand = b.at(f, arm.hand);
     const float upper = (elbow - shoulder).norm(), lower = (hand - elbow).norm();
-    const Eigen::Vector3f target = hand + weight[f] * (a.at(f, contact.a_hand[f]) - hand);
+    // The meeting point: gap short of A's hand, on the way from B's.
+    const Eigen::Vector3f other = a.at(f, contact.a_hand[f]);
+    const Eigen::Vector3f away = hand - other;
+    const float distance = away.norm();
+    const Eigen::Vector3f meet = distance > options.hand_gap_m
+                                     ? Eigen::Vector3f(other + away / distance * options.hand_gap_m)
+                                     : hand;
+    const Eigen::Vector3f target = hand + weight[f] * (meet - hand);
     const Eigen::Vector3f new_elbow = solve_middle_joint(shoulder, target, elbow, upper, lower);
     b.at(f, arm.elbow) = new_elbow;
     const Eigen::Vector3f forearm = target - new_elbow;

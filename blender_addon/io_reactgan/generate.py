@@ -7,7 +7,7 @@ import subprocess
 import tempfile
 
 import bpy
-from bpy.props import PointerProperty, StringProperty
+from bpy.props import BoolProperty, PointerProperty, StringProperty
 
 from . import importer, preferences, reactor as reactor_rig, sampling
 
@@ -24,6 +24,9 @@ def register_properties():
         name="Reactor", type=bpy.types.Object, poll=_is_armature,
         description="Optional: the reacting character's armature. It starts from its pose at the "
                     "actor's first frame and gets the reaction as a new action on its own rig")
+    bpy.types.Scene.reactgan_contacts = BoolProperty(
+        name="Contacts", default=True,
+        description="Hands that come close meet, feet stay on the floor (react --contacts)")
     bpy.types.Scene.reactgan_model = StringProperty(
         name="Model", subtype="DIR_PATH",
         description="Model folder (empty: the add-on preferences' default, else reactgan's own)")
@@ -33,6 +36,7 @@ def register_properties():
 def unregister_properties():
     del bpy.types.WindowManager.reactgan_status
     del bpy.types.Scene.reactgan_model
+    del bpy.types.Scene.reactgan_contacts
     del bpy.types.Scene.reactgan_reactor
     del bpy.types.Scene.reactgan_actor
 
@@ -89,6 +93,8 @@ class REACTGAN_OT_generate(bpy.types.Operator):
         self._output = os.path.join(self._workdir.name, "reaction.glb")
         sampling.write_sample(motion, sampling.sample_armature(scene, actor, start, end))
         command = [binary, "react", "--input", motion, "--out", self._output]
+        if scene.reactgan_contacts:
+            command.append("--contacts")
         reactor = scene.reactgan_reactor
         if reactor is not None:
             if reactor == actor:
@@ -217,6 +223,7 @@ class REACTGAN_PT_generate(bpy.types.Panel):
         layout = self.layout
         layout.prop(context.scene, "reactgan_actor")
         layout.prop(context.scene, "reactgan_reactor")
+        layout.prop(context.scene, "reactgan_contacts")
         layout.prop(context.scene, "reactgan_model")
         layout.operator(REACTGAN_OT_generate.bl_idname, icon="ARMATURE_DATA")
         status = context.window_manager.reactgan_status

@@ -1,5 +1,7 @@
 #include "runtime/safetensors.h"
 
+#include <cmath>
+
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -13,9 +15,14 @@ namespace reactgan {
 namespace {
 static_assert(sizeof(float) == 4, "safetensors F32 needs 32-bit floats");
 
-int64_t element_count(const std::vector<int64_t>& shape) {
+// The number of elements, or -1 when a dimension is negative or the product passes `limit`
+// (checked before multiplying, so it never overflows).
+int64_t element_count(const std::vector<int64_t>& shape, int64_t limit) {
   int64_t n = 1;
-  for (int64_t d : shape) n *= d;
+  for (int64_t d : shape) {
+    if (d < 0 || (d > 0 && n > limit / d)) return -1;
+    n *= d;
+  }
   return n;
 }
 }  // namespace
@@ -72,7 +79,11 @@ SafetensorsFile read_safetensors(const std::string& path) {
   SafetensorsFile file;
   for (const auto& [name, entry] : header.items()) {
     if (name == "__metadata__") {
-      for (const auto& [key, value] : entry.items()) file.metadata[key] = value.get<std::string>();
+      for (const auto& [key, value] : entry.items()) {
+        if (!value.is_string())
+          throw InputError(at_place(path, 0, "metadata '" + key + "' is not a string"));
+        file.metadata[key] = value.get<std::string>();
+      }
       continue;
     }
     try {
@@ -84,14 +95,27 @@ SafetensorsFile read_safetensors(const std::string& path) {
       NamedTensor tensor;
       tensor.shape = entry.at("shape").get<std::vector<int64_t>>();
       const auto offsets = entry.at("data_offsets").get<std::vector<uint64_t>>();
-      const uint64_t expected = static_cast<uint64_t>(element_count(tensor.shape)) * sizeof(float);
-      if (offsets.size() != 2 || offsets[1] < offsets[0] || offsets[1] - offsets[0] != expected ||
-          data_start + offsets[1] > bytes.size())
+      const size_t data_size = bytes.size() - data_start;
+      const int64_t count =
+          element_count(tensor.shape, static_cast<int64_t>(data_size / sizeof(float)));
+      if (count < 0)
+        throw InputError(at_place(path, 0,
+                                  "tensor '" + name +
+                                      "': its shape holds more values than the "
+                                      "file"));
+      const uint64_t expected = static_cast<uint64_t>(count) * sizeof(float);
+      // Compared without adding to offsets: a huge offset must not wrap around.
+      if (offsets.size() != 2 || offsets[1] < offsets[0] || offsets[1] > data_size ||
+          offsets[1] - offsets[0] != expected)
         throw InputError(at_place(
             path, 0,
             "tensor '" + name + "': byte range does not match its shape or the file size"));
       tensor.values.resize(expected / sizeof(float));
       std::memcpy(tensor.values.data(), bytes.data() + data_start + offsets[0], expected);
+      for (float value : tensor.values)
+        if (!std::isfinite(value))
+          throw InputError(
+              at_place(path, 0, "tensor '" + name + "' holds NaN or infinite weights"));
       file.tensors.emplace(name, std::move(tensor));
     } catch (const nlohmann::json::exception& error) {
       throw InputError(at_place(path, 0, "tensor '" + name + "': " + error.what()));

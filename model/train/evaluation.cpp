@@ -109,7 +109,8 @@ std::string EvaluationReport::contacts_table() const {
 EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<Interaction>& train,
                                 const std::vector<Interaction>& test,
                                 const ClassifierOptions& classifier_options,
-                                const std::function<void(const std::string&)>& progress) {
+                                const std::function<void(const std::string&)>& progress,
+                                const ReactionRefiner& refine) {
   const ModelConfig& config = model.config();
   auto of_model = [&](const std::vector<Interaction>& data) {
     std::vector<const Interaction*> out;
@@ -130,7 +131,9 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
     test_a.push_back(&item->a);
     if (config.conditioned()) starts.push_back(item->b.positions.data());  // B's first frame
   }
-  const std::vector<Motion> generated = model.react_normalised(test_a, starts);
+  std::vector<Motion> generated = model.react_normalised(test_a, starts);
+  if (refine)
+    for (size_t i = 0; i < generated.size(); ++i) generated[i] = refine(*test_a[i], generated[i]);
 
   return score_reactions(test_items, generated, train_items, config.class_ids, classifier_options,
                          progress);

@@ -47,9 +47,12 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test,
 // train and test: normalised interactions (test: the held-out sets). Only classes of the
 // model count. A start-conditioned model gets each test clip's recorded first pose of B
 // as its start state. progress(stage) reports long stages.
+// refine (optional) post-processes each generated B given A (e.g. the contact solver).
+using ReactionRefiner = std::function<Motion(const Motion& a, const Motion& b)>;
 EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<Interaction>& train,
                                 const std::vector<Interaction>& test,
                                 const ClassifierOptions& classifier,
-                                const std::function<void(const std::string&)>& progress = {});
+                                const std::function<void(const std::string&)>& progress = {},
+                                const ReactionRefiner& refine = {});
 
 }  // namespace reactgan

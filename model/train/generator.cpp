@@ -94,9 +94,12 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
       context = r;
       weights.push_back(alpha);
     }
-    const torch::Tensor input = config.decoder_sees_a
-                                    ? torch::cat({previous, context, a.select(1, t)}, 1)
-                                    : torch::cat({previous, context}, 1);
+    torch::Tensor seen = config.decoder_sees_a ? torch::cat({context, a.select(1, t)}, 1) : context;
+    if (config.dropout > 0)
+      seen = torch::nn::functional::dropout(
+          seen,
+          torch::nn::functional::DropoutFuncOptions().p(config.dropout).training(is_training()));
+    const torch::Tensor input = torch::cat({previous, seen}, 1);
     std::tie(h, c) = decoder->forward(input, std::make_tuple(h, c));
     // Residual decoding: the output layer says how B moves from the previous frame.
     previous = config.residual() ? previous + output->forward(h) : output->forward(h);

@@ -23,6 +23,7 @@ namespace reactgan {
   X(decode) \
   X(default_start) \
   X(decoder_sees_a) \
+  X(dropout) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \

@@ -33,6 +33,9 @@ struct ModelConfig {
   // The decoder also sees A's pose at the frame it decodes ([x_hat(t-1); r_t; a_t]), so a
   // hand can reach for where A's hand is rather than for a summary of A (not in the paper).
   bool decoder_sees_a = false;
+  // Dropout on the decoder's input (context and A's frame) while training; 0 in the paper.
+  // Inference never drops, so the runtime needs nothing for it.
+  float dropout = 0.0f;
   // The start pose used when the caller has none: the mean first pose of B in training.
   std::vector<float> default_start;
 

@@ -71,8 +71,15 @@ void add_export_options(CLI::App& command, ExportOptions& exporting) {
                    "pin feet while they are planted (from foot speed and height) and re-solve "
                    "the legs, so feet do not slide");
   command.add_flag("--contacts", exporting.contacts,
-                   "contacts between the characters: where A's and B's hands come within 10 cm "
-                   "B's arm is re-solved so the hands meet; B's feet never sink below the floor");
+                   "contacts between the characters: where A's and B's hands come within "
+                   "--contact-reach, B's arm is re-solved so the hands meet; B's feet never sink "
+                   "below the floor");
+  command
+      .add_option("--contact-reach", exporting.contact_reach_m,
+                  "hands closer than this (metres) meet with --contacts (Kinect's hand joints "
+                  "are wrists: SBU's handshakes bring them to 17 cm)")
+      ->check(CLI::Range(0.0f, 2.0f))
+      ->capture_default_str();
   command.add_flag("--refine", options.refine,
                    "refine the IK with Ceres: robust to capture glitches, smoother, elbows and "
                    "knees never bend backwards (slower)");
@@ -140,7 +147,9 @@ bool is_character_format(const std::string& path) {
 Interaction with_contacts(const Interaction& interaction, const ExportOptions& options) {
   if (!options.contacts || interaction.b.empty()) return interaction;
   Interaction out = interaction;
-  out.b = solve_contacts(interaction.a, interaction.b);
+  ContactOptions contact;
+  contact.hand_reach_m = options.contact_reach_m;
+  out.b = solve_contacts(interaction.a, interaction.b, contact);
   return out;
 }
 

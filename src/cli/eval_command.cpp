@@ -6,9 +6,19 @@
 #include "cli/experiment_data.h"
 #include "cli/model_options.h"
 #include "core/atomic_file.h"
+#include "retarget/contact_solver.h"
 #include "train/evaluation.h"
 
 namespace reactgan::cli {
+
+namespace {
+ReactionRefiner contact_refiner(bool enabled, float reach) {
+  if (!enabled) return {};
+  ContactOptions contact;
+  contact.hand_reach_m = reach;
+  return [contact](const Motion& a, const Motion& b) { return solve_contacts(a, b, contact); };
+}
+}  // namespace
 
 void add_eval_command(CLI::App& app) {
   struct Options {
@@ -16,6 +26,8 @@ void add_eval_command(CLI::App& app) {
     SplitOptions split;
     std::string model, report;
     ClassifierOptions classifier;
+    bool contacts = false;
+    float contact_reach = 0.25f;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("eval",
@@ -26,6 +38,11 @@ void add_eval_command(CLI::App& app) {
   add_split_options(*command, options->split);
   command->add_option("--report", options->report, "write the report as JSON here");
   add_classifier_options(*command, options->classifier);
+  command->add_flag("--contacts", options->contacts,
+                    "score B after the contact solver that react --contacts applies (hands meet "
+                    "within --contact-reach, feet on the floor)");
+  command->add_option("--contact-reach", options->contact_reach, "see react --contact-reach")
+      ->capture_default_str();
   command->callback([options] {
     const ReactionModel model = ReactionModel::load(options->model);
     if (options->split.classes.empty())
@@ -35,7 +52,8 @@ void add_eval_command(CLI::App& app) {
     options->classifier.seed = options->source.seed;
     const EvaluationReport report = evaluate_model(
         model, data.all_training(), data.test, options->classifier,
-        [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); });
+        [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); },
+        contact_refiner(options->contacts, options->contact_reach));
     std::printf("%s\n%s", report.to_table().c_str(), report.contacts_table().c_str());
     if (!options->report.empty()) {
       write_file_atomically(options->report, report.to_json());

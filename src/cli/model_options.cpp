@@ -72,6 +72,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--alpha", o.alpha, "bone loss weight (default 0.01)");
   command.add_option("--beta", o.beta, "continuity loss weight (default 0.01)");
   command.add_option("--gamma", o.gamma, "L1 loss weight (default 1)");
+  command.add_option("--dropout", o.dropout,
+                     "dropout on the decoder's input while training (default 0)");
   command.add_option("--contact-weight", o.contact_weight, "contact loss weight (default 1)");
   command.add_option("--contact-reach", o.contact_reach,
                      "A-B joint distances below this count in the contact loss, metres "
@@ -112,6 +114,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.alpha >= 0) config.alpha = o.alpha;
   if (o.beta >= 0) config.beta = o.beta;
   if (o.gamma >= 0) config.gamma = o.gamma;
+  if (o.dropout >= 0) config.dropout = o.dropout;
   if (o.contact_weight >= 0) config.interaction_weight = o.contact_weight;
   if (o.contact_reach >= 0) config.interaction_reach = o.contact_reach;
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;

@@ -110,6 +110,9 @@ void add_react_command(CLI::App& app) {
       throw InputError(weights.string() + ": no generator weights; train a model into " +
                        options->model + " first");
     const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(weights.string());
+    if (!options->attention.empty() && model.shape().generator != "part_attentive")
+      throw InputError("--attention: this model's generator (" + model.shape().generator +
+                       ") has no attention");
     Interaction interaction = read_any_input(options->input, options->fps);
     const Motion recorded_b = interaction.b;
     if (options->truth) {
@@ -142,9 +145,11 @@ void add_react_command(CLI::App& app) {
     const float model_fps = model_frame_rate(options->model);
     const bool resample = std::abs(a.fps - model_fps) > 0.01f * model_fps;
     const Motion a_model = resample ? resample_motion(a, model_fps) : a;
+    // The frames x frames attention map only when asked for: a long clip's would not fit.
     std::vector<float> attention;
     Motion b(a_model.frames, a_model.joints, a_model.fps);
-    b.positions = model.forward(a_model.positions.data(), a_model.frames, &attention,
+    b.positions = model.forward(a_model.positions.data(), a_model.frames,
+                                options->attention.empty() ? nullptr : &attention,
                                 start.empty() ? nullptr : start.positions.data());
     if (resample) {
       b = resample_motion(b, a.fps, a.frames);
@@ -166,9 +171,6 @@ void add_react_command(CLI::App& app) {
     std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
                 options->input.c_str(), options->out.c_str());
     if (!options->attention.empty()) {
-      if (model.shape().generator != "part_attentive")
-        throw InputError("--attention: this model's generator (" + model.shape().generator +
-                         ") has no attention");
       fs::path base(options->attention);
       if (base.extension() == ".csv" || base.extension() == ".png" || base.extension() == ".exr")
         base.replace_extension();

@@ -24,7 +24,7 @@ if [ ! -f "$shake" ]; then
 fi
 "$reactgan" export --input "$shake" --out "$work/shake.glb" >/dev/null
 # What the CLI answers for A's BVH: Generate must give the same reaction.
-"$reactgan" react --input "$work/kick_A.bvh" --out "$work/reference.json" >/dev/null
+"$reactgan" react --input "$work/kick_A.bvh" --contacts --out "$work/reference.json" >/dev/null
 frames=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['a']))" "$work/reference.json")
 # The add-on is installed into a private user-scripts folder, never the user's own.
 export BLENDER_USER_SCRIPTS="$work/user-scripts"

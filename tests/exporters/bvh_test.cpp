@@ -68,7 +68,7 @@ TEST_CASE("bad BVH names the file and line", "[exporters][bvh]") {
   CHECK_THROWS_WITH(parse_bvh("HIERARCHY\nROOT hips\n{\n OFFSET 0 0 0\n CHANNELS 1 "
                               "Xrotation\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n5\n",
                               "m.bvh"),
-                    Catch::Contains("ends early"));
+                    Catch::Contains("m.bvh:8") && Catch::Contains("has 1 values"));
   CHECK_THROWS_AS(read_bvh("/nonexistent/x.bvh"), InputError);
 }
 
@@ -117,4 +117,33 @@ TEST_CASE("a BVH is an input A: ours, or Mixamo-named in centimetres", "[exporte
   CHECK_THROWS_WITH(
       sbu_motion_from_bvh(parse_bvh(format_bvh(unknown, fit.animation), "odd.bvh"), "odd.bvh"),
       Catch::Contains("odd.bvh") && Catch::Contains("left_elbow") && Catch::Contains("gizmo"));
+}
+
+TEST_CASE("hostile BVH files: huge counts, deep hierarchies, overflowing numbers give errors",
+          "[bvh][hostile]") {
+  auto bvh = [](const std::string& channels, const std::string& frames, const std::string& time,
+                const std::string& values, const std::string& offset = "0 0 0") {
+    return "HIERARCHY\nROOT hips\n{\n OFFSET " + offset + "\n CHANNELS " + channels +
+           "\n}\nMOTION\nFrames: " + frames + "\nFrame Time: " + time + "\n" + values + "\n";
+  };
+  // Each of these once crashed or allocated gigabytes; now: file, line and what is wrong.
+  CHECK_THROWS_WITH(parse_bvh(bvh("1 Xrotation", "1e12", "0.1", "5"), "a.bvh"),
+                    Catch::Contains("a.bvh:8") && Catch::Contains("Frames must be a whole number"));
+  CHECK_THROWS_WITH(parse_bvh(bvh("1 Xrotation", "3000000000", "0.1", "5"), "a.bvh"),
+                    Catch::Contains("Frames must be a whole number"));
+  CHECK_THROWS_WITH(parse_bvh(bvh("0", "2000000000", "0.1", ""), "a.bvh"),
+                    Catch::Contains("Frames must be a whole number"));
+  CHECK_THROWS_WITH(parse_bvh(bvh("2.9 Xrotation Yrotation", "1", "0.1", "1 2"), "a.bvh"),
+                    Catch::Contains("a.bvh:5") && Catch::Contains("CHANNELS count"));
+  CHECK_THROWS_WITH(parse_bvh(bvh("1 Xrotation", "1", "1e-45", "5"), "a.bvh"),
+                    Catch::Contains("a.bvh:9") && Catch::Contains("Frame Time"));
+  CHECK_THROWS_WITH(parse_bvh(bvh("1 Xrotation", "1", "0.1", "5", "3e38 0 0"), "a.bvh"),
+                    Catch::Contains("a.bvh:4") && Catch::Contains("-1e6 to 1e6"));
+  CHECK_THROWS_WITH(parse_bvh(bvh("1 Xrotation", "1", "0.1", "5\n6"), "a.bvh"),
+                    Catch::Contains("1 frames of 1 values") && Catch::Contains("has 2 values"));
+  // 100,000 nested joints: an error, not a stack overflow.
+  std::string deep = "HIERARCHY\nROOT j\n{\n OFFSET 0 0 0\n";
+  for (int i = 0; i < 100000; ++i) deep += "JOINT j\n{\n OFFSET 0 1 0\n";
+  CHECK_THROWS_WITH(parse_bvh(deep, "deep.bvh"),
+                    Catch::Contains("deep.bvh") && Catch::Contains("deeper than 256"));
 }
