@@ -12,7 +12,7 @@ struct ContactOptions {
   // Hands closer than this are in contact. Kinect's "hand" joints are wrists: a recorded
   // SBU handshake brings them to 17 cm at the closest, never to 10.
   float hand_reach_m = 0.25f;
-  float hand_gap_m = 0.04f;  // how close the solved hands come (joint to joint)
+  float hand_gap_m = 0.12f;  // where solved hands stop: wrist to wrist in a handshake
   int blend_frames = 2;      // frames to blend into and out of a contact
   bool hands = true, feet = true;
 };

@@ -101,7 +101,7 @@ SafetensorsFile read_safetensors(const std::string& path) {
       if (count < 0)
         throw InputError(at_place(path, 0,
                                   "tensor '" + name +
-                                      "': its shape holds more values than the "
+                                      "': byte range too short: its shape holds more values than the "
                                       "file"));
       const uint64_t expected = static_cast<uint64_t>(count) * sizeof(float);
       // Compared without adding to offsets: a huge offset must not wrap around.

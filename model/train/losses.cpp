@@ -26,6 +26,11 @@ torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth
   return frame_mean((predicted - truth).abs().sum(2), mask);
 }
 
+torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                      const torch::Tensor& mask) {
+  return frame_mean((predicted - truth).pow(2).sum(2), mask);
+}
+
 torch::Tensor bone_lengths(const torch::Tensor& poses,
                            const std::vector<std::pair<int, int>>& bones) {
   std::vector<int64_t> children, parents;

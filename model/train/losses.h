@@ -21,6 +21,10 @@ torch::Tensor bone_loss(const torch::Tensor& predicted, const torch::Tensor& mas
                         const std::vector<std::pair<int, int>>& bones,
                         const torch::Tensor& reference);
 
+// L_2 = sum_t |x_hat_t - x_t|^2 (all coordinates), per real frame.
+torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                      const torch::Tensor& mask);
+
 // Bone lengths [..., bones] of poses [..., J*3].
 torch::Tensor bone_lengths(const torch::Tensor& poses,
                            const std::vector<std::pair<int, int>>& bones);

@@ -37,6 +37,8 @@ namespace reactgan {
   X(continuity_dt) \
   X(continuity_lambda) \
   X(interaction_loss) \
+  X(l2_loss) \
+  X(l2_weight) \
   X(ground_loss) \
   X(interaction_weight) \
   X(interaction_reach) \

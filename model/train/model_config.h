@@ -57,6 +57,9 @@ struct ModelConfig {
   // (InterGen's masked distance map). Ground: generated feet below the clip's floor (the
   // lowest real foot of A and B over the clip).
   bool interaction_loss = false;
+  // L2 (squared error) beside or instead of L1: AFD is a squared error, so this aims at it.
+  bool l2_loss = false;
+  float l2_weight = 5.0f;
   bool ground_loss = false;
   float interaction_weight = 1.0f;
   float interaction_reach = 0.3f;  // metres

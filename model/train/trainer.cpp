@@ -304,6 +304,7 @@ TrainResult train_reaction_gan(const TrainRequest& request,
         g_loss = g_loss + config.interaction_weight * interaction_loss(batch.a, fake, batch.b,
                                                                        batch.mask,
                                                                        config.interaction_reach);
+      if (config.l2_loss) g_loss = g_loss + config.l2_weight * l2_loss(fake, batch.b, batch.mask);
       if (config.ground_loss)
         g_loss = g_loss + config.ground_weight * ground_loss(batch.a, fake, batch.b, batch.mask);
       state.generator_optimizer.zero_grad();

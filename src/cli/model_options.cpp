@@ -21,10 +21,10 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command
       .add_option("--losses", o.losses,
                   "loss terms: the paper's adv (D_b), dm (D_m), skl (bone), con (continuity), l1, "
-                  "and contact (A-B joint distances where they are close) and ground (feet "
-                  "below the floor); e.g. --losses l1")
+                  "and l2 (squared error, what AFD measures), contact (A-B joint distances where "
+                  "they are close) and ground (feet below the floor); e.g. --losses l1")
       ->delimiter(',')
-      ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "contact", "ground"}))
+      ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground"}))
       ->capture_default_str();
   command
       .add_option("--condition", o.condition,
@@ -40,7 +40,7 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->capture_default_str();
   command.add_flag("--paper", o.paper,
                    "the paper's own mode: --condition none --decode absolute --losses "
-                   "adv,dm,skl,con,l1 --no-mirror --no-decoder-a");
+                   "adv,dm,skl,con,l1 (no --mirror, --decoder-a or --dropout)");
   command.add_flag("--no-dm", o.no_dm,
                    "train without the multi-class discriminator D_m (Table 4's ablation)");
   command.add_option(
@@ -50,11 +50,10 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command.add_flag("--decoder-a,!--no-decoder-a", o.decoder_sees_a,
-                   "the decoder also sees A's pose at the frame it decodes (default; the paper's "
-                   "decoder sees A only through attention)");
-  command.add_flag("!--no-mirror", o.mirror,
-                   "do not add left-right mirrored copies of the training sequences (the paper "
-                   "trains without them)");
+                   "the decoder also sees A's pose at the frame it decodes (the paper's decoder "
+                   "sees A only through attention)");
+  command.add_flag("--mirror,!--no-mirror", o.mirror,
+                   "also train on left-right mirrored copies of the training sequences");
   command.add_flag("--windows", o.windows,
                    "train on sliding windows (the paper's 40 frames every 5)");
   command.add_option("--window", o.window, "window length with --windows")
@@ -93,20 +92,22 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.continuity_loss = has("con");
   config.l1_loss = has("l1");
   config.interaction_loss = has("contact");
+  config.l2_loss = has("l2");
   config.ground_loss = has("ground");
   config.condition = o.condition;
   config.decode = o.decode;
   if (o.paper) {
     config.condition = "none", config.decode = "absolute";
-    config.interaction_loss = config.ground_loss = false;
+    config.interaction_loss = config.ground_loss = config.l2_loss = false;
   }
   if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
-      !config.l1_loss)
+      !config.l1_loss && !has("l2"))
     throw InputError("--losses: at least one loss term is needed");
   if (o.learning_rate > 0) config.learning_rate = o.learning_rate;
   config.batch_size = o.batch_size;
   config.mirror = o.mirror && !o.paper;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
+  if (o.paper) config.dropout = 0;
   if (o.windows) config.window = o.window, config.window_stride = o.stride;
   if (o.continuity_k > 0) config.continuity_k = o.continuity_k;
   if (o.continuity_dt > 0) config.continuity_dt = o.continuity_dt;
@@ -114,7 +115,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.alpha >= 0) config.alpha = o.alpha;
   if (o.beta >= 0) config.beta = o.beta;
   if (o.gamma >= 0) config.gamma = o.gamma;
-  if (o.dropout >= 0) config.dropout = o.dropout;
+  if (o.dropout >= 0 && !o.paper) config.dropout = o.dropout;
   if (o.contact_weight >= 0) config.interaction_weight = o.contact_weight;
   if (o.contact_reach >= 0) config.interaction_reach = o.contact_reach;
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;

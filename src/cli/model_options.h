@@ -16,15 +16,15 @@ namespace reactgan::cli {
 struct ModelOptions {
   std::string preset = "sbu";
   std::string generator = "part_attentive";
-  std::vector<std::string> losses = {"adv", "dm", "skl", "con", "l1", "contact", "ground"};
+  std::vector<std::string> losses = {"adv", "dm", "skl", "con", "l1"};
   std::string condition = "start", decode = "residual";
   bool paper = false;  // the paper's own mode: no start state, absolute poses, its five losses
   bool no_dm = false;
   float learning_rate = -1;  // < 0: the config's default
   int batch_size = 32;
   bool windows = false;
-  bool mirror = true;          // --no-mirror turns it off
-  bool decoder_sees_a = true;  // --no-decoder-a turns it off
+  bool mirror = false;          // --mirror (measured: no gain on SBU fold 1)
+  bool decoder_sees_a = false;  // --decoder-a (measured: no gain on SBU fold 1)
   int window = 40, stride = 5;
   int continuity_k = -1, continuity_dt = -1;
   float continuity_lambda = -1, alpha = -1, beta = -1, gamma = -1;

@@ -15,11 +15,15 @@ trap 'rm -rf "$work"' EXIT
 # An empty .blend to open keeps the splash screen away.
 blender -b --factory-startup -noaudio --python-exit-code 1 --python-expr \
   "import bpy; [bpy.data.objects.remove(o) for o in list(bpy.data.objects)]; bpy.ops.wm.save_as_mainfile(filepath='$work/empty.blend')" >/dev/null
+# The binary the add-on runs: reactgan behind a gate that the UI's timer opens.
+printf '#!/bin/sh\nwhile [ ! -e "%s" ]; do sleep 0.05; done\nexec "%s" "$@"\n' "$work/gate" "$reactgan" >"$work/gated-reactgan"
+chmod +x "$work/gated-reactgan"
 export BLENDER_USER_SCRIPTS="$work/user-scripts"
 export BLENDER_USER_CONFIG="$work/user-config"
-timeout 180 xvfb-run -a -s "-screen 0 1280x720x24" blender --factory-startup -noaudio "$work/empty.blend" \
+# The timeout only ends a hang; nothing is measured against it.
+timeout 600 xvfb-run -a -s "-screen 0 1280x720x24" blender --factory-startup -noaudio "$work/empty.blend" \
   --python "$source_dir/tests/blender/test_addon_ui.py" -- \
-  --zip "$addon_zip" --binary "$reactgan" --bvh "$work/kick_A.bvh" >"$work/blender.log" 2>&1 || {
+  --zip "$addon_zip" --binary "$work/gated-reactgan" --bvh "$work/kick_A.bvh" --gate "$work/gate" >"$work/blender.log" 2>&1 || {
   status=$?
   cat "$work/blender.log" >&2
   exit "$status"

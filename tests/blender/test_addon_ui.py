@@ -1,15 +1,16 @@
 # Generate in Blender's real UI (under a virtual display): the operator must return at
 # once (RUNNING_MODAL) and keep the interface running while reactgan works, then bring
-# the reaction in. Run by run_blender_ui_test.sh under xvfb-run.
+# the reaction in. Run by run_blender_ui_test.sh under xvfb-run. No clock decides: the
+# binary is a gate that starts reactgan only once a UI timer has fired after Generate
+# returned (it creates --gate), so the reaction can only arrive if the UI kept running.
 import argparse
 import os
 import sys
-import time
 
 import bpy
 
 parser = argparse.ArgumentParser()
-for name in ("zip", "binary", "bvh"):
+for name in ("zip", "binary", "bvh", "gate"):
     parser.add_argument("--" + name, required=True)
 args = parser.parse_args(sys.argv[sys.argv.index("--") + 1:])
 state = {"ticks": 0, "started": None, "result": None}
@@ -34,7 +35,7 @@ def start():
         state["result"] = bpy.ops.reactgan.generate("INVOKE_DEFAULT")
     # A blocking operator would have imported the reaction before returning.
     state["present_at_return"] = "A_reaction" in bpy.data.objects
-    state["started"] = time.time()
+    state["started"] = True
     return 0.05
 
 
@@ -42,13 +43,13 @@ def poll():
     state["ticks"] += 1  # a timer that keeps firing: the UI is not frozen
     if state["result"] != {"RUNNING_MODAL"}:
         finish(False, f"Generate returned {state['result']} instead of running in the background")
+    if state["ticks"] == 1:
+        open(args.gate, "w").close()  # only now may reactgan start
     if "A_reaction" in bpy.data.objects:
         status = bpy.context.window_manager.reactgan_status
         finish(not state["present_at_return"] and state["ticks"] >= 2,
                f"the UI kept running ({state['ticks']} timer ticks) while reactgan reacted; "
                f"A_reaction arrived ({status})")
-    if time.time() - state["started"] > 60:
-        finish(False, f"no reaction after 60 s ({bpy.context.window_manager.reactgan_status})")
     return 0.05
 
 
