@@ -147,8 +147,13 @@ def generate_on_reactor(actor, reactor, hands, label):
     now = heads(reactor, list(stood))
     drift = max((now[n] - stood[n]).length for n in stood)
     check(drift < 0.05, f"{label}: the reactor starts within 5 cm of where it stood ({drift * 100:.1f} cm)")
+    at_start = closest_hands(actor, reactor, ["A_left_hand", "A_right_hand"], hands, first, first)
     approach = closest_hands(actor, reactor, ["A_left_hand", "A_right_hand"], hands, first, last)
-    check(approach < 0.15, f"{label}: its hand comes within 15 cm of the actor's ({approach * 100:.1f} cm)")
+    # The shipped model brings the hands within the contact solver's reach (on by default in
+    # the panel), which makes them meet.
+    check(approach < 0.15,
+          f"{label}: its hand comes within 15 cm of the actor's ({at_start * 100:.1f} cm at the "
+          f"start, {approach * 100:.1f} cm at the closest)")
 
 
 reset()

@@ -7,6 +7,7 @@
 #include "datasets/synthetic.h"
 #include "runtime/runtime_generator.h"
 #include "runtime/streaming_reactor.h"
+#include "runtime_compare.h"
 #include "temp_dir.h"
 #include "train/batch.h"
 #include "train/generator_io.h"
@@ -18,6 +19,7 @@
 #include <catch2/catch.hpp>
 
 using namespace reactgan;
+using reactgan::testing::max_difference;
 
 namespace {
 ModelConfig conditioned_config(const std::string& decode, bool causal = false, bool sees_a = true) {
@@ -40,13 +42,6 @@ Interaction normalised_sample(int label) {
   return interaction;
 }
 
-float max_difference(const torch::Tensor& reference, const std::vector<float>& values) {
-  const torch::Tensor flat = reference.contiguous().view({-1});
-  float worst = 0;
-  for (int64_t i = 0; i < flat.numel(); ++i)
-    worst = std::max(worst, std::abs(flat[i].item<float>() - values[i]));
-  return worst;
-}
 }  // namespace
 
 TEST_CASE("a start-conditioned generator depends on B's start; the paper's does not",
@@ -137,15 +132,7 @@ TEST_CASE("streaming a start-conditioned model equals its offline output", "[run
       streamed.push_back(*b);
   for (auto& b : reactor.finish()) streamed.push_back(b);
   REQUIRE(streamed.size() == static_cast<size_t>(world.a.frames));
-  float worst = 0;
-  for (int f = 0; f < world.a.frames; ++f)
-    for (int j = 0; j < 15; ++j) {
-      const Eigen::Vector3f normalised = transform.apply(
-          Eigen::Vector3f(streamed[f][3 * j], streamed[f][3 * j + 1], streamed[f][3 * j + 2]));
-      for (int axis = 0; axis < 3; ++axis)
-        worst = std::max(worst, std::abs(normalised[axis] -
-                                         offline[static_cast<size_t>(f) * 45 + 3 * j + axis]));
-    }
+  const float worst = testing::streamed_vs_offline(streamed, offline, transform);
   CHECK(worst <= 2e-5f);
   CHECK_THROWS(reactor.set_start(world.b.positions.data()));  // too late: A has started
 }
@@ -206,7 +193,7 @@ TEST_CASE("a start-conditioned tiny model trains, saves its default start, and k
   }
 }
 
-TEST_CASE("config: condition and decode round-trip; bad values name the field",
+TEST_CASE("config: condition and decode round-trip, bad values name the field",
           "[model][condition]") {
   ModelConfig config = conditioned_config("residual");
   config.interaction_loss = true;

@@ -7,6 +7,7 @@
 #include "datasets/synthetic.h"
 #include "runtime/runtime_generator.h"
 #include "runtime/streaming_reactor.h"
+#include "runtime_compare.h"
 #include "temp_dir.h"
 #include "train/batch.h"
 #include "train/generator_io.h"
@@ -15,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 using namespace reactgan;
+using reactgan::testing::max_difference;
 
 namespace {
 ModelConfig config_for(const std::string& generator, bool causal = false) {
@@ -26,13 +28,6 @@ ModelConfig config_for(const std::string& generator, bool causal = false) {
   return config;
 }
 
-float max_difference(const torch::Tensor& reference, const std::vector<float>& values) {
-  const torch::Tensor flat = reference.contiguous().view({-1});
-  float worst = 0;
-  for (int64_t i = 0; i < flat.numel(); ++i)
-    worst = std::max(worst, std::abs(flat[i].item<float>() - values[i]));
-  return worst;
-}
 }  // namespace
 
 TEST_CASE("the Eigen runtime matches LibTorch to 1e-5 m on random and synthetic inputs",
@@ -110,15 +105,7 @@ TEST_CASE("streaming gives the causal model's offline output frame by frame", "[
   }
   for (auto& b : reactor.finish()) streamed.push_back(b);
   REQUIRE(streamed.size() == static_cast<size_t>(world.a.frames));
-  float worst = 0;
-  for (int f = 0; f < world.a.frames; ++f)
-    for (int j = 0; j < 15; ++j) {
-      const Eigen::Vector3f normalised = transform.apply(
-          Eigen::Vector3f(streamed[f][3 * j], streamed[f][3 * j + 1], streamed[f][3 * j + 2]));
-      for (int axis = 0; axis < 3; ++axis)
-        worst = std::max(worst, std::abs(normalised[axis] -
-                                         offline[static_cast<size_t>(f) * 45 + 3 * j + axis]));
-    }
+  const float worst = testing::streamed_vs_offline(streamed, offline, transform);
   CHECK(worst <= 2e-5f);
 
   torch::manual_seed(9);

@@ -1,0 +1,38 @@
+#pragma once
+// Comparing the Eigen runtime with LibTorch, shared by the runtime and conditioning tests.
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/normalisation.h"
+
+namespace reactgan::testing {
+
+// The largest |reference - values| over all elements (values in the tensor's order).
+inline float max_difference(const torch::Tensor& reference, const std::vector<float>& values) {
+  const torch::Tensor flat = reference.contiguous().view({-1});
+  float worst = 0;
+  for (int64_t i = 0; i < flat.numel(); ++i)
+    worst = std::max(worst, std::abs(flat[i].item<float>() - values[i]));
+  return worst;
+}
+
+// The largest difference between streamed frames (world space, 15 joints) brought into A's
+// normalised frame and the offline output (normalised, frames x 45).
+inline float streamed_vs_offline(const std::vector<std::vector<float>>& streamed,
+                                 const std::vector<float>& offline,
+                                 const NormalisingTransform& transform) {
+  float worst = 0;
+  for (size_t f = 0; f < streamed.size(); ++f)
+    for (int j = 0; j < 15; ++j) {
+      const Eigen::Vector3f normalised = transform.apply(
+          Eigen::Vector3f(streamed[f][3 * j], streamed[f][3 * j + 1], streamed[f][3 * j + 2]));
+      for (int axis = 0; axis < 3; ++axis)
+        worst = std::max(worst, std::abs(normalised[axis] - offline[f * 45 + 3 * j + axis]));
+    }
+  return worst;
+}
+
+}  // namespace reactgan::testing
