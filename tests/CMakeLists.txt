@@ -11,6 +11,7 @@ add_executable(reactgan_tests
   core/atomic_file_test.cpp
   datasets/folds_test.cpp
   datasets/sbu_reader_test.cpp
+  datasets/hostile_input_test.cpp
   datasets/synthetic_test.cpp
   retarget/humanoid_fit_test.cpp
   retarget/rig_retarget_test.cpp

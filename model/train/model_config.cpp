@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/motion.h"
 
 namespace reactgan {
 
@@ -83,6 +84,8 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
     throw InputError(at_place(source, 0,
                               "field 'generator' is '" + config.generator +
                                   "'; expected seq2seq, part or part_attentive"));
+  if (!plausible_frame_rate(config.fps))
+    throw InputError(at_place(source, 0, "field 'fps' must be from 0.1 to 10000"));
   if (config.lookahead < 0 || config.joints <= 0 || config.part_units <= 0 ||
       config.decoder_units <= 0)
     throw InputError(at_place(source, 0,

@@ -31,7 +31,7 @@ void add_convert_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_option("--fps", options->request.fps, "frame rate of inputs that do not state one")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.1f, 10000.0f))
       ->capture_default_str();
   add_export_options(*command, options->request.exporting);
   command->callback([options] {

@@ -21,7 +21,7 @@ void add_data_source_options(CLI::App& command, DataSource& source) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   command.add_option("--fps", source.fps, "frame rate (SBU states none; its Kinect ran at 15)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.1f, 10000.0f))
       ->capture_default_str();
 }
 

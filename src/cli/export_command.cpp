@@ -32,7 +32,7 @@ void add_export_command(CLI::App& app) {
           "RGB = xyz metres)")
       ->required();
   command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.1f, 10000.0f))
       ->capture_default_str();
   add_export_options(*command, options->exporting);
   command->callback([options] {

@@ -25,7 +25,8 @@ std::optional<Motion> read_named_motion(const std::string& path, float fps) {
     if (!frames.is_array() || frames.empty())
       throw InputError(path + ": 'frames' must be a non-empty array");
     Motion motion(static_cast<int>(frames.size()), sbu::kJointCount, json.value("fps", fps));
-    if (!(motion.fps > 0)) throw InputError(path + ": 'fps' must be positive");
+    if (!plausible_frame_rate(motion.fps))
+      throw InputError(path + ": 'fps' must be from 0.1 to 10000");
     for (int f = 0; f < motion.frames; ++f) {
       const nlohmann::json& frame = frames[f];
       if (!frame.is_array() || frame.size() != names.size())

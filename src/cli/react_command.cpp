@@ -35,7 +35,11 @@ float model_frame_rate(const std::string& model_dir) {
   if (!in) return 15.0f;
   try {
     const nlohmann::json config = nlohmann::json::parse(in);
-    return config.value("fps", 15.0f);
+    const float fps = config.value("fps", 15.0f);
+    if (!plausible_frame_rate(fps))
+      throw InputError((fs::path(model_dir) / "config.json").string() +
+                       ": 'fps' must be from 0.1 to 10000");
+    return fps;
   } catch (const nlohmann::json::exception& error) {
     throw InputError((fs::path(model_dir) / "config.json").string() + ": not valid JSON (" +
                      error.what() + ")");
@@ -96,7 +100,7 @@ void add_react_command(CLI::App& app) {
                     "glTF: also show the input's recorded B (when it has one) in green");
   add_export_options(*command, options->exporting);
   command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.1f, 10000.0f))
       ->capture_default_str();
   command->callback([options] {
     load_export_rig(options->exporting);

@@ -61,7 +61,7 @@ void add_synth_command(CLI::App& app) {
   command->add_option("--classes", options->classes, "classes to make (default: all six)")
       ->delimiter(',');
   command->add_option("--fps", options->synth.fps, "frame rate")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.1f, 10000.0f))
       ->capture_default_str();
   command->add_option("--min-frames", options->synth.min_frames, "shortest sequence")
       ->check(CLI::Range(2, 10000))

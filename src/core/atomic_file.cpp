@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <random>
 
+#include <unistd.h>
+
 #include "core/error.h"
 
 namespace fs = std::filesystem;
@@ -26,8 +28,11 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   if (!file)
     throw InputError(at_place(path, 0, std::string("cannot write: ") + std::strerror(errno)));
   const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  // On disk before the rename: a crash must leave the old file or the new one, never an
+  // empty one.
+  const bool synced = std::fflush(file) == 0 && ::fsync(::fileno(file)) == 0;
   const bool closed = std::fclose(file) == 0;
-  if (!written || !closed) {
+  if (!written || !synced || !closed) {
     fs::remove(temporary, error);
     throw InputError(at_place(path, 0, "write failed (disk full?)"));
   }

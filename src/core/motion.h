@@ -39,6 +39,11 @@ struct Motion {
   }
 };
 
+// Frame rates reactgan accepts anywhere (files, options, models): 0.1 to 10,000 fps. Past
+// these, resampling would make billions of frames or none.
+inline constexpr float kMinFrameRate = 0.1f, kMaxFrameRate = 10000.0f;
+inline bool plausible_frame_rate(float fps) { return fps >= kMinFrameRate && fps <= kMaxFrameRate; }
+
 // The motion at another frame rate: `frames` samples at t = i / fps, linearly interpolated
 // (the last frame held past the end). A model trained at 15 fps must see A at 15 fps.
 Motion resample_motion(const Motion& motion, float fps, int frames);

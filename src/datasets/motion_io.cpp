@@ -14,6 +14,9 @@
 
 namespace reactgan {
 
+// Joint positions past 100 km are no capture: they would overflow to inf in later maths.
+constexpr float kMaxCoordinate = 1e5f;
+
 namespace {
 
 std::string extension_of(const std::string& path) {
@@ -58,7 +61,8 @@ void json_frame(const nlohmann::json& frame, const std::string& where, std::vect
     throw InputError(where + ": expected 15 joints (45 numbers), found " +
                      std::to_string(values.size()) + " numbers");
   for (float v : values)
-    if (!std::isfinite(v)) throw InputError(where + ": not a finite number");
+    if (!std::isfinite(v) || std::abs(v) > kMaxCoordinate)
+      throw InputError(where + ": not a finite number within 100 km");
   out.insert(out.end(), values.begin(), values.end());
 }
 
@@ -116,8 +120,9 @@ Motion read_motion_csv(const std::string& path, float fps) {
           path, line_number,
           "expected 45 values (x,y,z of 15 joints), found " + std::to_string(values.size())));
     for (float v : values)
-      if (!std::isfinite(v))
-        throw InputError(at_place(path, line_number, "NaN or inf; expected finite numbers"));
+      if (!std::isfinite(v) || std::abs(v) > kMaxCoordinate)
+        throw InputError(
+            at_place(path, line_number, "NaN, inf or beyond 100 km; expected finite metres"));
     motion.positions.insert(motion.positions.end(), values.begin(), values.end());
     ++motion.frames;
   }
@@ -134,7 +139,8 @@ Interaction read_interaction_json(const std::string& path, float fps) {
   }
   try {
     if (j.contains("fps")) fps = j.at("fps").get<float>();
-    if (!(fps > 0)) throw InputError(at_place(path, 0, "'fps' must be positive"));
+    if (!plausible_frame_rate(fps))
+      throw InputError(at_place(path, 0, "'fps' must be from 0.1 to 10000"));
     Interaction interaction;
     interaction.source_path = path;
     if (j.contains("a")) {

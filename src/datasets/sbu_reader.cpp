@@ -40,10 +40,13 @@ void parse_line(std::string_view line, const std::string& path, long line_number
       throw InputError(at_place(
           path, line_number,
           "value " + std::to_string(column) + " '" + std::string(field) + "' is not a number"));
-    if (!std::isfinite(value))
+    // SBU's values are normalised image coordinates and depth (about 0 to 5): past 1e6
+    // the conversion to millimetres would overflow to inf.
+    if (!std::isfinite(value) || std::abs(value) > 1e6f)
       throw InputError(at_place(path, line_number,
-                                "value " + std::to_string(column) + " is " + std::string(field) +
-                                    "; expected a finite number"));
+                                "value " + std::to_string(column) + " is " +
+                                    std::string(field.substr(0, 40)) +
+                                    "; expected a finite number within 1e6"));
     values.push_back(value);
     if (comma == std::string_view::npos) break;
     start = comma + 1;

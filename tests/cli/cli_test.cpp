@@ -461,3 +461,30 @@ TEST_CASE("eval reports the still baseline and what animators see", "[cli][condi
   CHECK(report["kicking"]["recorded"]["foot_sink"].get<double>() == 0.0);
   CHECK(report["kicking"]["generated"]["bone_error_cm"].get<double>() < 0.1);
 }
+
+TEST_CASE("hostile inputs through the CLI: an error naming the file, exit 1, outputs untouched",
+          "[cli][hostile]") {
+  TempDir dir;
+  const std::string bvh = dir.file("huge.bvh");
+  std::ofstream(bvh) << "HIERARCHY\nROOT hips\n{\n OFFSET 0 0 0\n CHANNELS 1 Xrotation\n}\n"
+                        "MOTION\nFrames: 1000000000000\nFrame Time: 0.1\n5\n";
+  const std::string out = dir.file("kept.json");
+  std::ofstream(out) << "precious";
+  for (const std::string& command :
+       {"react --input " + bvh + " --out " + out,
+        "export --input " + bvh + " --out " + dir.file("e.glb"),
+        "react --input " + bvh + " --out " + out + " --attention " + dir.file("map")}) {
+    const Result result = run(command);
+    INFO(command << "\n" << result.output);
+    CHECK(result.status == 1);
+    CHECK_THAT(result.output, Catch::Contains("huge.bvh:8"));
+  }
+  std::ifstream kept(out);
+  std::string text((std::istreambuf_iterator<char>(kept)), std::istreambuf_iterator<char>());
+  CHECK(text == "precious");
+  CHECK(!std::filesystem::exists(dir.file("map.png")));
+  CHECK(!std::filesystem::exists(dir.file("e.glb")));
+  const Result fps = run("react --input " + bvh + " --fps 1e9 --out " + out);
+  CHECK(fps.status != 0);
+  CHECK_THAT(fps.output, Catch::Contains("--fps"));
+}

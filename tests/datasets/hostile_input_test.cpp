@@ -1,0 +1,41 @@
+// Hostile motion files: numbers that overflow after the unit conversion and frame rates
+// that would resample to billions of frames are errors naming the file and line.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "datasets/motion_io.h"
+#include "datasets/sbu_reader.h"
+#include "temp_dir.h"
+
+using namespace reactgan;
+
+namespace {
+std::string numbers(int count, const std::string& value) {
+  std::string line;
+  for (int i = 0; i < count; ++i) line += (i ? "," : "") + value;
+  return line;
+}
+}  // namespace
+
+TEST_CASE("values that overflow after conversion and absurd frame rates are refused",
+          "[datasets][hostile]") {
+  TempDir dir;
+  const std::string sbu = dir.file("skeleton_pos.txt");
+  std::ofstream(sbu) << "1," << numbers(90, "0.5") << "\n2," << numbers(89, "0.5") << ",3e38\n";
+  CHECK_THROWS_WITH(read_sbu_file(sbu, 15.0f),
+                    Catch::Contains("skeleton_pos.txt:2") && Catch::Contains("within 1e6"));
+
+  const std::string csv = dir.file("a.csv");
+  std::ofstream(csv) << numbers(45, "0.5") << "\n" << numbers(44, "0.5") << ",3e38\n";
+  CHECK_THROWS_WITH(read_motion_csv(csv, 15.0f),
+                    Catch::Contains("a.csv:2") && Catch::Contains("100 km"));
+
+  const std::string json = dir.file("a.json");
+  std::ofstream(json) << R"({"fps": 1e300, "a": [[)" << numbers(45, "0.5") << "]]}";
+  CHECK_THROWS_WITH(read_interaction_json(json, 15.0f),
+                    Catch::Contains("a.json") && Catch::Contains("0.1 to 10000"));
+  std::ofstream(json) << R"({"fps": 1e-9, "a": [[)" << numbers(45, "0.5") << "]]}";
+  CHECK_THROWS_WITH(read_interaction_json(json, 15.0f), Catch::Contains("0.1 to 10000"));
+}
