@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -32,9 +34,56 @@ bool is_sbu_layout(const fs::path& root) {
   return false;
 }
 
+std::string lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
 bool is_motion_file(const fs::path& path) {
-  const std::string ext = path.extension().string();
+  const std::string ext = lowercase(path.extension().string());
   return ext == ".bvh" || ext == ".json" || ext == ".csv";
+}
+
+// Whether any folder or file from below root down to path is a symbolic link: convert
+// never follows one (it could lead out of --data).
+bool through_symlink(const fs::path& root, const fs::path& path) {
+  fs::path walked = root;
+  std::error_code error;
+  for (const fs::path& part : path.lexically_relative(root)) {
+    walked /= part;
+    if (fs::is_symlink(walked, error)) return true;
+  }
+  return false;
+}
+
+// Whether path lies inside folder, by their absolute, normalised spelling.
+bool is_inside(const fs::path& path, const fs::path& folder) {
+  const fs::path relative = fs::absolute(path).lexically_normal().lexically_relative(
+      fs::absolute(folder).lexically_normal());
+  return !relative.empty() && *relative.begin() != "..";
+}
+
+// Two inputs with one output stem (walk.bvh, walk.json) would overwrite each other: both
+// become failures that name the other.
+void drop_colliding_stems(std::vector<Job>& jobs, ConvertReport& report) {
+  std::map<std::string, std::vector<size_t>> by_stem;
+  for (size_t i = 0; i < jobs.size(); ++i)
+    by_stem[lowercase(jobs[i].output_stem.string())].push_back(i);
+  std::vector<char> drop(jobs.size(), 0);
+  for (const auto& [stem, indices] : by_stem) {
+    if (indices.size() < 2) continue;
+    std::string names;
+    for (size_t i : indices) names += (names.empty() ? "" : ", ") + jobs[i].input;
+    for (size_t i : indices) {
+      drop[i] = 1;
+      report.failures.push_back({jobs[i].input, "would write the same files as another input (" +
+                                                    names + "): rename one of them"});
+    }
+  }
+  std::vector<Job> kept;
+  for (size_t i = 0; i < jobs.size(); ++i)
+    if (!drop[i]) kept.push_back(jobs[i]);
+  jobs = std::move(kept);
 }
 
 }  // namespace
@@ -61,6 +110,7 @@ ConvertReport convert_dataset(const ConvertRequest& request) {
   if (!fs::is_directory(root)) throw InputError(request.data_dir + ": no such folder");
   if (request.formats.empty()) throw InputError("--formats: name at least one format");
   ConvertReport report;
+  const fs::path out(request.out_dir);
 
   std::vector<Job> jobs;
   std::vector<Interaction> read_ahead;  // the SBU scan's interactions (jobs point into it)
@@ -69,23 +119,40 @@ ConvertReport convert_dataset(const ConvertRequest& request) {
     for (const BadFile& bad : scan.bad_files) report.failures.push_back({bad.path, bad.reason});
     read_ahead = std::move(scan.interactions);
     for (const Interaction& interaction : read_ahead) {
-      const fs::path folder = fs::path(interaction.source_path).parent_path();
-      jobs.push_back({interaction.source_path,
-                      fs::path(request.out_dir) / fs::relative(folder, root), &interaction});
-    }
-    report.inputs = static_cast<int>(read_ahead.size() + scan.bad_files.size());
-  } else {
-    for (const auto& entry : fs::recursive_directory_iterator(root))
-      if (entry.is_regular_file() && is_motion_file(entry.path())) {
-        const fs::path relative = fs::relative(entry.path(), root);
-        jobs.push_back({entry.path().string(),
-                        fs::path(request.out_dir) / relative.parent_path() / relative.stem(),
-                        nullptr});
+      const fs::path source(interaction.source_path);
+      if (is_inside(source, out)) continue;  // our own earlier outputs
+      if (through_symlink(root, source)) {
+        report.failures.push_back({interaction.source_path, "a symbolic link: not followed"});
+        continue;
       }
+      // Lexically: fs::relative would resolve symlinks and could point outside --out.
+      jobs.push_back({interaction.source_path, out / source.parent_path().lexically_relative(root),
+                      &interaction});
+    }
+    report.inputs = static_cast<int>(jobs.size() + scan.bad_files.size());
+  } else {
+    // Directory links are not followed by the iterator; file links are refused below.
+    for (auto entry = fs::recursive_directory_iterator(root);
+         entry != fs::recursive_directory_iterator(); ++entry) {
+      if (entry->is_directory() && is_inside(entry->path(), out)) {
+        entry.disable_recursion_pending();  // our own output folder inside --data
+        continue;
+      }
+      if (!is_motion_file(entry->path())) continue;
+      if (entry->is_symlink()) {
+        report.failures.push_back({entry->path().string(), "a symbolic link: not followed"});
+        continue;
+      }
+      if (!entry->is_regular_file()) continue;  // FIFOs, devices: never opened
+      const fs::path relative = entry->path().lexically_relative(root);
+      jobs.push_back(
+          {entry->path().string(), out / relative.parent_path() / relative.stem(), nullptr});
+    }
     std::sort(jobs.begin(), jobs.end(),
               [](const Job& x, const Job& y) { return x.input < y.input; });
-    report.inputs = static_cast<int>(jobs.size());
+    report.inputs = static_cast<int>(jobs.size() + report.failures.size());
   }
+  drop_colliding_stems(jobs, report);
   if (report.inputs == 0)
     throw InputError(request.data_dir +
                      ": no sequences found (expected the SBU layout sAAsBB/CC/NNN/ or .bvh, "

@@ -2,6 +2,7 @@
 #include "cli/named_motion.h"
 
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <filesystem>
 
 #include "bvh.h"
@@ -49,6 +50,12 @@ std::vector<WrittenCharacter> write_per_character(const Interaction& interaction
 }
 
 }  // namespace
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
 
 void add_export_options(CLI::App& command, ExportOptions& exporting) {
   command.add_option("--rig", exporting.rig_path,
@@ -135,12 +142,12 @@ std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
     characters.push_back({name, fit.rig, fit.animation, color});
     written.push_back({out, name, fit.mean_error_m, fit.max_error_m});
   }
-  write_gltf(out, characters, std::filesystem::path(out).extension() != ".gltf");
+  write_gltf(out, characters, lowercase_extension(out) != ".gltf");
   return written;
 }
 
 bool is_character_format(const std::string& path) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  const std::string ext = lowercase_extension(path);
   return ext == ".bvh" || ext == ".glb" || ext == ".gltf" || ext == ".exr";
 }
 
@@ -157,7 +164,7 @@ std::vector<WrittenCharacter> write_character_files(const Interaction& original,
                                                     const std::string& out,
                                                     const ExportOptions& options) {
   const Interaction interaction = with_contacts(original, options);
-  const std::string ext = std::filesystem::path(out).extension().string();
+  const std::string ext = lowercase_extension(out);
   if (ext == ".bvh") return write_bvh_pair(interaction, out, options);
   if (ext == ".exr") return write_exr_pair(interaction, out, options);
   if (ext == ".glb" || ext == ".gltf") return write_gltf_file(interaction, out, options);
@@ -165,7 +172,7 @@ std::vector<WrittenCharacter> write_character_files(const Interaction& original,
 }
 
 Interaction read_any_input(const std::string& path, float fps) {
-  const std::string ext = std::filesystem::path(path).extension().string();
+  const std::string ext = lowercase_extension(path);
   Interaction interaction;
   interaction.source_path = path;
   if (ext == ".bvh")

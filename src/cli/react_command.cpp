@@ -60,11 +60,6 @@ Motion start_state(const std::string& start_file, bool no_start, const Interacti
   return input.b.slice(0, 1);
 }
 
-std::string lowercase_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 }  // namespace
 
 void add_react_command(CLI::App& app) {

@@ -488,3 +488,53 @@ TEST_CASE("hostile inputs through the CLI: an error naming the file, exit 1, out
   CHECK(fps.status != 0);
   CHECK_THAT(fps.output, Catch::Contains("--fps"));
 }
+
+TEST_CASE(
+    "convert never writes outside --out, never follows links, never lets two inputs "
+    "write one file, and skips its own output folder",
+    "[cli][hostile]") {
+  namespace fs = std::filesystem;
+  TempDir dir;
+  // A folder of motion files: walk.bvh and walk.json share a stem; one is spelled .BVH.
+  REQUIRE(run("synth --out " + dir.file("sbu") + " --per-class 1 --classes kick").status == 0);
+  const std::string clip = dir.file("sbu/s01s02/03/001/skeleton_pos.txt");
+  fs::create_directories(dir.path() / "files");
+  REQUIRE(run("export --input " + clip + " --out " + dir.file("files/walk.bvh")).status == 0);
+  fs::rename(dir.path() / "files/walk_A.bvh", dir.path() / "files/walk.bvh");
+  fs::rename(dir.path() / "files/walk_B.bvh", dir.path() / "files/RUN.BVH");
+  REQUIRE(run("react --input " + clip + " --out " + dir.file("files/walk.json")).status == 0);
+  // Links out of the folder: a file and a folder elsewhere.
+  fs::create_directories(dir.path() / "elsewhere/deep");
+  fs::copy_file(dir.path() / "files/RUN.BVH", dir.path() / "elsewhere/deep/outside.bvh");
+  fs::create_symlink(dir.path() / "elsewhere/deep/outside.bvh", dir.path() / "files/link.bvh");
+  fs::create_directory_symlink(dir.path() / "elsewhere/deep", dir.path() / "files/linked_folder");
+  // The output folder inside the input folder, converted twice.
+  const std::string out = dir.file("files/out");
+  for (int pass = 0; pass < 2; ++pass) {
+    const Result convert =
+        run("convert --data " + dir.file("files") + " --out " + out + " --formats glb --jobs 1");
+    INFO(convert.output);
+    CHECK(convert.status == 1);  // the failures make the exit status 1
+    CHECK_THAT(convert.output, Catch::Contains("walk.bvh") && Catch::Contains("walk.json") &&
+                                   Catch::Contains("same files"));
+    CHECK_THAT(convert.output, Catch::Contains("link.bvh") && Catch::Contains("symbolic link"));
+    CHECK(convert.output.find("outside.bvh") == std::string::npos);
+  }
+  CHECK(fs::exists(dir.path() / "files/out/RUN.glb"));  // .BVH is a BVH
+  CHECK(!fs::exists(dir.path() / "files/out/walk.glb"));
+  CHECK(!fs::exists(dir.path() / "files/out/out"));  // its own outputs were not converted
+  CHECK(!fs::exists(dir.path() / "elsewhere/deep/outside.glb"));
+  for (const auto& entry : fs::recursive_directory_iterator(dir.path() / "elsewhere"))
+    CHECK((entry.path().filename() == "deep" || entry.path().filename() == "outside.bvh"));
+
+  // SBU layout with a symlinked set folder: skipped, nothing next to the link's target.
+  fs::create_directories(dir.path() / "sbu_elsewhere");
+  fs::rename(dir.path() / "sbu/s01s02", dir.path() / "sbu_elsewhere/s01s02");
+  fs::create_directory_symlink(dir.path() / "sbu_elsewhere/s01s02", dir.path() / "sbu/s01s02");
+  const Result sbu = run("convert --data " + dir.file("sbu") + " --out " + dir.file("sbu_out") +
+                         " --formats glb --jobs 1");
+  INFO(sbu.output);
+  CHECK_THAT(sbu.output, Catch::Contains("symbolic link"));
+  CHECK(!fs::exists(dir.path() / "sbu_out/s01s02"));
+  CHECK(!fs::exists(dir.path() / "sbu_elsewhere/s01s02/03/001.glb"));
+}
