@@ -31,6 +31,12 @@ if(REACTGAN_X86_64_V3 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(reactgan_warnings INTERFACE -march=x86-64-v3)
 endif()
 
+option(REACTGAN_FUZZ "Build only the libFuzzer targets of fuzz/ (needs clang; see fuzz/run.sh)" OFF)
+if(REACTGAN_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 add_subdirectory(src/core)
 add_subdirectory(model/runtime)
 if(REACTGAN_RUNTIME_ONLY)

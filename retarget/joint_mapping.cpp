@@ -120,7 +120,7 @@ JointMapOverride read_joint_map(const std::string& path) {
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {
     throw InputError(path + ": not valid JSON (" + error.what() + ")");
   }
   if (!json.is_object())

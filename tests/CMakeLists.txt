@@ -74,3 +74,12 @@ add_test(NAME blender_addon COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blen
   $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR})
 add_test(NAME blender_addon_ui COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_ui_test.sh
   $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR})
+
+# The libFuzzer targets (fuzz/), 20 s each, when clang and its fuzzer runtime are installed
+# (scripts/setup.sh installs clang and libclang-rt-14-dev).
+find_program(REACTGAN_CLANGXX clang++)
+file(GLOB REACTGAN_LIBFUZZER /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a)
+if(REACTGAN_CLANGXX AND REACTGAN_LIBFUZZER)
+  add_test(NAME fuzz_short COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 20)
+  set_tests_properties(fuzz_short PROPERTIES ENVIRONMENT FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz)
+endif()

@@ -195,3 +195,11 @@ TEST_CASE("a JSON joint map overrides the names; bad maps and rigs name the prob
   CHECK_THROWS_AS(load_user_rig(dir.file("junk.fbx")), InputError);
   CHECK_THROWS_WITH(load_user_rig(dir.file("missing.glb")), Catch::Contains("missing.glb"));
 }
+
+TEST_CASE("a joint map whose number overflows is an error naming the file (found by fuzz_rig_map)",
+          "[retarget][hostile]") {
+  TempDir dir;
+  const std::string path = dir.file("map.json");
+  std::ofstream(path) << "1114111117e111111";
+  CHECK_THROWS_WITH(read_joint_map(path), Catch::Contains("map.json") && Catch::Contains("JSON"));
+}

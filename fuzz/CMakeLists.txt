@@ -1,0 +1,35 @@
+# libFuzzer targets for every parser of untrusted input, under ASan and UBSan, built by
+# the top-level option REACTGAN_FUZZ (with clang; fuzz/run.sh does it). Only the parsers'
+# sources are compiled (no LibTorch, Ceres or Assimp), so a fuzz build takes a minute.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "REACTGAN_FUZZ needs clang (libFuzzer): CXX=clang++ cmake -DREACTGAN_FUZZ=ON ...")
+endif()
+
+set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
+set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+add_library(fuzz_parsers STATIC
+  ${root}/src/core/atomic_file.cpp
+  ${root}/src/core/body_size.cpp
+  ${root}/src/core/error.cpp
+  ${root}/src/core/motion.cpp
+  ${root}/src/core/normalisation.cpp
+  ${root}/src/core/skeleton.cpp
+  ${root}/src/datasets/motion_io.cpp
+  ${root}/src/datasets/sbu_format.cpp
+  ${root}/src/datasets/sbu_reader.cpp
+  ${root}/src/cli/named_motion.cpp
+  ${root}/model/runtime/lstm_weights.cpp
+  ${root}/model/runtime/runtime_generator.cpp
+  ${root}/model/runtime/safetensors.cpp
+  ${root}/retarget/joint_mapping.cpp
+  ${root}/retarget/rig.cpp
+  ${root}/exporters/bvh.cpp)
+target_include_directories(fuzz_parsers PUBLIC ${root}/src ${root}/model ${root}/exporters
+                                               ${root}/retarget ${root})
+target_compile_options(fuzz_parsers PUBLIC -g -O1 -fsanitize=fuzzer-no-link ${sanitizers})
+target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+foreach(name sbu_text motion_csv_json named_json bvh safetensors rig_map)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE fuzz_parsers -fsanitize=fuzzer ${sanitizers})
+endforeach()
