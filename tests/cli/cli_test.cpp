@@ -1,5 +1,7 @@
 // Drives the reactgan binary as a user would.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <string>
@@ -537,4 +539,78 @@ TEST_CASE(
   CHECK_THAT(sbu.output, Catch::Contains("symbolic link"));
   CHECK(!fs::exists(dir.path() / "sbu_out/s01s02"));
   CHECK(!fs::exists(dir.path() / "sbu_elsewhere/s01s02/03/001.glb"));
+}
+
+namespace {
+// Starts the binary with arguments (no shell), output discarded; returns its pid.
+pid_t spawn(const std::vector<std::string>& arguments) {
+  std::fflush(stdout);  // or the child would print the parent's buffered output again
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    std::vector<char*> argv{const_cast<char*>(REACTGAN_BINARY)};
+    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(REACTGAN_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Waits (on the file, not on a clock) until path exists and differs from `before`, or the
+// process has ended; then kills it with SIGKILL. Returns false when it had already ended.
+bool kill_after_checkpoint(pid_t pid, const std::string& path, const std::string& before) {
+  while (true) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    if (std::filesystem::exists(path) && file_bytes(path) != before) break;
+    usleep(2000);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  return true;
+}
+}  // namespace
+
+TEST_CASE("training killed with SIGKILL at several points resumes to the uninterrupted weights",
+          "[cli][training][hostile]") {
+  TempDir dir;
+  const std::vector<std::string> common = {
+      "train",      "--preset", "tiny", "--per-class",        "1", "--classes",
+      "kick,punch", "--epochs", "8",    "--checkpoint-every", "1"};
+  auto with = [&](std::vector<std::string> extra, const std::string& out) {
+    std::vector<std::string> arguments = common;
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    arguments.push_back("--out");
+    arguments.push_back(out);
+    return arguments;
+  };
+  const std::string reference = dir.file("reference"), killed = dir.file("killed");
+  int status = 0;
+  waitpid(spawn(with({}, reference)), &status, 0);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 0);
+
+  // Killed right after its first checkpoint, then after each of two later ones.
+  const std::string checkpoint = killed + "/checkpoint.pt";
+  int kills = 0;
+  kills += kill_after_checkpoint(spawn(with({}, killed)), checkpoint, "");
+  for (int resumed = 0; resumed < 2; ++resumed)
+    kills += kill_after_checkpoint(spawn(with({"--resume"}, killed)), checkpoint,
+                                   file_bytes(checkpoint));
+  CHECK(kills >= 2);
+  waitpid(spawn(with({"--resume"}, killed)), &status, 0);
+  REQUIRE(WEXITSTATUS(status) == 0);
+  CHECK(file_bytes(killed + "/generator.safetensors") ==
+        file_bytes(reference + "/generator.safetensors"));
+  // The temporaries a kill leaves mid-write are cleared by the next write of the file.
+  for (const auto& entry : std::filesystem::directory_iterator(killed))
+    CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
 }

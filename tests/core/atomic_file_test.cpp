@@ -45,3 +45,16 @@ TEST_CASE("a failed atomic write names the path and keeps the old file", "[core]
   }
   CHECK(read_all(blocker) == "keep me");
 }
+
+TEST_CASE("a write clears the temporaries that killed writes of the same file left behind",
+          "[core][hostile]") {
+  TempDir dir;
+  const std::string target = dir.file("model.json");
+  std::ofstream(target + ".tmp123456") << "half written";
+  std::ofstream(dir.file("other.json.tmp99")) << "another file's";
+  std::ofstream(target + ".tmpnotmine") << "not a temporary of ours";
+  write_file_atomically(target, "{}");
+  CHECK(!std::filesystem::exists(target + ".tmp123456"));
+  CHECK(std::filesystem::exists(dir.file("other.json.tmp99")));
+  CHECK(std::filesystem::exists(target + ".tmpnotmine"));
+}
