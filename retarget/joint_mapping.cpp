@@ -12,6 +12,13 @@ namespace reactgan {
 
 namespace {
 
+// A name fit for a message: at most 40 characters, unprintable bytes as '?'.
+std::string printable(const std::string& name) {
+  std::string out;
+  for (char c : name.substr(0, 40)) out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+  return name.size() > 40 ? out + "..." : out;
+}
+
 // Lower case without prefixes and separators: "mixamorig:LeftArm" -> "leftarm",
 // "upper_arm.L" -> "upperarml".
 std::string canonical(std::string name) {
@@ -106,8 +113,14 @@ std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const 
     if (mapping[j] < 0) missing += (missing.empty() ? "" : ", ") + skeleton.joint_names[j];
   }
   if (!missing.empty()) {
+    // A handful of the file's names, each cut short: a 6,000-bone rig or binary junk in a
+    // name must not make a megabyte-long message.
     std::string all;
-    for (const std::string& name : names) all += (all.empty() ? "" : ", ") + name;
+    constexpr size_t kShown = 8;
+    for (size_t i = 0; i < names.size() && i < kShown; ++i)
+      all += (all.empty() ? "" : ", ") + printable(names[i]);
+    if (names.size() > kShown)
+      all += ", ... " + std::to_string(names.size() - kShown) + " more; pass --map MAP.json";
     throw InputError(at_place(
         source, 0, "cannot map these joints: " + missing + " (the file's joints: " + all + ")"));
   }

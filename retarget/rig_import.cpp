@@ -3,6 +3,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
+#include <cstring>
+#include <fstream>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -56,10 +58,31 @@ std::vector<int> ancestry(const std::vector<SceneNode>& nodes, int node) {
   return chain;
 }
 
+// Checks what Assimp would otherwise trust: a rig is at most 512 MB, and a binary glTF's
+// header and chunk lengths fit the file (a 22-byte .glb claiming 4 GB made Assimp allocate
+// it).
+void check_rig_file(const std::string& path) {
+  const uintmax_t size = std::filesystem::file_size(path);
+  if (size > (uintmax_t{512} << 20)) throw InputError(path + ": a rig file over 512 MB");
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[20] = {};
+  in.read(reinterpret_cast<char*>(header), sizeof header);
+  if (in.gcount() < 12 || std::memcmp(header, "glTF", 4) != 0) return;
+  auto u32 = [&](int at) {
+    return static_cast<uint32_t>(header[at]) | static_cast<uint32_t>(header[at + 1]) << 8 |
+           static_cast<uint32_t>(header[at + 2]) << 16 |
+           static_cast<uint32_t>(header[at + 3]) << 24;
+  };
+  if (u32(8) != size || in.gcount() < 20 || u32(12) > size - 20)
+    throw InputError(path + ": a binary glTF whose declared length does not match the file (" +
+                     std::to_string(size) + " bytes)");
+}
+
 }  // namespace
 
 UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such rig file");
+  check_rig_file(path);
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode)

@@ -86,11 +86,15 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
                                   "'; expected seq2seq, part or part_attentive"));
   if (!plausible_frame_rate(config.fps))
     throw InputError(at_place(source, 0, "field 'fps' must be from 0.1 to 10000"));
-  if (config.lookahead < 0 || config.joints <= 0 || config.part_units <= 0 ||
-      config.decoder_units <= 0)
+  // Bounded before any module is built from them: 1e9 units would die inside LibTorch.
+  if (config.lookahead < 0 || config.joints <= 0 || config.joints > 1000 ||
+      config.part_units <= 0 || config.part_units > 100000 || config.decoder_units <= 0 ||
+      config.decoder_units > 100000 || config.discriminator_units <= 0 ||
+      config.discriminator_units > 100000 || config.batch_size <= 0)
     throw InputError(at_place(source, 0,
-                              "fields 'lookahead', 'joints', 'part_units' and 'decoder_units' "
-                              "must be positive (lookahead may be 0)"));
+                              "fields 'joints' (1-1000), 'part_units', 'decoder_units', "
+                              "'discriminator_units' (1-100000), 'batch_size' (> 0) and "
+                              "'lookahead' (>= 0) are out of range"));
   if (config.condition != "none" && config.condition != "start")
     throw InputError(at_place(
         source, 0, "field 'condition' is '" + config.condition + "'; expected none or start"));

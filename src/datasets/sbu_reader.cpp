@@ -92,6 +92,10 @@ std::vector<fs::path> sorted_subdirectories(const fs::path& dir) {
 }  // namespace
 
 Interaction read_sbu_file(const std::string& path, float fps) {
+  std::error_code kind_error;
+  // A FIFO or device named skeleton_pos.txt would block the read forever.
+  if (fs::exists(path, kind_error) && !fs::is_regular_file(path, kind_error))
+    throw InputError(at_place(path, 0, "not a regular file"));
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::error_code error;

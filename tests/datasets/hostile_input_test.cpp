@@ -1,5 +1,7 @@
 // Hostile motion files: numbers that overflow after the unit conversion and frame rates
 // that would resample to billions of frames are errors naming the file and line.
+#include <sys/stat.h>
+
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <string>
@@ -38,4 +40,11 @@ TEST_CASE("values that overflow after conversion and absurd frame rates are refu
                     Catch::Contains("a.json") && Catch::Contains("0.1 to 10000"));
   std::ofstream(json) << R"({"fps": 1e-9, "a": [[)" << numbers(45, "0.5") << "]]}";
   CHECK_THROWS_WITH(read_interaction_json(json, 15.0f), Catch::Contains("0.1 to 10000"));
+}
+
+TEST_CASE("a FIFO named skeleton_pos.txt is refused, not read forever", "[datasets][hostile]") {
+  TempDir dir;
+  const std::string fifo = dir.file("skeleton_pos.txt");
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(read_sbu_file(fifo, 15.0f), Catch::Contains("not a regular file"));
 }

@@ -203,3 +203,15 @@ TEST_CASE("a joint map whose number overflows is an error naming the file (found
   std::ofstream(path) << "1114111117e111111";
   CHECK_THROWS_WITH(read_joint_map(path), Catch::Contains("map.json") && Catch::Contains("JSON"));
 }
+
+TEST_CASE("a tiny .glb rig claiming gigabytes is refused before Assimp reads it",
+          "[retarget][hostile]") {
+  TempDir dir;
+  const std::string path = dir.file("huge.glb");
+  // "glTF", version 2, total length 0xFFFFFFF0, one JSON chunk of 0xFFFFFF00 bytes.
+  const unsigned char bytes[22] = {'g',  'l',  'T',  'F',  2,    0,   0,   0,   0xF0, 0xFF, 0xFF,
+                                   0xFF, 0x00, 0xFF, 0xFF, 0xFF, 'J', 'S', 'O', 'N',  '{',  '}'};
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes), sizeof bytes);
+  CHECK_THROWS_WITH(load_user_rig(path, {}),
+                    Catch::Contains("huge.glb") && Catch::Contains("declared length"));
+}
