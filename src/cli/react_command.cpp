@@ -60,6 +60,31 @@ Motion start_state(const std::string& start_file, bool no_start, const Interacti
   return input.b.slice(0, 1);
 }
 
+// Long clips react in windows, each started where B ended in the one before: the model was
+// trained on clips of up to 46 frames, and attention over a whole long clip costs
+// frames^2 (a 30,000-frame clip took minutes). Each window is normalised on its own first
+// frame of A, as the model expects. a and start: the whole clip's normalised frame.
+constexpr int kReactWindow = 128;
+Motion react_in_windows(const runtime::RuntimeGenerator& model, const Motion& a,
+                        const Motion& start) {
+  Motion b(a.frames, a.joints, a.fps);
+  Motion from = start;  // B's state entering the window (empty: the model's default)
+  for (int begin = 0; begin < a.frames; begin += kReactWindow) {
+    const int count = std::min(kReactWindow, a.frames - begin);
+    const Motion window = a.slice(begin, count);
+    const NormalisingTransform local = normalising_transform(window);
+    const Motion local_start = from.empty() ? Motion() : apply_transform(local, from);
+    Motion piece(count, a.joints, a.fps);
+    piece.positions = model.forward(apply_transform(local, window).positions.data(), count, nullptr,
+                                    local_start.empty() ? nullptr : local_start.positions.data());
+    piece = invert_transform(local, piece);
+    std::copy(piece.positions.begin(), piece.positions.end(),
+              b.positions.begin() + static_cast<size_t>(begin) * a.joints * 3);
+    from = piece.slice(count - 1, 1);
+  }
+  return b;
+}
+
 }  // namespace
 
 void add_react_command(CLI::App& app) {
@@ -147,9 +172,12 @@ void add_react_command(CLI::App& app) {
     // The frames x frames attention map only when asked for: a long clip's would not fit.
     std::vector<float> attention;
     Motion b(a_model.frames, a_model.joints, a_model.fps);
-    b.positions = model.forward(a_model.positions.data(), a_model.frames,
-                                options->attention.empty() ? nullptr : &attention,
-                                start.empty() ? nullptr : start.positions.data());
+    if (model.shape().conditioned && options->attention.empty() && a_model.frames > kReactWindow)
+      b = react_in_windows(model, a_model, start);
+    else
+      b.positions = model.forward(a_model.positions.data(), a_model.frames,
+                                  options->attention.empty() ? nullptr : &attention,
+                                  start.empty() ? nullptr : start.positions.data());
     if (resample) {
       b = resample_motion(b, a.fps, a.frames);
       std::printf("resampled A from %g to the model's %g fps and B back\n", a.fps, model_fps);

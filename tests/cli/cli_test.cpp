@@ -14,7 +14,9 @@
 #include "core/body_size.h"
 #include "core/normalisation.h"
 #include "core/skeleton.h"
+#include "datasets/motion_io.h"
 #include "datasets/sbu_reader.h"
+#include "datasets/synthetic.h"
 #include "exr.h"
 #include "temp_dir.h"
 
@@ -613,4 +615,41 @@ TEST_CASE("training killed with SIGKILL at several points resumes to the uninter
   // The temporaries a kill leaves mid-write are cleared by the next write of the file.
   for (const auto& entry : std::filesystem::directory_iterator(killed))
     CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
+}
+
+TEST_CASE("a long clip reacts in windows that join without a jump, B keeping its body",
+          "[cli][condition]") {
+  using namespace reactgan;
+  TempDir dir;
+  SynthOptions options;
+  const Interaction clip = synthesise_interaction(options, "s01s02", 5, 0);
+  // 600 frames (five of react's 128-frame windows): the clip played forwards and backwards.
+  Interaction long_clip = clip;
+  long_clip.a = Motion(600, 15, clip.a.fps);
+  long_clip.b = Motion(600, 15, clip.b.fps);
+  for (int f = 0; f < 600; ++f) {
+    const int cycle = f % (2 * clip.a.frames - 2);
+    const int source = cycle < clip.a.frames ? cycle : 2 * clip.a.frames - 2 - cycle;
+    for (int j = 0; j < 15; ++j) {
+      long_clip.a.at(f, j) = clip.a.at(source, j);
+      long_clip.b.at(f, j) = clip.b.at(source, j);
+    }
+  }
+  write_interaction_json(dir.file("long.json"), long_clip);
+  const Result react =
+      run("react --input " + dir.file("long.json") + " --out " + dir.file("b.json"));
+  INFO(react.output);
+  REQUIRE(react.status == 0);
+  const Motion b = read_interaction_json(dir.file("b.json"), 15.0f).b;
+  REQUIRE(b.frames == 600);
+  const std::vector<float> own = bone_lengths_at(long_clip.b, 0);
+  float inner = 0, boundary = 0;
+  for (int f = 0; f + 1 < b.frames; ++f) {
+    const float step = (pelvis(b, f + 1) - pelvis(b, f)).norm();
+    ((f + 1) % 128 == 0 ? boundary : inner) = std::max((f + 1) % 128 == 0 ? boundary : inner, step);
+    for (size_t i = 0; i < own.size(); ++i)
+      CHECK(std::abs(bone_lengths_at(b, f)[i] - own[i]) < 1e-3f);
+  }
+  INFO("largest step inside a window " << inner << " m, across a boundary " << boundary << " m");
+  CHECK(boundary <= 2 * inner + 0.01f);
 }
