@@ -98,7 +98,10 @@ void add_react_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* command =
       app.add_subcommand("react", "Synthesise B's reaction to A's motion with a trained model");
-  command->add_option("--model", options->model, "model folder (default: the shipped SBU model)")
+  command
+      ->add_option("--model", options->model,
+                   "model folder (default: the shipped start-conditioned SBU fold-1 model; the "
+                   "paper's is models/sbu-fold1-paper)")
       ->capture_default_str();
   command
       ->add_option("--input", options->input,
