@@ -275,5 +275,18 @@ status = bpy.context.window_manager.reactgan_status
 check(result == {"CANCELLED"} and same and "cannot map" in status and "Gizmo" in status,
       f"a rig that cannot be mapped is reported, naming it ({status})")
 
+# 6,000 unmappable bones with long names: reactgan's error once filled the output pipe and
+# both processes waited forever; now it goes to a file and comes back short.
+bpy.context.view_layer.objects.active = gizmo
+bpy.ops.object.mode_set(mode="EDIT")
+for i in range(6000):
+    bone = armature_data.edit_bones.new(f"a_rather_long_unmappable_bone_name_{i:05d}")
+    bone.head, bone.tail = (1, 0, i * 0.001), (1, 0, i * 0.001 + 0.001)
+bpy.ops.object.mode_set(mode="OBJECT")
+result, same = objects_after(lambda: bpy.ops.reactgan.generate())
+status = bpy.context.window_manager.reactgan_status
+check(result == {"CANCELLED"} and same and "cannot map" in status and len(status) < 2000,
+      f"a 6,000-bone rig is reported in a short message ({len(status)} characters)")
+
 print(f"{len(failures)} failures")
 sys.exit(1 if failures else 0)
