@@ -40,7 +40,7 @@ std::string lowercase(std::string text) {
 }
 
 bool is_motion_file(const fs::path& path) {
-  const std::string ext = lowercase(path.extension().string());
+  const std::string ext = lowercase_extension(path.string());
   return ext == ".bvh" || ext == ".json" || ext == ".csv";
 }
 

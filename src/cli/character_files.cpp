@@ -51,12 +51,6 @@ std::vector<WrittenCharacter> write_per_character(const Interaction& interaction
 
 }  // namespace
 
-std::string lowercase_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 void add_export_options(CLI::App& command, ExportOptions& exporting) {
   command.add_option("--rig", exporting.rig_path,
                      "retarget onto this rig (.glb/.gltf, .fbx, .bvh, .dae: joints mapped by "

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/file_names.h"
 #include "core/interaction.h"
 #include "retarget/humanoid_fit.h"
 #include "retarget/rig_import.h"
@@ -58,8 +59,6 @@ std::vector<WrittenCharacter> write_character_files(const Interaction& interacti
                                                     const std::string& out,
                                                     const ExportOptions& options = {});
 bool is_character_format(const std::string& path);
-// ".glb" for "clip.GLB": extensions are matched without regard to case.
-std::string lowercase_extension(const std::string& path);
 // Like read_interaction_input, and also .bvh (a user's mocap as A).
 Interaction read_any_input(const std::string& path, float fps);
 

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_names.h"
 #include "core/skeleton.h"
 #include "datasets/sbu_reader.h"
 
@@ -18,12 +19,6 @@ namespace reactgan {
 constexpr float kMaxCoordinate = 1e5f;
 
 namespace {
-
-std::string extension_of(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -158,7 +153,7 @@ Interaction read_interaction_json(const std::string& path, float fps) {
 }
 
 Interaction read_interaction_input(const std::string& path, float fps) {
-  const std::string ext = extension_of(path);
+  const std::string ext = lowercase_extension(path);
   if (ext == ".txt") return read_sbu_file(path, fps);
   if (ext == ".json") return read_interaction_json(path, fps);
   if (ext == ".csv") {
