@@ -23,7 +23,8 @@ float unwrap(float angle, float previous) {
   return angle;
 }
 
-void write_joint(const Rig& rig, int joint, int depth, std::string& out, std::vector<int>& order) {
+void write_joint(const Rig& rig, const RigAnimation& animation, int joint, int depth,
+                 std::string& out, std::vector<int>& order) {
   const std::string indent(2 * depth, ' ');
   char line[256];
   const bool root = rig.parents[joint] < 0;
@@ -33,12 +34,15 @@ void write_joint(const Rig& rig, int joint, int depth, std::string& out, std::ve
   std::snprintf(line, sizeof line, "%s  OFFSET %.6f %.6f %.6f\n", indent.c_str(), offset.x(),
                 offset.y(), offset.z());
   out += line;
-  out +=
-      indent + (root ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+  // Joints that move apart from their parent (a deform-only rig's loose bones) carry
+  // position channels as the root does.
+  const bool positioned = root || animation.moves_apart(rig, joint);
+  out += indent +
+         (positioned ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
                      : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
   order.push_back(joint);
   const std::vector<int> children = rig.children(joint);
-  for (int child : children) write_joint(rig, child, depth + 1, out, order);
+  for (int child : children) write_joint(rig, animation, child, depth + 1, out, order);
   if (children.empty()) {
     Eigen::Vector3f end = rig.end_sites[joint];
     if (end.isZero())
@@ -180,7 +184,7 @@ std::string format_bvh(const Rig& rig, const RigAnimation& animation) {
   std::vector<int> order;  // the depth-first order MOTION follows
   for (int j = 0; j < rig.joint_count(); ++j)
     if (rig.parents[j] < 0) {
-      write_joint(rig, j, 0, out, order);
+      write_joint(rig, animation, j, 0, out, order);
       break;  // one root per file
     }
   char line[128];
@@ -188,11 +192,16 @@ std::string format_bvh(const Rig& rig, const RigAnimation& animation) {
                 1.0 / animation.fps);
   out += line;
   std::vector<Eigen::Vector3f> previous(rig.joint_count(), Eigen::Vector3f::Zero());
+  std::vector<char> moves(rig.joint_count());
+  for (int j = 0; j < rig.joint_count(); ++j) moves[j] = animation.moves_apart(rig, j);
   for (int f = 0; f < animation.frames; ++f) {
     std::string row;
     for (int joint : order) {
-      if (rig.parents[joint] < 0) {
-        const Eigen::Vector3f p = animation.root_translation[f] + rig.offsets[joint];
+      if (rig.parents[joint] < 0 || moves[joint]) {
+        const Eigen::Vector3f p =
+            rig.parents[joint] < 0
+                ? Eigen::Vector3f(animation.root_translation[f] + rig.offsets[joint])
+                : animation.translations[f][joint];
         std::snprintf(line, sizeof line, "%.6f %.6f %.6f ", p.x(), p.y(), p.z());
         row += line;
       }
@@ -255,8 +264,13 @@ BvhFile parse_bvh(const std::string& text, const std::string& path) {
   bvh.animation.fps = 1.0f / frame_time;
   bvh.animation.frames = static_cast<int>(frames);
   const int joints = bvh.rig.joint_count();
+  // Position channels below the root move that joint from its parent (the translations).
+  bool joints_move = false;
+  for (int j = 1; j < joints; ++j)
+    for (int kind : channels[j].kinds) joints_move |= kind < 3;
   for (int f = 0; f < bvh.animation.frames; ++f) {
     Eigen::Vector3f root = Eigen::Vector3f::Zero();
+    std::vector<Eigen::Vector3f> translations;
     std::vector<Eigen::Quaternionf> rotations(joints, Eigen::Quaternionf::Identity());
     for (int j = 0; j < joints; ++j) {  // joints were numbered in file (depth-first) order
       Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
@@ -275,7 +289,10 @@ BvhFile parse_bvh(const std::string& text, const std::string& path) {
       rotations[j] = q.normalized();
       // The root's position channels are absolute (Blender's reading), so FK puts it there.
       if (bvh.rig.parents[j] < 0 && has_position) root = position - bvh.rig.offsets[j];
+      if (joints_move)
+        translations.push_back(bvh.rig.parents[j] < 0 ? bvh.rig.offsets[j] : position);
     }
+    if (joints_move) bvh.animation.translations.push_back(std::move(translations));
     bvh.animation.root_translation.push_back(root);
     bvh.animation.rotations.push_back(rotations);
   }

@@ -192,6 +192,16 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
     translations.insert(translations.end(), {t.x(), t.y(), t.z()});
   }
   add_channel(root_joint, "translation", translations, TINYGLTF_TYPE_VEC3, anim.frames);
+  // Bones that move apart from their parent (a deform-only rig's loose bones).
+  for (int j = 0; j < joints; ++j) {
+    if (!anim.moves_apart(rig, j)) continue;
+    std::vector<float> offsets;
+    for (int f = 0; f < anim.frames; ++f) {
+      const Eigen::Vector3f& t = anim.translations[f][j];
+      offsets.insert(offsets.end(), {t.x(), t.y(), t.z()});
+    }
+    add_channel(first_joint + j, "translation", offsets, TINYGLTF_TYPE_VEC3, anim.frames);
+  }
 }
 
 }  // namespace

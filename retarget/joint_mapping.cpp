@@ -70,14 +70,10 @@ const std::vector<std::vector<std::string>>& candidates() {
 
 }  // namespace
 
-std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const std::string& source,
-                                   const JointMapOverride& overrides) {
-  std::vector<std::string> given;
-  for (const std::string& name : names) given.push_back(canonical(name));
-  // reactgan's own files name the upper-arm joint "left_shoulder"; CMU's "LeftShoulder" is
-  // a clavicle, so "LeftArm" comes first and "left_shoulder" only when there is none.
+void apply_joint_map(const std::vector<std::string>& names, const std::string& source,
+                     const JointMapOverride& overrides, std::vector<int>& mapping) {
   const Skeleton& skeleton = sbu_skeleton();
-  std::vector<int> mapping(skeleton.joint_count(), -1);
+  mapping.resize(skeleton.joint_count(), -1);
   for (const auto& [sbu_name, file_name] : overrides) {
     const auto joint =
         std::find(skeleton.joint_names.begin(), skeleton.joint_names.end(), sbu_name);
@@ -96,6 +92,17 @@ std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const 
           "joint map: '" + file_name + "' (for " + sbu_name + ") is not a joint of this file"));
     mapping[joint - skeleton.joint_names.begin()] = static_cast<int>(match - names.begin());
   }
+}
+
+std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const std::string& source,
+                                   const JointMapOverride& overrides) {
+  std::vector<std::string> given;
+  for (const std::string& name : names) given.push_back(canonical(name));
+  // reactgan's own files name the upper-arm joint "left_shoulder"; CMU's "LeftShoulder" is
+  // a clavicle, so "LeftArm" comes first and "left_shoulder" only when there is none.
+  const Skeleton& skeleton = sbu_skeleton();
+  std::vector<int> mapping(skeleton.joint_count(), -1);
+  apply_joint_map(names, source, overrides, mapping);
   std::string missing;
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     if (mapping[j] >= 0) continue;  // given by the override

@@ -18,6 +18,11 @@ using JointMapOverride = std::map<std::string, std::string>;
 std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const std::string& source,
                                    const JointMapOverride& overrides = {});
 
+// Sets mapping[j] (per SBU joint) to the joint of `names` the override names for it.
+// Throws InputError naming an override whose SBU joint or file joint does not exist.
+void apply_joint_map(const std::vector<std::string>& names, const std::string& source,
+                     const JointMapOverride& overrides, std::vector<int>& mapping);
+
 // A JSON object {"left_shoulder": "upperarm_L", ...}; throws InputError naming the file
 // (and the entry) when it is not one.
 JointMapOverride read_joint_map(const std::string& path);

@@ -15,6 +15,13 @@ int Rig::find(const std::string& name) const {
   return -1;
 }
 
+bool RigAnimation::moves_apart(const Rig& rig, int joint) const {
+  if (translations.empty() || rig.parents[joint] < 0) return false;
+  for (const std::vector<Eigen::Vector3f>& frame : translations)
+    if ((frame[joint] - rig.offsets[joint]).norm() > 1e-6f) return true;
+  return false;
+}
+
 RestPose rest_pose(const Rig& rig) {
   const int n = rig.joint_count();
   RestPose pose{std::vector<Eigen::Vector3f>(n), std::vector<Eigen::Quaternionf>(n)};
@@ -40,7 +47,9 @@ std::vector<Eigen::Vector3f> forward_kinematics(const Rig& rig, const RigAnimati
       world[j] = local;
     } else {
       const int p = rig.parents[j];
-      positions[j] = positions[p] + world[p] * rig.offsets[j];
+      const Eigen::Vector3f& offset =
+          animation.translations.empty() ? rig.offsets[j] : animation.translations[frame][j];
+      positions[j] = positions[p] + world[p] * offset;
       world[j] = world[p] * local;
     }
   }

@@ -30,6 +30,12 @@ struct RigAnimation {
   int frames = 0;
   std::vector<Eigen::Vector3f> root_translation;           // [frame]
   std::vector<std::vector<Eigen::Quaternionf>> rotations;  // [frame][joint], local, unit
+  // [frame][joint]: each joint's translation from its parent, for rigs whose bones move
+  // apart (an engine export of Rigify's deform bones hangs them all from the armature);
+  // empty: the rig's rest offsets. The root's position is root_translation either way.
+  std::vector<std::vector<Eigen::Vector3f>> translations;
+  // Whether joint's translation is animated (differs from its rest offset in some frame).
+  bool moves_apart(const Rig& rig, int joint) const;
 };
 
 // World positions and rotations of the joints in the bind pose (root at the origin).

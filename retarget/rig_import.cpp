@@ -10,9 +10,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <limits>
 
 #include "core/error.h"
 #include "core/skeleton.h"
+#include "skeleton_structure.h"
 
 namespace reactgan {
 
@@ -51,13 +53,6 @@ std::vector<SceneNode> flatten(const aiNode* root) {
   return nodes;
 }
 
-std::vector<int> ancestry(const std::vector<SceneNode>& nodes, int node) {
-  std::vector<int> chain;
-  for (; node >= 0; node = nodes[node].parent) chain.push_back(node);
-  std::reverse(chain.begin(), chain.end());
-  return chain;
-}
-
 // Checks what Assimp would otherwise trust: a rig is at most 512 MB, and a binary glTF's
 // header and chunk lengths fit the file (a 22-byte .glb claiming 4 GB made Assimp allocate
 // it).
@@ -78,6 +73,25 @@ void check_rig_file(const std::string& path) {
                      std::to_string(size) + " bytes)");
 }
 
+// The skeleton Assimp's scene holds: every node but the mesh leaves.
+struct FileSkeleton {
+  SkeletonGraph graph;
+  std::vector<int> node_of;  // per graph joint, the scene node
+};
+FileSkeleton skeleton_of(const std::vector<SceneNode>& nodes) {
+  FileSkeleton out;
+  std::vector<int> joint_of(nodes.size(), -1);
+  for (size_t n = 0; n < nodes.size(); ++n) {
+    if (nodes[n].has_mesh && !nodes[n].has_children) continue;
+    joint_of[n] = out.graph.size();
+    out.node_of.push_back(static_cast<int>(n));
+    out.graph.names.push_back(nodes[n].name);
+    out.graph.parents.push_back(nodes[n].parent < 0 ? -1 : joint_of[nodes[n].parent]);
+    out.graph.positions.push_back(nodes[n].position);
+  }
+  return out;
+}
+
 }  // namespace
 
 UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides) {
@@ -88,60 +102,66 @@ UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides
   if (!scene || !scene->mRootNode)
     throw InputError(path + ": cannot read the rig (" + importer.GetErrorString() + ")");
   const std::vector<SceneNode> nodes = flatten(scene->mRootNode);
-  std::vector<std::string> names;
-  for (const SceneNode& node : nodes) names.push_back(node.name);
-  const std::vector<int> mapped = map_to_sbu_joints(names, path, overrides);
+  const FileSkeleton file = skeleton_of(nodes);
+  const SkeletonGraph& graph = file.graph;
+  const HumanoidLayout mapping = map_humanoid(graph, path, overrides);
+  const std::vector<int>& mapped = mapping.sbu_joints;
 
-  // The pelvis: the deepest node that both hips descend from.
-  const std::vector<int> left = ancestry(nodes, mapped[sbu::kLeftHip]);
-  const std::vector<int> right = ancestry(nodes, mapped[sbu::kRightHip]);
-  int pelvis = -1;
-  for (size_t i = 0; i < std::min(left.size(), right.size()) && left[i] == right[i]; ++i)
-    pelvis = left[i];
-  if (pelvis < 0 || pelvis == mapped[sbu::kLeftHip] || pelvis == mapped[sbu::kRightHip])
-    throw InputError(path + ": the hips (" + names[mapped[sbu::kLeftHip]] + ", " +
-                     names[mapped[sbu::kRightHip]] + ") do not hang from a common pelvis joint");
-  for (int j = 0; j < sbu::kJointCount; ++j) {
-    const std::vector<int> chain = ancestry(nodes, mapped[j]);
-    if (std::find(chain.begin(), chain.end(), pelvis) == chain.end())
-      throw InputError(path + ": " + names[mapped[j]] + " (" + sbu_skeleton().joint_names[j] +
-                       ") is not below the pelvis " + names[pelvis]);
-  }
+  // The rig's root: the pelvis, or above it when a deform-only export hangs the body's
+  // bones from the armature; every mapped joint must hang from it.
+  int root = mapping.pelvis;
+  for (int j : mapped) root = common_ancestor(graph.parents, root, j);
+  for (int j = 0; j < sbu::kJointCount; ++j)
+    if (root < 0 || common_ancestor(graph.parents, root, mapped[j]) != root)
+      throw InputError(path + ": " + graph.names[mapped[j]] + " (" + sbu_skeleton().joint_names[j] +
+                       ") is not below the pelvis " + graph.names[mapping.pelvis]);
 
-  // The pelvis's subtree, in depth-first order (parents first), without mesh nodes.
-  std::vector<int> rig_nodes = {pelvis};
-  std::vector<int> to_rig(nodes.size(), -1);
-  to_rig[pelvis] = 0;
-  for (size_t n = pelvis + 1; n < nodes.size(); ++n) {
-    const int parent = nodes[n].parent;
+  // The root's subtree, in depth-first order (parents first).
+  std::vector<int> rig_joints = {root};
+  std::vector<int> to_rig(graph.size(), -1);
+  to_rig[root] = 0;
+  for (int n = root + 1; n < graph.size(); ++n) {
+    const int parent = graph.parents[n];
     if (parent < 0 || to_rig[parent] < 0) continue;
-    if (nodes[n].has_mesh && !nodes[n].has_children) continue;
-    to_rig[n] = static_cast<int>(rig_nodes.size());
-    rig_nodes.push_back(static_cast<int>(n));
+    to_rig[n] = static_cast<int>(rig_joints.size());
+    rig_joints.push_back(n);
   }
 
   UserRig user;
   user.source = path;
   // Units: a standing character's pelvis-to-head distance is 0.5-0.9 m; centimetre files
   // (Mixamo FBX, many BVH) show it as 50-90.
-  const float torso_height = (nodes[mapped[sbu::kHead]].position - nodes[pelvis].position).norm();
+  const float torso_height =
+      (graph.positions[mapped[sbu::kHead]] - graph.positions[mapping.pelvis]).norm();
   if (torso_height < 1e-6f) throw InputError(path + ": the rig has no height (head on the pelvis)");
   user.unit_scale = torso_height > 5.0f ? 0.01f : 1.0f;
   Rig& rig = user.rig;
-  for (size_t r = 0; r < rig_nodes.size(); ++r) {
-    const SceneNode& node = nodes[rig_nodes[r]];
+  for (size_t r = 0; r < rig_joints.size(); ++r) {
+    const SceneNode& node = nodes[file.node_of[rig_joints[r]]];
     rig.joint_names.push_back(node.name);
-    const bool root = r == 0;
-    rig.parents.push_back(root ? -1 : to_rig[node.parent]);
-    const SceneNode* parent = root ? nullptr : &nodes[node.parent];
+    const bool is_root = r == 0;
+    const int parent_joint = graph.parents[rig_joints[r]];
+    rig.parents.push_back(is_root ? -1 : to_rig[parent_joint]);
+    const SceneNode* parent = is_root ? nullptr : &nodes[file.node_of[parent_joint]];
     rig.offsets.push_back(
-        root ? Eigen::Vector3f::Zero()
-             : Eigen::Vector3f(parent->rotation.conjugate() *
-                               ((node.position - parent->position) * user.unit_scale)));
+        is_root ? Eigen::Vector3f::Zero()
+                : Eigen::Vector3f(parent->rotation.conjugate() *
+                                  ((node.position - parent->position) * user.unit_scale)));
     rig.rest_rotations.push_back(
-        root ? node.rotation : (parent->rotation.conjugate() * node.rotation).normalized());
+        is_root ? node.rotation : (parent->rotation.conjugate() * node.rotation).normalized());
     rig.end_sites.push_back(Eigen::Vector3f::Zero());
+    const int moves_with = mapping.motion_parents[rig_joints[r]];
+    user.motion_parents.push_back(is_root || moves_with < 0 || to_rig[moves_with] < 0
+                                      ? rig.parents.back()
+                                      : to_rig[moves_with]);
   }
+  user.pelvis = to_rig[mapping.pelvis];
+  user.mapped_by = mapping.mapped_by;
+  for (int j : mapping.spine) user.spine.push_back(to_rig[j]);
+  for (int j : mapping.neck) user.neck.push_back(to_rig[j]);
+  user.height_m = mapping.height * user.unit_scale;
+  for (size_t r = 0; r < rig_joints.size(); ++r)
+    user.loose_bones += user.motion_parents[r] != rig.parents[r];
   for (int j = 0; j < sbu::kJointCount; ++j) user.sbu_to_rig.push_back(to_rig[mapped[j]]);
   return user;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // A user's character rig, read through Assimp from glTF/GLB, FBX, BVH or Collada (DAE),
-// with its joints mapped onto SBU's 15 (by common names, or a JSON override).
+// with its joints mapped onto SBU's 15: found from the hierarchy and rest pose
+// (skeleton_structure.h), else by common names; a JSON map overrides either.
 #include <string>
 #include <vector>
 
@@ -15,8 +16,20 @@ struct UserRig {
   // "Armature" node, a root bone at the floor, unit scales) are baked into it.
   Rig rig;
   std::vector<int> sbu_to_rig;  // per SBU joint, in SBU order: the rig joint playing it
-  std::string source;           // the file, for messages
-  float unit_scale = 1.0f;      // applied to the file's units to get metres
+  // The joint each joint moves with: its parent, except for the bones a deform-only export
+  // hangs from the armature (Rigify's DEF-thigh.L), which move with the body part they sit
+  // on (DEF-spine). The pelvis is rig joint 0 unless such an export puts the armature above.
+  std::vector<int> motion_parents;
+  int pelvis = 0;
+  // How the mapping was found ("hierarchy and rest pose", "names", either with "and your map"),
+  // the spine (pelvis to chest) and neck (above the chest to the head) as rig joints, and the
+  // rest pose's height in metres: what `reactgan rig` shows.
+  std::string mapped_by;
+  std::vector<int> spine, neck;
+  float height_m = 0;
+  int loose_bones = 0;      // bones a deform-only export hung from the armature, now attached
+  std::string source;       // the file, for messages
+  float unit_scale = 1.0f;  // applied to the file's units to get metres
 };
 
 // Throws InputError naming the file: unreadable, no joints, joints that cannot be mapped

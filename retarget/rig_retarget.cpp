@@ -1,9 +1,11 @@
 #include "rig_retarget.h"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
 #include "bone_frame.h"
+#include "core/error.h"
 #include "core/skeleton.h"
 
 namespace reactgan {
@@ -35,16 +37,14 @@ bool is_arm(int sbu_joint) {
          sbu_joint == sbu::kRightShoulder || sbu_joint == sbu::kRightElbow;
 }
 
-}  // namespace
-
-IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOptions& options) {
-  if (target.sbu_to_rig.size() != static_cast<size_t>(sbu::kJointCount))
-    throw std::invalid_argument("retarget_to_rig: the rig has no SBU mapping");
+// A rig whose joints all hang from the pelvis (joint 0), each mapped joint turning as the
+// humanoid's does; the others keep their rest pose relative to their parent.
+IkResult retarget_connected(const Motion& motion, const Rig& rig,
+                            const std::vector<int>& sbu_to_rig, const IkOptions& options) {
   const IkResult humanoid = fit_humanoid(motion, options);
-  const Rig& rig = target.rig;
   const int joints = rig.joint_count();
   const RestPose rest = rest_pose(rig);
-  auto rest_at = [&](int sbu_joint) { return rest.positions[target.sbu_to_rig[sbu_joint]]; };
+  auto rest_at = [&](int sbu_joint) { return rest.positions[sbu_to_rig[sbu_joint]]; };
 
   // The user's rest pose: which way the character faces, and its shoulder line. Up and
   // left are measured from the hip centre, as the humanoid's pelvis frame is.
@@ -65,7 +65,7 @@ IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOp
   rest_alignment[0] = humanoid_rest_frame(humanoid.rig, 0) * frame_of(up, left).transpose();
   for (int s = 0; s < sbu::kJointCount; ++s) {
     const int aimed = aimed_sbu_joint(s);
-    const int j = target.sbu_to_rig[s];
+    const int j = sbu_to_rig[s];
     if (aimed < 0 || j == 0) continue;
     const Vec bone = rest_at(aimed) - rest_at(s);
     if (bone.norm() < 1e-6f) continue;  // two SBU joints on one rig joint: nothing to aim
@@ -80,7 +80,7 @@ IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOp
   IkResult out;
   out.rig = rig;
   out.rig_to_motion.assign(joints, -1);
-  for (int s = 0; s < sbu::kJointCount; ++s) out.rig_to_motion[target.sbu_to_rig[s]] = s;
+  for (int s = 0; s < sbu::kJointCount; ++s) out.rig_to_motion[sbu_to_rig[s]] = s;
   out.planted_foot_frames = humanoid.planted_foot_frames;
   out.limited_turns = humanoid.limited_turns;
   RigAnimation& animation = out.animation;
@@ -116,13 +116,116 @@ IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOp
   for (int f = 0; f < animation.frames; ++f) {
     const std::vector<Vec> positions = forward_kinematics(rig, animation, f);
     for (int s = 0; s < sbu::kJointCount; ++s) {
-      const double error = (positions[target.sbu_to_rig[s]] - motion.at(f, s)).norm();
+      const double error = (positions[sbu_to_rig[s]] - motion.at(f, s)).norm();
       sum += error;
       out.max_error_m = std::max(out.max_error_m, error);
     }
   }
   out.mean_error_m = sum / (static_cast<double>(animation.frames) * sbu::kJointCount);
   return out;
+}
+
+// The rig as its joints move: rooted at the pelvis, each joint under its motion parent,
+// with the rest pose of the file. `file_joint` lists, per joint of it, the file's joint.
+Rig motion_rig(const UserRig& target, std::vector<int>& file_joint) {
+  const Rig& rig = target.rig;
+  const RestPose rest = rest_pose(rig);
+  file_joint = {target.pelvis};
+  std::vector<int> index(rig.joint_count(), -1);
+  index[target.pelvis] = 0;
+  for (size_t k = 0; k < file_joint.size(); ++k)
+    for (int j = 0; j < rig.joint_count(); ++j)
+      if (j != target.pelvis && target.motion_parents[j] == file_joint[k] && index[j] < 0) {
+        index[j] = static_cast<int>(file_joint.size());
+        file_joint.push_back(j);
+      }
+  Rig out;
+  for (int j : file_joint) {
+    const bool root = j == target.pelvis;
+    const int parent = target.motion_parents[j];
+    out.joint_names.push_back(rig.joint_names[j]);
+    out.parents.push_back(root ? -1 : index[parent]);
+    out.offsets.push_back(root ? Vec::Zero()
+                               : Vec(rest.rotations[parent].conjugate() *
+                                     (rest.positions[j] - rest.positions[parent])));
+    out.rest_rotations.push_back(root ? rest.rotations[j]
+                                      : (rest.rotations[parent].conjugate() * rest.rotations[j]));
+    out.end_sites.push_back(rig.end_sites[j]);
+  }
+  return out;
+}
+
+// The motion rig's animation as the file's hierarchy holds it: local rotations, and
+// translations for the bones that move apart from their file parent. Joints outside the
+// motion rig (the armature above the pelvis) keep their rest pose, the root at the origin.
+RigAnimation to_file_hierarchy(const UserRig& target, const Rig& moving,
+                               const std::vector<int>& file_joint, const RigAnimation& animation,
+                               bool quaternion_continuity) {
+  const Rig& rig = target.rig;
+  const int joints = rig.joint_count();
+  std::vector<int> moving_index(joints, -1);
+  for (size_t k = 0; k < file_joint.size(); ++k) moving_index[file_joint[k]] = static_cast<int>(k);
+  RigAnimation out;
+  out.fps = animation.fps;
+  out.frames = animation.frames;
+  for (int f = 0; f < animation.frames; ++f) {
+    std::vector<Quat> moving_world;
+    const std::vector<Vec> moving_positions =
+        forward_kinematics(moving, animation, f, nullptr, &moving_world);
+    std::vector<Vec> position(joints);
+    std::vector<Quat> world(joints);
+    std::vector<Quat> local(joints);
+    std::vector<Vec> translation(joints);
+    for (int j = 0; j < joints; ++j) {
+      const int parent = rig.parents[j];
+      if (moving_index[j] >= 0) {
+        position[j] = moving_positions[moving_index[j]];
+        world[j] = moving_world[moving_index[j]];
+      } else {
+        world[j] = parent < 0 ? rig.rest_rotation(j) : world[parent] * rig.rest_rotation(j);
+        position[j] =
+            parent < 0 ? Vec::Zero() : Vec(position[parent] + world[parent] * rig.offsets[j]);
+      }
+      local[j] = (parent < 0 ? world[j] : world[parent].conjugate() * world[j]).normalized();
+      translation[j] = parent < 0
+                           ? rig.offsets[j]
+                           : Vec(world[parent].conjugate() * (position[j] - position[parent]));
+      if (f > 0 && quaternion_continuity && local[j].dot(out.rotations[f - 1][j]) < 0)
+        local[j].coeffs() = -local[j].coeffs();
+    }
+    out.root_translation.push_back(position[0] - rig.offsets[0]);
+    out.rotations.push_back(local);
+    out.translations.push_back(translation);
+  }
+  return out;
+}
+
+}  // namespace
+
+IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOptions& options) {
+  if (target.sbu_to_rig.size() != static_cast<size_t>(sbu::kJointCount))
+    throw std::invalid_argument("retarget_to_rig: the rig has no SBU mapping");
+  const bool connected = target.pelvis == 0 && (target.motion_parents.empty() ||
+                                                target.motion_parents == target.rig.parents);
+  if (connected) return retarget_connected(motion, target.rig, target.sbu_to_rig, options);
+  std::vector<int> file_joint;
+  const Rig moving = motion_rig(target, file_joint);
+  std::vector<int> moving_of_sbu;
+  for (int rig_joint : target.sbu_to_rig)
+    moving_of_sbu.push_back(static_cast<int>(
+        std::find(file_joint.begin(), file_joint.end(), rig_joint) - file_joint.begin()));
+  for (int s = 0; s < sbu::kJointCount; ++s)
+    if (moving_of_sbu[s] >= static_cast<int>(file_joint.size()))
+      throw InputError(target.source + ": " + target.rig.joint_names[target.sbu_to_rig[s]] + " (" +
+                       sbu_skeleton().joint_names[s] + ") does not move with the pelvis " +
+                       target.rig.joint_names[target.pelvis]);
+  IkResult fit = retarget_connected(motion, moving, moving_of_sbu, options);
+  fit.animation =
+      to_file_hierarchy(target, moving, file_joint, fit.animation, options.quaternion_continuity);
+  fit.rig = target.rig;
+  fit.rig_to_motion.assign(target.rig.joint_count(), -1);
+  for (int s = 0; s < sbu::kJointCount; ++s) fit.rig_to_motion[target.sbu_to_rig[s]] = s;
+  return fit;
 }
 
 }  // namespace reactgan

@@ -15,6 +15,7 @@ add_executable(reactgan_tests
   datasets/synthetic_test.cpp
   retarget/humanoid_fit_test.cpp
   retarget/rig_retarget_test.cpp
+  retarget/skeleton_structure_test.cpp
   retarget/smoothing_test.cpp
   retarget/foot_contacts_test.cpp
   retarget/contact_solver_test.cpp
@@ -72,6 +73,10 @@ add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples_test.sh $<TA
 # The Blender add-on in Debian's Blender, headless (installed by scripts/setup.sh).
 add_test(NAME blender_addon COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_tests.sh
   $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR})
+# Blender's own Rigify rigs (meta-rig, Basic Human, generated deform-only), glb and fbx,
+# retargeted with no map; Blender reads them back and checks every limb's direction.
+add_test(NAME blender_rigify_rigs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_rigify_test.sh
+  $<TARGET_FILE:reactgan> ${PROJECT_SOURCE_DIR})
 add_test(NAME blender_addon_ui COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_ui_test.sh
   $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR})
 

@@ -13,6 +13,7 @@ add_library(reactgan_cli_commands
   model_options.cpp
   progress.cpp
   react_command.cpp
+  rig_command.cpp
   summary_table.cpp
   synth_command.cpp
   train_command.cpp)

@@ -14,5 +14,6 @@ void add_react_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
+void add_rig_command(CLI::App& app);
 
 }  // namespace reactgan::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   reactgan::cli::add_eval_command(app);
   reactgan::cli::add_export_command(app);
   reactgan::cli::add_convert_command(app);
+  reactgan::cli::add_rig_command(app);
   reactgan::cli::add_demo_command(app);
   try {
     app.parse(argc, argv);

@@ -9,8 +9,48 @@
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "retarget/joint_mapping.h"
+#include "retarget/skeleton_structure.h"
 
 namespace reactgan::cli {
+
+namespace {
+
+std::vector<Eigen::Vector3f> points(const nlohmann::json& list, size_t count,
+                                    const std::string& path, const char* what) {
+  if (!list.is_array() || list.size() != count)
+    throw InputError(path + ": '" + what + "' must list " + std::to_string(count) +
+                     " [x, y, z], one per joint name");
+  std::vector<Eigen::Vector3f> out;
+  for (const nlohmann::json& p : list) {
+    const auto xyz = p.get<std::vector<float>>();
+    if (xyz.size() != 3 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) ||
+        !std::isfinite(xyz[2]))
+      throw InputError(path + ": '" + what + "': expected [x, y, z] of finite numbers");
+    out.emplace_back(xyz[0], xyz[1], xyz[2]);
+  }
+  return out;
+}
+
+// With "parents" (and "rest", the rest pose, else the first frame) the humanoid is found
+// from the hierarchy as for rigs; without, by the joints' names.
+std::vector<int> map_joints(const nlohmann::json& json, const std::vector<std::string>& names,
+                            const std::string& path) {
+  if (!json.contains("parents")) return map_to_sbu_joints(names, path);
+  SkeletonGraph skeleton;
+  skeleton.names = names;
+  skeleton.parents = json.at("parents").get<std::vector<int>>();
+  if (skeleton.parents.size() != names.size())
+    throw InputError(path + ": 'parents' must give one parent index (or -1) per joint name");
+  for (size_t j = 0; j < names.size(); ++j)
+    if (skeleton.parents[j] < -1 || skeleton.parents[j] >= static_cast<int>(j))
+      throw InputError(path + ": 'parents'[" + std::to_string(j) +
+                       "] must be -1 or the index of an earlier joint");
+  skeleton.positions = points(json.contains("rest") ? json.at("rest") : json.at("frames").at(0),
+                              names.size(), path, json.contains("rest") ? "rest" : "frames");
+  return map_humanoid(skeleton, path).sbu_joints;
+}
+
+}  // namespace
 
 std::optional<Motion> read_named_motion(const std::string& path, float fps) {
   std::ifstream in(path);
@@ -20,10 +60,10 @@ std::optional<Motion> read_named_motion(const std::string& path, float fps) {
     return std::nullopt;  // another format (or not JSON): read_interaction_input says which
   try {
     const std::vector<std::string> names = json.at("joint_names").get<std::vector<std::string>>();
-    const std::vector<int> mapping = map_to_sbu_joints(names, path);
     const nlohmann::json& frames = json.at("frames");
     if (!frames.is_array() || frames.empty())
       throw InputError(path + ": 'frames' must be a non-empty array");
+    const std::vector<int> mapping = map_joints(json, names, path);
     Motion motion(static_cast<int>(frames.size()), sbu::kJointCount, json.value("fps", fps));
     if (!plausible_frame_rate(motion.fps))
       throw InputError(path + ": 'fps' must be from 0.1 to 10000");

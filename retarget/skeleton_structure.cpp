@@ -1,0 +1,579 @@
+#include "skeleton_structure.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "core/error.h"
+#include "core/skeleton.h"
+
+namespace reactgan {
+
+namespace {
+
+using Vec = Eigen::Vector3f;
+
+// The hierarchy a search walks: children lists and the rest heights along `up`.
+struct Tree {
+  const SkeletonGraph& skeleton;
+  std::vector<int> parents;
+  std::vector<std::vector<int>> children;
+  Vec up;
+  std::vector<float> height;           // along up
+  std::vector<float> lowest, highest;  // over each node's subtree
+
+  Tree(const SkeletonGraph& graph, std::vector<int> parent_of, const Vec& up_axis)
+      : skeleton(graph), parents(std::move(parent_of)), children(graph.size()), up(up_axis) {
+    const int n = graph.size();
+    for (int i = 0; i < n; ++i)
+      if (parents[i] >= 0) children[parents[i]].push_back(i);
+    for (const Vec& p : graph.positions) height.push_back(up.dot(p));
+    lowest = height;
+    highest = height;
+    for (int i : post_order()) {
+      for (int c : children[i]) {
+        lowest[i] = std::min(lowest[i], lowest[c]);
+        highest[i] = std::max(highest[i], highest[c]);
+      }
+    }
+  }
+  const Vec& at(int node) const { return skeleton.positions[node]; }
+  std::vector<int> roots() const {
+    std::vector<int> out;
+    for (int i = 0; i < skeleton.size(); ++i)
+      if (parents[i] < 0) out.push_back(i);
+    return out;
+  }
+  // Breadth first from the roots: shallow nodes first.
+  std::vector<int> breadth_first(std::vector<int> start) const {
+    for (size_t k = 0; k < start.size(); ++k)
+      for (int c : children[start[k]]) start.push_back(c);
+    return start;
+  }
+  std::vector<int> post_order() const {
+    std::vector<int> order = breadth_first(roots());
+    std::reverse(order.begin(), order.end());
+    return order;
+  }
+  std::vector<int> subtree(int node) const { return breadth_first({node}); }
+  // The path from just below `top` down to `node` (both ends included unless `top`).
+  std::vector<int> path_below(int top, int node) const {
+    std::vector<int> path;
+    for (; node >= 0 && node != top; node = parents[node]) path.push_back(node);
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+  Vec horizontal(const Vec& v) const { return v - up.dot(v) * up; }
+};
+
+std::string lower(const std::string& name) {
+  std::string out;
+  for (char c : name) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// +1 when a name says left, -1 right, 0 neither: "LeftUpLeg", "thigh.L", "thigh_l",
+// "CC_Base_L_Thigh", "J_Bip_L_UpperLeg", "l_thigh".
+int side_in_name(const std::string& name) {
+  const std::string n = lower(name);
+  if (n.find("left") != std::string::npos) return 1;
+  if (n.find("right") != std::string::npos) return -1;
+  for (const auto& [mark, side] : {std::pair<const char*, int>{"l", 1}, {"r", -1}}) {
+    for (const char* before : {".", "_", " ", "-"})
+      for (const char* after : {".", "_", " ", "-", ""}) {
+        const std::string token = std::string(before) + mark + after;
+        const size_t at = n.find(token);
+        if (at == std::string::npos) continue;
+        // "_l" must end the name or be followed by a separator: "_leg" is no side.
+        if (*after == 0 && at + token.size() != n.size()) continue;
+        return side;
+      }
+    if (n.rfind(std::string(mark) + "_", 0) == 0 || n.rfind(std::string(mark) + ".", 0) == 0)
+      return side;
+  }
+  return 0;
+}
+
+// A twist joint sits halfway along one straight bone (Rigify's DEF-upper_arm.L.001): the
+// limb bends at the joints around it, never at it.
+bool is_twist_joint(const Tree& tree, int before, int joint, int after) {
+  const Vec in = tree.at(joint) - tree.at(before), out = tree.at(after) - tree.at(joint);
+  if (in.norm() < 1e-9f || out.norm() < 1e-9f) return false;
+  const float ratio = in.norm() / out.norm();
+  return in.normalized().dot(out.normalized()) > std::cos(5.0f * 3.14159265f / 180.0f) &&
+         ratio > 0.95f && ratio < 1.05f;
+}
+
+// The two joints before `end` on `path` that are not twist joints: (upper, middle), as
+// (hip, knee) or (shoulder, elbow). `before_path` is the joint above path.front().
+std::optional<std::pair<int, int>> limb_joints(const Tree& tree, int before_path,
+                                               const std::vector<int>& path) {
+  std::vector<int> kept;
+  const int n = static_cast<int>(path.size());
+  for (int i = 0; i + 1 < n; ++i) {
+    const int before = i == 0 ? before_path : path[i - 1];
+    if (before < 0 || !is_twist_joint(tree, before, path[i], path[i + 1])) kept.push_back(path[i]);
+  }
+  if (kept.size() < 2) return std::nullopt;
+  return std::make_pair(kept[kept.size() - 2], kept.back());
+}
+
+struct Leg {
+  int hip, knee, ankle;
+};
+
+// The first joints within 12% of the height above the floor; of those, the highest (the
+// ankle, not the heel or toe beside it).
+int find_ankle(const Tree& tree, int branch, float floor, float body_height) {
+  int best = -1, best_depth = 0;
+  const std::vector<int> nodes = tree.subtree(branch);
+  for (int node : nodes) {
+    if (tree.height[node] - floor >= 0.12f * body_height) continue;
+    const int depth = static_cast<int>(tree.path_below(branch, node).size());
+    if (best < 0 || depth < best_depth ||
+        (depth == best_depth && tree.height[node] > tree.height[best]))
+      best = node, best_depth = depth;
+  }
+  return best;
+}
+
+// The wrist: the far end of the last long bone on the way out to the furthest fingertip
+// (upper arm and forearm are long, hand and finger bones short; a bone split by a twist
+// joint counts whole).
+int find_wrist(const Tree& tree, int arm_root, float body_height) {
+  int tip = arm_root;
+  for (int node : tree.subtree(arm_root))
+    if ((tree.at(node) - tree.at(arm_root)).norm() > (tree.at(tip) - tree.at(arm_root)).norm())
+      tip = node;
+  std::vector<int> path = tree.path_below(tree.parents[arm_root], tip);
+  int wrist = -1, bone_start = path[0];
+  for (size_t i = 1; i < path.size(); ++i) {
+    if (i < 2 || !is_twist_joint(tree, path[i - 2], path[i - 1], path[i])) bone_start = path[i - 1];
+    if ((tree.at(path[i]) - tree.at(bone_start)).norm() >= 0.09f * body_height) wrist = path[i];
+  }
+  return wrist;
+}
+
+bool names_the_head(const std::string& name) {
+  const std::string n = lower(name);
+  for (size_t at = n.find("head"); at != std::string::npos; at = n.find("head", at + 1)) {
+    const bool starts = at == 0 || !std::isalpha(static_cast<unsigned char>(n[at - 1]));
+    const bool ends = at + 4 == n.size() || !std::isalpha(static_cast<unsigned char>(n[at + 4]));
+    // "Head", "mixamorig:Head", "CC_Base_Head", "head_01"; not "forehead" or "HeadTop_End".
+    if (starts && ends && n.find("end") == std::string::npos) return true;
+  }
+  return false;
+}
+
+int find_head(const Tree& tree, int neck, const std::vector<int>& above_neck) {
+  const std::vector<int> head_and_face = tree.subtree(neck);
+  for (int node : head_and_face)
+    if (names_the_head(tree.skeleton.names[node])) return node;
+  int rigify = -1;
+  for (int node : head_and_face) {
+    const std::string n = lower(tree.skeleton.names[node]);
+    if (n.find("spine.") != std::string::npos && n.find("end") == std::string::npos) rigify = node;
+  }
+  if (rigify >= 0) return rigify;
+  int head = above_neck.front();
+  for (int node : above_neck)
+    if (!tree.children[node].empty()) head = node;
+  return head;
+}
+
+// The chain from `start` always to the child whose subtree reaches highest.
+std::vector<int> upward_chain(const Tree& tree, int start) {
+  std::vector<int> chain = {start};
+  while (!tree.children[chain.back()].empty()) {
+    const std::vector<int>& next = tree.children[chain.back()];
+    chain.push_back(*std::max_element(
+        next.begin(), next.end(), [&](int a, int b) { return tree.highest[a] < tree.highest[b]; }));
+  }
+  return chain;
+}
+
+struct Search {
+  const Tree& tree;
+  const std::string& source;
+  float body_height = 0, floor = 0;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(source + ": cannot find the humanoid in the rig's hierarchy: " + what +
+                     " (run `reactgan rig " + source +
+                     " --write-map map.json`, edit the map, pass --map map.json)");
+  }
+
+  // The shallowest joint with a branch reaching up (the spine) and two reaching down to
+  // the floor (the legs), from it or from one child between (Character Creator hangs the
+  // thighs from CC_Base_Pelvis below CC_Base_Hip). Returns the joint, the joint the legs
+  // branch from and the two leg branches.
+  struct Pelvis {
+    int joint, legs_from;
+    std::vector<int> legs;
+  };
+  Pelvis find_pelvis() const {
+    const float extent = *std::max_element(tree.height.begin(), tree.height.end()) -
+                         *std::min_element(tree.height.begin(), tree.height.end());
+    auto down_branches = [&](int node) {
+      std::vector<int> down;
+      for (int c : tree.children[node])
+        if (tree.height[node] - tree.lowest[c] >= 0.3f * extent) down.push_back(c);
+      std::sort(down.begin(), down.end(),
+                [&](int a, int b) { return tree.lowest[a] < tree.lowest[b]; });
+      return down;
+    };
+    for (int node : tree.breadth_first(tree.roots())) {
+      bool up = false;
+      for (int c : tree.children[node])
+        up |= tree.highest[c] - tree.height[node] >= 0.2f * extent &&
+              tree.height[node] - tree.lowest[c] < 0.3f * extent;
+      if (!up) continue;
+      std::vector<int> down = down_branches(node);
+      int legs_from = node;
+      if (down.size() == 1) {
+        legs_from = down[0];
+        down = down_branches(legs_from);
+      }
+      if (down.size() < 2) continue;
+      down.resize(2);
+      return {node, legs_from, down};
+    }
+    fail("no joint where two legs and a spine branch");
+  }
+
+  Leg find_leg(int pelvis, int branch) const {
+    const int ankle = find_ankle(tree, branch, floor, body_height);
+    const auto joints = limb_joints(tree, pelvis, tree.path_below(pelvis, ankle));
+    if (ankle < 0 || !joints) fail("a leg without hip, knee and foot joints");
+    return {joints->first, joints->second, ankle};
+  }
+
+  // The way the rest pose faces: from the ankles to the toes.
+  std::optional<Vec> forward_from_feet(const Leg& a, const Leg& b) const {
+    Vec forward = Vec::Zero();
+    for (const Leg& leg : {a, b})
+      for (int node : tree.subtree(leg.ankle))
+        forward += tree.horizontal(tree.at(node) - tree.at(leg.ankle));
+    if (forward.norm() < 0.02f * body_height) return std::nullopt;
+    return forward.normalized();
+  }
+};
+
+HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<int>& parents,
+                               const Vec& up, const std::string& source) {
+  const Tree tree(skeleton, parents, up);
+  Search search{tree, source};
+  const auto [pelvis, legs_from, leg_branches] = search.find_pelvis();
+  search.floor = std::min(tree.lowest[leg_branches[0]], tree.lowest[leg_branches[1]]);
+  int up_branch = -1;
+  for (int c : tree.children[pelvis])
+    if (c != leg_branches[0] && c != leg_branches[1] && c != legs_from &&
+        (up_branch < 0 || tree.highest[c] > tree.highest[up_branch]))
+      up_branch = c;
+  search.body_height = tree.highest[up_branch] - search.floor;
+  const float body_height = search.body_height;
+  Leg legs[2] = {search.find_leg(legs_from, leg_branches[0]),
+                 search.find_leg(legs_from, leg_branches[1])};
+
+  // Left and right: the feet point forward; left = up x forward. Names decide only when
+  // the feet have no toes.
+  Vec left;
+  if (const auto forward = search.forward_from_feet(legs[0], legs[1])) {
+    left = up.cross(*forward);
+  } else {
+    const int side =
+        side_in_name(skeleton.names[legs[0].hip]) - side_in_name(skeleton.names[legs[1].hip]);
+    if (side == 0) search.fail("the feet have no toes and the names do not say left or right");
+    left = tree.horizontal(tree.at(legs[0].hip) - tree.at(legs[1].hip)) * float(side);
+    left.normalize();
+  }
+  if (left.dot(tree.at(legs[0].ankle) - tree.at(legs[1].ankle)) < 0) std::swap(legs[0], legs[1]);
+
+  // The spine up to the head, and the arms that branch sideways from it.
+  std::vector<int> chain = upward_chain(tree, up_branch);
+  chain.insert(chain.begin(), pelvis);
+  int arm_root[2] = {-1, -1};  // left, right
+  float arm_depth[2] = {0, 0};
+  for (size_t k = 1; k < chain.size(); ++k)
+    for (int c : tree.children[chain[k]]) {
+      if (k + 1 < chain.size() && c == chain[k + 1]) continue;
+      Vec far = Vec::Zero();
+      int depth = 0;
+      for (int node : tree.subtree(c)) {
+        const Vec side = tree.horizontal(tree.at(node) - tree.at(pelvis));
+        if (side.norm() > far.norm()) far = side;
+        depth = std::max(depth, static_cast<int>(tree.path_below(c, node).size()));
+      }
+      if (far.norm() < 0.2f * body_height) continue;
+      const int s = far.dot(left) > 0 ? 0 : 1;
+      if (arm_root[s] < 0 || depth > arm_depth[s]) arm_root[s] = c, arm_depth[s] = depth;
+    }
+  if (arm_root[0] < 0 || arm_root[1] < 0) search.fail("no two arms branching from the spine");
+  auto chain_index = [&](int node) {
+    return static_cast<int>(std::find(chain.begin(), chain.end(), node) - chain.begin());
+  };
+  const int chest_index =
+      std::min(chain_index(tree.parents[arm_root[0]]), chain_index(tree.parents[arm_root[1]]));
+  if (chest_index + 1 >= static_cast<int>(chain.size()))
+    search.fail("no neck or head above the arms");
+  const int neck = chain[chest_index + 1];
+  const std::vector<int> above_neck(chain.begin() + chest_index + 2, chain.end());
+  const int head = above_neck.empty() ? neck : find_head(tree, neck, above_neck);
+
+  HumanoidLayout layout;
+  layout.sbu_joints.assign(sbu::kJointCount, -1);
+  layout.pelvis = pelvis;
+  layout.up = up;
+  layout.height = body_height;
+  layout.motion_parents = parents;
+  layout.spine.assign(chain.begin(), chain.begin() + chest_index + 1);
+  layout.neck = tree.path_below(chain[chest_index], head);
+  // The torso joint: the spine joint halfway up from the pelvis to the neck.
+  const float middle = 0.5f * (tree.height[pelvis] + tree.height[neck]);
+  int torso = chain[std::min(1, chest_index)];
+  for (int k = 1; k <= chest_index; ++k)
+    if (std::abs(tree.height[chain[k]] - middle) < std::abs(tree.height[torso] - middle))
+      torso = chain[k];
+  layout.sbu_joints[sbu::kHead] = head;
+  layout.sbu_joints[sbu::kNeck] = neck;
+  layout.sbu_joints[sbu::kTorso] = torso;
+  const int shoulder_joint[2] = {sbu::kLeftShoulder, sbu::kRightShoulder};
+  const int hip_joint[2] = {sbu::kLeftHip, sbu::kRightHip};
+  for (int s = 0; s < 2; ++s) {
+    const int wrist = find_wrist(tree, arm_root[s], body_height);
+    const auto arm = limb_joints(tree, tree.parents[arm_root[s]],
+                                 tree.path_below(tree.parents[arm_root[s]], wrist));
+    if (wrist < 0 || !arm) search.fail("an arm without shoulder, elbow and wrist joints");
+    layout.sbu_joints[shoulder_joint[s]] = arm->first;
+    layout.sbu_joints[shoulder_joint[s] + 1] = arm->second;
+    layout.sbu_joints[shoulder_joint[s] + 2] = wrist;
+    layout.sbu_joints[hip_joint[s]] = legs[s].hip;
+    layout.sbu_joints[hip_joint[s] + 1] = legs[s].knee;
+    layout.sbu_joints[hip_joint[s] + 2] = legs[s].ankle;
+  }
+  (void)body_height;
+  return layout;
+}
+
+// The distance from a point to a bone, and where along it the nearest point lies (0-1).
+std::pair<float, float> distance_to_bone(const Vec& point, const Vec& from, const Vec& to) {
+  const Vec bone = to - from;
+  const float t = bone.squaredNorm() < 1e-12f
+                      ? 0.0f
+                      : std::clamp((point - from).dot(bone) / bone.squaredNorm(), 0.0f, 1.0f);
+  return {(point - (from + t * bone)).norm(), t};
+}
+
+}  // namespace
+
+namespace {
+
+// The loose bones attached, nearest first (so that fingers find the hand before the hand
+// finds the chest), to the tree that starts as `main`'s subtree.
+std::vector<int> attach_to(const SkeletonGraph& skeleton, const std::vector<int>& loose_all,
+                           int main) {
+  std::vector<int> parents = skeleton.parents;
+  const int n = skeleton.size();
+  std::vector<std::vector<int>> children(n);
+  for (int i = 0; i < n; ++i)
+    if (parents[i] >= 0) children[parents[i]].push_back(i);
+  // Bones are the file's: a joint to each child it has there (not to a loose bone attached).
+  const std::vector<std::vector<int>> bones_to = children;
+  std::vector<char> attached(n, 0);
+  auto attach_subtree = [&](int top) {
+    std::vector<int> stack = {top};
+    while (!stack.empty()) {
+      const int node = stack.back();
+      stack.pop_back();
+      attached[node] = 1;
+      for (int c : children[node]) stack.push_back(c);
+    }
+  };
+  attach_subtree(main);
+  std::vector<int> loose;
+  for (int c : loose_all)
+    if (c != main) loose.push_back(c);
+  while (!loose.empty()) {
+    float best = std::numeric_limits<float>::infinity();
+    int best_loose = 0, best_parent = main;
+    for (size_t k = 0; k < loose.size(); ++k) {
+      const Vec& point = skeleton.positions[loose[k]];
+      for (int m = 0; m < n; ++m) {
+        // Only bones with a length (a child in the file) hold others: not a breast's point.
+        if (!attached[m] || bones_to[m].empty()) continue;
+        float d = std::numeric_limits<float>::infinity(), along = 0;
+        for (int c : bones_to[m]) {
+          const auto [distance, t] =
+              distance_to_bone(point, skeleton.positions[m], skeleton.positions[c]);
+          if (distance < d) d = distance, along = t;
+        }
+        // Nearest to where a bone starts (pelvis.R at pelvis.L's head): a sibling of it.
+        const int holder = along <= 0 && parents[m] >= 0 && attached[parents[m]] ? parents[m] : m;
+        if (d < best) best = d, best_loose = static_cast<int>(k), best_parent = holder;
+      }
+    }
+    const int bone = loose[best_loose];
+    parents[bone] = best_parent;
+    children[best_parent].push_back(bone);
+    attach_subtree(bone);
+    loose.erase(loose.begin() + best_loose);
+  }
+  return parents;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> attach_loose_bones(const SkeletonGraph& skeleton) {
+  const int n = skeleton.size();
+  std::vector<std::vector<int>> children(n);
+  for (int i = 0; i < n; ++i)
+    if (skeleton.parents[i] >= 0) children[skeleton.parents[i]].push_back(i);
+  // The loose bones: the roots when there are several, else the children of the node with
+  // the most children (the armature they hang from).
+  std::vector<int> loose;
+  for (int i = 0; i < n; ++i)
+    if (skeleton.parents[i] < 0) loose.push_back(i);
+  if (loose.size() < 3) {
+    int root = 0;
+    for (int i = 0; i < n; ++i)
+      if (children[i].size() > children[root].size()) root = i;
+    loose = children[root];
+  }
+  if (loose.size() < 3 || loose.size() > 400) return {};
+  // The body's trunk is one of the chains among them: a long one up the middle (legs are
+  // as long but beside it, a tongue as central but short). The vertical is the skeleton's
+  // longest extent.
+  Vec low = skeleton.positions[0], high = low, centre = Vec::Zero();
+  for (const Vec& p : skeleton.positions) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+    centre += p / static_cast<float>(n);
+  }
+  int up_axis = 0;
+  const float extent = (high - low).maxCoeff(&up_axis);
+  std::vector<std::pair<float, int>> chains;  // (-score, chain)
+  for (int c : loose) {
+    if (children[c].empty()) continue;
+    float spread = 0, bottom = skeleton.positions[c][up_axis], top = bottom;
+    int count = 0;
+    for (int node = c; node >= 0; node = children[node].empty() ? -1 : children[node][0]) {
+      Vec off = skeleton.positions[node] - centre;
+      off[up_axis] = 0;
+      spread += off.norm();
+      ++count;
+      bottom = std::min(bottom, skeleton.positions[node][up_axis]);
+      top = std::max(top, skeleton.positions[node][up_axis]);
+    }
+    chains.emplace_back(-(top - bottom) / (spread / count + 0.02f * extent), c);
+  }
+  std::vector<std::vector<int>> out;
+  for (size_t k = 0; k < chains.size() && k < 4; ++k)
+    out.push_back(attach_to(skeleton, loose, chains[k].second));
+  return out;
+}
+
+namespace {
+
+bool is_deform_name(const std::string& name) {
+  const std::string n = lower(name);
+  return n.rfind("def-", 0) == 0 || n.rfind("def_", 0) == 0;
+}
+
+// Rigify's deforming bones (DEF-) without the control and mechanism bones (ORG-, MCH-) an
+// FBX export keeps as their parents: each hangs from its nearest DEF- ancestor, or loose.
+// `full_index` maps them back. Empty when the skeleton has fewer than ten.
+SkeletonGraph deform_bones(const SkeletonGraph& skeleton, std::vector<int>& full_index) {
+  SkeletonGraph out;
+  std::vector<int> index(skeleton.size(), -1);
+  for (int i = 0; i < skeleton.size(); ++i) {
+    if (!is_deform_name(skeleton.names[i])) continue;
+    int parent = skeleton.parents[i];
+    while (parent >= 0 && index[parent] < 0) parent = skeleton.parents[parent];
+    index[i] = out.size();
+    full_index.push_back(i);
+    out.names.push_back(skeleton.names[i]);
+    out.parents.push_back(parent < 0 ? -1 : index[parent]);
+    out.positions.push_back(skeleton.positions[i]);
+  }
+  if (out.size() < 10) return {};
+  return out;
+}
+
+HumanoidLayout search_hierarchies(const SkeletonGraph& skeleton, const std::string& source) {
+  std::optional<InputError> first_error;
+  std::vector<std::vector<int>> hierarchies = {skeleton.parents};
+  for (std::vector<int>& attached : attach_loose_bones(skeleton))
+    hierarchies.push_back(std::move(attached));
+  for (const std::vector<int>& parents : hierarchies)
+    for (const Vec& up : {Vec(Vec::UnitY()), Vec(Vec::UnitZ())}) {
+      try {
+        return search_humanoid(skeleton, parents, up, source);
+      } catch (const InputError& error) {
+        if (!first_error) first_error = error;
+      }
+    }
+  throw *first_error;
+}
+
+}  // namespace
+
+HumanoidLayout find_humanoid(const SkeletonGraph& skeleton, const std::string& source) {
+  std::vector<int> full;
+  const SkeletonGraph deform = deform_bones(skeleton, full);
+  if (deform.size() == 0) return search_hierarchies(skeleton, source);
+  HumanoidLayout layout = search_hierarchies(deform, source);
+  // Back to the whole skeleton: the other bones move with their own parents.
+  auto back = [&](std::vector<int>& nodes) {
+    for (int& node : nodes) node = full[node];
+  };
+  back(layout.sbu_joints);
+  back(layout.spine);
+  back(layout.neck);
+  layout.pelvis = full[layout.pelvis];
+  std::vector<int> parents = skeleton.parents;
+  for (int k = 0; k < deform.size(); ++k)
+    if (layout.motion_parents[k] >= 0) parents[full[k]] = full[layout.motion_parents[k]];
+  layout.motion_parents = std::move(parents);
+  return layout;
+}
+
+int common_ancestor(const std::vector<int>& parents, int a, int b) {
+  std::vector<int> above_a;
+  for (int node = a; node >= 0; node = parents[node]) above_a.push_back(node);
+  for (int node = b; node >= 0; node = parents[node])
+    if (std::find(above_a.begin(), above_a.end(), node) != above_a.end()) return node;
+  return -1;
+}
+
+HumanoidLayout map_humanoid(const SkeletonGraph& skeleton, const std::string& source,
+                            const JointMapOverride& overrides) {
+  const std::string yours = overrides.empty() ? "" : " and your map";
+  HumanoidLayout layout;
+  try {
+    layout = find_humanoid(skeleton, source);
+    layout.mapped_by = "hierarchy and rest pose" + yours;
+    apply_joint_map(skeleton.names, source, overrides, layout.sbu_joints);
+    return layout;
+  } catch (const InputError& structural) {
+    try {
+      layout.sbu_joints = map_to_sbu_joints(skeleton.names, source, overrides);
+    } catch (const InputError& by_name) {
+      throw InputError(std::string(by_name.what()) + "; " + structural.what());
+    }
+  }
+  layout.mapped_by = "names" + yours;
+  layout.motion_parents = skeleton.parents;
+  float low = std::numeric_limits<float>::infinity(), high = -low;
+  for (const Vec& p : skeleton.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
+  layout.height = skeleton.size() > 0 ? high - low : 0;
+  const int left = layout.sbu_joints[sbu::kLeftHip], right = layout.sbu_joints[sbu::kRightHip];
+  layout.pelvis = common_ancestor(skeleton.parents, left, right);
+  if (layout.pelvis < 0 || layout.pelvis == left || layout.pelvis == right)
+    throw InputError(source + ": the hips (" + skeleton.names[left] + ", " + skeleton.names[right] +
+                     ") do not hang from a common pelvis joint");
+  return layout;
+}
+
+}  // namespace reactgan

@@ -1,0 +1,347 @@
+// The humanoid found from the hierarchy and rest pose, in skeletons named and built as the
+// tools animators use build them: Unreal's Mannequin (Z up, twist and IK bones), Unity's
+// Humanoid, Character Creator (thighs below a separate pelvis bone), VRM (facing -Z),
+// Mixamo (centimetres, fingers, end bones), a rig named in no known way, and a rig whose
+// bones hang loose from the armature (a deform-only export).
+#include <catch2/catch.hpp>
+#include <functional>
+#include <map>
+
+#include "core/error.h"
+#include "core/skeleton.h"
+#include "retarget/skeleton_structure.h"
+
+using namespace reactgan;
+
+namespace {
+using Vec = Eigen::Vector3f;
+
+// A standing humanoid in an A-pose (metres, +Y up, facing +Z, its left at +X), by joint.
+Vec body(const std::string& joint, int side = 0) {
+  const float x = side;  // +1 left, -1 right
+  static const std::map<std::string, Vec> at = {{"pelvis", {0, 1.0f, 0}},
+                                                {"spine1", {0, 1.12f, 0.01f}},
+                                                {"spine2", {0, 1.25f, 0.01f}},
+                                                {"spine3", {0, 1.38f, 0}},
+                                                {"neck", {0, 1.5f, 0}},
+                                                {"neck2", {0, 1.56f, 0.01f}},
+                                                {"head", {0, 1.62f, 0.02f}},
+                                                {"head_top", {0, 1.8f, 0.02f}},
+                                                {"clavicle", {0.03f, 1.45f, 0.02f}},
+                                                {"shoulder", {0.18f, 1.45f, 0}},
+                                                {"elbow", {0.38f, 1.25f, -0.01f}},
+                                                {"wrist", {0.56f, 1.07f, 0}},
+                                                {"finger", {0.6f, 1.03f, 0.02f}},
+                                                {"finger_tip", {0.66f, 0.97f, 0.02f}},
+                                                {"thumb", {0.58f, 1.04f, 0.05f}},
+                                                {"hip", {0.1f, 0.95f, 0}},
+                                                {"knee", {0.1f, 0.52f, 0.02f}},
+                                                {"ankle", {0.1f, 0.08f, 0}},
+                                                {"toe", {0.1f, 0.02f, 0.12f}},
+                                                {"toe_end", {0.1f, 0.02f, 0.2f}}};
+  Vec p = at.at(joint);
+  if (side != 0) p.x() *= x;
+  return p;
+}
+Vec mid(const Vec& a, const Vec& b) { return 0.5f * (a + b); }
+
+struct Builder {
+  SkeletonGraph graph;
+  std::function<Vec(Vec)> place = [](Vec p) { return p; };
+  void add(const std::string& name, const std::string& parent, const Vec& p) {
+    int parent_index = -1;
+    for (int i = 0; i < graph.size(); ++i)
+      if (graph.names[i] == parent) parent_index = i;
+    REQUIRE((parent.empty() || parent_index >= 0));
+    graph.names.push_back(name);
+    graph.parents.push_back(parent_index);
+    graph.positions.push_back(place(p));
+  }
+};
+
+// "head=Head neck=Neck ...": a mismatch reads as the names that differ.
+std::string text(const std::map<std::string, std::string>& map) {
+  std::string out;
+  for (const auto& [joint, name] : map) out += joint + "=" + name + " ";
+  return out;
+}
+
+std::string mapped(const SkeletonGraph& graph) {
+  const HumanoidLayout layout = find_humanoid(graph, "rig.fbx");
+  std::map<std::string, std::string> out;
+  for (int j = 0; j < sbu::kJointCount; ++j)
+    out[sbu_skeleton().joint_names[j]] = graph.names[layout.sbu_joints[j]];
+  return text(out);
+}
+
+// reactgan's joint -> the rig's name, with {s} the side's letter or word.
+std::string expected(const std::map<std::string, std::string>& centre,
+                     const std::map<std::string, std::string>& sided, const std::string& left,
+                     const std::string& right) {
+  std::map<std::string, std::string> out = centre;
+  for (const auto& [joint, pattern] : sided)
+    for (const auto& [side, word] :
+         {std::pair<std::string, std::string>{"left_", left}, {"right_", right}}) {
+      std::string name = pattern;
+      name.replace(name.find("{s}"), 3, word);
+      out[side + joint] = name;
+    }
+  return text(out);
+}
+}  // namespace
+
+TEST_CASE("Unreal's Mannequin: Z up, five spine bones, two neck bones, twist and IK bones",
+          "[retarget][structure]") {
+  Builder b;
+  b.place = [](Vec p) { return Vec(p.x(), -p.z(), p.y()); };  // Z up, facing -Y
+  b.add("root", "", Vec::Zero());
+  b.add("pelvis", "root", body("pelvis"));
+  const char* spines[] = {"spine_01", "spine_02", "spine_03", "spine_04", "spine_05"};
+  for (int i = 0; i < 5; ++i)
+    b.add(spines[i], i ? spines[i - 1] : "pelvis",
+          body("pelvis") + (i + 1) / 6.0f * (body("neck") - body("pelvis")));
+  b.add("neck_01", "spine_05", body("neck"));
+  b.add("neck_02", "neck_01", body("neck2"));
+  b.add("head", "neck_02", body("head"));
+  for (const auto& [s, side] : {std::pair<std::string, int>{"l", 1}, {"r", -1}}) {
+    b.add("clavicle_" + s, "spine_05", body("clavicle", side));
+    b.add("upperarm_" + s, "clavicle_" + s, body("shoulder", side));
+    b.add("lowerarm_" + s, "upperarm_" + s, body("elbow", side));
+    b.add("upperarm_twist_01_" + s, "upperarm_" + s,
+          mid(body("shoulder", side), body("elbow", side)));
+    b.add("hand_" + s, "lowerarm_" + s, body("wrist", side));
+    b.add("lowerarm_twist_01_" + s, "lowerarm_" + s, mid(body("elbow", side), body("wrist", side)));
+    b.add("index_01_" + s, "hand_" + s, body("finger", side));
+    b.add("index_02_" + s, "index_01_" + s, body("finger_tip", side));
+    b.add("thumb_01_" + s, "hand_" + s, body("thumb", side));
+    b.add("thigh_" + s, "pelvis", body("hip", side));
+    b.add("thigh_twist_01_" + s, "thigh_" + s, mid(body("hip", side), body("knee", side)));
+    b.add("calf_" + s, "thigh_" + s, body("knee", side));
+    b.add("foot_" + s, "calf_" + s, body("ankle", side));
+    b.add("ball_" + s, "foot_" + s, body("toe", side));
+  }
+  b.add("ik_foot_root", "root", Vec::Zero());
+  b.add("ik_foot_l", "ik_foot_root", body("ankle", 1));
+  b.add("ik_foot_r", "ik_foot_root", body("ankle", -1));
+  b.add("ik_hand_root", "root", Vec::Zero());
+  b.add("ik_hand_gun", "ik_hand_root", body("wrist", -1));
+  b.add("ik_hand_r", "ik_hand_gun", body("wrist", -1));
+  b.add("ik_hand_l", "ik_hand_gun", body("wrist", 1));
+  const HumanoidLayout layout = find_humanoid(b.graph, "mannequin.fbx");
+  CHECK(b.graph.names[layout.pelvis] == "pelvis");
+  CHECK(layout.up.isApprox(Vec::UnitZ()));
+  CHECK(layout.spine.size() == 6);  // pelvis and spine_01-05
+  CHECK(layout.neck.size() == 3);   // neck_01, neck_02, head
+  CHECK(mapped(b.graph) == expected({{"head", "head"}, {"neck", "neck_01"}, {"torso", "spine_03"}},
+                                    {{"shoulder", "upperarm_{s}"},
+                                     {"elbow", "lowerarm_{s}"},
+                                     {"hand", "hand_{s}"},
+                                     {"hip", "thigh_{s}"},
+                                     {"knee", "calf_{s}"},
+                                     {"foot", "foot_{s}"}},
+                                    "l", "r"));
+}
+
+TEST_CASE(
+    "Unity's Humanoid and Character Creator, whose thighs hang from a pelvis bone below "
+    "the hip",
+    "[retarget][structure]") {
+  Builder unity;
+  unity.add("Hips", "", body("pelvis"));
+  unity.add("Spine", "Hips", body("spine1"));
+  unity.add("Chest", "Spine", body("spine2"));
+  unity.add("UpperChest", "Chest", body("spine3"));
+  unity.add("Neck", "UpperChest", body("neck"));
+  unity.add("Head", "Neck", body("head"));
+  for (const auto& [s, side] : {std::pair<std::string, int>{"Left", 1}, {"Right", -1}}) {
+    unity.add(s + "Shoulder", "UpperChest", body("clavicle", side));
+    unity.add(s + "UpperArm", s + "Shoulder", body("shoulder", side));
+    unity.add(s + "LowerArm", s + "UpperArm", body("elbow", side));
+    unity.add(s + "Hand", s + "LowerArm", body("wrist", side));
+    unity.add(s + "UpperLeg", "Hips", body("hip", side));
+    unity.add(s + "LowerLeg", s + "UpperLeg", body("knee", side));
+    unity.add(s + "Foot", s + "LowerLeg", body("ankle", side));
+    unity.add(s + "Toes", s + "Foot", body("toe", side));
+  }
+  CHECK(mapped(unity.graph) == expected({{"head", "Head"}, {"neck", "Neck"}, {"torso", "Chest"}},
+                                        {{"shoulder", "{s}UpperArm"},
+                                         {"elbow", "{s}LowerArm"},
+                                         {"hand", "{s}Hand"},
+                                         {"hip", "{s}UpperLeg"},
+                                         {"knee", "{s}LowerLeg"},
+                                         {"foot", "{s}Foot"}},
+                                        "Left", "Right"));
+
+  Builder cc;
+  cc.add("CC_Base_BoneRoot", "", Vec::Zero());
+  cc.add("CC_Base_Hip", "CC_Base_BoneRoot", body("pelvis"));
+  cc.add("CC_Base_Pelvis", "CC_Base_Hip", body("pelvis") - Vec(0, 0.02f, 0));
+  cc.add("CC_Base_Waist", "CC_Base_Hip", body("spine1"));
+  cc.add("CC_Base_Spine01", "CC_Base_Waist", body("spine2"));
+  cc.add("CC_Base_Spine02", "CC_Base_Spine01", body("spine3"));
+  cc.add("CC_Base_NeckTwist01", "CC_Base_Spine02", body("neck"));
+  cc.add("CC_Base_NeckTwist02", "CC_Base_NeckTwist01", body("neck2"));
+  cc.add("CC_Base_Head", "CC_Base_NeckTwist02", body("head"));
+  for (const auto& [s, side] : {std::pair<std::string, int>{"L", 1}, {"R", -1}}) {
+    const std::string p = "CC_Base_" + s + "_";
+    cc.add(p + "Clavicle", "CC_Base_Spine02", body("clavicle", side));
+    cc.add(p + "Upperarm", p + "Clavicle", body("shoulder", side));
+    cc.add(p + "UpperarmTwist01", p + "Upperarm", mid(body("shoulder", side), body("elbow", side)));
+    cc.add(p + "Forearm", p + "Upperarm", body("elbow", side));
+    cc.add(p + "ForearmTwist01", p + "Forearm", mid(body("elbow", side), body("wrist", side)));
+    cc.add(p + "Hand", p + "Forearm", body("wrist", side));
+    cc.add(p + "Mid1", p + "Hand", body("finger", side));
+    cc.add(p + "Mid2", p + "Mid1", body("finger_tip", side));
+    cc.add(p + "Thigh", "CC_Base_Pelvis", body("hip", side));
+    cc.add(p + "Calf", p + "Thigh", body("knee", side));
+    cc.add(p + "Foot", p + "Calf", body("ankle", side));
+    cc.add(p + "ToeBase", p + "Foot", body("toe", side));
+  }
+  const HumanoidLayout layout = find_humanoid(cc.graph, "cc.fbx");
+  CHECK(cc.graph.names[layout.pelvis] == "CC_Base_Hip");
+  CHECK(mapped(cc.graph) == expected({{"head", "CC_Base_Head"},
+                                      {"neck", "CC_Base_NeckTwist01"},
+                                      {"torso", "CC_Base_Spine01"}},
+                                     {{"shoulder", "CC_Base_{s}_Upperarm"},
+                                      {"elbow", "CC_Base_{s}_Forearm"},
+                                      {"hand", "CC_Base_{s}_Hand"},
+                                      {"hip", "CC_Base_{s}_Thigh"},
+                                      {"knee", "CC_Base_{s}_Calf"},
+                                      {"foot", "CC_Base_{s}_Foot"}},
+                                     "L", "R"));
+}
+
+TEST_CASE(
+    "VRM faces -Z and Mixamo is in centimetres with fingers and end bones: left is told "
+    "from the feet",
+    "[retarget][structure]") {
+  Builder vrm;
+  vrm.place = [](Vec p) { return Vec(-p.x(), p.y(), -p.z()); };  // turned to face -Z
+  vrm.add("Root", "", Vec::Zero());
+  vrm.add("J_Bip_C_Hips", "Root", body("pelvis"));
+  vrm.add("J_Bip_C_Spine", "J_Bip_C_Hips", body("spine1"));
+  vrm.add("J_Bip_C_Chest", "J_Bip_C_Spine", body("spine2"));
+  vrm.add("J_Bip_C_UpperChest", "J_Bip_C_Chest", body("spine3"));
+  vrm.add("J_Bip_C_Neck", "J_Bip_C_UpperChest", body("neck"));
+  vrm.add("J_Bip_C_Head", "J_Bip_C_Neck", body("head"));
+  vrm.add("J_Adj_L_FaceEye", "J_Bip_C_Head", body("head") + Vec(0.03f, 0.05f, 0.08f));
+  for (const auto& [s, side] : {std::pair<std::string, int>{"L", 1}, {"R", -1}}) {
+    const std::string p = "J_Bip_" + s + "_";
+    vrm.add(p + "Shoulder", "J_Bip_C_UpperChest", body("clavicle", side));
+    vrm.add(p + "UpperArm", p + "Shoulder", body("shoulder", side));
+    vrm.add(p + "LowerArm", p + "UpperArm", body("elbow", side));
+    vrm.add(p + "Hand", p + "LowerArm", body("wrist", side));
+    vrm.add(p + "Index1", p + "Hand", body("finger", side));
+    vrm.add(p + "Thumb1", p + "Hand", body("thumb", side));
+    vrm.add(p + "UpperLeg", "J_Bip_C_Hips", body("hip", side));
+    vrm.add(p + "LowerLeg", p + "UpperLeg", body("knee", side));
+    vrm.add(p + "Foot", p + "LowerLeg", body("ankle", side));
+    vrm.add(p + "ToeBase", p + "Foot", body("toe", side));
+  }
+  CHECK(mapped(vrm.graph) ==
+        expected({{"head", "J_Bip_C_Head"}, {"neck", "J_Bip_C_Neck"}, {"torso", "J_Bip_C_Chest"}},
+                 {{"shoulder", "J_Bip_{s}_UpperArm"},
+                  {"elbow", "J_Bip_{s}_LowerArm"},
+                  {"hand", "J_Bip_{s}_Hand"},
+                  {"hip", "J_Bip_{s}_UpperLeg"},
+                  {"knee", "J_Bip_{s}_LowerLeg"},
+                  {"foot", "J_Bip_{s}_Foot"}},
+                 "L", "R"));
+
+  Builder mixamo;
+  mixamo.place = [](Vec p) { return Vec(100 * p); };
+  const std::string m = "mixamorig:";
+  mixamo.add(m + "Hips", "", body("pelvis"));
+  mixamo.add(m + "Spine", m + "Hips", body("spine1"));
+  mixamo.add(m + "Spine1", m + "Spine", body("spine2"));
+  mixamo.add(m + "Spine2", m + "Spine1", body("spine3"));
+  mixamo.add(m + "Neck", m + "Spine2", body("neck"));
+  mixamo.add(m + "Head", m + "Neck", body("head"));
+  mixamo.add(m + "HeadTop_End", m + "Head", body("head_top"));
+  for (const auto& [s, side] : {std::pair<std::string, int>{"Left", 1}, {"Right", -1}}) {
+    mixamo.add(m + s + "Shoulder", m + "Spine2", body("clavicle", side));
+    mixamo.add(m + s + "Arm", m + s + "Shoulder", body("shoulder", side));
+    mixamo.add(m + s + "ForeArm", m + s + "Arm", body("elbow", side));
+    mixamo.add(m + s + "Hand", m + s + "ForeArm", body("wrist", side));
+    mixamo.add(m + s + "HandIndex1", m + s + "Hand", body("finger", side));
+    mixamo.add(m + s + "HandIndex4", m + s + "HandIndex1", body("finger_tip", side));
+    mixamo.add(m + s + "HandThumb1", m + s + "Hand", body("thumb", side));
+    mixamo.add(m + s + "UpLeg", m + "Hips", body("hip", side));
+    mixamo.add(m + s + "Leg", m + s + "UpLeg", body("knee", side));
+    mixamo.add(m + s + "Foot", m + s + "Leg", body("ankle", side));
+    mixamo.add(m + s + "ToeBase", m + s + "Foot", body("toe", side));
+    mixamo.add(m + s + "Toe_End", m + s + "ToeBase", body("toe_end", side));
+  }
+  CHECK(mapped(mixamo.graph) ==
+        expected({{"head", m + "Head"}, {"neck", m + "Neck"}, {"torso", m + "Spine1"}},
+                 {{"shoulder", m + "{s}Arm"},
+                  {"elbow", m + "{s}ForeArm"},
+                  {"hand", m + "{s}Hand"},
+                  {"hip", m + "{s}UpLeg"},
+                  {"knee", m + "{s}Leg"},
+                  {"foot", m + "{s}Foot"}},
+                 "Left", "Right"));
+}
+
+TEST_CASE("names say nothing, or the bones hang loose from the armature: still found",
+          "[retarget][structure]") {
+  // Joint names a tool made up: only the shape tells.
+  Builder anon;
+  int next = 0;
+  auto name = [&] { return "bone" + std::to_string(next++); };
+  std::map<std::string, std::string> known;  // reactgan joint -> bone
+  const std::string pelvis = name();
+  anon.add(pelvis, "", body("pelvis"));
+  const std::string s1 = name(), s2 = name(), neck = name(), head = name();
+  anon.add(s1, pelvis, body("spine2"));
+  anon.add(s2, s1, body("spine3"));
+  anon.add(neck, s2, body("neck"));
+  anon.add(head, neck, body("head"));
+  known = {{"head", head}, {"neck", neck}, {"torso", s1}};
+  for (const auto& [word, side] : {std::pair<std::string, int>{"left_", 1}, {"right_", -1}}) {
+    std::string parent = s2;
+    for (const char* joint : {"shoulder", "elbow", "wrist"}) {
+      const std::string bone = name();
+      anon.add(bone, parent, body(joint, side));
+      known[word + (std::string(joint) == "wrist" ? "hand" : joint)] = bone;
+      parent = bone;
+    }
+    parent = pelvis;
+    for (const char* joint : {"hip", "knee", "ankle", "toe"}) {
+      const std::string bone = name();
+      anon.add(bone, parent, body(joint, side));
+      if (std::string(joint) != "toe")
+        known[word + (std::string(joint) == "ankle" ? "foot" : joint)] = bone;
+      parent = bone;
+    }
+  }
+  CHECK(mapped(anon.graph) == text(known));
+
+  // The same body with every chain hung from the armature, as an engine export of deform
+  // bones only writes it: the loose chains are attached where they sit.
+  Builder loose;
+  loose.add("Armature", "", Vec::Zero());
+  for (int i = 0; i < anon.graph.size(); ++i) {
+    const int parent = anon.graph.parents[i];
+    const bool chain_start =
+        parent >= 0 && (anon.graph.names[parent] == pelvis || anon.graph.names[parent] == s2) &&
+        anon.graph.names[i] != s1 && anon.graph.names[i] != neck;
+    loose.add(anon.graph.names[i],
+              parent < 0 || chain_start ? "Armature" : anon.graph.names[parent],
+              anon.graph.positions[i]);
+  }
+  const HumanoidLayout layout = find_humanoid(loose.graph, "deform.glb");
+  CHECK(mapped(loose.graph) == text(known));
+  CHECK(loose.graph.names[layout.pelvis] == pelvis);
+  const int left_hip = layout.sbu_joints[sbu::kLeftHip];
+  CHECK(loose.graph.parents[left_hip] == 0);                            // in the file
+  CHECK(loose.graph.names[layout.motion_parents[left_hip]] == pelvis);  // as it moves
+
+  // A skeleton that is no humanoid: the error says what is missing and what to run.
+  Builder snake;
+  snake.add("a", "", Vec::Zero());
+  snake.add("b", "a", Vec(0, 0, 1));
+  snake.add("c", "b", Vec(0, 0, 2));
+  CHECK_THROWS_WITH(find_humanoid(snake.graph, "snake.glb"),
+                    Catch::Contains("snake.glb") && Catch::Contains("reactgan rig snake.glb"));
+}
