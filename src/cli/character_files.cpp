@@ -72,13 +72,19 @@ void add_export_options(CLI::App& command, ExportOptions& exporting) {
                    "pin feet while they are planted (from foot speed and height) and re-solve "
                    "the legs, so feet do not slide");
   command.add_flag("--contacts", exporting.contacts,
-                   "contacts between the characters: where A's and B's hands come within "
-                   "--contact-reach, B's arm is re-solved so the hands meet; B's feet never sink "
-                   "below the floor");
+                   "contacts between the characters: where B's hand approaches A's (within "
+                   "--contact-approach), B's arm is re-solved, bowing if it must, so the hands "
+                   "meet at their closest; B's feet never sink below the floor");
   command
       .add_option("--contact-reach", exporting.contact_reach_m,
-                  "hands closer than this (metres) meet with --contacts (Kinect's hand joints "
-                  "are wrists: SBU's handshakes bring them to 17 cm)")
+                  "hands closer than this (metres) meet fully with --contacts (Kinect's hand "
+                  "joints are wrists: SBU's handshakes bring them to 17 cm)")
+      ->check(CLI::Range(0.0f, 2.0f))
+      ->capture_default_str();
+  command
+      .add_option("--contact-approach", exporting.contact_approach_m,
+                  "hands that come closer than this (metres) reach for each other with "
+                  "--contacts, meeting at their closest")
       ->check(CLI::Range(0.0f, 2.0f))
       ->capture_default_str();
   command.add_flag("--refine", options.refine,
@@ -150,6 +156,7 @@ Interaction with_contacts(const Interaction& interaction, const ExportOptions& o
   Interaction out = interaction;
   ContactOptions contact;
   contact.hand_reach_m = options.contact_reach_m;
+  contact.hand_approach_m = std::max(options.contact_approach_m, options.contact_reach_m);
   out.b = solve_contacts(interaction.a, interaction.b, contact);
   return out;
 }

@@ -30,7 +30,8 @@ struct ExportOptions {
   std::string rig_path, map_path;  // as given; load_export_rig reads them
   // --contacts: B's hands meet A's where they come within 10 cm, B's feet stay on the floor.
   bool contacts = false;
-  float contact_reach_m = 0.25f;  // --contact-reach
+  float contact_reach_m = 0.25f;    // --contact-reach
+  float contact_approach_m = 0.6f;  // --contact-approach
   // glTF only: B's recorded motion, drawn green beside the generated B (react --truth).
   const Motion* ground_truth = nullptr;
 };

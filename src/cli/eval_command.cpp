@@ -12,10 +12,11 @@
 namespace reactgan::cli {
 
 namespace {
-ReactionRefiner contact_refiner(bool enabled, float reach) {
+ReactionRefiner contact_refiner(bool enabled, float reach, float approach) {
   if (!enabled) return {};
   ContactOptions contact;
   contact.hand_reach_m = reach;
+  contact.hand_approach_m = std::max(approach, reach);
   return [contact](const Motion& a, const Motion& b) { return solve_contacts(a, b, contact); };
 }
 }  // namespace
@@ -27,7 +28,7 @@ void add_eval_command(CLI::App& app) {
     std::string model, report;
     ClassifierOptions classifier;
     bool contacts = false;
-    float contact_reach = 0.25f;
+    float contact_reach = 0.25f, contact_approach = 0.6f;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("eval",
@@ -41,6 +42,9 @@ void add_eval_command(CLI::App& app) {
   command->add_flag("--contacts", options->contacts,
                     "score B after the contact solver that react --contacts applies (hands meet "
                     "within --contact-reach, feet on the floor)");
+  command
+      ->add_option("--contact-approach", options->contact_approach, "see react --contact-approach")
+      ->capture_default_str();
   command->add_option("--contact-reach", options->contact_reach, "see react --contact-reach")
       ->capture_default_str();
   command->callback([options] {
@@ -53,7 +57,7 @@ void add_eval_command(CLI::App& app) {
     const EvaluationReport report = evaluate_model(
         model, data.all_training(), data.test, options->classifier,
         [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); },
-        contact_refiner(options->contacts, options->contact_reach));
+        contact_refiner(options->contacts, options->contact_reach, options->contact_approach));
     std::printf("%s\n%s", report.to_table().c_str(), report.contacts_table().c_str());
     if (!options->report.empty()) {
       write_file_atomically(options->report, report.to_json());

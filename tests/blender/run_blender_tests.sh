@@ -23,6 +23,12 @@ if [ ! -f "$shake" ]; then
   shake="$work/synthetic-shake/s01s02/05/001/skeleton_pos.txt"
 fi
 "$reactgan" export --input "$shake" --out "$work/shake.glb" >/dev/null
+# The same handshake on Blender's own Rigify Human meta-rig, made here in Blender.
+export BLENDER_USER_SCRIPTS="$work/user-scripts"
+export BLENDER_USER_CONFIG="$work/user-config"
+blender -b --factory-startup -noaudio --python "$source_dir/scripts/make_rigify_rigs.py" -- \
+  "$work/rigs" >"$work/rigs.log" 2>&1 || { tail -20 "$work/rigs.log"; exit 1; }
+"$reactgan" export --input "$shake" --rig "$work/rigs/metarig.fbx" --out "$work/shake_rigify.glb" >/dev/null
 # What the CLI answers for A's BVH: Generate must give the same reaction.
 "$reactgan" react --input "$work/kick_A.bvh" --contacts --out "$work/reference.json" >/dev/null
 frames=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['a']))" "$work/reference.json")
@@ -36,6 +42,7 @@ blender -b --factory-startup -noaudio --python-exit-code 1 \
   --python "$source_dir/tests/blender/test_addon.py" -- \
   --zip "$addon_zip" --binary "$reactgan" --work "$work" --glb "$work/kick.glb" \
   --bvh "$work/kick_A.bvh" --reference "$work/reference.json" --shake_glb "$work/shake.glb" \
+  --shake_rigify_glb "$work/shake_rigify.glb" \
   --frames "$frames" >"$work/blender.log" 2>&1 || status=$?
 grep -E "^(ok|FAIL) |failures|Error|Traceback|File \"|^  " "$work/blender.log" || true
 grep -qx "0 failures" "$work/blender.log" || status=${status/#0/1}

@@ -11,7 +11,7 @@ import bpy
 from mathutils import Vector
 
 parser = argparse.ArgumentParser()
-for name in ("zip", "binary", "work", "glb", "bvh", "reference", "shake_glb"):
+for name in ("zip", "binary", "work", "glb", "bvh", "reference", "shake_glb", "shake_rigify_glb"):
     parser.add_argument("--" + name, required=True)
 parser.add_argument("--frames", type=int, required=True)
 args = parser.parse_args(sys.argv[sys.argv.index("--") + 1:])
@@ -121,7 +121,7 @@ def closest_hands(actor, reactor, actor_hands, reactor_hands, first, last):
     return best
 
 
-def generate_on_reactor(actor, reactor, hands, label):
+def generate_on_reactor(actor, reactor, hands, label, actor_hands=("A_left_hand", "A_right_hand")):
     first = int(actor.animation_data.action.frame_range[0])
     last = int(actor.animation_data.action.frame_range[1])
     bpy.context.scene.frame_set(first)
@@ -147,8 +147,8 @@ def generate_on_reactor(actor, reactor, hands, label):
     now = heads(reactor, list(stood))
     drift = max((now[n] - stood[n]).length for n in stood)
     check(drift < 0.05, f"{label}: the reactor starts within 5 cm of where it stood ({drift * 100:.1f} cm)")
-    at_start = closest_hands(actor, reactor, ["A_left_hand", "A_right_hand"], hands, first, first)
-    approach = closest_hands(actor, reactor, ["A_left_hand", "A_right_hand"], hands, first, last)
+    at_start = closest_hands(actor, reactor, list(actor_hands), hands, first, first)
+    approach = closest_hands(actor, reactor, list(actor_hands), hands, first, last)
     # The shipped model brings the hands within the contact solver's reach (on by default in
     # the panel), which makes them meet.
     check(approach < 0.15,
@@ -204,6 +204,13 @@ for name, head, tail, parent in mixamo_bones:
 bpy.ops.object.mode_set(mode="OBJECT")
 generate_on_reactor(bpy.data.objects["A"], mixamo, ["mixamorig:LeftHand", "mixamorig:RightHand"],
                     "a Mixamo-named rig")
+
+# Rigify: the handshake on Blender's own Human meta-rig (no bone called head or neck; a
+# six-bone spine), the actor and the reactor both Rigify armatures.
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.shake_rigify_glb)
+generate_on_reactor(bpy.data.objects["A"], bpy.data.objects["B"], ["B_hand.L", "B_hand.R"],
+                    "a Rigify meta-rig", actor_hands=("A_hand.L", "A_hand.R"))
 
 # --- A binary FBX written by Blender is a rig reactgan retargets onto (through Assimp).
 reset()
