@@ -126,8 +126,7 @@ std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const 
     constexpr size_t kShown = 8;
     for (size_t i = 0; i < names.size() && i < kShown; ++i)
       all += (all.empty() ? "" : ", ") + printable(names[i]);
-    if (names.size() > kShown)
-      all += ", ... " + std::to_string(names.size() - kShown) + " more; pass --map MAP.json";
+    if (names.size() > kShown) all += ", ... " + std::to_string(names.size() - kShown) + " more";
     throw InputError(at_place(
         source, 0, "cannot map these joints: " + missing + " (the file's joints: " + all + ")"));
   }

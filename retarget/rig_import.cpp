@@ -104,7 +104,13 @@ UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides
   const std::vector<SceneNode> nodes = flatten(scene->mRootNode);
   const FileSkeleton file = skeleton_of(nodes);
   const SkeletonGraph& graph = file.graph;
-  const HumanoidLayout mapping = map_humanoid(graph, path, overrides);
+  HumanoidLayout mapping;
+  try {
+    mapping = map_humanoid(graph, path, overrides);
+  } catch (const InputError& error) {
+    throw InputError(std::string(error.what()) + ". `reactgan rig " + path +
+                     " --write-map map.json` writes a map to edit; pass it with --map map.json");
+  }
   const std::vector<int>& mapped = mapping.sbu_joints;
 
   // The rig's root: the pelvis, or above it when a deform-only export hangs the body's

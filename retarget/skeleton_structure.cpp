@@ -97,13 +97,20 @@ int side_in_name(const std::string& name) {
 }
 
 // A twist joint sits halfway along one straight bone (Rigify's DEF-upper_arm.L.001): the
-// limb bends at the joints around it, never at it.
+// limb bends at the joints around it, never at it. A straight arm in a T-pose looks the
+// same at its elbow, so the name breaks the tie: a twist joint says so, or is named after
+// the bone it splits.
 bool is_twist_joint(const Tree& tree, int before, int joint, int after) {
   const Vec in = tree.at(joint) - tree.at(before), out = tree.at(after) - tree.at(joint);
   if (in.norm() < 1e-9f || out.norm() < 1e-9f) return false;
   const float ratio = in.norm() / out.norm();
-  return in.normalized().dot(out.normalized()) > std::cos(5.0f * 3.14159265f / 180.0f) &&
-         ratio > 0.95f && ratio < 1.05f;
+  const bool halfway =
+      in.normalized().dot(out.normalized()) > std::cos(5.0f * 3.14159265f / 180.0f) &&
+      ratio > 0.95f && ratio < 1.05f;
+  const std::string name = lower(tree.skeleton.names[joint]);
+  const std::string split = lower(tree.skeleton.names[before]);
+  return halfway && (name.find("twist") != std::string::npos ||
+                     (name.size() > split.size() && name.compare(0, split.size(), split) == 0));
 }
 
 // The two joints before `end` on `path` that are not twist joints: (upper, middle), as
@@ -116,6 +123,8 @@ std::optional<std::pair<int, int>> limb_joints(const Tree& tree, int before_path
     const int before = i == 0 ? before_path : path[i - 1];
     if (before < 0 || !is_twist_joint(tree, before, path[i], path[i + 1])) kept.push_back(path[i]);
   }
+  // Too few left for a limb: none of them was a twist joint after all.
+  if (kept.size() < 2) kept.assign(path.begin(), path.end() - 1);
   if (kept.size() < 2) return std::nullopt;
   return std::make_pair(kept[kept.size() - 2], kept.back());
 }
@@ -200,9 +209,7 @@ struct Search {
   float body_height = 0, floor = 0;
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(source + ": cannot find the humanoid in the rig's hierarchy: " + what +
-                     " (run `reactgan rig " + source +
-                     " --write-map map.json`, edit the map, pass --map map.json)");
+    throw InputError(source + ": cannot find the humanoid in the rig's hierarchy: " + what);
   }
 
   // The shallowest joint with a branch reaching up (the spine) and two reaching down to

@@ -13,10 +13,10 @@ bl_info = {
 if "bpy" in locals():  # Blender's "Reload Scripts": pick up edited submodules
     import importlib
 
-    for module in (compat, importer, stickman, sampling, reactor, generate, preferences):  # noqa: F821
+    for module in (compat, importer, stickman, sampling, reactor, mapping, generate, preferences):  # noqa: F821
         importlib.reload(module)
 else:
-    from . import compat, importer, stickman, sampling, reactor, generate, preferences
+    from . import compat, importer, stickman, sampling, reactor, mapping, generate, preferences
 
 import bpy  # noqa: E402
 
@@ -24,6 +24,7 @@ _classes = (
     preferences.ReactganPreferences,
     importer.REACTGAN_OT_import,
     generate.REACTGAN_OT_generate,
+    mapping.REACTGAN_OT_show_mapping,
     generate.REACTGAN_PT_generate,
 )
 
@@ -36,11 +37,13 @@ def register():
     for cls in _classes:
         bpy.utils.register_class(cls)
     generate.register_properties()
+    mapping.register_properties()
     bpy.types.TOPBAR_MT_file_import.append(_menu_import)
 
 
 def unregister():
     bpy.types.TOPBAR_MT_file_import.remove(_menu_import)
+    mapping.unregister_properties()
     generate.unregister_properties()
     for cls in reversed(_classes):
         bpy.utils.unregister_class(cls)

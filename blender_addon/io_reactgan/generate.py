@@ -9,7 +9,7 @@ import tempfile
 import bpy
 from bpy.props import BoolProperty, PointerProperty, StringProperty
 
-from . import importer, preferences, reactor as reactor_rig, sampling
+from . import importer, mapping, preferences, reactor as reactor_rig, sampling
 
 
 def _is_armature(_self, obj):
@@ -19,7 +19,7 @@ def _is_armature(_self, obj):
 def register_properties():
     bpy.types.Scene.reactgan_actor = PointerProperty(
         name="Actor", type=bpy.types.Object, poll=_is_armature,
-        description="The armature whose motion B reacts to (any rig with common joint names)")
+        description="The armature whose motion B reacts to (any humanoid rig: Rigify, Mixamo, ...)")
     bpy.types.Scene.reactgan_reactor = PointerProperty(
         name="Reactor", type=bpy.types.Object, poll=_is_armature,
         description="Optional: the reacting character's armature. It starts from its pose at the "
@@ -226,6 +226,8 @@ class REACTGAN_PT_generate(bpy.types.Panel):
         layout.prop(context.scene, "reactgan_contacts")
         layout.prop(context.scene, "reactgan_model")
         layout.operator(REACTGAN_OT_generate.bl_idname, icon="ARMATURE_DATA")
+        layout.operator(mapping.REACTGAN_OT_show_mapping.bl_idname, icon="BONE_DATA")
         status = context.window_manager.reactgan_status
         if status:
             layout.label(text=status, icon="ERROR" if status.startswith("error") else "INFO")
+        mapping.draw_mapping(layout, context)

@@ -25,6 +25,7 @@ namespace reactgan {
   X(default_start) \
   X(decoder_sees_a) \
   X(dropout) \
+  X(ema_decay) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \

@@ -36,6 +36,10 @@ struct ModelConfig {
   // Dropout on the decoder's input (context and A's frame) while training; 0 in the paper.
   // Inference never drops, so the runtime needs nothing for it.
   float dropout = 0.0f;
+  // The saved generator is an exponential moving average of the trained one's weights
+  // (ema = decay * ema + (1 - decay) * weights after every step; 0 off, the paper), as GAN
+  // generators since Karras et al. 2018 are: it damps the adversarial game's jitter.
+  float ema_decay = 0.0f;
   // The start pose used when the caller has none: the mean first pose of B in training.
   std::vector<float> default_start;
 

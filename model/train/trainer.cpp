@@ -114,6 +114,7 @@ Module on_device(Module module, const torch::Device& device) {
 struct TrainingState {
   torch::Device device;
   ReactionGenerator generator;
+  ReactionGenerator average;  // the weights' moving average (config.ema_decay), or unused
   DualDiscriminator discriminator;
   torch::optim::RMSprop generator_optimizer;
   torch::optim::RMSprop discriminator_optimizer;
@@ -124,16 +125,38 @@ struct TrainingState {
   TrainingState(const ModelConfig& config, const torch::Device& training_device)
       : device(training_device),
         generator(on_device(ReactionGenerator(config), device)),
+        average(on_device(ReactionGenerator(config), device)),
         discriminator(on_device(DualDiscriminator(config), device)),
         generator_optimizer(generator->parameters(),
                             torch::optim::RMSpropOptions(config.learning_rate)),
         discriminator_optimizer(discriminator->parameters(),
-                                torch::optim::RMSpropOptions(config.learning_rate)) {}
+                                torch::optim::RMSpropOptions(config.learning_rate)) {
+    copy_weights(generator, average);
+  }
+
+  static void copy_weights(ReactionGenerator& from, ReactionGenerator& to) {
+    torch::NoGradGuard no_grad;
+    const std::vector<torch::Tensor> source = from->parameters(), target = to->parameters();
+    for (size_t i = 0; i < source.size(); ++i) target[i].copy_(source[i]);
+  }
+  void update_average(float decay) {
+    torch::NoGradGuard no_grad;
+    const std::vector<torch::Tensor> source = generator->parameters(),
+                                     target = average->parameters();
+    for (size_t i = 0; i < source.size(); ++i) target[i].mul_(decay).add_(source[i], 1 - decay);
+  }
+  // What validation scores and the model folder gets.
+  ReactionGenerator& saved(const ModelConfig& config) {
+    return config.ema_decay > 0 ? average : generator;
+  }
 };
 
 void save_checkpoint(TrainingState& state, const std::string& path) {
-  torch::serialize::OutputArchive archive, generator, discriminator, g_optimizer, d_optimizer;
+  torch::serialize::OutputArchive archive, generator, average, discriminator, g_optimizer,
+      d_optimizer;
   state.generator->save(generator);
+  state.average->save(average);
+  archive.write("average", average);
   state.discriminator->save(discriminator);
   state.generator_optimizer.save(g_optimizer);
   state.discriminator_optimizer.save(d_optimizer);
@@ -158,6 +181,10 @@ void load_checkpoint(TrainingState& state, const std::string& path) {
     archive.read("generator_optimizer", g_optimizer);
     archive.read("discriminator_optimizer", d_optimizer);
     state.generator->load(generator);
+    TrainingState::copy_weights(state.generator, state.average);
+    // Checkpoints before the moving average had none: it restarts from the weights.
+    torch::serialize::InputArchive average;
+    if (archive.try_read("average", average)) state.average->load(average);
     state.discriminator->load(discriminator);
     state.generator_optimizer.load(g_optimizer);
     state.discriminator_optimizer.load(d_optimizer);
@@ -310,6 +337,7 @@ TrainResult train_reaction_gan(const TrainRequest& request,
       state.generator_optimizer.zero_grad();
       g_loss.backward();
       state.generator_optimizer.step();
+      if (config.ema_decay > 0) state.update_average(config.ema_decay);
 
       report.generator_loss += g_loss.item<double>();
       report.l1 += l1.item<double>();
@@ -322,14 +350,14 @@ TrainResult train_reaction_gan(const TrainRequest& request,
       *value /= std::max(batches, 1);
 
     ++state.epoch;
-    report.validation_afd = validation.empty()
-                                ? report.l1
-                                : validation_afd(state.generator, validation, config, state.device);
+    report.validation_afd =
+        validation.empty() ? report.l1
+                           : validation_afd(state.saved(config), validation, config, state.device);
     if (report.validation_afd < state.best_validation_afd) {
       state.best_validation_afd = report.validation_afd;
       state.best_epoch = state.epoch;
       report.improved = true;
-      save_generator_safetensors(state.generator, (dir / kGeneratorFile).string());
+      save_generator_safetensors(state.saved(config), (dir / kGeneratorFile).string());
     }
     const bool stopping = request.stop && request.stop->load();
     if (stopping || state.epoch % std::max(request.checkpoint_every, 1) == 0 ||

@@ -73,6 +73,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--gamma", o.gamma, "L1 loss weight (default 1)");
   command.add_option("--dropout", o.dropout,
                      "dropout on the decoder's input while training (default 0)");
+  command
+      .add_option("--ema", o.ema,
+                  "save the moving average of the generator's weights with this decay per "
+                  "step, e.g. 0.99 (default 0: the trained weights, as the paper)")
+      ->check(CLI::Range(0.0f, 0.9999f));
   command.add_option("--contact-weight", o.contact_weight, "contact loss weight (default 1)");
   command.add_option("--contact-reach", o.contact_reach,
                      "A-B joint distances below this count in the contact loss, metres "
@@ -116,6 +121,8 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.beta >= 0) config.beta = o.beta;
   if (o.gamma >= 0) config.gamma = o.gamma;
   if (o.dropout >= 0 && !o.paper) config.dropout = o.dropout;
+  if (o.paper) config.ema_decay = 0;
+  if (o.ema >= 0 && !o.paper) config.ema_decay = o.ema;
   if (o.contact_weight >= 0) config.interaction_weight = o.contact_weight;
   if (o.contact_reach >= 0) config.interaction_reach = o.contact_reach;
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;

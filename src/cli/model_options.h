@@ -29,6 +29,7 @@ struct ModelOptions {
   int continuity_k = -1, continuity_dt = -1;
   float continuity_lambda = -1, alpha = -1, beta = -1, gamma = -1;
   float dropout = -1;
+  float ema = -1;
   float contact_weight = -1, contact_reach = -1, ground_weight = -1;
 };
 

@@ -212,6 +212,24 @@ bpy.ops.import_scene.reactgan(filepath=args.shake_rigify_glb)
 generate_on_reactor(bpy.data.objects["A"], bpy.data.objects["B"], ["B_hand.L", "B_hand.R"],
                     "a Rigify meta-rig", actor_hands=("A_hand.L", "A_hand.R"))
 
+# Show Mapping on a Rigify Human meta-rig made here: the panel's list says which bone
+# plays each joint, found from the hierarchy (Rigify has no bone called head or neck).
+reset()
+import addon_utils  # noqa: E402
+
+addon_utils.enable("rigify", default_set=True)
+bpy.ops.object.armature_human_metarig_add()
+metarig = bpy.context.active_object
+result = bpy.ops.reactgan.show_mapping()
+shown = json.loads(bpy.context.window_manager.reactgan_mapping or "{}")
+check(result == {"FINISHED"} and shown.get("armature") == metarig.name,
+      f"Show Mapping maps the Rigify meta-rig ({bpy.context.window_manager.reactgan_status})")
+expected_map = {"head": "spine.006", "neck": "spine.004", "torso": "spine.002",
+                "left_shoulder": "upper_arm.L", "left_elbow": "forearm.L", "left_hand": "hand.L",
+                "right_hip": "thigh.R", "right_knee": "shin.R", "right_foot": "foot.R"}
+got_map = {joint: shown.get("map", {}).get(joint) for joint in expected_map}
+check(got_map == expected_map, f"the meta-rig's bones play the right joints ({got_map})")
+
 # --- A binary FBX written by Blender is a rig reactgan retargets onto (through Assimp).
 reset()
 bpy.ops.import_scene.reactgan(filepath=args.glb)

@@ -174,18 +174,36 @@ TEST_CASE("FBX and Collada rigs load too (converted by the assimp tool)", "[reta
   }
 }
 
-TEST_CASE("a JSON joint map overrides the names; bad maps and rigs name the problem",
+TEST_CASE("a JSON joint map overrides the mapping; bad maps and rigs name the problem",
           "[retarget][rig]") {
   TempDir dir;
   Rig rig = mixamo_rig();
   for (std::string& name : rig.joint_names)
     if (name == "mixamorig:LeftForeArm") name = "elbow_bone_L";
   const std::string glb = write_rig_glb(dir, rig);
-  CHECK_THROWS_WITH(load_user_rig(glb),
-                    Catch::Contains("left_elbow") && Catch::Contains("character.glb"));
-  std::ofstream(dir.file("map.json")) << R"({"left_elbow": "character_elbow_bone_L"})";
+  // A joint no name table knows is found by where it is.
+  const UserRig found = load_user_rig(glb);
+  CHECK(found.rig.joint_names[found.sbu_to_rig[sbu::kLeftElbow]] == "character_elbow_bone_L");
+  CHECK(found.mapped_by == "hierarchy and rest pose");
+  // The map wins over what the hierarchy says.
+  std::ofstream(dir.file("map.json")) << R"({"torso": "character_mixamorig:Spine2"})";
   const UserRig user = load_user_rig(glb, read_joint_map(dir.file("map.json")));
-  CHECK(user.rig.joint_names[user.sbu_to_rig[sbu::kLeftElbow]] == "character_elbow_bone_L");
+  CHECK(user.rig.joint_names[user.sbu_to_rig[sbu::kTorso]] == "character_mixamorig:Spine2");
+  CHECK(user.mapped_by == "hierarchy and rest pose and your map");
+  // A rig that is no humanoid, with names that say nothing: the error names the file, the
+  // joints that are missing and the command that writes a map to edit.
+  Rig snake;
+  for (int j = 0; j < 4; ++j) {
+    snake.joint_names.push_back("segment" + std::to_string(j));
+    snake.parents.push_back(j - 1);
+    snake.offsets.push_back(j ? Vec(0, 0, 0.5f) : Vec::Zero());
+    snake.end_sites.push_back(Vec::Zero());
+  }
+  TempDir snake_dir;
+  const std::string snake_glb = write_rig_glb(snake_dir, snake);
+  CHECK_THROWS_WITH(load_user_rig(snake_glb),
+                    Catch::Contains("character.glb") && Catch::Contains("left_elbow") &&
+                        Catch::Contains("reactgan rig " + snake_glb + " --write-map"));
   std::ofstream(dir.file("typo.json")) << R"({"left_elbw": "character_elbow_bone_L"})";
   CHECK_THROWS_WITH(load_user_rig(glb, read_joint_map(dir.file("typo.json"))),
                     Catch::Contains("left_elbw"));

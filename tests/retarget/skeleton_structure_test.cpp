@@ -337,11 +337,41 @@ TEST_CASE("names say nothing, or the bones hang loose from the armature: still f
   CHECK(loose.graph.parents[left_hip] == 0);                            // in the file
   CHECK(loose.graph.names[layout.motion_parents[left_hip]] == pelvis);  // as it moves
 
-  // A skeleton that is no humanoid: the error says what is missing and what to run.
+  // A skeleton that is no humanoid: the error says what is missing.
   Builder snake;
   snake.add("a", "", Vec::Zero());
   snake.add("b", "a", Vec(0, 0, 1));
   snake.add("c", "b", Vec(0, 0, 2));
   CHECK_THROWS_WITH(find_humanoid(snake.graph, "snake.glb"),
-                    Catch::Contains("snake.glb") && Catch::Contains("reactgan rig snake.glb"));
+                    Catch::Contains("snake.glb") && Catch::Contains("no joint where two legs"));
+}
+
+TEST_CASE("a T-pose with straight limbs of equal halves: the elbow and knee are no twist joints",
+          "[retarget][structure]") {
+  Builder t;
+  t.add("Hips", "", body("pelvis"));
+  t.add("Spine", "Hips", body("spine2"));
+  t.add("Chest", "Spine", body("spine3"));
+  t.add("Neck", "Chest", body("neck"));
+  t.add("Head", "Neck", body("head"));
+  for (const auto& [s, side] : {std::pair<std::string, int>{"Left", 1}, {"Right", -1}}) {
+    const float x = static_cast<float>(side);
+    t.add(s + "Shoulder", "Chest", Vec(0.05f * x, 1.45f, 0));
+    t.add(s + "Arm", s + "Shoulder", Vec(0.18f * x, 1.45f, 0));
+    t.add(s + "ForeArm", s + "Arm", Vec(0.45f * x, 1.45f, 0));
+    t.add(s + "Hand", s + "ForeArm", Vec(0.72f * x, 1.45f, 0));
+    t.add(s + "HandMiddle1", s + "Hand", Vec(0.8f * x, 1.45f, 0));
+    t.add(s + "UpLeg", "Hips", Vec(0.1f * x, 0.95f, 0));
+    t.add(s + "Leg", s + "UpLeg", Vec(0.1f * x, 0.515f, 0));
+    t.add(s + "Foot", s + "Leg", Vec(0.1f * x, 0.08f, 0));
+    t.add(s + "ToeBase", s + "Foot", Vec(0.1f * x, 0.02f, 0.12f));
+  }
+  CHECK(mapped(t.graph) == expected({{"head", "Head"}, {"neck", "Neck"}, {"torso", "Spine"}},
+                                    {{"shoulder", "{s}Arm"},
+                                     {"elbow", "{s}ForeArm"},
+                                     {"hand", "{s}Hand"},
+                                     {"hip", "{s}UpLeg"},
+                                     {"knee", "{s}Leg"},
+                                     {"foot", "{s}Foot"}},
+                                    "Left", "Right"));
 }
