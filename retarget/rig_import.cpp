@@ -2,18 +2,17 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <pthread.h>
 #include <assimp/Importer.hpp>
-#include <cstring>
-#include <fstream>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <filesystem>
-#include <functional>
 #include <limits>
 
 #include "core/error.h"
 #include "core/skeleton.h"
+#include "rig_file_checks.h"
 #include "skeleton_structure.h"
 
 namespace reactgan {
@@ -29,48 +28,73 @@ struct SceneNode {
   Eigen::Quaternionf rotation;  // world, scale removed
 };
 
+// The scene's nodes, parents first, with world transforms; walked with a stack, since a
+// hierarchy may be 10,000 nodes deep.
 std::vector<SceneNode> flatten(const aiNode* root) {
   std::vector<SceneNode> nodes;
-  std::function<void(const aiNode*, int, const aiMatrix4x4&)> visit =
-      [&](const aiNode* node, int parent, const aiMatrix4x4& parent_world) {
-        const aiMatrix4x4 world = parent_world * node->mTransformation;
-        aiVector3D scaling, position;
-        aiQuaternion rotation;
-        world.Decompose(scaling, rotation, position);
-        SceneNode flat;
-        flat.name = node->mName.C_Str();
-        flat.parent = parent;
-        flat.has_mesh = node->mNumMeshes > 0;
-        flat.has_children = node->mNumChildren > 0;
-        flat.position = Eigen::Vector3f(position.x, position.y, position.z);
-        flat.rotation =
-            Eigen::Quaternionf(rotation.w, rotation.x, rotation.y, rotation.z).normalized();
-        nodes.push_back(flat);
-        const int self = static_cast<int>(nodes.size()) - 1;
-        for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], self, world);
-      };
-  visit(root, -1, aiMatrix4x4());
+  struct Pending {
+    const aiNode* node;
+    int parent;
+    aiMatrix4x4 parent_world;
+  };
+  std::vector<Pending> stack = {{root, -1, aiMatrix4x4()}};
+  while (!stack.empty()) {
+    const Pending item = stack.back();
+    stack.pop_back();
+    const aiMatrix4x4 world = item.parent_world * item.node->mTransformation;
+    aiVector3D scaling, position;
+    aiQuaternion rotation;
+    world.Decompose(scaling, rotation, position);
+    SceneNode flat;
+    flat.name = item.node->mName.C_Str();
+    flat.parent = item.parent;
+    flat.has_mesh = item.node->mNumMeshes > 0;
+    flat.has_children = item.node->mNumChildren > 0;
+    flat.position = Eigen::Vector3f(position.x, position.y, position.z);
+    flat.rotation = Eigen::Quaternionf(rotation.w, rotation.x, rotation.y, rotation.z).normalized();
+    nodes.push_back(flat);
+    const int self = static_cast<int>(nodes.size()) - 1;
+    for (unsigned c = item.node->mNumChildren; c-- > 0;)
+      stack.push_back({item.node->mChildren[c], self, world});
+  }
   return nodes;
 }
 
-// Checks what Assimp would otherwise trust: a rig is at most 512 MB, and a binary glTF's
-// header and chunk lengths fit the file (a 22-byte .glb claiming 4 GB made Assimp allocate
-// it).
-void check_rig_file(const std::string& path) {
-  const uintmax_t size = std::filesystem::file_size(path);
-  if (size > (uintmax_t{512} << 20)) throw InputError(path + ": a rig file over 512 MB");
-  std::ifstream in(path, std::ios::binary);
-  unsigned char header[20] = {};
-  in.read(reinterpret_cast<char*>(header), sizeof header);
-  if (in.gcount() < 12 || std::memcmp(header, "glTF", 4) != 0) return;
-  auto u32 = [&](int at) {
-    return static_cast<uint32_t>(header[at]) | static_cast<uint32_t>(header[at + 1]) << 8 |
-           static_cast<uint32_t>(header[at + 2]) << 16 |
-           static_cast<uint32_t>(header[at + 3]) << 24;
+// Assimp reads on a thread with a 1 GB stack: its importers build node trees recursively,
+// and an FBX's tree (in its connections) cannot be bounded before it is read as a glTF's
+// can (rig_file_checks.h). The stack is address space; only what is used is memory.
+std::vector<SceneNode> read_scene(const std::string& path) {
+  struct Job {
+    const std::string* path;
+    std::vector<SceneNode> nodes;
+    std::string error;
+  } job{&path, {}, {}};
+  auto run = [](void* argument) -> void* {
+    Job& work = *static_cast<Job*>(argument);
+    try {
+      Assimp::Importer importer;
+      const aiScene* scene = importer.ReadFile(*work.path, aiProcess_ValidateDataStructure);
+      if (!scene || !scene->mRootNode)
+        work.error = "cannot read the rig (" + std::string(importer.GetErrorString()) + ")";
+      else
+        work.nodes = flatten(scene->mRootNode);
+    } catch (const std::exception& error) {
+      work.error = std::string("cannot read the rig (") + error.what() + ")";
+    }
+    return nullptr;
   };
-  if (u32(8) != size || in.gcount() < 20 || u32(12) > size - 20)
-    throw InputError(path + ": a binary glTF whose declared length does not match the file (" +
-                     std::to_string(size) + " bytes)");
+  pthread_attr_t attributes;
+  pthread_attr_init(&attributes);
+  pthread_attr_setstacksize(&attributes, size_t{1} << 30);
+  pthread_t thread;
+  const int started = pthread_create(&thread, &attributes, run, &job);
+  pthread_attr_destroy(&attributes);
+  if (started != 0)
+    run(&job);  // no thread to be had: read here
+  else
+    pthread_join(thread, nullptr);
+  if (!job.error.empty()) throw InputError(path + ": " + job.error);
+  return std::move(job.nodes);
 }
 
 // The skeleton Assimp's scene holds: every node but the mesh leaves.
@@ -97,11 +121,7 @@ FileSkeleton skeleton_of(const std::vector<SceneNode>& nodes) {
 UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such rig file");
   check_rig_file(path);
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
-  if (!scene || !scene->mRootNode)
-    throw InputError(path + ": cannot read the rig (" + importer.GetErrorString() + ")");
-  const std::vector<SceneNode> nodes = flatten(scene->mRootNode);
+  const std::vector<SceneNode> nodes = read_scene(path);
   const FileSkeleton file = skeleton_of(nodes);
   const SkeletonGraph& graph = file.graph;
   HumanoidLayout mapping;

@@ -14,6 +14,7 @@ add_executable(reactgan_tests
   datasets/hostile_input_test.cpp
   datasets/synthetic_test.cpp
   retarget/humanoid_fit_test.cpp
+  retarget/rig_file_checks_test.cpp
   retarget/rig_retarget_test.cpp
   retarget/skeleton_structure_test.cpp
   retarget/smoothing_test.cpp
