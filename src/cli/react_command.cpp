@@ -8,6 +8,7 @@
 
 #include "cli/character_files.h"
 #include "cli/commands.h"
+#include "cli/input_errors.h"
 #include "core/body_size.h"
 #include "core/error.h"
 #include "core/normalisation.h"
@@ -140,77 +141,79 @@ void add_react_command(CLI::App& app) {
     if (!options->attention.empty() && model.shape().generator != "part_attentive")
       throw InputError("--attention: this model's generator (" + model.shape().generator +
                        ") has no attention");
-    Interaction interaction = read_any_input(options->input, options->fps);
-    const Motion recorded_b = interaction.b;
-    if (options->truth) {
-      if (recorded_b.empty())
-        throw InputError("--truth: " + options->input + " has no recorded B to show");
-      options->exporting.ground_truth = &recorded_b;
-    }
-    if (interaction.a.joints != model.shape().joints)
-      throw InputError(options->input + ": the model expects " +
-                       std::to_string(model.shape().joints) + " joints");
-    const NormalisingTransform transform = normalising_transform(interaction.a);
-    const Motion a = apply_transform(transform, interaction.a);
-    const Motion start_world =
-        start_state(options->start, options->no_start, interaction, options->fps);
-    if (!start_world.empty() && start_world.joints != model.shape().joints)
-      throw InputError((options->start.empty() ? options->input : options->start) +
-                       ": B's start state needs " + std::to_string(model.shape().joints) +
-                       " joints");
-    const Motion start = start_world.empty() ? Motion() : apply_transform(transform, start_world);
-    if (model.shape().conditioned && start.empty())
-      std::fprintf(stderr,
-                   "no start state for B (the input has no B; give --start FILE): the model "
-                   "places B where it learned B usually stands\n");
-    if (!model.shape().conditioned && !options->start.empty())
-      std::fprintf(stderr,
-                   "--start: this model is not start-conditioned (condition none); it places B "
-                   "by itself\n");
-    // The model sees A at the frame rate it was trained at (SBU: 15 fps), so that a kick
-    // takes as many frames as in training; B comes back at A's own rate and length.
-    const float model_fps = model_frame_rate(options->model);
-    const bool resample = std::abs(a.fps - model_fps) > 0.01f * model_fps;
-    const Motion a_model = resample ? resample_motion(a, model_fps) : a;
-    // The frames x frames attention map only when asked for: a long clip's would not fit.
-    std::vector<float> attention;
-    Motion b(a_model.frames, a_model.joints, a_model.fps);
-    if (model.shape().conditioned && options->attention.empty() && a_model.frames > kReactWindow)
-      b = react_in_windows(model, a_model, start);
-    else
-      b.positions = model.forward(a_model.positions.data(), a_model.frames,
-                                  options->attention.empty() ? nullptr : &attention,
-                                  start.empty() ? nullptr : start.positions.data());
-    if (resample) {
-      b = resample_motion(b, a.fps, a.frames);
-      std::printf("resampled A from %g to the model's %g fps and B back\n", a.fps, model_fps);
-    }
-    // B keeps its body: the start pose's bone lengths on every frame.
-    if (model.shape().conditioned && !start.empty())
-      b = with_bone_lengths(b, bone_lengths_at(start, 0));
-    interaction.b = invert_transform(transform, b);
-    if (out_ext == ".txt")
-      write_sbu_file(options->out, with_contacts(interaction, options->exporting));
-    else if (out_ext == ".json")
-      write_interaction_json(options->out, with_contacts(interaction, options->exporting));
-    else
-      for (const WrittenCharacter& file :
-           write_character_files(interaction, options->out, options->exporting))
-        std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
-                    file.character.c_str(), 1000 * file.mean_error_m);
-    std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
-                options->input.c_str(), options->out.c_str());
-    if (!options->attention.empty()) {
-      fs::path base(options->attention);
-      if (base.extension() == ".csv" || base.extension() == ".png" || base.extension() == ".exr")
-        base.replace_extension();
-      // At the model's frame rate: rows and columns are the frames the model saw.
-      write_attention_csv(base.string() + ".csv", attention, a_model.frames);
-      write_attention_png(base.string() + ".png", attention, a_model.frames);
-      write_attention_exr(base.string() + ".exr", attention, a_model.frames);
-      std::printf("attention map: %s.csv, %s.png, %s.exr\n", base.c_str(), base.c_str(),
-                  base.c_str());
-    }
+    naming_input(options->input, [&] {
+      Interaction interaction = read_any_input(options->input, options->fps);
+      const Motion recorded_b = interaction.b;
+      if (options->truth) {
+        if (recorded_b.empty())
+          throw InputError("--truth: " + options->input + " has no recorded B to show");
+        options->exporting.ground_truth = &recorded_b;
+      }
+      if (interaction.a.joints != model.shape().joints)
+        throw InputError(options->input + ": the model expects " +
+                         std::to_string(model.shape().joints) + " joints");
+      const NormalisingTransform transform = normalising_transform(interaction.a);
+      const Motion a = apply_transform(transform, interaction.a);
+      const Motion start_world =
+          start_state(options->start, options->no_start, interaction, options->fps);
+      if (!start_world.empty() && start_world.joints != model.shape().joints)
+        throw InputError((options->start.empty() ? options->input : options->start) +
+                         ": B's start state needs " + std::to_string(model.shape().joints) +
+                         " joints");
+      const Motion start = start_world.empty() ? Motion() : apply_transform(transform, start_world);
+      if (model.shape().conditioned && start.empty())
+        std::fprintf(stderr,
+                     "no start state for B (the input has no B; give --start FILE): the model "
+                     "places B where it learned B usually stands\n");
+      if (!model.shape().conditioned && !options->start.empty())
+        std::fprintf(stderr,
+                     "--start: this model is not start-conditioned (condition none); it places B "
+                     "by itself\n");
+      // The model sees A at the frame rate it was trained at (SBU: 15 fps), so that a kick
+      // takes as many frames as in training; B comes back at A's own rate and length.
+      const float model_fps = model_frame_rate(options->model);
+      const bool resample = std::abs(a.fps - model_fps) > 0.01f * model_fps;
+      const Motion a_model = resample ? resample_motion(a, model_fps) : a;
+      // The frames x frames attention map only when asked for: a long clip's would not fit.
+      std::vector<float> attention;
+      Motion b(a_model.frames, a_model.joints, a_model.fps);
+      if (model.shape().conditioned && options->attention.empty() && a_model.frames > kReactWindow)
+        b = react_in_windows(model, a_model, start);
+      else
+        b.positions = model.forward(a_model.positions.data(), a_model.frames,
+                                    options->attention.empty() ? nullptr : &attention,
+                                    start.empty() ? nullptr : start.positions.data());
+      if (resample) {
+        b = resample_motion(b, a.fps, a.frames);
+        std::printf("resampled A from %g to the model's %g fps and B back\n", a.fps, model_fps);
+      }
+      // B keeps its body: the start pose's bone lengths on every frame.
+      if (model.shape().conditioned && !start.empty())
+        b = with_bone_lengths(b, bone_lengths_at(start, 0));
+      interaction.b = invert_transform(transform, b);
+      if (out_ext == ".txt")
+        write_sbu_file(options->out, with_contacts(interaction, options->exporting));
+      else if (out_ext == ".json")
+        write_interaction_json(options->out, with_contacts(interaction, options->exporting));
+      else
+        for (const WrittenCharacter& file :
+             write_character_files(interaction, options->out, options->exporting))
+          std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
+                      file.character.c_str(), 1000 * file.mean_error_m);
+      std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
+                  options->input.c_str(), options->out.c_str());
+      if (!options->attention.empty()) {
+        fs::path base(options->attention);
+        if (base.extension() == ".csv" || base.extension() == ".png" || base.extension() == ".exr")
+          base.replace_extension();
+        // At the model's frame rate: rows and columns are the frames the model saw.
+        write_attention_csv(base.string() + ".csv", attention, a_model.frames);
+        write_attention_png(base.string() + ".png", attention, a_model.frames);
+        write_attention_exr(base.string() + ".exr", attention, a_model.frames);
+        std::printf("attention map: %s.csv, %s.png, %s.exr\n", base.c_str(), base.c_str(),
+                    base.c_str());
+      }
+    });
   });
 }
 

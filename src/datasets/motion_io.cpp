@@ -86,7 +86,10 @@ nlohmann::json frames_json(const Motion& motion) {
 }  // namespace
 
 Motion read_motion_csv(const std::string& path, float fps) {
-  std::istringstream in(read_text(path));
+  std::string text = read_text(path);
+  // A UTF-8 byte order mark (Excel writes one) is no part of the first value.
+  if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+  std::istringstream in(text);
   Motion motion(0, sbu::kJointCount, fps);
   std::string line;
   long line_number = 0;
@@ -95,18 +98,21 @@ Motion read_motion_csv(const std::string& path, float fps) {
     ++line_number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     values.clear();
-    bool numeric = true;
+    size_t numbers = 0, fields = 0;
     std::string_view rest(line);
     while (true) {
       const size_t comma = rest.find(',');
       float value = 0;
-      if (!parse_number(rest.substr(0, comma), value)) numeric = false;
+      numbers += parse_number(rest.substr(0, comma), value);
+      ++fields;
       values.push_back(value);
       if (comma == std::string_view::npos) break;
       rest.remove_prefix(comma + 1);
     }
-    if (!numeric) {
-      if (motion.frames == 0 && line_number == 1) continue;  // a header
+    if (numbers != fields) {
+      // A header names the columns: no number in it. A first line with some numbers is a
+      // broken frame, not a header to skip.
+      if (motion.frames == 0 && line_number == 1 && numbers == 0) continue;
       throw InputError(at_place(path, line_number, "a value is not a number"));
     }
     if (values.size() == kDims + 1) values.erase(values.begin());  // leading frame number

@@ -491,6 +491,16 @@ TEST_CASE("hostile inputs through the CLI: an error naming the file, exit 1, out
   const Result fps = run("react --input " + bvh + " --fps 1e9 --out " + out);
   CHECK(fps.status != 0);
   CHECK_THAT(fps.output, Catch::Contains("--fps"));
+  // A character with no left-right extent: the error names the file it came from.
+  const std::string flat = dir.file("flat.csv");
+  {
+    std::ofstream csv(flat);
+    for (int f = 0; f < 5; ++f)
+      for (int j = 0; j < 15; ++j) csv << "0," << 1 + 0.1 * j << ",0" << (j < 14 ? "," : "\n");
+  }
+  const Result facing = run("react --input " + flat + " --out " + out);
+  CHECK(facing.status == 1);
+  CHECK_THAT(facing.output, Catch::Contains(flat + ": cannot tell which way the character faces"));
 }
 
 TEST_CASE(

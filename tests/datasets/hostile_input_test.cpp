@@ -48,3 +48,22 @@ TEST_CASE("a FIFO named skeleton_pos.txt is refused, not read forever", "[datase
   REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
   CHECK_THROWS_WITH(read_sbu_file(fifo, 15.0f), Catch::Contains("not a regular file"));
 }
+
+TEST_CASE("a CSV's byte order mark is no header, and a half-numeric first line is an error",
+          "[datasets][hostile]") {
+  TempDir dir;
+  const std::string bom = dir.file("excel.csv");
+  std::ofstream(bom) << "\xEF\xBB\xBF" << numbers(45, "0.5") << "\n" << numbers(45, "0.25") << "\n";
+  const Motion with_bom = read_motion_csv(bom, 15.0f);
+  CHECK(with_bom.frames == 2);  // the first frame is not taken for a header
+  CHECK(with_bom.at(0, 0).x() == Approx(0.5f));
+  const std::string header = dir.file("header.csv");
+  std::ofstream(header) << "\xEF\xBB\xBF"
+                        << "head_x,head_y\n"
+                        << numbers(45, "0.5") << "\n";
+  CHECK(read_motion_csv(header, 15.0f).frames == 1);
+  const std::string broken = dir.file("broken.csv");
+  std::ofstream(broken) << "0.5,zero," << numbers(43, "0.5") << "\n" << numbers(45, "0.5") << "\n";
+  CHECK_THROWS_WITH(read_motion_csv(broken, 15.0f),
+                    Catch::Contains("broken.csv:1") && Catch::Contains("not a number"));
+}

@@ -1,0 +1,24 @@
+#pragma once
+// Errors from processing one input name it: a message that does not already carry the
+// file's name gets it in front ("clip.csv: cannot tell which way the character faces..."),
+// and running out of memory on it is an error about that file, not a bare std::bad_alloc.
+#include <new>
+#include <string>
+
+#include "core/error.h"
+
+namespace reactgan::cli {
+
+template <typename Body>
+void naming_input(const std::string& input, Body&& body) {
+  try {
+    body();
+  } catch (const InputError& error) {
+    if (std::string(error.what()).find(input) != std::string::npos) throw;
+    throw InputError(input + ": " + error.what());
+  } catch (const std::bad_alloc&) {
+    throw InputError(input + ": not enough memory to process it (is it far longer than a clip?)");
+  }
+}
+
+}  // namespace reactgan::cli
