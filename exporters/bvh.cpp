@@ -74,7 +74,8 @@ struct Tokens {
     const long where = line();
     const std::string got = take();
     if (got != word)
-      throw InputError(at_place(path, where, "expected '" + word + "', found '" + got + "'"));
+      throw InputError(
+          at_place(path, where, "expected '" + word + "', found '" + printable(got) + "'"));
   }
   float number() {
     const long where = line();
@@ -84,7 +85,7 @@ struct Tokens {
     // Past 1e6 (cm or degrees) a unit conversion or a rotation could overflow to inf.
     if (end == text.c_str() || *end != '\0' || !std::isfinite(value) || std::abs(value) > 1e6f)
       throw InputError(
-          at_place(path, where, "'" + text.substr(0, 40) + "' is not a number from -1e6 to 1e6"));
+          at_place(path, where, "'" + printable(text) + "' is not a number from -1e6 to 1e6"));
     return value;
   }
   // A whole number in [low, high]: "2.9" or "1e12" is an error, never a truncation.
@@ -98,7 +99,7 @@ struct Tokens {
       throw InputError(at_place(path, where,
                                 std::string(what) + " must be a whole number from " +
                                     std::to_string(low) + " to " + std::to_string(high) +
-                                    ", found '" + text.substr(0, 40) + "'"));
+                                    ", found '" + printable(text) + "'"));
     return static_cast<long>(value);
   }
   size_t remaining() const { return items.size() - next; }
@@ -144,7 +145,8 @@ void parse_joint(Tokens& t, BvhFile& bvh, std::vector<Channels>& channels, int p
       int kind = -1;
       for (int k = 0; k < 6; ++k)
         if (name == kNames[k]) kind = k;
-      if (kind < 0) throw InputError(at_place(t.path, at, "unknown channel '" + name + "'"));
+      if (kind < 0)
+        throw InputError(at_place(t.path, at, "unknown channel '" + printable(name) + "'"));
       c.kinds.push_back(kind);
     }
   }
@@ -162,8 +164,8 @@ void parse_joint(Tokens& t, BvhFile& bvh, std::vector<Channels>& channels, int p
       bvh.rig.end_sites[joint] = Eigen::Vector3f(ex, ey, ez);
       t.expect("}");
     } else {
-      throw InputError(
-          at_place(t.path, where, "expected JOINT, End Site or '}', found '" + word + "'"));
+      throw InputError(at_place(
+          t.path, where, "expected JOINT, End Site or '}', found '" + printable(word) + "'"));
     }
   }
   t.expect("}");

@@ -12,13 +12,6 @@ namespace reactgan {
 
 namespace {
 
-// A name fit for a message: at most 40 characters, unprintable bytes as '?'.
-std::string printable(const std::string& name) {
-  std::string out;
-  for (char c : name.substr(0, 40)) out += std::isprint(static_cast<unsigned char>(c)) ? c : '?';
-  return name.size() > 40 ? out + "..." : out;
-}
-
 // Lower case without prefixes and separators: "mixamorig:LeftArm" -> "leftarm",
 // "upper_arm.L" -> "upperarml".
 std::string canonical(std::string name) {

@@ -15,4 +15,8 @@ class InputError : public std::runtime_error {
 // editors and terminals can jump to the place.
 std::string at_place(const std::string& path, long line, const std::string& message);
 
+// A piece of a file fit for a message: at most `limit` characters, unprintable bytes as '?',
+// "..." when cut (binary junk or a megabyte-long name must not flood a terminal).
+std::string printable(const std::string& text, size_t limit = 40);
+
 }  // namespace reactgan

@@ -45,7 +45,7 @@ void parse_line(std::string_view line, const std::string& path, long line_number
     if (!std::isfinite(value) || std::abs(value) > 1e6f)
       throw InputError(at_place(path, line_number,
                                 "value " + std::to_string(column) + " is " +
-                                    std::string(field.substr(0, 40)) +
+                                    printable(std::string(field)) +
                                     "; expected a finite number within 1e6"));
     values.push_back(value);
     if (comma == std::string_view::npos) break;

@@ -2,6 +2,7 @@
 #include "bvh_motion.h"
 
 #include <catch2/catch.hpp>
+#include <cctype>
 
 #include "core/error.h"
 #include "datasets/synthetic.h"
@@ -146,4 +147,21 @@ TEST_CASE("hostile BVH files: huge counts, deep hierarchies, overflowing numbers
   for (int i = 0; i < 100000; ++i) deep += "JOINT j\n{\n OFFSET 0 1 0\n";
   CHECK_THROWS_WITH(parse_bvh(deep, "deep.bvh"),
                     Catch::Contains("deep.bvh") && Catch::Contains("deeper than 256"));
+}
+
+TEST_CASE("binary bytes in a BVH come back in the error as '?', never raw", "[bvh][hostile]") {
+  const std::string junk = "\x01\x02\xff\xfe";
+  for (const std::string& text :
+       {"HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 " + junk + "Xrot\n}\n",
+        "HIERARCHY\nROOT a\n{\nOFFSET 0 " + junk + " 0\n", "HIERARCHY\n" + junk + "\n"}) {
+    try {
+      parse_bvh(text, "junk.bvh");
+      FAIL("parsed");
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      INFO(message);
+      CHECK_THAT(message, Catch::Contains("junk.bvh"));
+      for (char c : message) CHECK(std::isprint(static_cast<unsigned char>(c)));
+    }
+  }
 }
