@@ -40,7 +40,7 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->capture_default_str();
   command.add_flag("--paper", o.paper,
                    "the paper's own mode: --condition none --decode absolute --losses "
-                   "adv,dm,skl,con,l1 (no --mirror, --decoder-a or --dropout)");
+                   "adv,dm,skl,con,l1 (no --mirror, --decoder-a, --dropout or --ema)");
   command.add_flag("--no-dm", o.no_dm,
                    "train without the multi-class discriminator D_m (Table 4's ablation)");
   command.add_option(
@@ -121,8 +121,8 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.beta >= 0) config.beta = o.beta;
   if (o.gamma >= 0) config.gamma = o.gamma;
   if (o.dropout >= 0 && !o.paper) config.dropout = o.dropout;
-  if (o.paper) config.ema_decay = 0;
-  if (o.ema >= 0 && !o.paper) config.ema_decay = o.ema;
+  // Measured on SBU fold 1 (README): 0.99 lowers the mean AFD from 0.068 to 0.065.
+  config.ema_decay = o.paper ? 0.0f : o.ema >= 0 ? o.ema : 0.99f;
   if (o.contact_weight >= 0) config.interaction_weight = o.contact_weight;
   if (o.contact_reach >= 0) config.interaction_reach = o.contact_reach;
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;

@@ -9,7 +9,12 @@
 
 #include "core/error.h"
 #include "core/skeleton.h"
+#include "datasets/synthetic.h"
+#include "gltf_writer.h"
+#include "retarget/rig_import.h"
+#include "retarget/rig_retarget.h"
 #include "retarget/skeleton_structure.h"
+#include "temp_dir.h"
 
 using namespace reactgan;
 
@@ -58,6 +63,58 @@ struct Builder {
     graph.positions.push_back(place(p));
   }
 };
+
+// The skeleton as a rig file (glTF, bones at rest with no rotation), read back through
+// Assimp, and a real-looking interaction (a synthetic handshake's B) retargeted onto it:
+// per limb and for the pelvis-to-neck line, the mean angle between the rig's direction
+// and reactgan's own humanoid's, in degrees; the worst part's too.
+std::pair<float, float> retarget_angles(const SkeletonGraph& graph) {
+  Rig rig;
+  for (int i = 0; i < graph.size(); ++i) {
+    const int p = graph.parents[i];
+    rig.joint_names.push_back(graph.names[i]);
+    rig.parents.push_back(p);
+    rig.offsets.push_back(p < 0 ? graph.positions[i]
+                                : Vec(graph.positions[i] - graph.positions[p]));
+    rig.end_sites.push_back(Vec::Zero());
+  }
+  rig.offsets[0] = Vec::Zero();
+  TempDir dir;
+  const std::string path = dir.file("rig.glb");
+  RigAnimation rest;
+  write_gltf(path, {{"c", rig, rest, kColorB}}, true);
+  const UserRig user = load_user_rig(path);
+  SynthOptions options;
+  const Motion motion = synthesise_interaction(options, "s01s02", 5, 0).b;
+  const IkResult humanoid = fit_humanoid(motion);
+  const IkResult fit = retarget_to_rig(motion, user);
+  const Motion reference = motion_from_rig(humanoid);
+  using namespace sbu;
+  const std::vector<std::pair<int, int>> parts = {
+      {kLeftShoulder, kLeftElbow}, {kLeftElbow, kLeftHand},  {kRightShoulder, kRightElbow},
+      {kRightElbow, kRightHand},   {kLeftHip, kLeftKnee},    {kLeftKnee, kLeftFoot},
+      {kRightHip, kRightKnee},     {kRightKnee, kRightFoot}, {-1, kNeck}};
+  std::vector<float> sums(parts.size(), 0);
+  for (int f = 0; f < motion.frames; ++f) {
+    const std::vector<Vec> p = forward_kinematics(fit.rig, fit.animation, f);
+    auto at = [&](int s) {
+      return s < 0 ? Vec(0.5f * (p[user.sbu_to_rig[kLeftHip]] + p[user.sbu_to_rig[kRightHip]]))
+                   : p[user.sbu_to_rig[s]];
+    };
+    auto ref = [&](int s) {
+      return s < 0 ? Vec(0.5f * (reference.at(f, kLeftHip) + reference.at(f, kRightHip)))
+                   : Vec(reference.at(f, s));
+    };
+    for (size_t k = 0; k < parts.size(); ++k) {
+      const auto [from, to] = parts[k];
+      const float cosine = (at(to) - at(from)).normalized().dot((ref(to) - ref(from)).normalized());
+      sums[k] += std::acos(std::clamp(cosine, -1.0f, 1.0f)) * 57.2958f / motion.frames;
+    }
+  }
+  float mean = 0, worst = 0;
+  for (float part : sums) mean += part / sums.size(), worst = std::max(worst, part);
+  return {mean, worst};
+}
 
 // "head=Head neck=Neck ...": a mismatch reads as the names that differ.
 std::string text(const std::map<std::string, std::string>& map) {
@@ -140,6 +197,11 @@ TEST_CASE("Unreal's Mannequin: Z up, five spine bones, two neck bones, twist and
                                      {"knee", "calf_{s}"},
                                      {"foot", "foot_{s}"}},
                                     "l", "r"));
+  {
+    const auto [mean, worst] = retarget_angles(b.graph);
+    CHECK(mean < 5.0f);
+    CHECK(worst < 10.0f);
+  }
 }
 
 TEST_CASE(
@@ -171,6 +233,11 @@ TEST_CASE(
                                          {"knee", "{s}LowerLeg"},
                                          {"foot", "{s}Foot"}},
                                         "Left", "Right"));
+  {
+    const auto [mean, worst] = retarget_angles(unity.graph);
+    CHECK(mean < 5.0f);
+    CHECK(worst < 10.0f);
+  }
 
   Builder cc;
   cc.add("CC_Base_BoneRoot", "", Vec::Zero());
@@ -209,6 +276,11 @@ TEST_CASE(
                                       {"knee", "CC_Base_{s}_Calf"},
                                       {"foot", "CC_Base_{s}_Foot"}},
                                      "L", "R"));
+  {
+    const auto [mean, worst] = retarget_angles(cc.graph);
+    CHECK(mean < 5.0f);
+    CHECK(worst < 10.0f);
+  }
 }
 
 TEST_CASE(
@@ -247,6 +319,11 @@ TEST_CASE(
                   {"knee", "J_Bip_{s}_LowerLeg"},
                   {"foot", "J_Bip_{s}_Foot"}},
                  "L", "R"));
+  {
+    const auto [mean, worst] = retarget_angles(vrm.graph);
+    CHECK(mean < 5.0f);
+    CHECK(worst < 10.0f);
+  }
 
   Builder mixamo;
   mixamo.place = [](Vec p) { return Vec(100 * p); };
@@ -281,6 +358,11 @@ TEST_CASE(
                   {"knee", m + "{s}Leg"},
                   {"foot", m + "{s}Foot"}},
                  "Left", "Right"));
+  {
+    const auto [mean, worst] = retarget_angles(mixamo.graph);
+    CHECK(mean < 5.0f);
+    CHECK(worst < 10.0f);
+  }
 }
 
 TEST_CASE("names say nothing, or the bones hang loose from the armature: still found",
@@ -332,6 +414,11 @@ TEST_CASE("names say nothing, or the bones hang loose from the armature: still f
   }
   const HumanoidLayout layout = find_humanoid(loose.graph, "deform.glb");
   CHECK(mapped(loose.graph) == text(known));
+  {
+    const auto [mean, worst] = retarget_angles(loose.graph);
+    CHECK(mean < 5.0f);
+    CHECK(worst < 10.0f);
+  }
   CHECK(loose.graph.names[layout.pelvis] == pelvis);
   const int left_hip = layout.sbu_joints[sbu::kLeftHip];
   CHECK(loose.graph.parents[left_hip] == 0);                            // in the file
