@@ -37,10 +37,67 @@ bool is_arm(int sbu_joint) {
          sbu_joint == sbu::kRightShoulder || sbu_joint == sbu::kRightElbow;
 }
 
+// A stretch of the spine or neck from a mapped joint (the torso, the neck) through joints
+// the mapping does not name (Rigify's spine.003, a second neck bone) to the next mapped one.
+struct SpreadChain {
+  int top = -1;
+  std::vector<int> between;
+  int end = -1;
+};
+
+std::vector<SpreadChain> spread_chains(const std::vector<int>& chain,
+                                       const std::vector<int>& follows) {
+  std::vector<SpreadChain> out;
+  for (size_t k = 1; k < chain.size(); ++k) {  // the pelvis's own stretch stays rigid
+    if (follows[chain[k]] < 0) continue;
+    SpreadChain stretch;
+    stretch.top = chain[k];
+    size_t next = k + 1;
+    while (next < chain.size() && follows[chain[next]] < 0)
+      stretch.between.push_back(chain[next++]);
+    if (next < chain.size() && !stretch.between.empty()) {
+      stretch.end = chain[next];
+      out.push_back(stretch);
+    }
+  }
+  return out;
+}
+
+// The stretch bends evenly instead of turning as one piece: each joint takes its share of
+// the top joint's turn from its parent's (slerped rotations from rest), then the whole
+// stretch turns about the top joint so that it ends on the same line as the rigid one did,
+// which is where the fitted joints are.
+void spread_turn(const SpreadChain& stretch, const Rig& rig, const RestPose& rest,
+                 std::vector<Mat>& world) {
+  auto delta = [&](int j) {
+    return Quat(world[j] * rest.rotations[j].conjugate().toRotationMatrix());
+  };
+  const Quat from = delta(rig.parents[stretch.top]).normalized();
+  const Quat to = delta(stretch.top).normalized();
+  std::vector<int> joints = {stretch.top};
+  joints.insert(joints.end(), stretch.between.begin(), stretch.between.end());
+  const int n = static_cast<int>(joints.size());
+  std::vector<Quat> share(n);
+  for (int i = 0; i < n; ++i) share[i] = from.slerp(static_cast<float>(i + 1) / n, to).normalized();
+  // Where the stretch ends, bent and rigid, relative to its top.
+  Vec bent = Vec::Zero();
+  for (int i = 0; i < n; ++i) {
+    const int next = i + 1 < n ? joints[i + 1] : stretch.end;
+    bent += share[i] * (rest.positions[next] - rest.positions[joints[i]]);
+  }
+  const Vec rigid = to * (rest.positions[stretch.end] - rest.positions[stretch.top]);
+  const Quat align = Quat::FromTwoVectors(bent, rigid);
+  for (int i = 0; i < n; ++i)
+    world[joints[i]] = (align * share[i]).normalized().toRotationMatrix() *
+                       rest.rotations[joints[i]].toRotationMatrix();
+}
+
 // A rig whose joints all hang from the pelvis (joint 0), each mapped joint turning as the
-// humanoid's does; the others keep their rest pose relative to their parent.
+// humanoid's does; the spine and neck (`chain`, pelvis to head) bend evenly through the
+// joints between mapped ones; other joints keep their rest pose relative to their parent.
 IkResult retarget_connected(const Motion& motion, const Rig& rig,
-                            const std::vector<int>& sbu_to_rig, const IkOptions& options) {
+                            const std::vector<int>& sbu_to_rig, const std::vector<int>& chain,
+                            const IkOptions& options) {
   const IkResult humanoid = fit_humanoid(motion, options);
   const int joints = rig.joint_count();
   const RestPose rest = rest_pose(rig);
@@ -77,6 +134,14 @@ IkResult retarget_connected(const Motion& motion, const Rig& rig,
                         frame_of(bone, reference).transpose();
   }
 
+  const std::vector<SpreadChain> stretches = spread_chains(chain, follows);
+  std::vector<int> stretch_at(joints, -1);
+  std::vector<char> spread_joint(joints, 0);
+  for (size_t k = 0; k < stretches.size(); ++k) {
+    stretch_at[stretches[k].top] = static_cast<int>(k);
+    for (int j : stretches[k].between) spread_joint[j] = 1;
+  }
+
   IkResult out;
   out.rig = rig;
   out.rig_to_motion.assign(joints, -1);
@@ -98,8 +163,9 @@ IkResult retarget_connected(const Motion& motion, const Rig& rig,
       if (follows[j] >= 0)
         world[j] = humanoid_world[follows[j]].toRotationMatrix() * rest_alignment[j] *
                    rest.rotations[j].toRotationMatrix();
-      else
+      else if (!spread_joint[j])  // spread joints were set with their stretch's top
         world[j] = world[parent] * rig.rest_rotation(j).toRotationMatrix();
+      if (stretch_at[j] >= 0) spread_turn(stretches[stretch_at[j]], rig, rest, world);
       local[j] =
           Quat(parent < 0 ? world[j] : Mat(world[parent].transpose() * world[j])).normalized();
       if (f > 0 && options.quaternion_continuity && local[j].dot(animation.rotations[f - 1][j]) < 0)
@@ -207,7 +273,9 @@ IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOp
     throw std::invalid_argument("retarget_to_rig: the rig has no SBU mapping");
   const bool connected = target.pelvis == 0 && (target.motion_parents.empty() ||
                                                 target.motion_parents == target.rig.parents);
-  if (connected) return retarget_connected(motion, target.rig, target.sbu_to_rig, options);
+  std::vector<int> chain = target.spine;
+  chain.insert(chain.end(), target.neck.begin(), target.neck.end());
+  if (connected) return retarget_connected(motion, target.rig, target.sbu_to_rig, chain, options);
   std::vector<int> file_joint;
   const Rig moving = motion_rig(target, file_joint);
   std::vector<int> moving_of_sbu;
@@ -219,7 +287,12 @@ IkResult retarget_to_rig(const Motion& motion, const UserRig& target, const IkOp
       throw InputError(target.source + ": " + target.rig.joint_names[target.sbu_to_rig[s]] + " (" +
                        sbu_skeleton().joint_names[s] + ") does not move with the pelvis " +
                        target.rig.joint_names[target.pelvis]);
-  IkResult fit = retarget_connected(motion, moving, moving_of_sbu, options);
+  for (int& joint : chain)
+    joint = static_cast<int>(std::find(file_joint.begin(), file_joint.end(), joint) -
+                             file_joint.begin());
+  chain.erase(std::remove(chain.begin(), chain.end(), static_cast<int>(file_joint.size())),
+              chain.end());
+  IkResult fit = retarget_connected(motion, moving, moving_of_sbu, chain, options);
   fit.animation =
       to_file_hierarchy(target, moving, file_joint, fit.animation, options.quaternion_continuity);
   fit.rig = target.rig;

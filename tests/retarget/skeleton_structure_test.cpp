@@ -399,6 +399,44 @@ TEST_CASE("names say nothing, or the bones hang loose from the armature: still f
   }
   CHECK(mapped(anon.graph) == text(known));
 
+  // The torso (bone1) to the neck through bone2, which the mapping does not name: the
+  // stretch bends evenly (bone2 turns from the torso as much as the torso turns from the
+  // pelvis), instead of bone2 keeping its rest pose and the bend all at the torso.
+  {
+    Rig rig;
+    for (int i = 0; i < anon.graph.size(); ++i) {
+      const int p = anon.graph.parents[i];
+      rig.joint_names.push_back(anon.graph.names[i]);
+      rig.parents.push_back(p);
+      rig.offsets.push_back(p < 0 ? Vec::Zero()
+                                  : Vec(anon.graph.positions[i] - anon.graph.positions[p]));
+      rig.end_sites.push_back(Vec::Zero());
+    }
+    TempDir dir;
+    RigAnimation rest;
+    write_gltf(dir.file("anon.glb"), {{"c", rig, rest, kColorB}}, true);
+    const UserRig user = load_user_rig(dir.file("anon.glb"));
+    SynthOptions options;
+    const Motion motion = synthesise_interaction(options, "s01s02", 4, 0).b;  // a push
+    const IkResult fit = retarget_to_rig(motion, user);
+    const int pelvis_joint = user.pelvis, torso = user.sbu_to_rig[sbu::kTorso];
+    const int between = user.rig.find("c_" + s2);
+    REQUIRE(between >= 0);
+    float torso_turn = 0, between_turn = 0;
+    for (int f = 0; f < motion.frames; ++f) {
+      std::vector<Eigen::Quaternionf> world;
+      forward_kinematics(fit.rig, fit.animation, f, nullptr, &world);
+      const RestPose rest_pose_now = rest_pose(fit.rig);
+      auto delta = [&](int j) { return world[j] * rest_pose_now.rotations[j].conjugate(); };
+      torso_turn += delta(pelvis_joint).angularDistance(delta(torso));
+      between_turn += delta(torso).angularDistance(delta(between));
+    }
+    INFO("torso turns " << torso_turn / motion.frames << " rad from the pelvis, bone2 "
+                        << between_turn / motion.frames << " from the torso");
+    CHECK(between_turn > 0.5f * torso_turn);
+    CHECK(between_turn < 2.0f * torso_turn);
+  }
+
   // The same body with every chain hung from the armature, as an engine export of deform
   // bones only writes it: the loose chains are attached where they sit.
   Builder loose;
