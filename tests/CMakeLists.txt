@@ -35,6 +35,7 @@ catch_discover_tests(reactgan_tests)
 # Model tests: LibTorch modules, losses, training, evaluation (tiny models, few epochs).
 add_executable(reactgan_model_tests
   main.cpp
+  model/crossval_report_test.cpp
   model/generator_test.cpp
   model/losses_test.cpp
   model/model_io_test.cpp

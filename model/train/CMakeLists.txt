@@ -5,6 +5,7 @@ add_library(reactgan_train
   attention.cpp
   batch.cpp
   classifier.cpp
+  crossval_report.cpp
   discriminator.cpp
   evaluation.cpp
   flops.cpp

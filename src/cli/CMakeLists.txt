@@ -3,6 +3,7 @@ add_library(reactgan_cli_commands
   batch_convert.cpp
   character_files.cpp
   convert_command.cpp
+  crossval_command.cpp
   data_source.cpp
   demo_command.cpp
   eval_command.cpp
@@ -16,6 +17,7 @@ add_library(reactgan_cli_commands
   rig_command.cpp
   summary_table.cpp
   synth_command.cpp
+  training_progress.cpp
   train_command.cpp)
 target_include_directories(reactgan_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reactgan_cli_commands

@@ -15,5 +15,6 @@ void add_eval_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_convert_command(CLI::App& app);
 void add_rig_command(CLI::App& app);
+void add_crossval_command(CLI::App& app);
 
 }  // namespace reactgan::cli

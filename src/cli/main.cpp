@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   reactgan::cli::add_train_command(app);
   reactgan::cli::add_react_command(app);
   reactgan::cli::add_eval_command(app);
+  reactgan::cli::add_crossval_command(app);
   reactgan::cli::add_export_command(app);
   reactgan::cli::add_convert_command(app);
   reactgan::cli::add_rig_command(app);

@@ -8,15 +8,12 @@
 #include "cli/commands.h"
 #include "cli/experiment_data.h"
 #include "cli/model_options.h"
-#include "cli/progress.h"
+#include "cli/training_progress.h"
 #include "train/trainer.h"
 
 namespace reactgan::cli {
 
-namespace {
-std::atomic<bool> interrupted{false};
-extern "C" void on_interrupt(int) { interrupted = true; }
-}  // namespace
+namespace {}  // namespace
 
 void add_train_command(CLI::App& app) {
   struct Options {
@@ -61,28 +58,16 @@ void add_train_command(CLI::App& app) {
     request.epochs = options->epochs;
     request.checkpoint_every = options->checkpoint_every;
     request.resume = options->resume;
-    request.stop = &interrupted;
-    std::signal(SIGINT, on_interrupt);
+    request.stop = interrupt_flag();
+    catch_interrupts(true);
     std::printf("model: %s generator, %d units per part, %d decoder units; %s\n",
                 request.config.generator.c_str(), request.config.part_units,
                 request.config.decoder_units, options->out.c_str());
-    std::unique_ptr<ProgressBar> bar;
-    // The bar counts epochs of this call; report.epoch is absolute.
-    int first_epoch = -1;
-    request.on_epoch = [&](const EpochReport& report) {
-      if (first_epoch < 0) {
-        first_epoch = report.epoch;
-        bar = std::make_unique<ProgressBar>("training", report.epochs - report.epoch + 1);
-      }
-      char detail[200];
-      std::snprintf(detail, sizeof detail, "epoch %d/%d  G %.3f  D %.3f  L1 %.3f  val AFD %.4f%s",
-                    report.epoch, report.epochs, report.generator_loss, report.discriminator_loss,
-                    report.l1, report.validation_afd, report.improved ? " *" : "");
-      bar->update(report.epoch - first_epoch + 1, detail);
-    };
+    TrainingProgress progress("training");
+    request.on_epoch = [&](const EpochReport& report) { progress(report); };
     const TrainResult result = train_reaction_gan(request, data.train, data.validation);
-    std::signal(SIGINT, SIG_DFL);
-    if (bar) bar->finish();
+    catch_interrupts(false);
+    progress.finish();
     if (result.interrupted)
       std::printf("interrupted at epoch %d: checkpoint written; continue with --resume\n",
                   result.epochs_done);

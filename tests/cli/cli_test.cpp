@@ -149,6 +149,54 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   CHECK(std::filesystem::exists(dir.file("r.json")));
 }
 
+TEST_CASE("crossval trains and evaluates each fold, keeps the models and resumes",
+          "[cli][crossval]") {
+  TempDir dir;
+  const std::string out = dir.file("cv");
+  const std::string common =
+      " --preset tiny --epochs 1 --per-class 1 --classes kick,punch "
+      "--classifier-epochs 1 --classifier-units 8 --only 1 2 --out " +
+      out;
+  const Result first = run("crossval" + common);
+  INFO(first.output);
+  REQUIRE(first.status == 0);
+  namespace fs = std::filesystem;
+  for (const char* fold : {"fold-1", "fold-2"}) {
+    CHECK(fs::exists(fs::path(out) / fold / "generator.safetensors"));
+    CHECK(fs::exists(fs::path(out) / fold / "eval.json"));
+  }
+  std::ifstream json_file(out + "/report.json");
+  const nlohmann::json report = nlohmann::json::parse(json_file);
+  REQUIRE(report.at("folds").size() == 2);
+  CHECK(report["folds"][0]["fold"] == 1);
+  CHECK((report.contains("mean") && report.contains("std")));
+  CHECK(fs::exists(out + "/report.md"));
+  // The report's fold-2 numbers are what eval says of the model it kept.
+  const Result eval = run("eval --model " + out +
+                          "/fold-2 --fold 2 --per-class 1 --classes "
+                          "kick,punch --classifier-epochs 1 --classifier-units 8 --report " +
+                          dir.file("fold2.json"));
+  REQUIRE(eval.status == 0);
+  std::ifstream eval_file(dir.file("fold2.json"));
+  const nlohmann::json evaluated = nlohmann::json::parse(eval_file);
+  CHECK(report["folds"][1]["mean"]["afd"].get<double>() ==
+        Approx(evaluated["mean"]["afd"].get<double>()).epsilon(1e-9));
+  CHECK(report["folds"][1]["mean"]["accuracy"].get<double>() ==
+        Approx(evaluated["mean"]["accuracy"].get<double>()).epsilon(1e-9));
+  // An interrupted run (fold 2 unfinished: its report gone) resumes: fold 1 is not retrained.
+  const auto fold1_weights =
+      fs::last_write_time(fs::path(out) / "fold-1" / "generator.safetensors");
+  fs::remove(fs::path(out) / "fold-2" / "eval.json");
+  const Result again = run("crossval" + common);
+  INFO(again.output);
+  REQUIRE(again.status == 0);
+  CHECK_THAT(again.output, Catch::Contains("finished in an earlier run"));
+  CHECK(fs::last_write_time(fs::path(out) / "fold-1" / "generator.safetensors") == fold1_weights);
+  CHECK(fs::exists(fs::path(out) / "fold-2" / "eval.json"));
+  const Result bad = run("crossval --split folds --only 6 --out " + out);
+  CHECK(bad.status != 0);
+}
+
 TEST_CASE("the shipped model reacts out of the box, and the runtime example needs no LibTorch",
           "[cli][runtime]") {
   TempDir dir;
