@@ -21,6 +21,13 @@ done
 count=$(find "$work/converted" -type f | wc -l)
 [ "$count" -eq $((42 * 5)) ] || { echo "convert_dataset.sh wrote $count files, not 210" >&2; exit 1; }
 
+# The paper's tables: every variant cross-validated (two folds, tiny, on synthetic data).
+EPOCHS=1 PRESET=tiny CLASSIFIER_EPOCHS=1 ONLY="1 2" \
+  "$source_dir/examples/paper_tables.sh" "" "$work/tables" >"$work/tables.log" 2>&1 ||
+  { cat "$work/tables.log" >&2; exit 1; }
+rows=$(grep -c "^| Table\|^| Fig" "$work/tables/tables.md")
+[ "$rows" -eq 9 ] || { echo "paper_tables.sh wrote $rows rows, not 9" >&2; exit 1; }
+
 sbu=${REACTGAN_SBU_DIR:-$source_dir/../shared/data/sbu}
 if [ -d "$sbu" ]; then
   EPOCHS=1 PRESET=tiny CLASSIFIER_EPOCHS=1 \
