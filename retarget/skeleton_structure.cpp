@@ -14,6 +14,7 @@ namespace reactgan {
 namespace {
 
 using Vec = Eigen::Vector3f;
+constexpr int kMaxSearchedJoints = 20'000;
 
 // The hierarchy a search walks: children lists and the rest heights along `up`.
 struct Tree {
@@ -23,6 +24,7 @@ struct Tree {
   Vec up;
   std::vector<float> height;           // along up
   std::vector<float> lowest, highest;  // over each node's subtree
+  std::vector<int> depth;              // from the roots
 
   Tree(const SkeletonGraph& graph, std::vector<int> parent_of, const Vec& up_axis)
       : skeleton(graph), parents(std::move(parent_of)), children(graph.size()), up(up_axis) {
@@ -32,6 +34,9 @@ struct Tree {
     for (const Vec& p : graph.positions) height.push_back(up.dot(p));
     lowest = height;
     highest = height;
+    depth.assign(n, 0);
+    for (int i : breadth_first(roots()))
+      if (parents[i] >= 0) depth[i] = depth[parents[i]] + 1;
     for (int i : post_order()) {
       for (int c : children[i]) {
         lowest[i] = std::min(lowest[i], lowest[c]);
@@ -140,7 +145,7 @@ int find_ankle(const Tree& tree, int branch, float floor, float body_height) {
   const std::vector<int> nodes = tree.subtree(branch);
   for (int node : nodes) {
     if (tree.height[node] - floor >= 0.12f * body_height) continue;
-    const int depth = static_cast<int>(tree.path_below(branch, node).size());
+    const int depth = tree.depth[node] - tree.depth[branch];
     if (best < 0 || depth < best_depth ||
         (depth == best_depth && tree.height[node] > tree.height[best]))
       best = node, best_depth = depth;
@@ -311,7 +316,7 @@ HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<
       for (int node : tree.subtree(c)) {
         const Vec side = tree.horizontal(tree.at(node) - tree.at(pelvis));
         if (side.norm() > far.norm()) far = side;
-        depth = std::max(depth, static_cast<int>(tree.path_below(c, node).size()));
+        depth = std::max(depth, tree.depth[node] - tree.depth[c] + 1);
       }
       if (far.norm() < 0.2f * body_height) continue;
       const int s = far.dot(left) > 0 ? 0 : 1;
@@ -448,7 +453,9 @@ std::vector<std::vector<int>> attach_loose_bones(const SkeletonGraph& skeleton) 
       if (children[i].size() > children[root].size()) root = i;
     loose = children[root];
   }
-  if (loose.size() < 3 || loose.size() > 400) return {};
+  // Attaching is quadratic in the loose bones times the skeleton: deform exports have a few
+  // hundred bones, so larger skeletons are not tried.
+  if (loose.size() < 3 || loose.size() > 400 || n > 3000) return {};
   // The body's trunk is one of the chains among them: a long one up the middle (legs are
   // as long but beside it, a tongue as central but short). The vertical is the skeleton's
   // longest extent.
@@ -527,6 +534,12 @@ HumanoidLayout search_hierarchies(const SkeletonGraph& skeleton, const std::stri
 }  // namespace
 
 HumanoidLayout find_humanoid(const SkeletonGraph& skeleton, const std::string& source) {
+  // Real rigs have tens to a thousand bones; the search walks subtrees per chain joint, so
+  // a skeleton of 100,000 nodes is left to the names rather than searched for minutes.
+  if (skeleton.size() > kMaxSearchedJoints)
+    throw InputError(source + ": cannot find the humanoid in the rig's hierarchy: " +
+                     std::to_string(skeleton.size()) + " nodes, more than the " +
+                     std::to_string(kMaxSearchedJoints) + " searched");
   std::vector<int> full;
   const SkeletonGraph deform = deform_bones(skeleton, full);
   if (deform.size() == 0) return search_hierarchies(skeleton, source);
