@@ -122,6 +122,7 @@ bool is_twist_joint(const Tree& tree, int before, int joint, int after) {
 // (hip, knee) or (shoulder, elbow). `before_path` is the joint above path.front().
 std::optional<std::pair<int, int>> limb_joints(const Tree& tree, int before_path,
                                                const std::vector<int>& path) {
+  if (path.size() < 3) return std::nullopt;
   std::vector<int> kept;
   const int n = static_cast<int>(path.size());
   for (int i = 0; i + 1 < n; ++i) {
@@ -311,15 +312,18 @@ HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<
   for (size_t k = 1; k < chain.size(); ++k)
     for (int c : tree.children[chain[k]]) {
       if (k + 1 < chain.size() && c == chain[k + 1]) continue;
-      Vec far = Vec::Zero();
+      float far = 0;  // along left (+) or right (-), from the pelvis
       int depth = 0;
       for (int node : tree.subtree(c)) {
-        const Vec side = tree.horizontal(tree.at(node) - tree.at(pelvis));
-        if (side.norm() > far.norm()) far = side;
+        const float side = left.dot(tree.at(node) - tree.at(pelvis));
+        if (std::abs(side) > std::abs(far)) far = side;
         depth = std::max(depth, tree.depth[node] - tree.depth[c] + 1);
       }
-      if (far.norm() < 0.2f * body_height) continue;
-      const int s = far.dot(left) > 0 ? 0 : 1;
+      // Sideways by a tenth of the height at least (arms hanging down in a first frame
+      // used as the rest pose still do; a face reaches forward, not sideways), and three
+      // joints long (not a breast or a clavicle).
+      if (std::abs(far) < 0.1f * body_height || depth < 3) continue;
+      const int s = far > 0 ? 0 : 1;
       if (arm_root[s] < 0 || depth > arm_depth[s]) arm_root[s] = c, arm_depth[s] = depth;
     }
   if (arm_root[0] < 0 || arm_root[1] < 0) search.fail("no two arms branching from the spine");

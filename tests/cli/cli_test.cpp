@@ -437,6 +437,56 @@ TEST_CASE("react takes any skeleton's named joints at any frame rate (what Blend
   CHECK(bad.status == 1);
   CHECK_THAT(bad.output, Catch::Contains("cannot map") && Catch::Contains("left_shoulder") &&
                              Catch::Contains("bad.json"));
+  // With the hierarchy and rest pose (what the add-on sends), names need not say anything:
+  // the same joints as bones "b0".."b16", SBU's parents, the first frame as the rest pose.
+  // A's wrists come back where they were: the structure found the same joints.
+  nlohmann::json anonymous = json;
+  for (int j = 0; j < 17; ++j) anonymous["joint_names"][j] = "b" + std::to_string(j);
+  const std::vector<int> parents = {1, 2, 16, 2, 3, 4, 2, 6, 7, 16, 9, 10, 16, 12, 13, 11, -1};
+  anonymous["parents"] = nlohmann::json::array();
+  nlohmann::json names_first = nlohmann::json::array(), frames_first = nlohmann::json::array();
+  const std::vector<int> order = {16, 2, 1, 0, 3, 4, 5, 6, 7, 8, 9, 10, 11, 15, 12, 13, 14};
+  std::vector<int> position_of(17);
+  for (int k = 0; k < 17; ++k) position_of[order[k]] = k;
+  for (int k = 0; k < 17; ++k) {
+    names_first.push_back("b" + std::to_string(k));
+    const int parent = parents[order[k]];
+    anonymous["parents"].push_back(parent < 0 ? -1 : position_of[parent]);
+  }
+  for (const nlohmann::json& frame : json["frames"]) {
+    nlohmann::json reordered = nlohmann::json::array();
+    for (int k = 0; k < 17; ++k) reordered.push_back(frame[order[k]]);
+    frames_first.push_back(reordered);
+  }
+  // The pelvis at the hips' midpoint and the toe in front of the left foot, in every frame
+  // (the extra joints sat at the origin above).
+  auto at = [](const nlohmann::json& frame, int k) {
+    return Eigen::Vector3f(frame[k][0].get<float>(), frame[k][1].get<float>(),
+                           frame[k][2].get<float>());
+  };
+  for (nlohmann::json& frame : frames_first) {
+    const Eigen::Vector3f left_hip = at(frame, position_of[9]),
+                          right_hip = at(frame, position_of[12]);
+    const Eigen::Vector3f pelvis = 0.5f * (left_hip + right_hip);
+    const Eigen::Vector3f forward =
+        (left_hip - right_hip).cross(Eigen::Vector3f::UnitY()).normalized();
+    const Eigen::Vector3f toe = at(frame, position_of[11]) + 0.12f * forward;
+    frame[0] = {pelvis.x(), pelvis.y(), pelvis.z()};
+    frame[position_of[15]] = {toe.x(), toe.y(), toe.z()};
+  }
+  anonymous["joint_names"] = names_first;
+  anonymous["frames"] = frames_first;
+  std::ofstream(dir.file("anonymous.json")) << anonymous.dump();
+  const Result found =
+      run("react --input " + dir.file("anonymous.json") + " --out " + dir.file("c.json"));
+  INFO(found.output);
+  REQUIRE(found.status == 0);
+  std::ifstream found_in(dir.file("c.json"));
+  const nlohmann::json found_out = nlohmann::json::parse(found_in);
+  for (int j : {5, 8, 11, 14})  // the wrists and feet of A, as read
+    for (int axis = 0; axis < 3; ++axis)
+      CHECK(found_out["a"][4][3 * j + axis].get<double>() ==
+            Approx(out["a"][4][3 * j + axis].get<double>()).margin(1e-4));
 }
 
 TEST_CASE("react starts B where the input's B stands, or where --start says, and keeps its body",
