@@ -350,6 +350,7 @@ TrainResult train_reaction_gan(const TrainRequest& request,
       *value /= std::max(batches, 1);
 
     ++state.epoch;
+    report.has_validation = !validation.empty();
     report.validation_afd =
         validation.empty() ? report.l1
                            : validation_afd(state.saved(config), validation, config, state.device);
@@ -375,6 +376,7 @@ TrainResult train_reaction_gan(const TrainRequest& request,
   result.epochs_done = state.epoch;
   result.best_epoch = state.best_epoch;
   result.best_validation_afd = state.best_validation_afd;
+  result.has_validation = !validation.empty();
   return result;
 }
 

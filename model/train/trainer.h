@@ -16,9 +16,12 @@ struct EpochReport {
   int epochs = 0;
   double generator_loss = 0, discriminator_loss = 0;
   double l1 = 0, bone = 0, continuity = 0;  // unweighted generator terms, epoch means
-  double validation_afd = 0;                // AFD on the validation split (m^2)
-  bool improved = false;                    // a new best on validation, saved
-  double seconds = 0;                       // this epoch's wall time
+  // AFD on the validation split (m^2); without validation sequences the model is chosen by
+  // the training L1 instead, and this says so: has_validation false, validation_afd = l1.
+  double validation_afd = 0;
+  bool has_validation = true;
+  bool improved = false;  // a new best on validation (or training L1), saved
+  double seconds = 0;     // this epoch's wall time
 };
 
 struct TrainRequest {
@@ -34,7 +37,8 @@ struct TrainRequest {
 struct TrainResult {
   int epochs_done = 0;
   int best_epoch = 0;
-  double best_validation_afd = 0;
+  double best_validation_afd = 0;  // or the best training L1, when !has_validation
+  bool has_validation = true;
   bool interrupted = false;
   std::vector<EpochReport> history;  // epochs run by this call
 };

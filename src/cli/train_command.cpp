@@ -71,8 +71,9 @@ void add_train_command(CLI::App& app) {
     if (result.interrupted)
       std::printf("interrupted at epoch %d: checkpoint written; continue with --resume\n",
                   result.epochs_done);
-    std::printf("best validation AFD %.4f at epoch %d; model in %s\n", result.best_validation_afd,
-                result.best_epoch, options->out.c_str());
+    std::printf("best %s %.4f at epoch %d; model in %s\n",
+                result.has_validation ? "validation AFD" : "training L1 (no validation sequences)",
+                result.best_validation_afd, result.best_epoch, options->out.c_str());
   });
 }
 

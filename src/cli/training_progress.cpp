@@ -19,9 +19,10 @@ void TrainingProgress::operator()(const EpochReport& report) {
     bar_ = std::make_unique<ProgressBar>(label_, report.epochs - report.epoch + 1);
   }
   char detail[200];
-  std::snprintf(detail, sizeof detail, "epoch %d/%d  G %.3f  D %.3f  L1 %.3f  val AFD %.4f%s",
+  std::snprintf(detail, sizeof detail, "epoch %d/%d  G %.3f  D %.3f  L1 %.3f  %s %.4f%s",
                 report.epoch, report.epochs, report.generator_loss, report.discriminator_loss,
-                report.l1, report.validation_afd, report.improved ? " *" : "");
+                report.l1, report.has_validation ? "val AFD" : "(no validation set) L1",
+                report.validation_afd, report.improved ? " *" : "");
   bar_->update(report.epoch - first_epoch_ + 1, detail);
 }
 

@@ -23,8 +23,9 @@ struct Skeleton {
   int find(const std::string& name) const;
   // Joint indices of one body part, in skeleton order.
   std::vector<int> part_joints(BodyPart part) const;
-  // Children before grandchildren is not guaranteed; parents always come before children
-  // in the built-in layout, which FK and exporters rely on (checked by validate()).
+  // Joints are in the file's order, not parents first: SBU's head (0) hangs from its neck
+  // (1). Code that walks parents before children (FK, the rigs built from this) orders
+  // them itself. validate() checks lengths, one root, parents in range and no cycle.
   void validate() const;  // throws InputError when parents/parts are inconsistent
 };
 

@@ -24,10 +24,12 @@ TEST_CASE("SBU skeleton has 15 joints split into the paper's five parts", "[core
 }
 
 TEST_CASE("skeleton validation rejects cycles and several roots", "[core][skeleton]") {
+  // A cycle that leaves the one root in place (elbow <-> hand), so that the cycle check,
+  // not the root count, must catch it.
   Skeleton s = sbu_skeleton();
-  s.parents[sbu::kTorso] = sbu::kHead;  // head -> neck -> torso -> head
-  CHECK_THROWS_AS(s.validate(), InputError);
+  s.parents[sbu::kLeftElbow] = sbu::kLeftHand;
+  CHECK_THROWS_WITH(s.validate(), Catch::Contains("cycle") && Catch::Contains("left_elbow"));
   Skeleton two_roots = sbu_skeleton();
   two_roots.parents[sbu::kHead] = -1;
-  CHECK_THROWS_AS(two_roots.validate(), InputError);
+  CHECK_THROWS_WITH(two_roots.validate(), Catch::Contains("exactly one root"));
 }

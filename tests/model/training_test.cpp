@@ -45,6 +45,13 @@ TEST_CASE("a tiny model overfits one synthetic sequence", "[model][training]") {
   const double first = result.history.front().l1, last = result.history.back().l1;
   INFO("L1 first " << first << " last " << last);
   CHECK(last < first / 10.0);
+  // No validation sequences: the model is chosen by the training L1, and the report says so
+  // rather than calling that number a validation AFD.
+  CHECK_FALSE(result.has_validation);
+  CHECK_FALSE(result.history.back().has_validation);
+  double best_l1 = 1e30;
+  for (const EpochReport& report : result.history) best_l1 = std::min(best_l1, report.l1);
+  CHECK(result.best_validation_afd == Approx(best_l1));
 }
 
 TEST_CASE("the model folder round-trips: the loaded generator reproduces training's validation AFD",
