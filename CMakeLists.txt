@@ -65,6 +65,11 @@ add_subdirectory(src/cli)
 add_subdirectory(examples)
 add_subdirectory(blender_addon)
 
+# `cmake --install build --prefix P`: P/bin/reactgan finds P/share/reactgan/models.
+include(GNUInstallDirs)
+install(TARGETS reactgan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/reactgan/models)
+
 if(REACTGAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,6 +1,7 @@
 // reactgan react: B's reaction to A's motion, with a trained model.
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -23,11 +24,22 @@ namespace reactgan::cli {
 namespace {
 namespace fs = std::filesystem;
 
-// The model shipped with the repository, found from the working folder or the build's source tree.
+// The shipped model: $REACTGAN_MODEL; else models/sbu-fold1 in the working folder, beside
+// an installed binary (BIN/../share/reactgan/models), in the repository the binary was
+// built in (BIN/../../models, for build/bin), or where the source tree was at build time.
 std::string default_model_dir() {
-  const fs::path local = fs::path("models") / "sbu-fold1";
-  if (fs::exists(local / "generator.safetensors")) return local.string();
-  return (fs::path(REACTGAN_SOURCE_DIR) / "models" / "sbu-fold1").string();
+  if (const char* chosen = std::getenv("REACTGAN_MODEL"); chosen && *chosen) return chosen;
+  std::error_code error;
+  const fs::path binary_dir = fs::read_symlink("/proc/self/exe", error).parent_path();
+  std::vector<fs::path> places = {fs::path("models")};
+  if (!error)
+    places.insert(places.end(), {binary_dir / ".." / "share" / "reactgan" / "models",
+                                 binary_dir / ".." / ".." / "models"});
+  places.push_back(fs::path(REACTGAN_SOURCE_DIR) / "models");
+  for (const fs::path& place : places)
+    if (fs::exists(place / "sbu-fold1" / "generator.safetensors"))
+      return (place / "sbu-fold1").lexically_normal().string();
+  return (places.back() / "sbu-fold1").string();
 }
 
 // The frame rate the model was trained at, from its config.json (15, SBU's, without one).

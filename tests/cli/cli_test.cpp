@@ -197,6 +197,33 @@ TEST_CASE("crossval trains and evaluates each fold, keeps the models and resumes
   CHECK(bad.status != 0);
 }
 
+TEST_CASE("an installed or moved binary finds the model installed beside it", "[cli]") {
+  namespace fs = std::filesystem;
+  TempDir dir;
+  // An install prefix whose "default" model is the paper's: what react picks shows where
+  // it looked (the source tree's default would give another reaction).
+  const fs::path prefix = dir.path() / "prefix";
+  fs::create_directories(prefix / "bin");
+  fs::create_directories(prefix / "share" / "reactgan" / "models");
+  fs::copy_file(REACTGAN_BINARY, prefix / "bin" / "reactgan");
+  fs::permissions(prefix / "bin" / "reactgan", fs::perms::owner_all);
+  fs::copy(fs::path(REACTGAN_SOURCE_DIR) / "models" / "sbu-fold1-paper",
+           prefix / "share" / "reactgan" / "models" / "sbu-fold1");
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes punch").status == 0);
+  const std::string input = dir.file("d/s01s02/08/001/skeleton_pos.txt");
+  const std::string installed = (prefix / "bin" / "reactgan").string();
+  const Result found =
+      run_program("cd " + dir.path().string() + " && " + installed,
+                  "react --input " + input + " --out " + dir.file("installed.json"));
+  INFO(found.output);
+  REQUIRE(found.status == 0);
+  REQUIRE(run("react --model " + std::string(REACTGAN_SOURCE_DIR) +
+              "/models/sbu-fold1-paper --input " + input + " --out " + dir.file("paper.json"))
+              .status == 0);
+  std::ifstream a(dir.file("installed.json")), b(dir.file("paper.json"));
+  CHECK(nlohmann::json::parse(a)["b"] == nlohmann::json::parse(b)["b"]);
+}
+
 TEST_CASE("the shipped model reacts out of the box, and the runtime example needs no LibTorch",
           "[cli][runtime]") {
   TempDir dir;
