@@ -57,6 +57,10 @@ for armature in armatures():
     meshes = [c for c in armature.children if c.type == "MESH"]
     check(len(meshes) == 1, f"{armature.name} has its stickman mesh")
     color = meshes[0].material_slots[0].material.diffuse_color if meshes and meshes[0].material_slots else None
+    # A red, B blue, as the file's materials say.
+    reddish = color is not None and color[0] > color[2]
+    check(reddish == (armature.name == "A"),
+          f"{armature.name}'s stickman is {'red' if armature.name == 'A' else 'blue'} ({tuple(color) if color else None})")
 check(bpy.context.scene.render.fps == 15, f"scene fps set from the file ({bpy.context.scene.render.fps})")
 check(bpy.context.scene.frame_end - bpy.context.scene.frame_start + 1 == args.frames, "scene frame range set from the file")
 

@@ -115,6 +115,7 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   CHECK_THAT(train.output, Catch::Contains("epoch 2/2") && Catch::Contains("best validation AFD"));
   train = run("train --preset tiny --epochs 3 --per-class 1 --classes kick,punch --resume --out " +
               model);
+  CHECK(train.status == 0);
   CHECK_THAT(train.output, Catch::Contains("epoch 3/3"));
   CHECK(train.output.find("epoch 1/3") == std::string::npos);  // resumed, not restarted
 

@@ -54,8 +54,16 @@ TEST_CASE("BVH write then read round-trips positions to 1e-5 m", "[exporters][bv
     const auto back = forward_kinematics(read.rig, read.animation, f, &ends_read);
     for (size_t j = 0; j < written.size(); ++j)
       worst = std::max<double>(worst, (written[j] - back[j]).norm());
+    // End sites too (the head's top, the hands' and feet's tips): leaf joints carry them.
+    REQUIRE(ends_read.size() == ends_written.size());
+    for (size_t j = 0; j < ends_written.size(); ++j)
+      if (!fit.rig.end_sites[j].isZero())
+        worst = std::max<double>(worst, (ends_written[j] - ends_read[j]).norm());
   }
   CHECK(worst < 1e-5);
+  int leaves = 0;
+  for (const Eigen::Vector3f& end : fit.rig.end_sites) leaves += !end.isZero();
+  CHECK(leaves == 5);  // head, both hands, both feet
 }
 
 TEST_CASE("bad BVH names the file and line", "[exporters][bvh]") {
