@@ -48,9 +48,8 @@ int main(int argc, char** argv) {
                             start.empty() ? nullptr : start.positions.data());
       b = invert_transform(transform, normalised_b);
     }
-    // B keeps its body: the start pose's bone lengths (what `reactgan react` does too).
-    if (generator.shape().conditioned && !start_world.empty())
-      b = with_bone_lengths(b, bone_lengths_at(start_world, 0));
+    // B starts as it stands and keeps its body (what `reactgan react` does too).
+    if (generator.shape().conditioned && !start_world.empty()) b = from_start(b, start_world);
     for (int f = 0; f < b.frames; ++f)
       for (int i = 0; i < 45; ++i)
         std::printf("%.6f%c", b.positions[static_cast<size_t>(f) * 45 + i], i == 44 ? '\n' : ',');

@@ -23,6 +23,7 @@ add_library(fuzz_parsers STATIC
   ${root}/model/runtime/safetensors.cpp
   ${root}/retarget/joint_mapping.cpp
   ${root}/retarget/rig.cpp
+  ${root}/retarget/skeleton_structure.cpp
   ${root}/exporters/bvh.cpp)
 target_include_directories(fuzz_parsers PUBLIC ${root}/src ${root}/model ${root}/exporters
                                                ${root}/retarget ${root})

@@ -4,6 +4,7 @@ include(Catch)
 add_executable(reactgan_tests
   main.cpp
   core/metrics_test.cpp
+  core/body_size_test.cpp
   core/contact_metrics_test.cpp
   core/motion_test.cpp
   core/normalisation_test.cpp

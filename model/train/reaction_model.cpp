@@ -47,7 +47,7 @@ Reaction ReactionModel::react(const Motion& a_world, const Motion* start_world) 
   Reaction reaction;
   reaction.b_normalised = tensor_to_motion(out.poses, 0, a.frames, a.joints, a_world.fps);
   if (start_world && config().conditioned())
-    reaction.b_normalised = with_bone_lengths(reaction.b_normalised, bone_lengths_at(start, 0));
+    reaction.b_normalised = from_start(reaction.b_normalised, start);
   reaction.b = invert_transform(transform, reaction.b_normalised);
   if (out.attention.defined()) {
     const torch::Tensor weights = out.attention[0].contiguous().to(torch::kCPU);
@@ -74,9 +74,7 @@ std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Moti
     for (size_t i = 0; i < chunk.size(); ++i) {
       Motion b = tensor_to_motion(poses, static_cast<int>(i), chunk[i]->frames, config().joints,
                                   chunk[i]->fps);
-      if (keep_bodies)
-        b = with_bone_lengths(
-            b, bone_lengths_at(pose_motion(chunk_starts[i], config().joints, b.fps), 0));
+      if (keep_bodies) b = from_start(b, pose_motion(chunk_starts[i], config().joints, b.fps));
       out.push_back(std::move(b));
     }
   }

@@ -199,9 +199,8 @@ void add_react_command(CLI::App& app) {
         b = resample_motion(b, a.fps, a.frames);
         std::printf("resampled A from %g to the model's %g fps and B back\n", a.fps, model_fps);
       }
-      // B keeps its body: the start pose's bone lengths on every frame.
-      if (model.shape().conditioned && !start.empty())
-        b = with_bone_lengths(b, bone_lengths_at(start, 0));
+      // B starts as it stands and keeps its body: the start pose's bone lengths throughout.
+      if (model.shape().conditioned && !start.empty()) b = from_start(b, start);
       interaction.b = invert_transform(transform, b);
       if (out_ext == ".txt")
         write_sbu_file(options->out, with_contacts(interaction, options->exporting));

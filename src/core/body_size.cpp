@@ -59,4 +59,15 @@ Motion pose_motion(const float* pose, int joints, float fps) {
   return motion;
 }
 
+Motion from_start(const Motion& generated, const Motion& start, int ease_frames) {
+  Motion eased = generated;
+  if (generated.empty() || start.empty()) return eased;
+  for (int f = 0; f < std::min(ease_frames, eased.frames); ++f) {
+    const float weight = 1.0f - static_cast<float>(f) / ease_frames;
+    for (int j = 0; j < eased.joints; ++j)
+      eased.at(f, j) += weight * (start.at(0, j) - generated.at(0, j));
+  }
+  return with_bone_lengths(eased, bone_lengths_at(start, 0));
+}
+
 }  // namespace reactgan

@@ -18,4 +18,11 @@ Motion with_bone_lengths(const Motion& motion, const std::vector<float>& lengths
 // A pose (joints x 3 floats) as a one-frame motion.
 Motion pose_motion(const float* pose, int joints, float fps);
 
+// A generated B made to start as B stands: the first frame's offset from the start pose is
+// taken out, fading to nothing over `ease_frames` (the model's first step may land a few cm
+// off, which an animator sees as a jump from the pose the character stood in), then every
+// frame put onto the start pose's bone lengths.
+inline constexpr int kStartEaseFrames = 4;
+Motion from_start(const Motion& generated, const Motion& start, int ease_frames = kStartEaseFrames);
+
 }  // namespace reactgan
