@@ -38,13 +38,18 @@ std::vector<int> map_joints(const nlohmann::json& json, const std::vector<std::s
   if (!json.contains("parents")) return map_to_sbu_joints(names, path);
   SkeletonGraph skeleton;
   skeleton.names = names;
-  skeleton.parents = json.at("parents").get<std::vector<int>>();
-  if (skeleton.parents.size() != names.size())
+  const nlohmann::json& parents = json.at("parents");
+  if (!parents.is_array() || parents.size() != names.size())
     throw InputError(path + ": 'parents' must give one parent index (or -1) per joint name");
-  for (size_t j = 0; j < names.size(); ++j)
-    if (skeleton.parents[j] < -1 || skeleton.parents[j] >= static_cast<int>(j))
+  for (size_t j = 0; j < names.size(); ++j) {
+    // Whole numbers only, checked before converting: 1.7e43 as an int is undefined.
+    const nlohmann::json& parent = parents[j];
+    if (!parent.is_number_integer() || parent.get<long long>() < -1 ||
+        parent.get<long long>() >= static_cast<long long>(j))
       throw InputError(path + ": 'parents'[" + std::to_string(j) +
                        "] must be -1 or the index of an earlier joint");
+    skeleton.parents.push_back(static_cast<int>(parent.get<long long>()));
+  }
   skeleton.positions = points(json.contains("rest") ? json.at("rest") : json.at("frames").at(0),
                               names.size(), path, json.contains("rest") ? "rest" : "frames");
   return map_humanoid(skeleton, path).sbu_joints;

@@ -511,6 +511,16 @@ TEST_CASE("react takes any skeleton's named joints at any frame rate (what Blend
   REQUIRE(found.status == 0);
   std::ifstream found_in(dir.file("c.json"));
   const nlohmann::json found_out = nlohmann::json::parse(found_in);
+  // A parent index that is no whole number (found by fuzz_named_json: 1.7e43 converted to
+  // int is undefined behaviour) is an error naming the file.
+  nlohmann::json huge = anonymous;
+  huge["parents"][3] = 1.7e43;
+  std::ofstream(dir.file("huge_parent.json")) << huge.dump();
+  const Result refused =
+      run("react --input " + dir.file("huge_parent.json") + " --out " + dir.file("h.json"));
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.output,
+             Catch::Contains("huge_parent.json") && Catch::Contains("'parents'[3]"));
   for (int j : {5, 8, 11, 14})  // the wrists and feet of A, as read
     for (int axis = 0; axis < 3; ++axis)
       CHECK(found_out["a"][4][3 * j + axis].get<double>() ==
