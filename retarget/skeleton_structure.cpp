@@ -369,7 +369,6 @@ HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<
     layout.sbu_joints[hip_joint[s] + 1] = legs[s].knee;
     layout.sbu_joints[hip_joint[s] + 2] = legs[s].ankle;
   }
-  (void)body_height;
   return layout;
 }
 

@@ -64,21 +64,25 @@ struct Builder {
   }
 };
 
-// The skeleton as a rig file (glTF, bones at rest with no rotation), read back through
-// Assimp, and a real-looking interaction (a synthetic handshake's B) retargeted onto it:
-// per limb and for the pelvis-to-neck line, the mean angle between the rig's direction
-// and reactgan's own humanoid's, in degrees; the worst part's too.
-std::pair<float, float> retarget_angles(const SkeletonGraph& graph) {
+// The skeleton as a rig at rest: offsets from the positions, no rotations.
+Rig rig_of(const SkeletonGraph& graph) {
   Rig rig;
   for (int i = 0; i < graph.size(); ++i) {
     const int p = graph.parents[i];
     rig.joint_names.push_back(graph.names[i]);
     rig.parents.push_back(p);
-    rig.offsets.push_back(p < 0 ? graph.positions[i]
-                                : Vec(graph.positions[i] - graph.positions[p]));
+    rig.offsets.push_back(p < 0 ? Vec::Zero() : Vec(graph.positions[i] - graph.positions[p]));
     rig.end_sites.push_back(Vec::Zero());
   }
-  rig.offsets[0] = Vec::Zero();
+  return rig;
+}
+
+// The skeleton as a rig file (glTF, bones at rest with no rotation), read back through
+// Assimp, and a real-looking interaction (a synthetic handshake's B) retargeted onto it:
+// per limb and for the pelvis-to-neck line, the mean angle between the rig's direction
+// and reactgan's own humanoid's, in degrees; the worst part's too.
+std::pair<float, float> retarget_angles(const SkeletonGraph& graph) {
+  const Rig rig = rig_of(graph);
   TempDir dir;
   const std::string path = dir.file("rig.glb");
   RigAnimation rest;
@@ -403,15 +407,7 @@ TEST_CASE("names say nothing, or the bones hang loose from the armature: still f
   // stretch bends evenly (bone2 turns from the torso as much as the torso turns from the
   // pelvis), instead of bone2 keeping its rest pose and the bend all at the torso.
   {
-    Rig rig;
-    for (int i = 0; i < anon.graph.size(); ++i) {
-      const int p = anon.graph.parents[i];
-      rig.joint_names.push_back(anon.graph.names[i]);
-      rig.parents.push_back(p);
-      rig.offsets.push_back(p < 0 ? Vec::Zero()
-                                  : Vec(anon.graph.positions[i] - anon.graph.positions[p]));
-      rig.end_sites.push_back(Vec::Zero());
-    }
+    const Rig rig = rig_of(anon.graph);
     TempDir dir;
     RigAnimation rest;
     write_gltf(dir.file("anon.glb"), {{"c", rig, rest, kColorB}}, true);
