@@ -57,17 +57,29 @@ find_library(REACTGAN_OPENBLAS NAMES openblas libopenblas.so.0 REQUIRED)  # libo
 add_library(reactgan_blas INTERFACE)
 target_link_libraries(reactgan_blas INTERFACE "-Wl,--push-state,--no-as-needed" ${REACTGAN_OPENBLAS}
                                               "-Wl,--pop-state")
+# Debian's libdraco (which Assimp links) carries its own copy of tinygltf and exports its
+# symbols: when libdraco comes first in a binary's search order, tinygltf::TinyGLTF calls
+# bind to draco's copy, a different version of the class (reading a .glb then failed with
+# "FS callback not set"). Linking libtinygltf ahead of Assimp, as for OpenBLAS above, binds
+# them to the tinygltf we compiled against.
+# (By path: CMake would move the imported target to its last use on the link line.)
+find_library(REACTGAN_TINYGLTF NAMES tinygltf libtinygltf.so.2d REQUIRED)
+add_library(reactgan_gltf_first INTERFACE)
+target_link_libraries(reactgan_gltf_first INTERFACE "-Wl,--push-state,--no-as-needed"
+                                                    ${REACTGAN_TINYGLTF} "-Wl,--pop-state")
 add_subdirectory(src/datasets)
 add_subdirectory(model/train)
 add_subdirectory(retarget)
 add_subdirectory(exporters)
+add_subdirectory(pipeline)
 add_subdirectory(src/cli)
 add_subdirectory(examples)
 add_subdirectory(blender_addon)
 
-# `cmake --install build --prefix P`: P/bin/reactgan finds P/share/reactgan/models.
+# `cmake --install build --prefix P`: P/bin/reactgan (and reactgan-train, which runs the
+# LibTorch commands) finds P/share/reactgan/models.
 include(GNUInstallDirs)
-install(TARGETS reactgan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS reactgan reactgan-train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/reactgan/models)
 
 if(REACTGAN_BUILD_BENCHMARKS)

@@ -4,10 +4,10 @@
 #include <filesystem>
 
 #include "bvh.h"
-#include "cli/batch_convert.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
 #include "gltf_writer.h"
+#include "pipeline/batch_convert.h"
 #include "retarget/humanoid_fit.h"
 
 using namespace reactgan;
@@ -111,12 +111,12 @@ void BM_ConvertDataset(benchmark::State& state) {
     if (!std::filesystem::exists(data))
       write_sbu_dataset(interactions(), data, "synthetic (benchmark)\n");
   }
-  cli::ConvertRequest request;
+  pipeline::ConvertRequest request;
   request.data_dir = data;
   request.out_dir = (work / "out").string();
   request.formats = {"glb", "bvh", "exr"};
-  cli::ConvertReport report;
-  for (auto _ : state) report = cli::convert_dataset(request);
+  pipeline::ConvertReport report;
+  for (auto _ : state) report = pipeline::convert_dataset(request);
   std::filesystem::remove_all(work);
   state.counters["sequences"] = report.converted;
   state.counters["files"] = report.files_written;

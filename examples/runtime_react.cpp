@@ -11,8 +11,8 @@
 
 #include "core/body_size.h"
 #include "core/error.h"
-#include "core/normalisation.h"
 #include "datasets/motion_io.h"
+#include "runtime/reaction_pipeline.h"
 #include "runtime/runtime_generator.h"
 #include "runtime/streaming_reactor.h"
 
@@ -38,18 +38,13 @@ int main(int argc, char** argv) {
           std::copy(frame->begin(), frame->end(), &b.positions[static_cast<size_t>(f++) * 45]);
       for (const auto& frame : reactor.finish())
         std::copy(frame.begin(), frame.end(), &b.positions[static_cast<size_t>(f++) * 45]);
+      // B starts as it stands and keeps its body (what `reactgan react` does too).
+      if (generator.shape().conditioned && !start_world.empty()) b = from_start(b, start_world);
     } else {
-      // Offline: the whole clip at once, in A's normalised frame and back.
-      const NormalisingTransform transform = normalising_transform(a);
-      const Motion start = start_world.empty() ? Motion() : apply_transform(transform, start_world);
-      Motion normalised_b(a.frames, a.joints, a.fps);
-      normalised_b.positions =
-          generator.forward(apply_transform(transform, a).positions.data(), a.frames, nullptr,
-                            start.empty() ? nullptr : start.positions.data());
-      b = invert_transform(transform, normalised_b);
+      // Offline: the whole clip, by the pipeline `reactgan react` runs (A's frame, the
+      // model's frame rate, windows for long clips, B eased into its start pose).
+      b = runtime::react_in_world(generator, a, start_world.empty() ? nullptr : &start_world).b;
     }
-    // B starts as it stands and keeps its body (what `reactgan react` does too).
-    if (generator.shape().conditioned && !start_world.empty()) b = from_start(b, start_world);
     for (int f = 0; f < b.frames; ++f)
       for (int i = 0; i < 45; ++i)
         std::printf("%.6f%c", b.positions[static_cast<size_t>(f) * 45 + i], i == 44 ? '\n' : ',');

@@ -55,13 +55,8 @@ std::pair<std::vector<double>, std::vector<double>> bounds(const Vectors& values
   return {low, high};
 }
 
-void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter& character,
-                   int animation_index) {
-  const Rig& rig = character.rig;
-  const RigAnimation& anim = character.animation;
-  const int joints = rig.joint_count();
-
-  // Material and stickman mesh.
+// The character's material and its stickman mesh, skinned to the rig. Returns the mesh.
+int add_stickman(tinygltf::Model& model, Builder& builder, const GltfCharacter& character) {
   tinygltf::Material material;
   material.name = character.name;
   material.pbrMetallicRoughness.baseColorFactor = {character.color[0], character.color[1],
@@ -70,7 +65,7 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
   material.pbrMetallicRoughness.roughnessFactor = 0.8;
   model.materials.push_back(material);
 
-  const SkinnedMesh mesh = make_stickman(rig);
+  const SkinnedMesh mesh = make_stickman(character.rig);
   std::vector<float> positions, normals;
   for (size_t i = 0; i < mesh.positions.size(); ++i)
     for (int k = 0; k < 3; ++k)
@@ -98,11 +93,22 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
   gltf_mesh.name = character.name + "_stickman";
   gltf_mesh.primitives.push_back(primitive);
   model.meshes.push_back(gltf_mesh);
+  return static_cast<int>(model.meshes.size()) - 1;
+}
 
-  // Joint nodes in the rest pose (the bind pose: a T-pose for reactgan's humanoid, the
-  // user's own for an imported rig).
-  const int first_joint = static_cast<int>(model.nodes.size());
-  for (int j = 0; j < joints; ++j) {
+// Where a character's joints are among the model's nodes.
+struct JointNodes {
+  int first = 0;  // node of joint 0; joint j is node first + j
+  int root = 0;   // node of the root joint
+};
+
+// Joint nodes in the rest pose (the bind pose: a T-pose for reactgan's humanoid, the
+// user's own for an imported rig), parented as the rig is.
+JointNodes add_joint_nodes(tinygltf::Model& model, const GltfCharacter& character) {
+  const Rig& rig = character.rig;
+  const RigAnimation& anim = character.animation;
+  JointNodes nodes{static_cast<int>(model.nodes.size()), static_cast<int>(model.nodes.size())};
+  for (int j = 0; j < rig.joint_count(); ++j) {
     tinygltf::Node node;
     node.name = character.name + "_" + rig.joint_names[j];
     const Eigen::Vector3f t = rig.parents[j] < 0 ? Eigen::Vector3f(anim.root_translation.empty()
@@ -115,20 +121,23 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
       node.rotation = {r.x(), r.y(), r.z(), r.w()};
     model.nodes.push_back(node);
   }
-  int root_joint = first_joint;
-  for (int j = 0; j < joints; ++j) {
+  for (int j = 0; j < rig.joint_count(); ++j) {
     if (rig.parents[j] >= 0)
-      model.nodes[first_joint + rig.parents[j]].children.push_back(first_joint + j);
+      model.nodes[nodes.first + rig.parents[j]].children.push_back(nodes.first + j);
     else
-      root_joint = first_joint + j;
+      nodes.root = nodes.first + j;
   }
+  return nodes;
+}
 
-  // Skin: inverse bind matrices invert each joint's rest (world) transform.
-  const RestPose rest = rest_pose(rig);
+// The skin: inverse bind matrices invert each joint's rest (world) transform. Returns it.
+int add_skin(tinygltf::Model& model, Builder& builder, const GltfCharacter& character,
+             const JointNodes& nodes) {
+  const RestPose rest = rest_pose(character.rig);
   std::vector<float> inverse_bind;
   tinygltf::Skin skin;
   skin.name = character.name;
-  for (int j = 0; j < joints; ++j) {
+  for (int j = 0; j < character.rig.joint_count(); ++j) {
     const Eigen::Matrix3f inverse_rotation =
         rest.rotations[j].normalized().toRotationMatrix().transpose();
     Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
@@ -136,39 +145,48 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
     m.block<3, 1>(0, 3) = -inverse_rotation * rest.positions[j];
     inverse_bind.insert(inverse_bind.end(), m.data(),
                         m.data() + 16);  // column-major, as glTF wants
-    skin.joints.push_back(first_joint + j);
+    skin.joints.push_back(nodes.first + j);
   }
   skin.inverseBindMatrices =
       builder.accessor(inverse_bind.data(), inverse_bind.size() * 4, TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TYPE_MAT4, joints);
-  skin.skeleton = root_joint;
+                       TINYGLTF_TYPE_MAT4, character.rig.joint_count());
+  skin.skeleton = nodes.root;
   model.skins.push_back(skin);
+  return static_cast<int>(model.skins.size()) - 1;
+}
 
+// The character's node in the scene: its skeleton and its skinned stickman.
+void add_character_node(tinygltf::Model& model, const GltfCharacter& character, int mesh, int skin,
+                        const JointNodes& nodes) {
   tinygltf::Node mesh_node;
   mesh_node.name = character.name + "_stickman";
-  mesh_node.mesh = static_cast<int>(model.meshes.size()) - 1;
-  mesh_node.skin = static_cast<int>(model.skins.size()) - 1;
+  mesh_node.mesh = mesh;
+  mesh_node.skin = skin;
   model.nodes.push_back(mesh_node);
   tinygltf::Node character_root;
   character_root.name = character.name;
-  character_root.children = {root_joint, static_cast<int>(model.nodes.size()) - 1};
+  character_root.children = {nodes.root, static_cast<int>(model.nodes.size()) - 1};
   model.nodes.push_back(character_root);
   model.scenes[0].nodes.push_back(static_cast<int>(model.nodes.size()) - 1);
+}
 
-  // Animation channels: a rotation per joint, the root's translation.
+// Animation channels: a rotation per joint, the root's translation, and a translation for
+// each bone that moves apart from its parent (a deform-only rig's loose bones).
+void add_channels(Builder& builder, tinygltf::Animation& animation, const GltfCharacter& character,
+                  const JointNodes& nodes) {
+  const Rig& rig = character.rig;
+  const RigAnimation& anim = character.animation;
   if (anim.frames == 0) return;
   std::vector<float> times;
   for (int f = 0; f < anim.frames; ++f) times.push_back(f / anim.fps);
   const int input =
       builder.accessor(times.data(), times.size() * 4, TINYGLTF_COMPONENT_TYPE_FLOAT,
                        TINYGLTF_TYPE_SCALAR, times.size(), 0, {times.front()}, {times.back()});
-  tinygltf::Animation& animation = model.animations[animation_index];
-  auto add_channel = [&](int node, const char* path, const std::vector<float>& values, int type,
-                         size_t count) {
+  auto add_channel = [&](int node, const char* path, const std::vector<float>& values, int type) {
     tinygltf::AnimationSampler sampler;
     sampler.input = input;
     sampler.output = builder.accessor(values.data(), values.size() * 4,
-                                      TINYGLTF_COMPONENT_TYPE_FLOAT, type, count);
+                                      TINYGLTF_COMPONENT_TYPE_FLOAT, type, anim.frames);
     sampler.interpolation = "LINEAR";
     animation.samplers.push_back(sampler);
     tinygltf::AnimationChannel channel;
@@ -177,31 +195,39 @@ void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter
     channel.target_path = path;
     animation.channels.push_back(channel);
   };
-  for (int j = 0; j < joints; ++j) {
+  for (int j = 0; j < rig.joint_count(); ++j) {
     std::vector<float> rotations;
     for (int f = 0; f < anim.frames; ++f) {
       const Eigen::Quaternionf q = anim.rotations[f][j].normalized();
       rotations.insert(rotations.end(), {q.x(), q.y(), q.z(), q.w()});
     }
-    add_channel(first_joint + j, "rotation", rotations, TINYGLTF_TYPE_VEC4, anim.frames);
+    add_channel(nodes.first + j, "rotation", rotations, TINYGLTF_TYPE_VEC4);
   }
   std::vector<float> translations;
   for (int f = 0; f < anim.frames; ++f) {
-    const int root = root_joint - first_joint;
-    const Eigen::Vector3f t = anim.root_translation[f] + rig.offsets[root];
+    const Eigen::Vector3f t = anim.root_translation[f] + rig.offsets[nodes.root - nodes.first];
     translations.insert(translations.end(), {t.x(), t.y(), t.z()});
   }
-  add_channel(root_joint, "translation", translations, TINYGLTF_TYPE_VEC3, anim.frames);
-  // Bones that move apart from their parent (a deform-only rig's loose bones).
-  for (int j = 0; j < joints; ++j) {
+  add_channel(nodes.root, "translation", translations, TINYGLTF_TYPE_VEC3);
+  for (int j = 0; j < rig.joint_count(); ++j) {
     if (!anim.moves_apart(rig, j)) continue;
     std::vector<float> offsets;
     for (int f = 0; f < anim.frames; ++f) {
       const Eigen::Vector3f& t = anim.translations[f][j];
       offsets.insert(offsets.end(), {t.x(), t.y(), t.z()});
     }
-    add_channel(first_joint + j, "translation", offsets, TINYGLTF_TYPE_VEC3, anim.frames);
+    add_channel(nodes.first + j, "translation", offsets, TINYGLTF_TYPE_VEC3);
   }
+}
+
+// One character: mesh, skeleton, skin, scene node, then its channels in the animation.
+void add_character(tinygltf::Model& model, Builder& builder, const GltfCharacter& character,
+                   int animation_index) {
+  const int mesh = add_stickman(model, builder, character);
+  const JointNodes nodes = add_joint_nodes(model, character);
+  const int skin = add_skin(model, builder, character, nodes);
+  add_character_node(model, character, mesh, skin, nodes);
+  add_channels(builder, model.animations[animation_index], character, nodes);
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ add_library(fuzz_parsers STATIC
   ${root}/src/datasets/motion_io.cpp
   ${root}/src/datasets/sbu_format.cpp
   ${root}/src/datasets/sbu_reader.cpp
-  ${root}/src/cli/named_motion.cpp
+  ${root}/pipeline/named_motion.cpp
+  ${root}/model/runtime/decoder_step.cpp
   ${root}/model/runtime/lstm_weights.cpp
   ${root}/model/runtime/runtime_generator.cpp
   ${root}/model/runtime/safetensors.cpp

@@ -188,18 +188,14 @@ const std::vector<std::string>& humanoid_joint_names() {
   return names;
 }
 
-IkResult fit_humanoid(const Motion& input, const IkOptions& options) {
-  if (input.joints != sbu::kJointCount || input.frames == 0)
-    throw std::invalid_argument("fit_humanoid: expects a non-empty motion of SBU's 15 joints");
-  IkResult fit;
-  // The positions the rig follows: the input, optionally smoothed (feet pinned below).
-  Motion m = smooth_motion(input, options.smoothing);
-  Rig& rig = fit.rig;
+namespace {
+
+// rig: the humanoid's T-pose with the motion's median bone lengths; the joints that are not their
+// parent's primary child (torso and hips on the pelvis, shoulders on the neck) sit where
+// the data puts them on average, in the parent's frame.
+void build_humanoid_rig(const Motion& m, Rig& rig) {
   rig.joint_names = humanoid_joint_names();
   rig.parents.assign(kParents, kParents + kRigJoints);
-  fit.rig_to_motion.assign(kToSbu, kToSbu + kRigJoints);
-
-  // T-pose offsets with median bone lengths.
   auto length = [&](int joint) {
     std::vector<float> values;
     for (int f = 0; f < m.frames; ++f)
@@ -217,9 +213,6 @@ IkResult fit_humanoid(const Motion& input, const IkOptions& options) {
   rig.end_sites[kRHand] = -0.08f * left;
   rig.end_sites[kLFoot] = 0.12f * Vec::UnitZ();
   rig.end_sites[kRFoot] = 0.12f * Vec::UnitZ();
-
-  // Joints that are not their parent's primary child (torso and hips on the pelvis,
-  // shoulders on the neck) sit where the data puts them on average, in the parent's frame.
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<Vec> sums(kRigJoints, Vec::Zero());
     std::vector<Vec> references;
@@ -232,25 +225,30 @@ IkResult fit_humanoid(const Motion& input, const IkOptions& options) {
     for (int j : {kTorso, kLHip, kRHip, kLShoulder, kRShoulder})
       rig.offsets[j] = sums[j] / static_cast<float>(m.frames);
   }
+}
 
-  if (options.foot_contacts) {
-    // Re-solve the planted legs for the rig's own hips and bone lengths, so that the
-    // rig's feet (not just the target positions) stay on their spots.
-    const FootContacts contacts = detect_foot_contacts(m, options.contact_options);
-    fit.planted_foot_frames = contacts.planted_frames();
-    const LegLengths legs[2] = {{rig.offsets[kLKnee].norm(), rig.offsets[kLFoot].norm()},
-                                {rig.offsets[kRKnee].norm(), rig.offsets[kRFoot].norm()}};
-    const Motion unpinned = std::move(m);
-    m = pin_foot_contacts(
-        unpinned, contacts,
-        [&rig, &unpinned](int frame, int side) -> Vec {
-          return observed(unpinned, frame, kPelvis) +
-                 pelvis_rotation(rig, unpinned, frame) * rig.offsets[side == 0 ? kLHip : kRHip];
-        },
-        legs);
-  }
+// The targets with planted feet pinned, the legs re-solved for the rig's own hips and bone
+// lengths, so that the rig's feet (not just the targets) stay on their spots.
+Motion pin_planted_feet(const Rig& rig, Motion m, const IkOptions& options, IkResult& fit) {
+  const FootContacts contacts = detect_foot_contacts(m, options.contact_options);
+  fit.planted_foot_frames = contacts.planted_frames();
+  const LegLengths legs[2] = {{rig.offsets[kLKnee].norm(), rig.offsets[kLFoot].norm()},
+                              {rig.offsets[kRKnee].norm(), rig.offsets[kRFoot].norm()}};
+  const Motion unpinned = std::move(m);
+  return pin_foot_contacts(
+      unpinned, contacts,
+      [&rig, &unpinned](int frame, int side) -> Vec {
+        return observed(unpinned, frame, kPelvis) +
+               pelvis_rotation(rig, unpinned, frame) * rig.offsets[side == 0 ? kLHip : kRHip];
+      },
+      legs);
+}
 
-  RigAnimation& animation = fit.animation;
+// Local joint rotations per frame that aim the rig's bones at the targets, kept on one
+// quaternion hemisphere and capped at options.max_turn_degrees a frame.
+RigAnimation solve_rotations(const Rig& rig, const Motion& m, const IkOptions& options,
+                             int& limited_turns) {
+  RigAnimation animation;
   animation.fps = m.fps;
   animation.frames = m.frames;
   std::vector<Vec> references;
@@ -269,31 +267,49 @@ IkResult fit_humanoid(const Motion& input, const IkOptions& options) {
       const float turn = before.angularDistance(local[j]);
       if (options.max_turn_degrees > 0 && turn > max_turn) {
         local[j] = before.slerp(max_turn / turn, local[j]).normalized();
-        ++fit.limited_turns;
+        ++limited_turns;
       }
     }
     animation.rotations.push_back(local);
     animation.root_translation.push_back(observed(m, f, kPelvis));
   }
+  return animation;
+}
 
-  if (options.refine)
-    refine_fit(rig, animation, fit.rig_to_motion, m,
-               {{kLElbow, kLHand, 1.0f},
-                {kRElbow, kRHand, 1.0f},
-                {kLKnee, kLFoot, -1.0f},
-                {kRKnee, kRFoot, -1.0f}},
-               options.refine_options);
-
+// Mean and worst distance of the rig's joints (FK) from the input's, over every frame.
+void measure_fit(const Motion& input, IkResult& fit) {
   double sum = 0;
-  for (int f = 0; f < m.frames; ++f) {
-    const std::vector<Vec> positions = forward_kinematics(rig, animation, f);
+  for (int f = 0; f < fit.animation.frames; ++f) {
+    const std::vector<Vec> positions = forward_kinematics(fit.rig, fit.animation, f);
     for (int j = 1; j < kRigJoints; ++j) {
       const double error = (positions[j] - input.at(f, kToSbu[j])).norm();
       sum += error;
       fit.max_error_m = std::max(fit.max_error_m, error);
     }
   }
-  fit.mean_error_m = sum / (static_cast<double>(m.frames) * (kRigJoints - 1));
+  fit.mean_error_m = sum / (static_cast<double>(fit.animation.frames) * (kRigJoints - 1));
+}
+
+}  // namespace
+
+IkResult fit_humanoid(const Motion& input, const IkOptions& options) {
+  if (input.joints != sbu::kJointCount || input.frames == 0)
+    throw std::invalid_argument("fit_humanoid: expects a non-empty motion of SBU's 15 joints");
+  IkResult fit;
+  fit.rig_to_motion.assign(kToSbu, kToSbu + kRigJoints);
+  // The positions the rig follows: the input, optionally smoothed, feet optionally pinned.
+  Motion targets = smooth_motion(input, options.smoothing);
+  build_humanoid_rig(targets, fit.rig);
+  if (options.foot_contacts) targets = pin_planted_feet(fit.rig, std::move(targets), options, fit);
+  fit.animation = solve_rotations(fit.rig, targets, options, fit.limited_turns);
+  if (options.refine)
+    refine_fit(fit.rig, fit.animation, fit.rig_to_motion, targets,
+               {{kLElbow, kLHand, 1.0f},
+                {kRElbow, kRHand, 1.0f},
+                {kLKnee, kLFoot, -1.0f},
+                {kRKnee, kRFoot, -1.0f}},
+               options.refine_options);
+  measure_fit(input, fit);
   return fit;
 }
 

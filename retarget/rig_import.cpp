@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "core/skeleton.h"
+#include "core/units.h"
 #include "rig_file_checks.h"
 #include "skeleton_structure.h"
 
@@ -155,12 +156,10 @@ UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides
 
   UserRig user;
   user.source = path;
-  // Units: a standing character's pelvis-to-head distance is 0.5-0.9 m; centimetre files
-  // (Mixamo FBX, many BVH) show it as 50-90.
   const float torso_height =
       (graph.positions[mapped[sbu::kHead]] - graph.positions[mapping.pelvis]).norm();
   if (torso_height < 1e-6f) throw InputError(path + ": the rig has no height (head on the pelvis)");
-  user.unit_scale = torso_height > 5.0f ? 0.01f : 1.0f;
+  user.unit_scale = metres_per_file_unit(torso_height);
   Rig& rig = user.rig;
   for (size_t r = 0; r < rig_joints.size(); ++r) {
     const SceneNode& node = nodes[file.node_of[rig_joints[r]]];

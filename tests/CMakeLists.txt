@@ -27,10 +27,10 @@ add_executable(reactgan_tests
   exporters/threejs_bvh_test.cpp
   cli/cli_test.cpp)
 target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(reactgan_tests PRIVATE reactgan_cli_commands reactgan_datasets reactgan_retarget reactgan_exporters TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
+target_link_libraries(reactgan_tests PRIVATE reactgan_cli_training reactgan_datasets reactgan_retarget reactgan_exporters TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE:reactgan>"
   REACTGAN_RUNTIME_EXAMPLE="$<TARGET_FILE:runtime_react>" REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(reactgan_tests reactgan runtime_react)
+add_dependencies(reactgan_tests reactgan reactgan-train runtime_react)
 catch_discover_tests(reactgan_tests)
 
 # Model tests: LibTorch modules, losses, training, evaluation (tiny models, few epochs).

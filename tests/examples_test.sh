@@ -21,6 +21,11 @@ done
 count=$(find "$work/converted" -type f | wc -l)
 [ "$count" -eq $((42 * 5)) ] || { echo "convert_dataset.sh wrote $count files, not 210" >&2; exit 1; }
 
+"$source_dir/examples/react_to_dataset.sh" "$work/d" "$work/reactions" txt,bvh >/dev/null 2>&1
+count=$(find "$work/reactions" -type f | wc -l)
+[ "$count" -eq $((42 * 3)) ] || { echo "react_to_dataset.sh wrote $count files, not 126" >&2; exit 1; }
+[ -s "$work/reactions/s01s02/03/001_B.bvh" ] || { echo "react_to_dataset.sh: no s01s02/03/001_B.bvh" >&2; exit 1; }
+
 # The paper's tables: every variant cross-validated (two folds, tiny, on synthetic data).
 EPOCHS=1 PRESET=tiny CLASSIFIER_EPOCHS=1 ONLY="1 2" \
   "$source_dir/examples/paper_tables.sh" "" "$work/tables" >"$work/tables.log" 2>&1 ||

@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/motion.h"
 #include "core/skeleton.h"
+#include "runtime/decoder_step.h"
 #include "runtime/safetensors.h"
 
 namespace reactgan::runtime {
@@ -52,6 +54,7 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
     shape.residual = j.value("decode", std::string("absolute")) == "residual";
     shape.decoder_sees_a = j.value("decoder_sees_a", false);
     shape.default_start = j.value("default_start", std::vector<float>{});
+    shape.fps = j.value("fps", shape.fps);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(at_place(path, 0, std::string("bad config in the metadata: ") + error.what()));
   }
@@ -62,6 +65,8 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
     throw InputError(at_place(path, 0,
                               "config in the metadata has an impossible size (joints, "
                               "part_units, decoder_units must be positive, lookahead >= 0)"));
+  if (!plausible_frame_rate(shape.fps))
+    throw InputError(at_place(path, 0, "config 'fps' must be from 0.1 to 10000"));
   if (!shape.default_start.empty() && shape.default_start.size() != size_t(shape.dims()))
     throw InputError(at_place(path, 0, "config 'default_start' needs joints x 3 values"));
   return shape;
@@ -182,25 +187,14 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
   if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);
   std::vector<std::vector<float>> out(batch,
                                       std::vector<float>(static_cast<size_t>(frames) * dims));
-  Eigen::VectorXf energy(frames);
-  Eigen::VectorXf hidden(attentive ? w.key_projection.rows() : 0);
+  Eigen::VectorXf alpha, hidden;
   for (int t = 0; t < frames; ++t) {
     if (attentive) {
       const Eigen::MatrixXf query = w.query_projection * h;  // uses h_dec(t-1)
       const int visible = shape_.causal ? std::min(frames, t + shape_.lookahead + 1) : frames;
       for (int k = 0; k < batch; ++k) {
-        // One contiguous column at a time: the tanh and the dot product vectorise.
-        const float* key = keys.data() + static_cast<Eigen::Index>(k) * frames * keys.rows();
-        const Eigen::VectorXf q = query.col(k);
-        for (int s = 0; s < visible; ++s) {
-          hidden = Eigen::Map<const Eigen::VectorXf>(
-                       key + static_cast<Eigen::Index>(s) * keys.rows(), keys.rows()) +
-                   q;
-          energy[s] = hidden.array().tanh().matrix().dot(w.score);
-        }
-        const float peak = energy.head(visible).maxCoeff();
-        Eigen::VectorXf alpha = (energy.head(visible).array() - peak).exp();
-        alpha /= alpha.sum();
+        attention_weights(keys.middleCols(static_cast<Eigen::Index>(k) * frames, frames), visible,
+                          query.col(k), w.score, hidden, alpha);
         step_input.col(k).segment(dims, encoder_dim).noalias() =
             states.middleCols(static_cast<Eigen::Index>(k) * frames, visible) * alpha;
         if (attention && k == 0)
@@ -211,12 +205,7 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
     if (shape_.decoder_sees_a)
       step_input.middleRows(shape_.a_offset(), dims) =
           input.middleCols(static_cast<Eigen::Index>(t) * batch, batch);
-    step_input.bottomRows(decoder_dim) = h;
-    const Eigen::MatrixXf z = (w.decoder * step_input).colwise() + w.decoder_bias;
-    lstm_cell_update(z, h, c);
-    Eigen::MatrixXf pose = (w.output * h).colwise() + w.output_bias;
-    if (shape_.residual) pose += step_input.topRows(dims);  // a step from the previous pose
-    step_input.topRows(dims) = pose;
+    const Eigen::MatrixXf pose = decoder_step(w, shape_, step_input, h, c);
     for (int k = 0; k < batch; ++k)
       Eigen::Map<Eigen::VectorXf>(out[k].data() + static_cast<size_t>(t) * dims, dims) =
           pose.col(k);

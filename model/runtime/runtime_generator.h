@@ -21,6 +21,7 @@ struct GeneratorShape {
   bool residual = false;             // decode "residual": each frame adds to the previous
   bool decoder_sees_a = false;       // the decoder's input also holds A's current frame
   std::vector<float> default_start;  // the start without one given (conditioned models)
+  float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
   // The decoder's fused input [x_prev ; r ; (a_t) ; h] and where its pieces start.

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "runtime/decoder_step.h"
 
 namespace reactgan::runtime {
 
@@ -84,19 +85,10 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   const auto& w = generator_.weights();
   visible = std::min(visible, decoded_ + s.lookahead + 1);
   const Eigen::VectorXf query = w.query_projection * h_;
-  Eigen::VectorXf energy(visible);
-  for (int col = 0; col < visible; ++col)  // column by column: tanh and dot vectorise
-    energy[col] = (keys_.col(col) + query).array().tanh().matrix().dot(w.score);
-  Eigen::VectorXf alpha = (energy.array() - energy.maxCoeff()).exp();
-  alpha /= alpha.sum();
-  step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha;
+  attention_weights(keys_, visible, query, w.score, hidden_, alpha_);
+  step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha_;
   if (s.decoder_sees_a) step_input_.segment(s.a_offset(), s.dims()) = a_.col(decoded_);
-  step_input_.tail(s.decoder_units) = h_;
-  const Eigen::VectorXf z = w.decoder * step_input_ + w.decoder_bias;
-  lstm_cell_update(z, h_, c_);
-  Eigen::VectorXf pose = w.output * h_ + w.output_bias;
-  if (s.residual) pose += step_input_.head(s.dims());
-  step_input_.head(s.dims()) = pose;
+  const Eigen::VectorXf pose = decoder_step(w, s, step_input_, h_, c_);
   ++decoded_;
   std::vector<float> world(s.dims());
   for (int j = 0; j < s.joints; ++j) {

@@ -35,6 +35,7 @@ class StreamingReactor {
   std::vector<Eigen::VectorXf> part_h_, part_c_;
   Eigen::MatrixXf states_, keys_, a_;  // columns: A's frames so far (capacity grows)
   Eigen::VectorXf h_, c_, step_input_;
+  Eigen::VectorXf hidden_, alpha_;  // attention scratch
   std::vector<float> start_world_;  // empty: none given
   int frames_ = 0, decoded_ = 0;
 };

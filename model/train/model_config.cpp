@@ -114,25 +114,42 @@ int ModelConfig::class_index(int class_id) const {
   return -1;
 }
 
+const std::vector<ModelPreset>& model_presets() {
+  static const std::vector<ModelPreset> presets = [] {
+    std::vector<ModelPreset> list;
+    auto add = [&list](const char* name, const char* description, int part, int decoder,
+                       auto&& adjust) {
+      ModelConfig config;
+      config.preset = name;
+      config.part_units = part, config.decoder_units = decoder;
+      adjust(config);
+      list.push_back({name, description, config});
+    };
+    auto as_is = [](ModelConfig&) {};
+    add("sbu", "the paper's SBU sizes (40/200)", 40, 200, as_is);
+    add("sbu_streaming", "sbu with causal attention and a 2-frame look-ahead, for live use", 40,
+        200, [](ModelConfig& c) { c.causal = true, c.lookahead = 2; });
+    add("hhoi", "the paper's HHOI sizes (60/300)", 60, 300, as_is);
+    add("2c", "the paper's 2C sizes (200/1000)", 200, 1000, as_is);
+    add("tiny", "for tests (8/32)", 8, 32, [](ModelConfig& c) { c.discriminator_units = 8; });
+    return list;
+  }();
+  return presets;
+}
+
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const ModelPreset& preset : model_presets()) names.push_back(preset.name);
+  return names;
+}
+
 ModelConfig preset_config(const std::string& name) {
-  ModelConfig config;
-  config.preset = name;
-  if (name == "sbu") {
-    config.part_units = 40, config.decoder_units = 200;
-  } else if (name == "hhoi") {
-    config.part_units = 60, config.decoder_units = 300;
-  } else if (name == "2c") {
-    config.part_units = 200, config.decoder_units = 1000;
-  } else if (name == "sbu_streaming") {
-    config.part_units = 40, config.decoder_units = 200;
-    config.causal = true, config.lookahead = 2;
-  } else if (name == "tiny") {
-    config.part_units = 8, config.decoder_units = 32, config.discriminator_units = 8;
-  } else {
-    throw InputError("unknown preset '" + name +
-                     "'; expected sbu, sbu_streaming, hhoi, 2c or tiny");
+  std::string names;
+  for (const ModelPreset& preset : model_presets()) {
+    if (preset.name == name) return preset.config;
+    names += (names.empty() ? "" : ", ") + preset.name;
   }
-  return config;
+  throw InputError("unknown preset '" + name + "'; expected " + names);
 }
 
 }  // namespace reactgan

@@ -93,7 +93,14 @@ struct ModelConfig {
 
 // The paper's sizes: "sbu" (40 per part, 200 attentive), "hhoi" (60, 300), "2c" (200,
 // 1000); "sbu_streaming" is sbu with causal attention and a 2-frame look-ahead; "tiny"
-// is for tests. Throws InputError for other names.
+// is for tests. preset_config throws InputError for other names.
+struct ModelPreset {
+  std::string name, description;
+  ModelConfig config;
+};
+// The named model sizes (--preset), the one list train, crossval and demo offer.
+const std::vector<ModelPreset>& model_presets();
+std::vector<std::string> preset_names();
 ModelConfig preset_config(const std::string& name);
 
 }  // namespace reactgan

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/interaction.h"
 #include "core/normalisation.h"
+#include "runtime/reaction_pipeline.h"
 #include "train/batch.h"
 #include "train/generator_io.h"
 
@@ -35,26 +36,24 @@ Reaction ReactionModel::react(const Motion& a_world, const Motion* start_world) 
   if (a_world.joints != config().joints)
     throw InputError("the model expects " + std::to_string(config().joints) +
                      " joints, the input has " + std::to_string(a_world.joints));
-  const NormalisingTransform transform = normalising_transform(a_world);
-  const Motion a = apply_transform(transform, a_world);
   torch::NoGradGuard no_grad;
-  Motion start;
-  if (start_world) start = apply_transform(transform, start_world->slice(0, 1));
-  const Batch batch = to_device(
-      make_input_batch({&a}, {start_world ? start.positions.data() : nullptr}), impl_->device);
-  const GeneratorOutput out =
-      impl_->generator->forward(batch.a, batch.mask, batch.lengths, batch.start);
-  Reaction reaction;
-  reaction.b_normalised = tensor_to_motion(out.poses, 0, a.frames, a.joints, a_world.fps);
-  if (start_world && config().conditioned())
-    reaction.b_normalised = from_start(reaction.b_normalised, start);
-  reaction.b = invert_transform(transform, reaction.b_normalised);
-  if (out.attention.defined()) {
-    const torch::Tensor weights = out.attention[0].contiguous().to(torch::kCPU);
-    reaction.attention.assign(weights.data_ptr<float>(),
-                              weights.data_ptr<float>() + weights.numel());
-  }
-  return reaction;
+  const runtime::ForwardPass forward = [this](const float* a, int frames,
+                                              std::vector<float>* attention, const float* start) {
+    Motion a_motion(frames, config().joints, config().fps);
+    std::copy(a, a + static_cast<size_t>(frames) * config().joints * 3, a_motion.positions.begin());
+    const Batch batch = to_device(make_input_batch({&a_motion}, {start}), impl_->device);
+    const GeneratorOutput out =
+        impl_->generator->forward(batch.a, batch.mask, batch.lengths, batch.start);
+    if (attention && out.attention.defined()) {
+      const torch::Tensor weights = out.attention[0].contiguous().to(torch::kCPU);
+      attention->assign(weights.data_ptr<float>(), weights.data_ptr<float>() + weights.numel());
+    }
+    return tensor_to_motion(out.poses, 0, frames, config().joints, config().fps).positions;
+  };
+  runtime::WorldReaction world = runtime::react_in_world(
+      forward, {config().fps, config().conditioned(), config().generator == "part_attentive"},
+      a_world, start_world, true);
+  return {std::move(world.b), std::move(world.b_normalised), std::move(world.attention)};
 }
 
 std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Motion*>& a,

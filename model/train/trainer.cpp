@@ -234,25 +234,143 @@ double validation_afd(ReactionGenerator& generator, const std::vector<const Inte
 
 }  // namespace
 
+namespace {
+
+// The run's config: the checkpoint's when resuming (its architecture and losses win over
+// the request's), else the request's with what the data decides filled in.
+ModelConfig run_config(const TrainRequest& request, const std::vector<Interaction>& train_data) {
+  if (request.resume) return read_model_config(request.model_dir);
+  ModelConfig config = request.config;
+  if (config.class_ids.empty()) {
+    std::set<int> labels;
+    for (const Interaction& interaction : train_data) labels.insert(interaction.label);
+    config.class_ids.assign(labels.begin(), labels.end());
+  }
+  if (config.reference_bones.empty()) config.reference_bones = reference_bone_lengths(train_data);
+  if (config.conditioned() && config.default_start.empty())
+    config.default_start = mean_start_pose(train_data);
+  return config;
+}
+
+// The epoch's batch order. It depends only on (seed, epoch), so a resumed run sees the
+// same batches.
+std::vector<const Interaction*> epoch_order(const std::vector<const Interaction*>& train,
+                                            const ModelConfig& config, int epoch) {
+  std::vector<const Interaction*> order = train;
+  Random rng(derive_seed(config.seed, "epoch" + std::to_string(epoch)));
+  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.next() % i]);
+  return order;
+}
+
+// One step of D_b and D_m on the batch's real B and the generator's (detached) B.
+double discriminator_step(TrainingState& state, const ModelConfig& config, const Batch& batch,
+                          const torch::Tensor& fake) {
+  const DiscriminatorOutput real_out =
+      state.discriminator->forward(batch.b, batch.mask, batch.lengths);
+  const DiscriminatorOutput fake_out =
+      state.discriminator->forward(fake.detach(), batch.mask, batch.lengths);
+  torch::Tensor d_loss = torch::zeros({}, fake.options());
+  if (config.adversarial)
+    d_loss = d_loss + discriminator_unsupervised_loss(real_out, fake_out, config.real_label);
+  if (config.multiclass)
+    d_loss =
+        d_loss + discriminator_supervised_loss(real_out, fake_out, batch.labels, config.real_label);
+  state.discriminator_optimizer.zero_grad();
+  d_loss.backward();
+  state.discriminator_optimizer.step();
+  return d_loss.item<double>();
+}
+
+struct GeneratorLosses {
+  torch::Tensor total, l1, bone, continuity;
+};
+
+// The generator's loss on the batch: the adversarial terms from the discriminators'
+// verdict on fake, and the config's reconstruction, bone, continuity, contact and ground
+// terms.
+GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config,
+                                 const Batch& batch, const torch::Tensor& fake,
+                                 const torch::Tensor& reference_bones, bool adversarial) {
+  static const auto bones = skeleton_bones();
+  GeneratorLosses losses;
+  torch::Tensor g_loss = torch::zeros({}, fake.options());
+  if (adversarial) {
+    const DiscriminatorOutput judged =
+        state.discriminator->forward(fake, batch.mask, batch.lengths);
+    if (config.adversarial) g_loss = g_loss + generator_unsupervised_loss(judged);
+    if (config.multiclass) g_loss = g_loss + generator_supervised_loss(judged, batch.labels);
+  }
+  losses.l1 = l1_loss(fake, batch.b, batch.mask);
+  // A start-conditioned B keeps its own body: the bones of its first pose.
+  const torch::Tensor bone_reference =
+      config.conditioned() ? bone_lengths(batch.start, bones).unsqueeze(1) : reference_bones;
+  losses.bone = bone_loss(fake, batch.mask, bones, bone_reference);
+  losses.continuity = continuity_loss(fake, batch.mask, config.continuity_k, config.continuity_dt,
+                                      config.continuity_lambda);
+  if (config.l1_loss) g_loss = g_loss + config.gamma * losses.l1;
+  if (config.bone_loss) g_loss = g_loss + config.alpha * losses.bone;
+  if (config.continuity_loss) g_loss = g_loss + config.beta * losses.continuity;
+  if (config.interaction_loss)
+    g_loss =
+        g_loss + config.interaction_weight *
+                     interaction_loss(batch.a, fake, batch.b, batch.mask, config.interaction_reach);
+  if (config.l2_loss) g_loss = g_loss + config.l2_weight * l2_loss(fake, batch.b, batch.mask);
+  if (config.ground_loss)
+    g_loss = g_loss + config.ground_weight * ground_loss(batch.a, fake, batch.b, batch.mask);
+  losses.total = g_loss;
+  return losses;
+}
+
+// One training step on a batch: the discriminators, then the generator (and its moving
+// average). Adds the step's losses to report.
+void train_step(TrainingState& state, const ModelConfig& config, const Batch& batch,
+                const torch::Tensor& reference_bones, EpochReport& report) {
+  const bool adversarial = config.adversarial || config.multiclass;
+  const torch::Tensor fake =
+      state.generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
+  if (adversarial) report.discriminator_loss += discriminator_step(state, config, batch, fake);
+  const GeneratorLosses losses =
+      generator_losses(state, config, batch, fake, reference_bones, adversarial);
+  state.generator_optimizer.zero_grad();
+  losses.total.backward();
+  state.generator_optimizer.step();
+  if (config.ema_decay > 0) state.update_average(config.ema_decay);
+  report.generator_loss += losses.total.item<double>();
+  report.l1 += losses.l1.item<double>();
+  report.bone += losses.bone.item<double>();
+  report.continuity += losses.continuity.item<double>();
+}
+
+// After an epoch: the validation AFD (the training L1 without a validation split, said
+// by has_validation), the best generator saved, a checkpoint when due.
+void finish_epoch(TrainingState& state, const ModelConfig& config, const TrainRequest& request,
+                  const std::vector<const Interaction*>& validation, bool stopping,
+                  EpochReport& report) {
+  const fs::path dir(request.model_dir);
+  ++state.epoch;
+  report.has_validation = !validation.empty();
+  report.validation_afd =
+      validation.empty() ? report.l1
+                         : validation_afd(state.saved(config), validation, config, state.device);
+  if (report.validation_afd < state.best_validation_afd) {
+    state.best_validation_afd = report.validation_afd;
+    state.best_epoch = state.epoch;
+    report.improved = true;
+    save_generator_safetensors(state.saved(config), (dir / kGeneratorFile).string());
+  }
+  if (stopping || state.epoch % std::max(request.checkpoint_every, 1) == 0 ||
+      state.epoch == request.epochs)
+    save_checkpoint(state, (dir / kCheckpointFile).string());
+}
+
+}  // namespace
+
 TrainResult train_reaction_gan(const TrainRequest& request,
                                const std::vector<Interaction>& train_data,
                                const std::vector<Interaction>& validation_data) {
-  ModelConfig config = request.config;
+  const ModelConfig config = run_config(request, train_data);
   const fs::path dir(request.model_dir);
   const std::string checkpoint_path = (dir / kCheckpointFile).string();
-  if (request.resume) {
-    const ModelConfig saved = read_model_config(request.model_dir);
-    config = saved;  // the checkpoint's architecture and losses win over the request's
-  } else {
-    if (config.class_ids.empty()) {
-      std::set<int> labels;
-      for (const Interaction& interaction : train_data) labels.insert(interaction.label);
-      config.class_ids.assign(labels.begin(), labels.end());
-    }
-    if (config.reference_bones.empty()) config.reference_bones = reference_bone_lengths(train_data);
-    if (config.conditioned() && config.default_start.empty())
-      config.default_start = mean_start_pose(train_data);
-  }
   const std::vector<Interaction> windows = sliding_windows(
       config.mirror ? with_mirrored(train_data) : train_data, config.window, config.window_stride);
   const std::vector<const Interaction*> train = usable(windows, config);
@@ -269,101 +387,28 @@ TrainResult train_reaction_gan(const TrainRequest& request,
     write_file_atomically((dir / kConfigFile).string(), config.to_json());
   }
 
-  const auto bones = skeleton_bones();
-  const torch::Tensor reference = torch::tensor(config.reference_bones).to(state.device);
-  const bool adversarial = config.adversarial || config.multiclass;
+  const torch::Tensor reference_bones = torch::tensor(config.reference_bones).to(state.device);
   TrainResult result;
   state.generator->train();
   state.discriminator->train();
   while (state.epoch < request.epochs) {
     const auto start = std::chrono::steady_clock::now();
-    // The shuffle depends only on (seed, epoch), so a resumed run sees the same batches.
-    std::vector<const Interaction*> order = train;
-    Random rng(derive_seed(config.seed, "epoch" + std::to_string(state.epoch)));
-    for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.next() % i]);
-
+    const std::vector<const Interaction*> order = epoch_order(train, config, state.epoch);
     EpochReport report;
     report.epoch = state.epoch + 1;
     report.epochs = request.epochs;
     int batches = 0;
-    for (size_t begin = 0; begin < order.size(); begin += config.batch_size) {
+    for (size_t begin = 0; begin < order.size(); begin += config.batch_size, ++batches) {
       const std::vector<const Interaction*> items(
           order.begin() + begin, order.begin() + std::min(order.size(), begin + config.batch_size));
-      const Batch batch = to_device(make_batch(items, config), state.device);
-      const torch::Tensor fake =
-          state.generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
-
-      if (adversarial) {
-        const DiscriminatorOutput real_out =
-            state.discriminator->forward(batch.b, batch.mask, batch.lengths);
-        const DiscriminatorOutput fake_out =
-            state.discriminator->forward(fake.detach(), batch.mask, batch.lengths);
-        torch::Tensor d_loss = torch::zeros({}, fake.options());
-        if (config.adversarial)
-          d_loss = d_loss + discriminator_unsupervised_loss(real_out, fake_out, config.real_label);
-        if (config.multiclass)
-          d_loss = d_loss + discriminator_supervised_loss(real_out, fake_out, batch.labels,
-                                                          config.real_label);
-        state.discriminator_optimizer.zero_grad();
-        d_loss.backward();
-        state.discriminator_optimizer.step();
-        report.discriminator_loss += d_loss.item<double>();
-      }
-
-      torch::Tensor g_loss = torch::zeros({}, fake.options());
-      if (adversarial) {
-        const DiscriminatorOutput judged =
-            state.discriminator->forward(fake, batch.mask, batch.lengths);
-        if (config.adversarial) g_loss = g_loss + generator_unsupervised_loss(judged);
-        if (config.multiclass) g_loss = g_loss + generator_supervised_loss(judged, batch.labels);
-      }
-      const torch::Tensor l1 = l1_loss(fake, batch.b, batch.mask);
-      // A start-conditioned B keeps its own body: the bones of its first pose.
-      const torch::Tensor bone_reference =
-          config.conditioned() ? bone_lengths(batch.start, bones).unsqueeze(1) : reference;
-      const torch::Tensor bone = bone_loss(fake, batch.mask, bones, bone_reference);
-      const torch::Tensor continuity = continuity_loss(
-          fake, batch.mask, config.continuity_k, config.continuity_dt, config.continuity_lambda);
-      if (config.l1_loss) g_loss = g_loss + config.gamma * l1;
-      if (config.bone_loss) g_loss = g_loss + config.alpha * bone;
-      if (config.continuity_loss) g_loss = g_loss + config.beta * continuity;
-      if (config.interaction_loss)
-        g_loss = g_loss + config.interaction_weight * interaction_loss(batch.a, fake, batch.b,
-                                                                       batch.mask,
-                                                                       config.interaction_reach);
-      if (config.l2_loss) g_loss = g_loss + config.l2_weight * l2_loss(fake, batch.b, batch.mask);
-      if (config.ground_loss)
-        g_loss = g_loss + config.ground_weight * ground_loss(batch.a, fake, batch.b, batch.mask);
-      state.generator_optimizer.zero_grad();
-      g_loss.backward();
-      state.generator_optimizer.step();
-      if (config.ema_decay > 0) state.update_average(config.ema_decay);
-
-      report.generator_loss += g_loss.item<double>();
-      report.l1 += l1.item<double>();
-      report.bone += bone.item<double>();
-      report.continuity += continuity.item<double>();
-      ++batches;
+      train_step(state, config, to_device(make_batch(items, config), state.device), reference_bones,
+                 report);
     }
     for (double* value : {&report.generator_loss, &report.discriminator_loss, &report.l1,
                           &report.bone, &report.continuity})
       *value /= std::max(batches, 1);
-
-    ++state.epoch;
-    report.has_validation = !validation.empty();
-    report.validation_afd =
-        validation.empty() ? report.l1
-                           : validation_afd(state.saved(config), validation, config, state.device);
-    if (report.validation_afd < state.best_validation_afd) {
-      state.best_validation_afd = report.validation_afd;
-      state.best_epoch = state.epoch;
-      report.improved = true;
-      save_generator_safetensors(state.saved(config), (dir / kGeneratorFile).string());
-    }
     const bool stopping = request.stop && request.stop->load();
-    if (stopping || state.epoch % std::max(request.checkpoint_every, 1) == 0 ||
-        state.epoch == request.epochs)
-      save_checkpoint(state, checkpoint_path);
+    finish_epoch(state, config, request, validation, stopping, report);
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.history.push_back(report);

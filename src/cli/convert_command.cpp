@@ -3,16 +3,17 @@
 #include <cstdio>
 #include <memory>
 
-#include "cli/batch_convert.h"
 #include "cli/commands.h"
+#include "cli/export_options.h"
 #include "cli/progress.h"
 #include "core/error.h"
+#include "pipeline/batch_convert.h"
 
 namespace reactgan::cli {
 
 void add_convert_command(CLI::App& app) {
   struct Options {
-    ConvertRequest request;
+    pipeline::ConvertRequest request;
     std::string formats = "glb,bvh";
   };
   auto options = std::make_shared<Options>();
@@ -35,22 +36,22 @@ void add_convert_command(CLI::App& app) {
       ->capture_default_str();
   add_export_options(*command, options->request.exporting);
   command->callback([options] {
-    load_export_rig(options->request.exporting);
-    ConvertRequest& request = options->request;
-    request.formats = parse_formats(options->formats);
+    pipeline::load_export_rig(options->request.exporting);
+    pipeline::ConvertRequest& request = options->request;
+    request.formats = pipeline::parse_formats(options->formats);
     std::unique_ptr<ProgressBar> bar;
     request.on_progress = [&bar](int done, int total) {
       if (!bar) bar = std::make_unique<ProgressBar>("converting", total);
       bar->update(done);
     };
-    const ConvertReport report = convert_dataset(request);
+    const pipeline::ConvertReport report = pipeline::convert_dataset(request);
     if (bar) bar->finish();
     std::printf("converted %d of %d sequences to %s: %d files in %s (%.1f s)\n", report.converted,
                 report.inputs, options->formats.c_str(), report.files_written,
                 request.out_dir.c_str(), report.seconds);
     if (report.failures.empty()) return;
     std::printf("%zu failed (skipped; the rest were converted):\n", report.failures.size());
-    for (const ConvertFailure& failure : report.failures)
+    for (const pipeline::ConvertFailure& failure : report.failures)
       std::printf("  %s: %s\n", failure.input.c_str(), failure.reason.c_str());
     throw InputError(std::to_string(report.failures.size()) + " of " +
                      std::to_string(report.inputs) +

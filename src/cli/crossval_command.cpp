@@ -10,8 +10,9 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/experiment_data.h"
+#include "cli/data_options.h"
 #include "cli/model_options.h"
+#include "cli/training_commands.h"
 #include "cli/training_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -50,7 +51,7 @@ std::vector<int> units_of(const CrossvalOptions& o) {
 bool run_unit(const CrossvalOptions& o, int unit, const fs::path& dir, nlohmann::json& eval) {
   SplitOptions split = o.split;
   (o.split_kind == "loso" ? split.subject : split.fold) = unit;
-  const ExperimentData data = prepare_experiment(o.source, split);
+  const ExperimentData data = load_experiment(o.source, split);
   std::printf("data: %s\n", data.description.c_str());
   TrainRequest request;
   request.config = make_model_config(o.model, o.source);
@@ -88,10 +89,8 @@ nlohmann::json read_unit_report(const fs::path& path) {
 
 void add_crossval_command(CLI::App& app) {
   auto options = std::make_shared<CrossvalOptions>();
-  CLI::App* command = app.add_subcommand(
-      "crossval",
-      "Cross-validate: train and evaluate every fold (or subject) of a split, keep each model "
-      "under --out, resume where a run stopped, report mean and std over the units");
+  CLI::App* command =
+      app.add_subcommand("crossval", std::string(training_command_description("crossval")));
   add_data_source_options(*command, options->source);
   add_model_options(*command, options->model);
   add_classifier_options(*command, options->classifier);

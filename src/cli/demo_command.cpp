@@ -4,16 +4,17 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/character_files.h"
 #include "cli/commands.h"
-#include "cli/experiment_data.h"
+#include "cli/data_options.h"
 #include "cli/model_options.h"
 #include "cli/progress.h"
 #include "cli/summary_table.h"
+#include "cli/training_commands.h"
 #include "core/normalisation.h"
 #include "datasets/motion_io.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
+#include "pipeline/reaction_files.h"
 #include "train/evaluation.h"
 #include "train/trainer.h"
 
@@ -60,10 +61,7 @@ void add_demo_command(CLI::App& app) {
     ClassifierOptions classifier;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand(
-      "demo",
-      "Run the pipeline on the embedded synthetic dataset: synthesise, write, load back, "
-      "normalise and summarise");
+  CLI::App* command = app.add_subcommand("demo", std::string(training_command_description("demo")));
   command->add_option("--out", options->out, "folder the demo writes into")->capture_default_str();
   command->add_option("--seed", options->seed, "seed of the synthetic dataset")
       ->capture_default_str();
@@ -72,9 +70,7 @@ void add_demo_command(CLI::App& app) {
                    "training epochs (about 1.5 s each with the sbu preset)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->add_option("--preset", options->preset, "model size: sbu, hhoi, 2c or tiny")
-      ->check(CLI::IsMember({"sbu", "hhoi", "2c", "tiny"}))
-      ->capture_default_str();
+  add_preset_option(*command, options->preset);
   options->classifier.units = 128;
   options->classifier.epochs = 20;
   add_classifier_options(*command,
@@ -108,7 +104,7 @@ void add_demo_command(CLI::App& app) {
     DataSource source;
     source.data_dir = data_dir;
     source.seed = options->seed;
-    const ExperimentData data = prepare_experiment(source, SplitOptions{});
+    const ExperimentData data = load_experiment(source, SplitOptions{});
     std::printf("5. training the reactive GAN (%s preset, %d epochs): %s\n",
                 options->preset.c_str(), options->epochs, data.description.c_str());
     TrainRequest request;
@@ -140,9 +136,9 @@ void add_demo_command(CLI::App& app) {
       reacted.b = model.react(held_out.a, &start).b;
       const std::string name =
           held_out.set_name + "_" + std::to_string(held_out.label) + "_" + held_out.sequence;
-      write_interaction_json((reactions / (name + ".json")).string(), reacted);
-      write_bvh_pair(reacted, (reactions / (name + ".bvh")).string());  // name_A.bvh, name_B.bvh
-      write_gltf_file(reacted, (reactions / (name + ".glb")).string());
+      const fs::path stem = reactions / name;  // name.json, name.glb, name_A.bvh, name_B.bvh
+      pipeline::write_interaction_files(
+          reacted, {stem.string() + ".json", stem.string() + ".glb", stem.string() + ".bvh"}, {});
       ++written;
     }
     std::printf(

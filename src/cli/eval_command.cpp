@@ -3,8 +3,9 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/experiment_data.h"
+#include "cli/data_options.h"
 #include "cli/model_options.h"
+#include "cli/training_commands.h"
 #include "core/atomic_file.h"
 #include "retarget/contact_solver.h"
 #include "train/evaluation.h"
@@ -31,9 +32,7 @@ void add_eval_command(CLI::App& app) {
     float contact_reach = 0.25f, contact_approach = 0.6f;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("eval",
-                                         "Evaluate a model on the held-out fold: AFD, MPJPE, "
-                                         "nearest-neighbour baseline, classifier accuracy");
+  CLI::App* command = app.add_subcommand("eval", std::string(training_command_description("eval")));
   command->add_option("--model", options->model, "model folder")->required();
   add_data_source_options(*command, options->source);
   add_split_options(*command, options->split);
@@ -51,7 +50,7 @@ void add_eval_command(CLI::App& app) {
     const ReactionModel model = ReactionModel::load(options->model);
     if (options->split.classes.empty())
       for (int id : model.config().class_ids) options->split.classes.push_back(std::to_string(id));
-    const ExperimentData data = prepare_experiment(options->source, options->split);
+    const ExperimentData data = load_experiment(options->source, options->split);
     std::printf("data: %s\n", data.description.c_str());
     options->classifier.seed = options->source.seed;
     const EvaluationReport report = evaluate_model(

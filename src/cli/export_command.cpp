@@ -3,10 +3,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/character_files.h"
 #include "cli/commands.h"
+#include "cli/export_options.h"
 #include "core/error.h"
 #include "datasets/motion_io.h"
+#include "pipeline/character_files.h"
 
 namespace reactgan::cli {
 
@@ -14,7 +15,7 @@ void add_export_command(CLI::App& app) {
   struct Options {
     std::string input, out;
     float fps = 15.0f;
-    ExportOptions exporting;
+    pipeline::ExportOptions exporting;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("export",
@@ -36,12 +37,12 @@ void add_export_command(CLI::App& app) {
       ->capture_default_str();
   add_export_options(*command, options->exporting);
   command->callback([options] {
-    load_export_rig(options->exporting);
-    if (!is_character_format(options->out))
+    pipeline::load_export_rig(options->exporting);
+    if (!pipeline::is_character_format(options->out))
       throw InputError(options->out + ": export writes .glb, .gltf, .bvh or .exr");
-    const Interaction interaction = read_any_input(options->input, options->fps);
-    for (const WrittenCharacter& file :
-         write_character_files(interaction, options->out, options->exporting))
+    const Interaction interaction = pipeline::read_any_input(options->input, options->fps);
+    for (const pipeline::WrittenCharacter& file :
+         pipeline::write_character_files(interaction, options->out, options->exporting))
       std::printf("wrote %s: %s (IK error: mean %.1f mm, max %.1f mm)\n", file.path.c_str(),
                   file.character.c_str(), 1000 * file.mean_error_m, 1000 * file.max_error_m);
   });

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/data_source.h"
+#include "cli/data_options.h"
 #include "cli/summary_table.h"
 
 namespace reactgan::cli {

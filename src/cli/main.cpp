@@ -1,37 +1,24 @@
-// reactgan: synthesise the reactive half of a two-person interaction.
+// reactgan: synthesise the reactive half of a two-person interaction. This executable links
+// no LibTorch; train, eval, crossval and demo are handed to reactgan-train beside it.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
+#include "cli/app.h"
 #include "cli/commands.h"
-#include "core/error.h"
+#include "cli/training_commands.h"
+#include "cli/training_launcher.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{
-      "reactgan: given the motion of character A, synthesise how character B reacts\n"
-      "(GAN-based reactive motion synthesis, Men et al.), and work with interaction datasets."};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "reactgan 0.1.0");
-  reactgan::cli::add_info_command(app);
-  reactgan::cli::add_synth_command(app);
-  reactgan::cli::add_train_command(app);
-  reactgan::cli::add_react_command(app);
-  reactgan::cli::add_eval_command(app);
-  reactgan::cli::add_crossval_command(app);
-  reactgan::cli::add_export_command(app);
-  reactgan::cli::add_convert_command(app);
-  reactgan::cli::add_rig_command(app);
-  reactgan::cli::add_demo_command(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    return app.exit(error);
-  } catch (const reactgan::InputError& error) {
-    std::fprintf(stderr, "reactgan: error: %s\n", error.what());
-    return 1;
-  } catch (const std::exception& error) {
-    std::fprintf(stderr, "reactgan: error: %s\n", error.what());
-    return 1;
-  }
-  return 0;
+  if (argc >= 2 && !reactgan::cli::training_command_description(argv[1]).empty())
+    return reactgan::cli::run_training_executable(argc, argv);
+  const std::unique_ptr<CLI::App> app = reactgan::cli::make_app();
+  reactgan::cli::add_info_command(*app);
+  reactgan::cli::add_synth_command(*app);
+  reactgan::cli::list_training_commands(*app);
+  reactgan::cli::add_react_command(*app);
+  reactgan::cli::add_export_command(*app);
+  reactgan::cli::add_convert_command(*app);
+  reactgan::cli::add_rig_command(*app);
+  return reactgan::cli::run_app(*app, argc, argv);
 }

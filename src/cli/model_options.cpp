@@ -7,13 +7,18 @@
 
 namespace reactgan::cli {
 
-void add_model_options(CLI::App& command, ModelOptions& o) {
-  command
-      .add_option("--preset", o.preset,
-                  "paper sizes: sbu (40/200), hhoi (60/300), 2c (200/1000); sbu_streaming (causal "
-                  "attention with a 2-frame look-ahead, for live use); tiny (tests)")
-      ->check(CLI::IsMember({"sbu", "sbu_streaming", "hhoi", "2c", "tiny"}))
+void add_preset_option(CLI::App& command, std::string& preset) {
+  std::string help = "model size:";
+  for (const ModelPreset& each : model_presets())
+    help +=
+        std::string(help.back() == ':' ? " " : "; ") + each.name + " (" + each.description + ")";
+  command.add_option("--preset", preset, help)
+      ->check(CLI::IsMember(preset_names()))
       ->capture_default_str();
+}
+
+void add_model_options(CLI::App& command, ModelOptions& o) {
+  add_preset_option(command, o.preset);
   command
       .add_option("--generator", o.generator, "ablation of Fig. 4: seq2seq, part or part_attentive")
       ->check(CLI::IsMember({"seq2seq", "part", "part_attentive"}))

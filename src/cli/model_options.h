@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/data_source.h"
+#include "cli/data_options.h"
 #include "train/classifier.h"
 #include "train/model_config.h"
 
@@ -33,6 +33,8 @@ struct ModelOptions {
   float contact_weight = -1, contact_reach = -1, ground_weight = -1;
 };
 
+// --preset NAME, checked against model_presets() (the one list of sizes).
+void add_preset_option(CLI::App& command, std::string& preset);
 void add_model_options(CLI::App& command, ModelOptions& options);
 ModelConfig make_model_config(const ModelOptions& options, const DataSource& source);
 // --classifier-epochs and --classifier-units, for the commands that evaluate.

@@ -1,230 +1,176 @@
-// reactgan react: B's reaction to A's motion, with a trained model.
+// reactgan react: B's reaction to A's motion, with a trained model: one clip, or every
+// motion under folders and files (batch react).
 #include <CLI/CLI.hpp>
-#include <cmath>
-#include <cstdlib>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
-#include "cli/character_files.h"
 #include "cli/commands.h"
-#include "cli/input_errors.h"
-#include "core/body_size.h"
+#include "cli/export_options.h"
+#include "cli/progress.h"
 #include "core/error.h"
-#include "core/normalisation.h"
-#include "datasets/motion_io.h"
-#include "datasets/sbu_writer.h"
-#include "exporters/attention_map.h"
-#include "exporters/exr.h"
+#include "core/file_names.h"
+#include "pipeline/batch_react.h"
+#include "pipeline/model_location.h"
+#include "pipeline/reaction_files.h"
 #include "runtime/runtime_generator.h"
 
 namespace reactgan::cli {
 
 namespace {
-namespace fs = std::filesystem;
 
-// The shipped model: $REACTGAN_MODEL; else models/sbu-fold1 in the working folder, beside
-// an installed binary (BIN/../share/reactgan/models), in the repository the binary was
-// built in (BIN/../../models, for build/bin), or where the source tree was at build time.
-std::string default_model_dir() {
-  if (const char* chosen = std::getenv("REACTGAN_MODEL"); chosen && *chosen) return chosen;
+struct ReactCommandOptions {
+  std::string model = pipeline::default_model_dir();
+  std::vector<std::string> inputs;
+  std::string out, attention, formats = "txt";
+  int jobs = 0;
+  pipeline::ReactOptions reacting;
+};
+
+// One input file to one named output file (--out FILE.EXT); else --out is a folder.
+bool is_single(const ReactCommandOptions& options) {
   std::error_code error;
-  const fs::path binary_dir = fs::read_symlink("/proc/self/exe", error).parent_path();
-  std::vector<fs::path> places = {fs::path("models")};
-  if (!error)
-    places.insert(places.end(), {binary_dir / ".." / "share" / "reactgan" / "models",
-                                 binary_dir / ".." / ".." / "models"});
-  places.push_back(fs::path(REACTGAN_SOURCE_DIR) / "models");
-  for (const fs::path& place : places)
-    if (fs::exists(place / "sbu-fold1" / "generator.safetensors"))
-      return (place / "sbu-fold1").lexically_normal().string();
-  return (places.back() / "sbu-fold1").string();
+  return options.inputs.size() == 1 && !std::filesystem::is_directory(options.inputs[0], error) &&
+         !lowercase_extension(options.out).empty() &&
+         !std::filesystem::is_directory(options.out, error);
 }
 
-// The frame rate the model was trained at, from its config.json (15, SBU's, without one).
-float model_frame_rate(const std::string& model_dir) {
-  std::ifstream in(fs::path(model_dir) / "config.json");
-  if (!in) return 15.0f;
-  try {
-    const nlohmann::json config = nlohmann::json::parse(in);
-    const float fps = config.value("fps", 15.0f);
-    if (!plausible_frame_rate(fps))
-      throw InputError((fs::path(model_dir) / "config.json").string() +
-                       ": 'fps' must be from 0.1 to 10000");
-    return fps;
-  } catch (const nlohmann::json::exception& error) {
-    throw InputError((fs::path(model_dir) / "config.json").string() + ": not valid JSON (" +
-                     error.what() + ")");
+void warn_about_start(const runtime::GeneratorShape& shape, const ReactCommandOptions& options,
+                      int placed_by_model) {
+  if (placed_by_model == 1 && options.inputs.size() == 1)
+    std::fprintf(stderr,
+                 "no start state for B (the input has no B; give --start FILE): the model "
+                 "places B where it learned B usually stands\n");
+  else if (placed_by_model > 1)
+    std::fprintf(stderr,
+                 "%d inputs have no B to start from (give --start FILE): the model placed B "
+                 "where it learned B usually stands\n",
+                 placed_by_model);
+  if (!shape.conditioned && !options.reacting.start_file.empty())
+    std::fprintf(stderr,
+                 "--start: this model is not start-conditioned (condition none); it places B "
+                 "by itself\n");
+}
+
+void react_one(const runtime::RuntimeGenerator& model, const ReactCommandOptions& options) {
+  const std::string& input = options.inputs[0];
+  if (!pipeline::is_reaction_format(options.out))
+    throw InputError(options.out + ": unknown output format '" + lowercase_extension(options.out) +
+                     "'; use .txt (SBU), .json, .glb, .gltf, .bvh or .exr");
+  const pipeline::ReactedInput reacted =
+      pipeline::react_to_file(model, input, options.reacting, !options.attention.empty());
+  warn_about_start(model.shape(), options, reacted.placed_by_model ? 1 : 0);
+  if (reacted.reaction.resampled)
+    std::printf("resampled A from %g to the model's %g fps and B back\n", reacted.interaction.a.fps,
+                model.shape().fps);
+  for (const pipeline::WrittenCharacter& file :
+       pipeline::write_reaction(reacted, {options.out}, options.reacting))
+    if (pipeline::is_character_format(file.path))
+      std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
+                  file.character.c_str(), 1000 * file.mean_error_m);
+  std::printf("reacted to %d frames of %s; wrote %s\n", reacted.interaction.a.frames, input.c_str(),
+              options.out.c_str());
+  if (!options.attention.empty()) {
+    const std::string base = pipeline::write_attention_files(reacted.reaction, options.attention);
+    std::printf("attention map: %s.csv, %s.png, %s.exr\n", base.c_str(), base.c_str(),
+                base.c_str());
   }
 }
 
-// B's start state in world space (one frame), or an empty motion for none: --start FILE's
-// B (or its only character), else the input's own recorded B unless --no-start.
-Motion start_state(const std::string& start_file, bool no_start, const Interaction& input,
-                   float fps) {
-  if (!start_file.empty()) {
-    const Interaction source = read_any_input(start_file, fps);
-    const Motion& character = source.b.empty() ? source.a : source.b;
-    if (character.empty()) throw InputError(start_file + ": no frames to take B's start from");
-    return character.slice(0, 1);
-  }
-  if (no_start || input.b.empty()) return Motion();
-  return input.b.slice(0, 1);
-}
-
-// Long clips react in windows, each started where B ended in the one before: the model was
-// trained on clips of up to 46 frames, and attention over a whole long clip costs
-// frames^2 (a 30,000-frame clip took minutes). Each window is normalised on its own first
-// frame of A, as the model expects. a and start: the whole clip's normalised frame.
-constexpr int kReactWindow = 128;
-Motion react_in_windows(const runtime::RuntimeGenerator& model, const Motion& a,
-                        const Motion& start) {
-  Motion b(a.frames, a.joints, a.fps);
-  Motion from = start;  // B's state entering the window (empty: the model's default)
-  for (int begin = 0; begin < a.frames; begin += kReactWindow) {
-    const int count = std::min(kReactWindow, a.frames - begin);
-    const Motion window = a.slice(begin, count);
-    const NormalisingTransform local = normalising_transform(window);
-    const Motion local_start = from.empty() ? Motion() : apply_transform(local, from);
-    Motion piece(count, a.joints, a.fps);
-    piece.positions = model.forward(apply_transform(local, window).positions.data(), count, nullptr,
-                                    local_start.empty() ? nullptr : local_start.positions.data());
-    piece = invert_transform(local, piece);
-    std::copy(piece.positions.begin(), piece.positions.end(),
-              b.positions.begin() + static_cast<size_t>(begin) * a.joints * 3);
-    from = piece.slice(count - 1, 1);
-  }
-  return b;
+void react_many(const runtime::RuntimeGenerator& model, const ReactCommandOptions& options) {
+  if (!options.attention.empty())
+    throw InputError("--attention: only for one input and one output file");
+  std::error_code error;
+  if (pipeline::is_reaction_format(options.out) &&
+      !std::filesystem::is_directory(options.out, error))
+    throw InputError("--out " + options.out +
+                     ": with several inputs or a folder, --out is the folder to write into; "
+                     "choose the files' formats with --formats");
+  pipeline::BatchReactRequest request;
+  request.inputs = options.inputs;
+  request.out_dir = options.out;
+  request.formats = pipeline::parse_formats(options.formats, pipeline::kReactionFormats);
+  request.jobs = options.jobs;
+  request.reacting = options.reacting;
+  std::unique_ptr<ProgressBar> bar;
+  request.on_progress = [&bar](int done, int total) {
+    if (!bar) bar = std::make_unique<ProgressBar>("reacting", total);
+    bar->update(done);
+  };
+  const pipeline::BatchReactReport report = pipeline::react_batch(model, request);
+  if (bar) bar->finish();
+  warn_about_start(model.shape(), options, report.placed_by_model);
+  std::printf("reacted to %d of %d sequences: %d files (%s) in %s (%.1f s)\n", report.reacted,
+              report.inputs, report.files_written, options.formats.c_str(), options.out.c_str(),
+              report.seconds);
+  if (report.failures.empty()) return;
+  std::printf("%zu failed (skipped; the rest were reacted to):\n", report.failures.size());
+  for (const pipeline::InputFailure& failure : report.failures)
+    std::printf("  %s: %s\n", failure.input.c_str(), failure.reason.c_str());
+  throw InputError(std::to_string(report.failures.size()) + " of " + std::to_string(report.inputs) +
+                   " inputs could not be reacted to (listed above)");
 }
 
 }  // namespace
 
 void add_react_command(CLI::App& app) {
-  struct Options {
-    std::string model = default_model_dir();
-    std::string input, out, attention, start;
-    float fps = 15.0f;
-    bool truth = false, no_start = false;
-    ExportOptions exporting;
-  };
-  auto options = std::make_shared<Options>();
-  CLI::App* command =
-      app.add_subcommand("react", "Synthesise B's reaction to A's motion with a trained model");
+  auto options = std::make_shared<ReactCommandOptions>();
+  CLI::App* command = app.add_subcommand(
+      "react",
+      "Synthesise B's reaction to A's motion with a trained model: one clip, or every motion "
+      "under folders (batch: --input DIR... --out DIR --formats txt,glb)");
   command
       ->add_option("--model", options->model,
                    "model folder (default: the shipped start-conditioned SBU fold-1 model; the "
                    "paper's is models/sbu-fold1-paper)")
       ->capture_default_str();
   command
-      ->add_option("--input", options->input,
-                   "A's motion: SBU skeleton_pos.txt, .csv or .json of 15 joints (metres), or .bvh")
+      ->add_option("--input", options->inputs,
+                   "A's motion: SBU skeleton_pos.txt, .csv or .json of 15 joints (metres), or "
+                   ".bvh; or several files and folders (an SBU-layout dataset, or folders of "
+                   "such files) to react to in one call")
       ->required();
   command
       ->add_option("--out", options->out,
-                   "where to write A and B: .txt (SBU layout), .json, .glb/.gltf (both, rigged "
-                   "by IK), .bvh (FILE_A.bvh and FILE_B.bvh) or .exr (joint textures)")
+                   "one input: where to write A and B: .txt (SBU layout), .json, .glb/.gltf "
+                   "(both, rigged by IK), .bvh (FILE_A.bvh and FILE_B.bvh) or .exr (joint "
+                   "textures). Several inputs or a folder: the folder to write into, mirroring "
+                   "the inputs' folders (OUT/s01s02/05/001.txt)")
       ->required();
+  command
+      ->add_option("--formats", options->formats,
+                   "batch: comma-separated formats to write per input: txt, json, glb, gltf, "
+                   "bvh, exr")
+      ->capture_default_str();
+  command->add_option("--jobs", options->jobs, "batch: worker threads (0: one per core)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command->add_option("--attention", options->attention,
                       "also write the attention map as FILE.csv, FILE.png and FILE.exr (float)");
-  command->add_option("--start", options->start,
+  command->add_option("--start", options->reacting.start_file,
                       "B's start state: the first frame of B (or of the only character) in any "
                       "file --input takes; default: the input's own B, when it has one");
-  command->add_flag("--no-start", options->no_start,
+  command->add_flag("--no-start", options->reacting.no_start,
                     "ignore the input's recorded B: the model places B by itself");
-  command->add_flag("--truth", options->truth,
+  command->add_flag("--truth", options->reacting.truth,
                     "glTF: also show the input's recorded B (when it has one) in green");
-  add_export_options(*command, options->exporting);
-  command->add_option("--fps", options->fps, "frame rate of inputs that do not state one")
+  add_export_options(*command, options->reacting.exporting);
+  command->add_option("--fps", options->reacting.fps, "frame rate of inputs that do not state one")
       ->check(CLI::Range(0.1f, 10000.0f))
       ->capture_default_str();
   command->callback([options] {
-    load_export_rig(options->exporting);
-    const std::string out_ext = lowercase_extension(options->out);
-    if (out_ext != ".txt" && out_ext != ".json" && !is_character_format(options->out))
-      throw InputError(options->out + ": unknown output format '" + out_ext +
-                       "'; use .txt (SBU), .json, .glb, .gltf, .bvh or .exr");
+    pipeline::load_export_rig(options->reacting.exporting);
+    const bool single = is_single(*options);
     // The Eigen runtime: no LibTorch is needed to react (it matches LibTorch to 1e-5 m).
-    const fs::path weights = fs::path(options->model) / "generator.safetensors";
-    if (!fs::exists(weights))
-      throw InputError(weights.string() + ": no generator weights; train a model into " +
-                       options->model + " first");
-    const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(weights.string());
+    const runtime::RuntimeGenerator model =
+        runtime::RuntimeGenerator::load(pipeline::generator_weights(options->model));
     if (!options->attention.empty() && model.shape().generator != "part_attentive")
       throw InputError("--attention: this model's generator (" + model.shape().generator +
                        ") has no attention");
-    naming_input(options->input, [&] {
-      Interaction interaction = read_any_input(options->input, options->fps);
-      const Motion recorded_b = interaction.b;
-      if (options->truth) {
-        if (recorded_b.empty())
-          throw InputError("--truth: " + options->input + " has no recorded B to show");
-        options->exporting.ground_truth = &recorded_b;
-      }
-      if (interaction.a.joints != model.shape().joints)
-        throw InputError(options->input + ": the model expects " +
-                         std::to_string(model.shape().joints) + " joints");
-      const NormalisingTransform transform = normalising_transform(interaction.a);
-      const Motion a = apply_transform(transform, interaction.a);
-      const Motion start_world =
-          start_state(options->start, options->no_start, interaction, options->fps);
-      if (!start_world.empty() && start_world.joints != model.shape().joints)
-        throw InputError((options->start.empty() ? options->input : options->start) +
-                         ": B's start state needs " + std::to_string(model.shape().joints) +
-                         " joints");
-      const Motion start = start_world.empty() ? Motion() : apply_transform(transform, start_world);
-      if (model.shape().conditioned && start.empty())
-        std::fprintf(stderr,
-                     "no start state for B (the input has no B; give --start FILE): the model "
-                     "places B where it learned B usually stands\n");
-      if (!model.shape().conditioned && !options->start.empty())
-        std::fprintf(stderr,
-                     "--start: this model is not start-conditioned (condition none); it places B "
-                     "by itself\n");
-      // The model sees A at the frame rate it was trained at (SBU: 15 fps), so that a kick
-      // takes as many frames as in training; B comes back at A's own rate and length.
-      const float model_fps = model_frame_rate(options->model);
-      const bool resample = std::abs(a.fps - model_fps) > 0.01f * model_fps;
-      const Motion a_model = resample ? resample_motion(a, model_fps) : a;
-      // The frames x frames attention map only when asked for: a long clip's would not fit.
-      std::vector<float> attention;
-      Motion b(a_model.frames, a_model.joints, a_model.fps);
-      if (model.shape().conditioned && options->attention.empty() && a_model.frames > kReactWindow)
-        b = react_in_windows(model, a_model, start);
-      else
-        b.positions = model.forward(a_model.positions.data(), a_model.frames,
-                                    options->attention.empty() ? nullptr : &attention,
-                                    start.empty() ? nullptr : start.positions.data());
-      if (resample) {
-        b = resample_motion(b, a.fps, a.frames);
-        std::printf("resampled A from %g to the model's %g fps and B back\n", a.fps, model_fps);
-      }
-      // B starts as it stands and keeps its body: the start pose's bone lengths throughout.
-      if (model.shape().conditioned && !start.empty()) b = from_start(b, start);
-      interaction.b = invert_transform(transform, b);
-      if (out_ext == ".txt")
-        write_sbu_file(options->out, with_contacts(interaction, options->exporting));
-      else if (out_ext == ".json")
-        write_interaction_json(options->out, with_contacts(interaction, options->exporting));
-      else
-        for (const WrittenCharacter& file :
-             write_character_files(interaction, options->out, options->exporting))
-          std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
-                      file.character.c_str(), 1000 * file.mean_error_m);
-      std::printf("reacted to %d frames of %s; wrote %s\n", interaction.a.frames,
-                  options->input.c_str(), options->out.c_str());
-      if (!options->attention.empty()) {
-        fs::path base(options->attention);
-        if (base.extension() == ".csv" || base.extension() == ".png" || base.extension() == ".exr")
-          base.replace_extension();
-        // At the model's frame rate: rows and columns are the frames the model saw.
-        write_attention_csv(base.string() + ".csv", attention, a_model.frames);
-        write_attention_png(base.string() + ".png", attention, a_model.frames);
-        write_attention_exr(base.string() + ".exr", attention, a_model.frames);
-        std::printf("attention map: %s.csv, %s.png, %s.exr\n", base.c_str(), base.c_str(),
-                    base.c_str());
-      }
-    });
+    if (single)
+      react_one(model, *options);
+    else
+      react_many(model, *options);
   });
 }
 

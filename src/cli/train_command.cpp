@@ -6,8 +6,9 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/experiment_data.h"
+#include "cli/data_options.h"
 #include "cli/model_options.h"
+#include "cli/training_commands.h"
 #include "cli/training_progress.h"
 #include "train/trainer.h"
 
@@ -26,9 +27,8 @@ void add_train_command(CLI::App& app) {
     bool resume = false;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* command = app.add_subcommand("train",
-                                         "Train the reactive GAN (part-based attentive generator, "
-                                         "dual discriminator) into a model folder");
+  CLI::App* command =
+      app.add_subcommand("train", std::string(training_command_description("train")));
   add_data_source_options(*command, options->source);
   add_split_options(*command, options->split);
   add_model_options(*command, options->model);
@@ -49,7 +49,7 @@ void add_train_command(CLI::App& app) {
   command->add_flag("--resume", options->resume,
                     "continue the run in --out exactly where it stopped");
   command->callback([options] {
-    const ExperimentData data = prepare_experiment(options->source, options->split);
+    const ExperimentData data = load_experiment(options->source, options->split);
     std::printf("data: %s\n", data.description.c_str());
     TrainRequest request;
     request.config = make_model_config(options->model, options->source);

@@ -1,5 +1,7 @@
 add_library(reactgan_datasets
   body_pose.cpp
+  data_source.cpp
+  experiment_data.cpp
   dataset_summary.cpp
   folds.cpp
   motion_io.cpp

@@ -4,6 +4,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "core/error.h"
+
 namespace reactgan {
 
 const std::vector<std::string>& official_fold_sets(int fold) {
@@ -13,8 +15,7 @@ const std::vector<std::string>& official_fold_sets(int fold) {
       {"s04s02", "s04s03", "s04s06", "s06s02", "s06s03"},
   };
   if (fold < 1 || fold > kOfficialFoldCount)
-    throw std::invalid_argument("fold " + std::to_string(fold) +
-                                " does not exist; SBU has folds 1-5");
+    throw InputError("--fold " + std::to_string(fold) + ": no such fold; SBU has folds 1-5");
   return folds[fold - 1];
 }
 
@@ -49,7 +50,8 @@ Split split_leave_subject_out(const std::vector<Interaction>& interactions, int 
     (held_out ? split.test : split.train).push_back(i);
   }
   if (split.test.empty())
-    throw std::invalid_argument("subject " + std::to_string(subject) + " is in no sequence");
+    throw InputError("--loso " + std::to_string(subject) +
+                     ": the data has no sequence with this subject in it");
   return split;
 }
 

@@ -21,7 +21,7 @@ struct Split {
   std::vector<int> test;
 };
 
-// Fold k held out; throws std::invalid_argument for k outside 1..5.
+// Fold k held out; throws InputError for k outside 1..5 (and for a subject in no sequence).
 Split split_by_official_fold(const std::vector<Interaction>& interactions, int fold);
 // Every set with the subject in it (as A or B) held out.
 Split split_leave_subject_out(const std::vector<Interaction>& interactions, int subject);

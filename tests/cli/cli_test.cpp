@@ -45,8 +45,8 @@ Result run(const std::string& arguments) { return run_program(REACTGAN_BINARY, a
 TEST_CASE("every subcommand has --help", "[cli]") {
   const Result top = run("--help");
   CHECK(top.status == 0);
-  for (const char* command :
-       {"info", "synth", "demo", "train", "react", "eval", "export", "convert"}) {
+  for (const char* command : {"info", "synth", "demo", "train", "react", "eval", "crossval",
+                              "export", "convert", "rig"}) {
     CHECK_THAT(top.output, Catch::Contains(command));
     const Result help = run(std::string(command) + " --help");
     INFO(help.output);
@@ -54,6 +54,29 @@ TEST_CASE("every subcommand has --help", "[cli]") {
     CHECK_THAT(help.output, Catch::Contains("Usage") || Catch::Contains("usage"));
   }
   CHECK(run("").status != 0);  // a subcommand is required
+}
+
+TEST_CASE("reactgan links no LibTorch and hands the training commands to reactgan-train", "[cli]") {
+  const Result libraries = run_program("ldd", REACTGAN_BINARY);
+  REQUIRE(libraries.status == 0);
+  CHECK(libraries.output.find("libtorch") == std::string::npos);
+  CHECK(libraries.output.find("libc10") == std::string::npos);
+  // Handed on with every argument: train's own options, its own errors and exit status.
+  const Result help = run("train --help");
+  CHECK(help.status == 0);
+  CHECK_THAT(help.output, Catch::Contains("--epochs") && Catch::Contains("--preset"));
+  const Result wrong = run("eval --model m --no-such-option");
+  CHECK(wrong.status != 0);
+  CHECK_THAT(wrong.output, Catch::Contains("--no-such-option"));
+  // A reactgan copied without reactgan-train says what is missing.
+  TempDir dir;
+  const std::filesystem::path alone = dir.path() / "reactgan";
+  std::filesystem::copy_file(REACTGAN_BINARY, alone);
+  std::filesystem::permissions(alone, std::filesystem::perms::owner_all);
+  const Result missing = run_program(alone.string(), "train --epochs 1");
+  CHECK(missing.status == 1);
+  CHECK_THAT(missing.output, Catch::Contains("reactgan-train") && Catch::Contains("beside"));
+  CHECK(run_program(alone.string(), "info --help").status == 0);  // the rest still works
 }
 
 TEST_CASE("synth writes a dataset that info reads back", "[cli]") {
@@ -271,8 +294,8 @@ TEST_CASE("the shipped model reacts out of the box, and the runtime example need
   CHECK(worst < 1e-4);  // the example prints 6 decimals; inputs went through text
   const Result libraries = run_program("ldd", REACTGAN_RUNTIME_EXAMPLE);
   CHECK(libraries.status == 0);
-  CHECK(libraries.output.find("torch") == std::string::npos);
-  CHECK(libraries.output.find("c10") == std::string::npos);
+  CHECK(libraries.output.find("libtorch") == std::string::npos);
+  CHECK(libraries.output.find("libc10") == std::string::npos);
 }
 
 TEST_CASE("export and react write one BVH per character that reads back", "[cli][bvh]") {
@@ -347,6 +370,68 @@ TEST_CASE("convert turns a whole dataset into files, skipping and listing the ba
   CHECK(std::filesystem::exists(dir.file("mocap_out/take1.glb")));
   CHECK(run("convert --data " + dir.file("d") + " --out " + dir.file("x") + " --formats fbx")
             .output.find("unknown format 'fbx'") != std::string::npos);
+}
+
+TEST_CASE(
+    "batch react: every motion under folders and files, mirrored under --out, bad ones listed",
+    "[cli][batch]") {
+  namespace fs = std::filesystem;
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes kick,punch").status == 0);
+  {
+    std::FILE* f = std::fopen(dir.file("d/s01s02/08/001/skeleton_pos.txt").c_str(), "w");
+    std::fputs("1,x\n", f);
+    std::fclose(f);
+  }
+  const Result batch =
+      run("react --input " + dir.file("d") + " --out " + dir.file("out") + " --formats txt,GLB");
+  INFO(batch.output);
+  CHECK(batch.status == 1);  // one input failed: scripts must be able to tell
+  CHECK_THAT(batch.output, Catch::Contains("reacted to 41 of 42 sequences: 82 files") &&
+                               Catch::Contains("1 failed") &&
+                               Catch::Contains("s01s02/08/001/skeleton_pos.txt:1:"));
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir.file("out")))
+    files += entry.is_regular_file();
+  CHECK(files == 41 * 2);
+  CHECK_FALSE(fs::exists(dir.file("out/s01s02/08/001.txt")));
+  // Each output is what react writes for that input alone.
+  const std::string kick = "s01s02/03/001";
+  REQUIRE(run("react --input " + dir.file("d/" + kick + "/skeleton_pos.txt") + " --out " +
+              dir.file("single.txt"))
+              .status == 0);
+  auto contents = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(contents(dir.file("out/" + kick + ".txt")) == contents(dir.file("single.txt")));
+  CHECK(fs::exists(dir.file("out/" + kick + ".glb")));
+  // Several files and a folder without the SBU layout at its top; two inputs that would
+  // write the same files are both refused, naming each other.
+  fs::create_directories(dir.path() / "loose");
+  fs::copy_file(dir.file("single.txt"), dir.path() / "loose" / "walk.txt");
+  REQUIRE(
+      run("export --input " + dir.file("single.txt") + " --out " + dir.file("walk.bvh")).status ==
+      0);
+  const Result several =
+      run("react --input " + dir.file("walk_A.bvh") + " " + dir.file("d/s02s01/03") + " " +
+          dir.file("d/s01s02/03/001/skeleton_pos.txt") + " --out " + dir.file("out2") +
+          " --formats json --jobs 2");
+  INFO(several.output);
+  CHECK(several.status == 1);
+  CHECK(fs::exists(dir.file("out2/walk_A.json")));
+  CHECK_THAT(several.output, Catch::Contains("would write the same files as another input"));
+  CHECK_FALSE(fs::exists(dir.file("out2/001.json")));  // s02s01/03/001 and s01s02/03/001
+  // --out names a file where a folder is needed; an unknown format; nothing is written.
+  const Result file_out = run("react --input " + dir.file("d") + " --out " + dir.file("x.glb"));
+  CHECK(file_out.status == 1);
+  CHECK_THAT(file_out.output, Catch::Contains("--formats"));
+  const Result unknown =
+      run("react --input " + dir.file("d") + " --out " + dir.file("y") + " --formats fbx");
+  CHECK(unknown.status == 1);
+  CHECK_THAT(unknown.output, Catch::Contains("unknown format 'fbx'"));
+  CHECK_FALSE(fs::exists(dir.file("x.glb")));
+  CHECK_FALSE(fs::exists(dir.file("y")));
 }
 
 TEST_CASE("export writes EXR joint textures; react adds the recorded B in green on request",

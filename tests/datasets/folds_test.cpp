@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <set>
 
+#include "core/error.h"
 #include "datasets/synthetic.h"
 
 using namespace reactgan;
@@ -22,7 +23,7 @@ TEST_CASE("the official folds partition SBU's 21 sets", "[datasets][folds]") {
   CHECK(official_fold_sets(1) == std::vector<std::string>{"s01s02", "s03s04", "s05s02", "s06s04"});
   CHECK(official_fold_sets(5).size() == 5);
   CHECK(official_fold_of_set("s09s01") == 0);
-  CHECK_THROWS(official_fold_sets(6));
+  CHECK_THROWS_AS(official_fold_sets(6), InputError);  // --fold 6: the user's to fix
 }
 
 TEST_CASE("fold and leave-one-subject-out splits", "[datasets][folds]") {
@@ -43,5 +44,5 @@ TEST_CASE("fold and leave-one-subject-out splits", "[datasets][folds]") {
   CHECK(loso.test.size() == 8);  // s01s07 s02s07 s07s01 s07s03
   for (int i : loso.train) CHECK((data[i].subject_a != 7 && data[i].subject_b != 7));
   CHECK(loso.test.size() + loso.train.size() == data.size());
-  CHECK_THROWS(split_leave_subject_out(data, 9));
+  CHECK_THROWS_AS(split_leave_subject_out(data, 9), InputError);
 }

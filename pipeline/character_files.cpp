@@ -1,21 +1,21 @@
-#include "cli/character_files.h"
-#include "cli/named_motion.h"
+#include "pipeline/character_files.h"
+#include "pipeline/named_motion.h"
 
-#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 
-#include "bvh.h"
-#include "bvh_motion.h"
 #include "core/error.h"
 #include "datasets/motion_io.h"
-#include "exr.h"
-#include "gltf_writer.h"
+#include "exporters/bvh.h"
+#include "exporters/bvh_motion.h"
+#include "exporters/exr.h"
+#include "exporters/gltf_writer.h"
 #include "retarget/contact_solver.h"
 #include "retarget/humanoid_fit.h"
 #include "retarget/rig_retarget.h"
 
-namespace reactgan::cli {
+namespace reactgan::pipeline {
 
 namespace {
 
@@ -50,53 +50,6 @@ std::vector<WrittenCharacter> write_per_character(const Interaction& interaction
 }
 
 }  // namespace
-
-void add_export_options(CLI::App& command, ExportOptions& exporting) {
-  command.add_option("--rig", exporting.rig_path,
-                     "retarget onto this rig (.glb/.gltf, .fbx, .bvh, .dae: joints mapped by "
-                     "Mixamo, Rigify, CMU, Unreal-style names) instead of reactgan's humanoid");
-  command.add_option("--map", exporting.map_path,
-                     "JSON joint map overriding the automatic one: {\"left_shoulder\": "
-                     "\"upperarm_L\", ...} (reactgan's joint names as keys)");
-  IkOptions& options = exporting.ik;
-  command.add_option_function<std::string>(
-      "--smooth",
-      [&options](const std::string& name) { options.smoothing.method = parse_smoothing(name); },
-      "temporal smoothing of the joint positions before IK: none (exact), savgol "
-      "(Savitzky-Golay, offline) or one-euro (causal) [default: none]");
-  command
-      .add_option("--smooth-window", options.smoothing.window,
-                  "Savitzky-Golay window in frames (odd)")
-      ->capture_default_str();
-  command.add_flag("--foot-contacts", options.foot_contacts,
-                   "pin feet while they are planted (from foot speed and height) and re-solve "
-                   "the legs, so feet do not slide");
-  command.add_flag("--contacts", exporting.contacts,
-                   "contacts between the characters: where B's hand approaches A's (within "
-                   "--contact-approach), B's arm is re-solved, bowing if it must, so the hands "
-                   "meet at their closest; B's feet never sink below the floor");
-  command
-      .add_option("--contact-reach", exporting.contact_reach_m,
-                  "hands closer than this (metres) meet fully with --contacts (Kinect's hand "
-                  "joints are wrists: SBU's handshakes bring them to 17 cm)")
-      ->check(CLI::Range(0.0f, 2.0f))
-      ->capture_default_str();
-  command
-      .add_option("--contact-approach", exporting.contact_approach_m,
-                  "hands that come closer than this (metres) reach for each other with "
-                  "--contacts, meeting at their closest")
-      ->check(CLI::Range(0.0f, 2.0f))
-      ->capture_default_str();
-  command.add_flag("--refine", options.refine,
-                   "refine the IK with Ceres: robust to capture glitches, smoother, elbows and "
-                   "knees never bend backwards (slower)");
-  command
-      .add_option("--max-turn", options.max_turn_degrees,
-                  "most a joint may turn between two frames, in degrees (0: no limit); caps "
-                  "capture glitches")
-      ->check(CLI::Range(0.0f, 180.0f))
-      ->capture_default_str();
-}
 
 void load_export_rig(ExportOptions& options) {
   if (options.rig_path.empty()) {
@@ -151,6 +104,27 @@ bool is_character_format(const std::string& path) {
   return ext == ".bvh" || ext == ".glb" || ext == ".gltf" || ext == ".exr";
 }
 
+std::vector<std::string> parse_formats(const std::string& list,
+                                       const std::vector<std::string>& known) {
+  std::string names;
+  for (const std::string& name : known) names += (names.empty() ? "" : ", ") + name;
+  std::vector<std::string> formats;
+  size_t begin = 0;
+  while (begin <= list.size()) {
+    const size_t end = std::min(list.find(',', begin), list.size());
+    std::string format = lowercase_extension("x." + list.substr(begin, end - begin));
+    format.erase(0, 1);
+    if (!format.empty() && format[0] == '.') format.erase(0, 1);
+    if (std::find(known.begin(), known.end(), format) == known.end())
+      throw InputError("--formats: unknown format '" + list.substr(begin, end - begin) + "'; use " +
+                       names);
+    if (std::find(formats.begin(), formats.end(), format) == formats.end())
+      formats.push_back(format);
+    begin = end + 1;
+  }
+  return formats;
+}
+
 Interaction with_contacts(const Interaction& interaction, const ExportOptions& options) {
   if (!options.contacts || interaction.b.empty()) return interaction;
   Interaction out = interaction;
@@ -186,4 +160,4 @@ Interaction read_any_input(const std::string& path, float fps) {
   return interaction;
 }
 
-}  // namespace reactgan::cli
+}  // namespace reactgan::pipeline

@@ -1,4 +1,4 @@
-#include "cli/named_motion.h"
+#include "pipeline/named_motion.h"
 
 #include <cmath>
 #include <fstream>
@@ -11,7 +11,7 @@
 #include "retarget/joint_mapping.h"
 #include "retarget/skeleton_structure.h"
 
-namespace reactgan::cli {
+namespace reactgan::pipeline {
 
 namespace {
 
@@ -93,4 +93,4 @@ std::optional<Motion> read_named_motion(const std::string& path, float fps) {
   }
 }
 
-}  // namespace reactgan::cli
+}  // namespace reactgan::pipeline

@@ -11,11 +11,7 @@
 #include "retarget/humanoid_fit.h"
 #include "retarget/rig_import.h"
 
-namespace CLI {
-class App;
-}
-
-namespace reactgan::cli {
+namespace reactgan::pipeline {
 
 struct WrittenCharacter {
   std::string path;
@@ -35,9 +31,7 @@ struct ExportOptions {
   // glTF only: B's recorded motion, drawn green beside the generated B (react --truth).
   const Motion* ground_truth = nullptr;
 };
-// --rig, --map, --smooth, --smooth-window, --foot-contacts, --max-turn: the rig and IK
-// options of export, react and convert. Call load_export_rig after parsing.
-void add_export_options(CLI::App& command, ExportOptions& options);
+// Reads rig_path (and map_path) into rig; none: reactgan's humanoid. Throws InputError.
 void load_export_rig(ExportOptions& options);
 // The character fitted onto the chosen rig.
 IkResult fit_character(const Motion& motion, const ExportOptions& options);
@@ -60,7 +54,12 @@ std::vector<WrittenCharacter> write_character_files(const Interaction& interacti
                                                     const std::string& out,
                                                     const ExportOptions& options = {});
 bool is_character_format(const std::string& path);
+// "glb,bvh" -> {"glb", "bvh"} (case-insensitive, a leading dot allowed); throws InputError
+// naming one that is not in known.
+inline const std::vector<std::string> kCharacterFormats = {"glb", "gltf", "bvh", "exr"};
+std::vector<std::string> parse_formats(const std::string& list,
+                                       const std::vector<std::string>& known = kCharacterFormats);
 // Like read_interaction_input, and also .bvh (a user's mocap as A).
 Interaction read_any_input(const std::string& path, float fps);
 
-}  // namespace reactgan::cli
+}  // namespace reactgan::pipeline

@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 
-namespace reactgan::cli {
+namespace reactgan::pipeline {
 
 template <typename Body>
 void naming_input(const std::string& input, Body&& body) {
@@ -26,4 +26,4 @@ void naming_input(const std::string& input, Body&& body) {
   }
 }
 
-}  // namespace reactgan::cli
+}  // namespace reactgan::pipeline

@@ -4,14 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "cli/data_source.h"
 #include "core/interaction.h"
+#include "datasets/data_source.h"
+#include "datasets/sbu_reader.h"
 
-namespace CLI {
-class App;
-}
-
-namespace reactgan::cli {
+namespace reactgan {
 
 struct SplitOptions {
   int fold = 1;                      // official fold held out (1-5)
@@ -24,13 +21,13 @@ struct ExperimentData {
   std::vector<Interaction> train, validation, test;  // normalised
   std::vector<int> class_ids;
   std::string description;
+  std::vector<BadFile> skipped;  // files of the source that could not be read
   // train + validation: what the classifier and the nearest-neighbour baseline learn from.
   std::vector<Interaction> all_training() const;
 };
 
-void add_split_options(CLI::App& command, SplitOptions& split);
-// Prints the bad files it skipped to stderr. Throws InputError when a split is empty.
+// The bad files it skipped are in `skipped`. Throws InputError when a split is empty.
 ExperimentData prepare_experiment(const DataSource& source, const SplitOptions& split);
 std::vector<int> parse_class_list(const std::vector<std::string>& names);
 
-}  // namespace reactgan::cli
+}  // namespace reactgan

@@ -1,8 +1,6 @@
-#include "cli/experiment_data.h"
+#include "datasets/experiment_data.h"
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cstdio>
 #include <set>
 
 #include "core/error.h"
@@ -10,21 +8,7 @@
 #include "datasets/folds.h"
 #include "datasets/sbu_format.h"
 
-namespace reactgan::cli {
-
-void add_split_options(CLI::App& command, SplitOptions& split) {
-  command.add_option("--fold", split.fold, "official SBU fold held out for testing (1-5)")
-      ->check(CLI::Range(1, 5))
-      ->capture_default_str();
-  command.add_option("--loso", split.subject, "leave this subject (1-7) out instead of a fold")
-      ->check(CLI::PositiveNumber);
-  command
-      .add_option("--classes", split.classes,
-                  "classes to use, e.g. kick,push,punch (default: kick, push, punch, hug, shake "
-                  "hands, exchange, "
-                  "as far as the data holds them)")
-      ->delimiter(',');
-}
+namespace reactgan {
 
 std::vector<Interaction> ExperimentData::all_training() const {
   std::vector<Interaction> out = train;
@@ -44,9 +28,8 @@ std::vector<int> parse_class_list(const std::vector<std::string>& names) {
 
 ExperimentData prepare_experiment(const DataSource& source, const SplitOptions& split) {
   DatasetScan scan = load_data_source(source);
-  for (const BadFile& bad : scan.bad_files)
-    std::fprintf(stderr, "skipped %s\n", bad.reason.c_str());
   ExperimentData data;
+  data.skipped = scan.bad_files;
   std::set<int> present;
   for (const Interaction& interaction : scan.interactions) present.insert(interaction.label);
   const std::vector<int> wanted =
@@ -86,4 +69,4 @@ ExperimentData prepare_experiment(const DataSource& source, const SplitOptions& 
   return data;
 }
 
-}  // namespace reactgan::cli
+}  // namespace reactgan

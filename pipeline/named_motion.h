@@ -9,11 +9,11 @@
 
 #include "core/motion.h"
 
-namespace reactgan::cli {
+namespace reactgan::pipeline {
 
 // The motion, or nothing when the file is not a JSON object with "joint_names" and
 // "frames" (the file is read once either way). Throws InputError naming the file for bad
 // frame sizes or joints it cannot map.
 std::optional<Motion> read_named_motion(const std::string& path, float fps);
 
-}  // namespace reactgan::cli
+}  // namespace reactgan::pipeline

@@ -6,11 +6,7 @@
 
 #include "datasets/sbu_reader.h"
 
-namespace CLI {
-class App;
-}
-
-namespace reactgan::cli {
+namespace reactgan {
 
 struct DataSource {
   std::string data_dir;  // empty: synthetic default
@@ -20,7 +16,6 @@ struct DataSource {
   std::string describe() const;
 };
 
-void add_data_source_options(CLI::App& command, DataSource& source);
 DatasetScan load_data_source(const DataSource& source);
 
-}  // namespace reactgan::cli
+}  // namespace reactgan

@@ -1,15 +1,16 @@
 #pragma once
 // Converts a whole dataset to animators' files on all cores: an SBU-layout folder, or any
-// folder of .bvh / .json / .csv motions. Output mirrors the input's folders:
-// OUT/s01s02/01/001.glb, OUT/s01s02/01/001_A.bvh, ... A bad input or a failed write is
+// folder of .bvh / .json / .csv motions (pipeline/input_list.h). Output mirrors the input's
+// folders: OUT/s01s02/01/001.glb, OUT/s01s02/01/001_A.bvh, ... A bad input or a failed write is
 // recorded and skipped; the rest are still converted.
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "cli/character_files.h"
+#include "pipeline/character_files.h"
+#include "pipeline/input_list.h"
 
-namespace reactgan::cli {
+namespace reactgan::pipeline {
 
 struct ConvertRequest {
   std::string data_dir, out_dir;
@@ -20,9 +21,7 @@ struct ConvertRequest {
   std::function<void(int done, int total)> on_progress;  // called from the workers, serialised
 };
 
-struct ConvertFailure {
-  std::string input, reason;
-};
+using ConvertFailure = InputFailure;
 
 struct ConvertReport {
   int inputs = 0;     // sequences found, good and bad
@@ -34,7 +33,5 @@ struct ConvertReport {
 
 // Throws InputError for a missing or empty data folder or an unknown format.
 ConvertReport convert_dataset(const ConvertRequest& request);
-// "glb,bvh" -> {"glb", "bvh"}; throws InputError naming an unknown one.
-std::vector<std::string> parse_formats(const std::string& list);
 
-}  // namespace reactgan::cli
+}  // namespace reactgan::pipeline

@@ -1,0 +1,31 @@
+#include "runtime/decoder_step.h"
+
+namespace reactgan::runtime {
+
+void attention_weights(const Eigen::Ref<const Eigen::MatrixXf>& keys, int visible,
+                       const Eigen::Ref<const Eigen::VectorXf>& query, const Eigen::VectorXf& score,
+                       Eigen::VectorXf& hidden, Eigen::VectorXf& alpha) {
+  alpha.resize(visible);
+  for (int s = 0; s < visible; ++s) {  // one contiguous column at a time: tanh and dot vectorise
+    hidden = keys.col(s) + query;
+    alpha[s] = hidden.array().tanh().matrix().dot(score);
+  }
+  const float peak = alpha.maxCoeff();
+  alpha = (alpha.array() - peak).exp();
+  alpha /= alpha.sum();
+}
+
+Eigen::MatrixXf decoder_step(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
+                             Eigen::Ref<Eigen::MatrixXf> step_input, Eigen::Ref<Eigen::MatrixXf> h,
+                             Eigen::Ref<Eigen::MatrixXf> c) {
+  const int dims = shape.dims();
+  step_input.bottomRows(shape.decoder_units) = h;
+  const Eigen::MatrixXf z = (w.decoder * step_input).colwise() + w.decoder_bias;
+  lstm_cell_update(z, h, c);
+  Eigen::MatrixXf pose = (w.output * h).colwise() + w.output_bias;
+  if (shape.residual) pose += step_input.topRows(dims);  // a step from the previous pose
+  step_input.topRows(dims) = pose;
+  return pose;
+}
+
+}  // namespace reactgan::runtime

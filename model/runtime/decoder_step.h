@@ -1,0 +1,26 @@
+#pragma once
+// The attention and decoder step of the generator, shared by the offline forward pass
+// (RuntimeGenerator::forward, a batch of whole clips) and the streaming reactor (one frame
+// at a time), so the two cannot compute B differently.
+#include <Eigen/Core>
+
+#include "runtime/runtime_generator.h"
+
+namespace reactgan::runtime {
+
+// Attention of one query over the first `visible` of A's frames: alpha = softmax over s of
+// score . tanh(key_s + query). keys: [A, frames], one contiguous column per frame.
+// hidden: scratch of A rows (kept by the caller so that no step allocates).
+void attention_weights(const Eigen::Ref<const Eigen::MatrixXf>& keys, int visible,
+                       const Eigen::Ref<const Eigen::VectorXf>& query, const Eigen::VectorXf& score,
+                       Eigen::VectorXf& hidden, Eigen::VectorXf& alpha);
+
+// One decoder step for every column of step_input, whose [x_prev ; r ; (a_t)] rows the
+// caller has filled: appends h, runs the LSTM cell and the output layer, and writes the
+// pose (a step from x_prev for residual models) back as the next x_prev. h and c: the
+// decoder state [D, B], updated. Returns the poses [dims, B].
+Eigen::MatrixXf decoder_step(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
+                             Eigen::Ref<Eigen::MatrixXf> step_input, Eigen::Ref<Eigen::MatrixXf> h,
+                             Eigen::Ref<Eigen::MatrixXf> c);
+
+}  // namespace reactgan::runtime

@@ -1,0 +1,115 @@
+#include "pipeline/reaction_files.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/file_names.h"
+#include "core/normalisation.h"
+#include "datasets/motion_io.h"
+#include "datasets/sbu_writer.h"
+#include "exporters/attention_map.h"
+#include "exporters/exr.h"
+#include "pipeline/input_errors.h"
+#include "runtime/runtime_generator.h"
+
+namespace reactgan::pipeline {
+
+namespace {
+
+// B's start state in world space (one frame), or an empty motion for none: the start
+// file's B (or its only character), else the input's own recorded B unless no_start.
+Motion start_state(const ReactOptions& options, const Interaction& input) {
+  if (!options.start_file.empty()) {
+    const Interaction source = read_any_input(options.start_file, options.fps);
+    const Motion& character = source.b.empty() ? source.a : source.b;
+    if (character.empty())
+      throw InputError(options.start_file + ": no frames to take B's start from");
+    return character.slice(0, 1);
+  }
+  if (options.no_start || input.b.empty()) return Motion();
+  return input.b.slice(0, 1);
+}
+
+}  // namespace
+
+ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Interaction input,
+                                  const ReactOptions& options, bool with_attention) {
+  const runtime::GeneratorShape& shape = model.shape();
+  if (input.a.joints != shape.joints)
+    throw InputError(input.source_path + ": the model expects " + std::to_string(shape.joints) +
+                     " joints");
+  const Motion start = start_state(options, input);
+  if (!start.empty() && start.joints != shape.joints)
+    throw InputError((options.start_file.empty() ? input.source_path : options.start_file) +
+                     ": B's start state needs " + std::to_string(shape.joints) + " joints");
+  ReactedInput reacted;
+  reacted.placed_by_model = shape.conditioned && start.empty();
+  reacted.reaction =
+      runtime::react_in_world(model, input.a, start.empty() ? nullptr : &start, with_attention);
+  reacted.recorded_b = std::move(input.b);
+  input.b = reacted.reaction.b;
+  reacted.interaction = std::move(input);
+  return reacted;
+}
+
+ReactedInput react_to_file(const runtime::RuntimeGenerator& model, const std::string& input,
+                           const ReactOptions& options, bool with_attention) {
+  ReactedInput reacted;
+  naming_input(input, [&] {
+    Interaction interaction = read_any_input(input, options.fps);
+    if (options.truth && interaction.b.empty())
+      throw InputError("--truth: " + input + " has no recorded B to show");
+    reacted = react_to_interaction(model, std::move(interaction), options, with_attention);
+  });
+  return reacted;
+}
+
+bool is_reaction_format(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  return ext == ".txt" || ext == ".json" || is_character_format(path);
+}
+
+std::vector<WrittenCharacter> write_interaction_files(const Interaction& original,
+                                                      const std::vector<std::string>& outs,
+                                                      const ExportOptions& options) {
+  const Interaction interaction = with_contacts(original, options);
+  ExportOptions exporting = options;
+  exporting.contacts = false;  // solved above, once for every format
+  std::vector<WrittenCharacter> written;
+  for (const std::string& out : outs) {
+    const std::string ext = lowercase_extension(out);
+    if (ext == ".txt") {
+      write_sbu_file(out, interaction);
+      written.push_back({out, "A and B"});
+    } else if (ext == ".json") {
+      write_interaction_json(out, interaction);
+      written.push_back({out, "A and B"});
+    } else {
+      for (WrittenCharacter& file : write_character_files(interaction, out, exporting))
+        written.push_back(std::move(file));
+    }
+  }
+  return written;
+}
+
+std::vector<WrittenCharacter> write_reaction(const ReactedInput& reacted,
+                                             const std::vector<std::string>& outs,
+                                             const ReactOptions& options) {
+  ExportOptions exporting = options.exporting;
+  if (options.truth && !reacted.recorded_b.empty()) exporting.ground_truth = &reacted.recorded_b;
+  return write_interaction_files(reacted.interaction, outs, exporting);
+}
+
+std::string write_attention_files(const runtime::WorldReaction& reaction, const std::string& base) {
+  std::filesystem::path stem(base);
+  const std::string ext = lowercase_extension(base);
+  if (ext == ".csv" || ext == ".png" || ext == ".exr") stem.replace_extension();
+  // At the model's frame rate: rows and columns are the frames the model saw.
+  write_attention_csv(stem.string() + ".csv", reaction.attention, reaction.attention_frames);
+  write_attention_png(stem.string() + ".png", reaction.attention, reaction.attention_frames);
+  write_attention_exr(stem.string() + ".exr", reaction.attention, reaction.attention_frames);
+  return stem.string();
+}
+
+}  // namespace reactgan::pipeline

@@ -1,0 +1,66 @@
+#pragma once
+// One input's reaction, from the file the user gave to the files they asked for: read A
+// (any format read_any_input takes), find B's start state, react with the runtime model
+// (runtime/reaction_pipeline.h), and write A and B as .txt (SBU layout), .json, .glb/.gltf,
+// .bvh or .exr. What `reactgan react` does for one clip and batch react for each.
+#include <string>
+#include <vector>
+
+#include "core/interaction.h"
+#include "pipeline/character_files.h"
+#include "runtime/reaction_pipeline.h"
+
+namespace reactgan::runtime {
+class RuntimeGenerator;
+}
+
+namespace reactgan::pipeline {
+
+struct ReactOptions {
+  // B's start state: the first frame of B (or of the only character) in this file; empty:
+  // the input's own recorded B, unless no_start.
+  std::string start_file;
+  bool no_start = false;
+  bool truth = false;  // glTF: also show the input's recorded B in green
+  float fps = 15.0f;   // of inputs that do not state one
+  ExportOptions exporting;
+};
+
+struct ReactedInput {
+  Interaction interaction;  // A as read, B the reaction (world space)
+  Motion recorded_b;        // the input's own B, when it had one
+  runtime::WorldReaction reaction;
+  // A start-conditioned model had no start for B (the input has no B, no --start): it
+  // placed B where it learned B usually stands.
+  bool placed_by_model = false;
+};
+
+// Throws InputError naming the input (or the start file) for anything wrong with them.
+ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Interaction input,
+                                  const ReactOptions& options, bool with_attention = false);
+ReactedInput react_to_file(const runtime::RuntimeGenerator& model, const std::string& input,
+                           const ReactOptions& options, bool with_attention = false);
+
+// Formats reactions are written in, as --formats names them (batch react).
+inline const std::vector<std::string> kReactionFormats = {"txt",  "json", "glb",
+                                                          "gltf", "bvh",  "exr"};
+bool is_reaction_format(const std::string& path);  // by extension, any case
+
+// Writes an interaction to each of outs by its extension (.txt, .json, .glb/.gltf, .bvh,
+// .exr), with exporting's contacts solved once for all.
+std::vector<WrittenCharacter> write_interaction_files(const Interaction& interaction,
+                                                      const std::vector<std::string>& outs,
+                                                      const ExportOptions& exporting);
+
+// Writes each of outs by its extension (.txt, .json, or a character format:
+// write_character_files), with options.exporting's contacts solved once for all. Returns
+// the files written (.txt and .json: one entry, with no IK error).
+std::vector<WrittenCharacter> write_reaction(const ReactedInput& reacted,
+                                             const std::vector<std::string>& outs,
+                                             const ReactOptions& options);
+
+// The attention map of a reaction as BASE.csv, BASE.png and BASE.exr (one of those
+// extensions on base is dropped). Returns BASE.
+std::string write_attention_files(const runtime::WorldReaction& reaction, const std::string& base);
+
+}  // namespace reactgan::pipeline

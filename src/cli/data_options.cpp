@@ -1,0 +1,41 @@
+#include "cli/data_options.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+namespace reactgan::cli {
+
+void add_data_source_options(CLI::App& command, DataSource& source) {
+  command.add_option("--data", source.data_dir,
+                     "SBU-layout dataset folder (<set>/<class>/<seq>/skeleton_pos.txt); "
+                     "without it, the embedded synthetic dataset");
+  command.add_option("--seed", source.seed, "seed of the synthetic dataset")->capture_default_str();
+  command.add_option("--per-class", source.per_class, "synthetic sequences per set and class")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--fps", source.fps, "frame rate (SBU states none; its Kinect ran at 15)")
+      ->check(CLI::Range(0.1f, 10000.0f))
+      ->capture_default_str();
+}
+
+void add_split_options(CLI::App& command, SplitOptions& split) {
+  command.add_option("--fold", split.fold, "official SBU fold held out for testing (1-5)")
+      ->check(CLI::Range(1, 5))
+      ->capture_default_str();
+  command.add_option("--loso", split.subject, "leave this subject (1-7) out instead of a fold")
+      ->check(CLI::PositiveNumber);
+  command
+      .add_option("--classes", split.classes,
+                  "classes to use, e.g. kick,push,punch (default: kick, push, punch, hug, shake "
+                  "hands, exchange, "
+                  "as far as the data holds them)")
+      ->delimiter(',');
+}
+
+ExperimentData load_experiment(const DataSource& source, const SplitOptions& split) {
+  ExperimentData data = prepare_experiment(source, split);
+  for (const BadFile& bad : data.skipped) std::fprintf(stderr, "skipped %s\n", bad.reason.c_str());
+  return data;
+}
+
+}  // namespace reactgan::cli

@@ -1,0 +1,15 @@
+// reactgan-train: the commands of reactgan that run LibTorch (train, eval, crossval, demo).
+// `reactgan train ...` runs this; it can be run directly too.
+#include <CLI/CLI.hpp>
+
+#include "cli/app.h"
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  const std::unique_ptr<CLI::App> app = reactgan::cli::make_app();
+  reactgan::cli::add_train_command(*app);
+  reactgan::cli::add_eval_command(*app);
+  reactgan::cli::add_crossval_command(*app);
+  reactgan::cli::add_demo_command(*app);
+  return reactgan::cli::run_app(*app, argc, argv);
+}
