@@ -3,10 +3,10 @@
 
 #include <filesystem>
 
-#include "bvh.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
-#include "gltf_writer.h"
+#include "exporters/bvh.h"
+#include "exporters/gltf_writer.h"
 #include "pipeline/batch_convert.h"
 #include "retarget/humanoid_fit.h"
 

@@ -31,7 +31,14 @@ const fs::path& fold1_copy() {
     for (const std::string& set : reactgan::official_fold_sets(1))
       for (const char* action : {"03", "04", "05", "06", "07", "08"}) {
         const fs::path from = fs::path(sbu_dir()) / set / action;
-        if (fs::is_directory(from)) fs::copy(from, out / set / action, fs::copy_options::recursive);
+        if (!fs::is_directory(from)) continue;
+        // File by file: fs::copy would give the copies the read-only folders of the source.
+        for (const auto& entry : fs::recursive_directory_iterator(from)) {
+          if (!entry.is_regular_file()) continue;
+          const fs::path to = out / set / action / entry.path().lexically_relative(from);
+          fs::create_directories(to.parent_path());
+          fs::copy_file(entry.path(), to);
+        }
       }
     return out;
   }();

@@ -1,4 +1,4 @@
-#include "attention_map.h"
+#include "exporters/attention_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
-#include "png.h"
+#include "exporters/png.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "bvh.h"
+#include "exporters/bvh.h"
 
 #include <cerrno>
 

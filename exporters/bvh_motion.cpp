@@ -1,4 +1,4 @@
-#include "bvh_motion.h"
+#include "exporters/bvh_motion.h"
 
 #include "core/skeleton.h"
 #include "core/units.h"

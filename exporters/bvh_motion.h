@@ -1,8 +1,8 @@
 #pragma once
 // A BVH as input: the forward kinematics of its joints, mapped onto SBU's 15 by name, so a
 // user's mocap can be character A.
-#include "bvh.h"
 #include "core/motion.h"
+#include "exporters/bvh.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "exr.h"
+#include "exporters/exr.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>

@@ -1,4 +1,4 @@
-#include "gltf_writer.h"
+#include "exporters/gltf_writer.h"
 
 #include <tiny_gltf.h>
 
@@ -8,7 +8,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "stickman.h"
+#include "exporters/stickman.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "png.h"
+#include "exporters/png.h"
 
 #include <array>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "stickman.h"
+#include "exporters/stickman.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

@@ -26,8 +26,7 @@ add_library(fuzz_parsers STATIC
   ${root}/retarget/rig.cpp
   ${root}/retarget/skeleton_structure.cpp
   ${root}/exporters/bvh.cpp)
-target_include_directories(fuzz_parsers PUBLIC ${root}/src ${root}/model ${root}/exporters
-                                               ${root}/retarget ${root})
+target_include_directories(fuzz_parsers PUBLIC ${root}/src ${root}/model ${root})
 target_compile_options(fuzz_parsers PUBLIC -g -O1 -fsanitize=fuzzer-no-link ${sanitizers})
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 

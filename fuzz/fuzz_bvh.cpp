@@ -1,5 +1,5 @@
 // BVH: the hierarchy, then the motion.
-#include "bvh.h"
+#include "exporters/bvh.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,4 +1,4 @@
-#include "ceres_refine.h"
+#include "retarget/ceres_refine.h"
 
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/motion.h"
-#include "rig.h"
+#include "retarget/rig.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "contact_solver.h"
+#include "retarget/contact_solver.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -6,7 +6,7 @@
 
 #include "core/contact_metrics.h"
 #include "core/skeleton.h"
-#include "two_bone_ik.h"
+#include "retarget/two_bone_ik.h"
 
 namespace reactgan {
 

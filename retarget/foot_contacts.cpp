@@ -1,12 +1,12 @@
-#include "foot_contacts.h"
+#include "retarget/foot_contacts.h"
 
 #include <Eigen/Geometry>  // unitOrthogonal
 #include <algorithm>
 #include <stdexcept>
 
 #include "core/skeleton.h"
-#include "statistics.h"
-#include "two_bone_ik.h"
+#include "retarget/statistics.h"
+#include "retarget/two_bone_ik.h"
 
 namespace reactgan {
 

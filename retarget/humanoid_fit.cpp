@@ -1,13 +1,13 @@
-#include "humanoid_fit.h"
+#include "retarget/humanoid_fit.h"
 
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "bone_frame.h"
 #include "core/skeleton.h"
-#include "statistics.h"
+#include "retarget/bone_frame.h"
+#include "retarget/statistics.h"
 
 namespace reactgan {
 

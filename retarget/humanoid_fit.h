@@ -3,11 +3,11 @@
 // The rig: a root "pelvis" at the centre of the hips (SBU has none) and the 15 joints, in
 // a T-pose (Y up, facing +Z, the character's left at +X) with bone lengths fitted per
 // character from its motion (median over frames).
-#include "ceres_refine.h"
 #include "core/motion.h"
-#include "foot_contacts.h"
-#include "rig.h"
-#include "smoothing.h"
+#include "retarget/ceres_refine.h"
+#include "retarget/foot_contacts.h"
+#include "retarget/rig.h"
+#include "retarget/smoothing.h"
 
 namespace reactgan {
 

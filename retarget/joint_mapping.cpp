@@ -1,4 +1,4 @@
-#include "joint_mapping.h"
+#include "retarget/joint_mapping.h"
 
 #include <algorithm>
 #include <cctype>

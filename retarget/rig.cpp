@@ -1,4 +1,4 @@
-#include "rig.h"
+#include "retarget/rig.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "rig_file_checks.h"
+#include "retarget/rig_file_checks.h"
 
 #include <cstring>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "rig_import.h"
+#include "retarget/rig_import.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -13,8 +13,8 @@
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "core/units.h"
-#include "rig_file_checks.h"
-#include "skeleton_structure.h"
+#include "retarget/rig_file_checks.h"
+#include "retarget/skeleton_structure.h"
 
 namespace reactgan {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "joint_mapping.h"
-#include "rig.h"
+#include "retarget/joint_mapping.h"
+#include "retarget/rig.h"
 
 namespace reactgan {
 

@@ -1,12 +1,12 @@
-#include "rig_retarget.h"
+#include "retarget/rig_retarget.h"
 
 #include <algorithm>
 #include <map>
 #include <stdexcept>
 
-#include "bone_frame.h"
 #include "core/error.h"
 #include "core/skeleton.h"
+#include "retarget/bone_frame.h"
 
 namespace reactgan {
 

@@ -7,8 +7,8 @@
 // user's rest pose). Joints the mapping does not name (extra spine joints, clavicles,
 // fingers, toes) keep their rest pose relative to their parent. The user's bone lengths
 // are kept: it is their character.
-#include "humanoid_fit.h"
-#include "rig_import.h"
+#include "retarget/humanoid_fit.h"
+#include "retarget/rig_import.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "skeleton_structure.h"
+#include "retarget/skeleton_structure.h"
 
 #include <algorithm>
 #include <cctype>

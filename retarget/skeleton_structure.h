@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "joint_mapping.h"
+#include "retarget/joint_mapping.h"
 
 namespace reactgan {
 

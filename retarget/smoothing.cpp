@@ -1,4 +1,4 @@
-#include "smoothing.h"
+#include "retarget/smoothing.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

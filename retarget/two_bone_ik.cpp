@@ -1,4 +1,4 @@
-#include "two_bone_ik.h"
+#include "retarget/two_bone_ik.h"
 
 #include <Eigen/Geometry>  // unitOrthogonal
 #include <algorithm>

@@ -25,6 +25,7 @@ add_executable(reactgan_tests
   exporters/exr_test.cpp
   exporters/gltf_test.cpp
   exporters/threejs_bvh_test.cpp
+  pipeline/reaction_pipeline_test.cpp
   cli/cli_test.cpp)
 target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reactgan_tests PRIVATE reactgan_cli_training reactgan_datasets reactgan_retarget reactgan_exporters TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)

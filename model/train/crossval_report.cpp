@@ -1,4 +1,4 @@
-#include "crossval_report.h"
+#include "train/crossval_report.h"
 
 #include <cmath>
 #include <cstdio>

@@ -10,14 +10,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "bvh.h"
 #include "core/body_size.h"
 #include "core/normalisation.h"
 #include "core/skeleton.h"
 #include "datasets/motion_io.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
-#include "exr.h"
+#include "exporters/bvh.h"
+#include "exporters/exr.h"
 #include "temp_dir.h"
 
 namespace {

@@ -1,5 +1,5 @@
-#include "bvh.h"
-#include "bvh_motion.h"
+#include "exporters/bvh.h"
+#include "exporters/bvh_motion.h"
 
 #include <catch2/catch.hpp>
 #include <cctype>

@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "exr.h"
+#include "exporters/exr.h"
 #include "temp_dir.h"
 
 using namespace reactgan;

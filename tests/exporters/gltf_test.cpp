@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 
 #include "datasets/synthetic.h"
-#include "gltf_writer.h"
+#include "exporters/gltf_writer.h"
+#include "exporters/stickman.h"
 #include "retarget/humanoid_fit.h"
-#include "stickman.h"
 #include "temp_dir.h"
 
 using namespace reactgan;

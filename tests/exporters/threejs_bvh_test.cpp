@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "bvh.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
+#include "exporters/bvh.h"
 #include "retarget/humanoid_fit.h"
 #include "temp_dir.h"
 

@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 #include "core/skeleton.h"
-#include "gltf_writer.h"
+#include "exporters/gltf_writer.h"
 #include "retarget/rig_import.h"
 #include "retarget/rig_retarget.h"
 #include "temp_dir.h"

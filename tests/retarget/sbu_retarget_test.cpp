@@ -1,8 +1,8 @@
 // Retargeting real SBU skeletons (see sbu_main.cpp for where the data is looked for).
 #include <catch2/catch.hpp>
 
-#include "bvh.h"
 #include "datasets/sbu_reader.h"
+#include "exporters/bvh.h"
 #include "retarget/humanoid_fit.h"
 #include "sbu_location.h"
 

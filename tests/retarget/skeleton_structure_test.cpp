@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "datasets/synthetic.h"
-#include "gltf_writer.h"
+#include "exporters/gltf_writer.h"
 #include "retarget/rig_import.h"
 #include "retarget/rig_retarget.h"
 #include "retarget/skeleton_structure.h"

@@ -1,0 +1,114 @@
+// The one reaction pipeline (normalise, resample, forward, windows, resample back, ease into
+// the start, denormalise), driven by generators whose answer is known by hand.
+#include "runtime/reaction_pipeline.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/normalisation.h"
+#include "core/skeleton.h"
+#include "datasets/synthetic.h"
+
+using namespace reactgan;
+
+namespace {
+
+// B = A, in A's normalised frame: the world B must then be A itself.
+std::vector<float> copy_of_a(const float* a, int frames, std::vector<float>* attention,
+                             const float*) {
+  if (attention) attention->assign(static_cast<size_t>(frames) * frames, 1.0f / frames);
+  return std::vector<float>(a, a + static_cast<size_t>(frames) * sbu::kJointCount * 3);
+}
+
+double worst_distance(const Motion& x, const Motion& y) {
+  REQUIRE(x.frames == y.frames);
+  double worst = 0;
+  for (int f = 0; f < x.frames; ++f)
+    for (int j = 0; j < x.joints; ++j)
+      worst = std::max<double>(worst, (x.at(f, j) - y.at(f, j)).norm());
+  return worst;
+}
+
+// A walking in a straight line at constant speed: linear in time, so resampling is exact.
+Motion walking_pose(int frames, float fps, const Interaction& source) {
+  Motion walk(frames, sbu::kJointCount, fps);
+  for (int f = 0; f < frames; ++f)
+    for (int j = 0; j < walk.joints; ++j)
+      walk.at(f, j) = source.a.at(0, j) + Eigen::Vector3f(0.2f, 0.0f, 0.5f) * (f / fps);
+  return walk;
+}
+
+}  // namespace
+
+TEST_CASE("react_in_world: a generator that answers A gives back A in the world", "[pipeline]") {
+  const Interaction kick = synthesise_interaction(SynthOptions{}, "s01s02", 3, 0);
+  const runtime::ReactionModelInfo model{15.0f, false, true};
+  const runtime::WorldReaction same =
+      runtime::react_in_world(copy_of_a, model, kick.a, nullptr, true);
+  CHECK_FALSE(same.resampled);
+  CHECK(worst_distance(same.b, kick.a) < 1e-5);
+  // b_normalised is A in its own normalised frame; the attention map is frames x frames.
+  CHECK(worst_distance(same.b_normalised, apply_transform(normalising_transform(kick.a), kick.a)) <
+        1e-6);
+  CHECK(same.attention_frames == kick.a.frames);
+  CHECK(same.attention.size() == static_cast<size_t>(kick.a.frames) * kick.a.frames);
+}
+
+TEST_CASE("react_in_world: A at another frame rate is resampled to the model's and B back",
+          "[pipeline]") {
+  const Interaction kick = synthesise_interaction(SynthOptions{}, "s01s02", 3, 0);
+  const Motion walk = walking_pose(61, 60.0f, kick);  // 1 s at 60 fps
+  int frames_seen = 0;
+  const runtime::ForwardPass counting = [&](const float* a, int frames,
+                                            std::vector<float>* attention, const float* start) {
+    frames_seen = frames;
+    return copy_of_a(a, frames, attention, start);
+  };
+  const runtime::WorldReaction reaction =
+      runtime::react_in_world(counting, {15.0f, false, false}, walk, nullptr);
+  CHECK(reaction.resampled);
+  CHECK(frames_seen == 16);  // 1 s at the model's 15 fps: frames 0..15
+  CHECK(reaction.b.frames == 61);
+  CHECK(reaction.b.fps == 60.0f);
+  CHECK(worst_distance(reaction.b, walk) < 1e-4);  // linear motion: interpolation is exact
+}
+
+TEST_CASE("react_in_world: long clips of start-conditioned models react in windows", "[pipeline]") {
+  const Interaction kick = synthesise_interaction(SynthOptions{}, "s01s02", 3, 0);
+  const Motion walk = walking_pose(300, 15.0f, kick);
+  std::vector<int> windows;
+  std::vector<bool> started;
+  const runtime::ForwardPass recording = [&](const float* a, int frames,
+                                             std::vector<float>* attention, const float* start) {
+    windows.push_back(frames);
+    started.push_back(start != nullptr);
+    return copy_of_a(a, frames, attention, start);
+  };
+  const Motion start = walk.slice(0, 1);
+  const runtime::WorldReaction reaction =
+      runtime::react_in_world(recording, {15.0f, true, true}, walk, &start);
+  CHECK(windows == std::vector<int>{runtime::kReactWindow, runtime::kReactWindow, 44});
+  CHECK(started == std::vector<bool>{true, true, true});  // each from where B ended before
+  // Each window normalised on its own first frame of A and back: B = A, every frame.
+  CHECK(worst_distance(reaction.b, walk) < 1e-4);
+  // With the attention map asked for, one call sees the whole clip.
+  windows.clear();
+  const runtime::WorldReaction whole =
+      runtime::react_in_world(recording, {15.0f, true, true}, walk, &start, true);
+  CHECK(windows == std::vector<int>{300});
+  CHECK(whole.attention_frames == 300);
+}
+
+TEST_CASE("react_in_world: a conditioned B starts exactly at its start pose", "[pipeline]") {
+  const Interaction shake = synthesise_interaction(SynthOptions{}, "s01s02", 5, 0);
+  // A generator whose B is A: B's start (the recorded B's first frame) is far from it, and
+  // the first frame must still be exactly the start pose.
+  const Motion start = shake.b.slice(0, 1);
+  const runtime::WorldReaction reaction =
+      runtime::react_in_world(copy_of_a, {15.0f, true, true}, shake.a, &start);
+  for (int j = 0; j < start.joints; ++j)
+    CHECK((reaction.b.at(0, j) - start.at(0, j)).norm() < 1e-4f);
+  // Unconditioned models ignore the start.
+  const runtime::WorldReaction free =
+      runtime::react_in_world(copy_of_a, {15.0f, false, true}, shake.a, &start);
+  CHECK(worst_distance(free.b, shake.a) < 1e-5);
+}
