@@ -82,6 +82,31 @@ void BM_ReactBatchProcess(benchmark::State& state) {
 }
 BENCHMARK(BM_ReactBatchProcess)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Data-parallel scaling: `train --nproc N` for 3 epochs of SBU fold 1 (the sbu preset),
+// the whole process (data loading and rendezvous included). Epoch time is the per-epoch
+// figure the progress bar prints; this is what a user waits for.
+void BM_TrainProcess(benchmark::State& state) {
+  if (!fs::is_directory(sbu_dir()))
+    return state.SkipWithError("no SBU copy (set REACTGAN_SBU_DIR)");
+  const fs::path out = fs::temp_directory_path() / "reactgan_bench_train";
+  const std::string command = std::string(REACTGAN_BINARY) + " train --data " + sbu_dir() +
+                              " --fold 1 --epochs 3 --nproc " + std::to_string(state.range(0)) +
+                              " --out " + out.string();
+  for (auto _ : state) {
+    state.PauseTiming();
+    fs::remove_all(out);
+    state.ResumeTiming();
+    if (run_quietly(command) != 0) return state.SkipWithError(("failed: " + command).c_str());
+  }
+}
+BENCHMARK(BM_TrainProcess)
+    ->ArgName("nproc")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
 // What reactgan costs to start at all: --help, no model loaded.
 void BM_HelpProcess(benchmark::State& state) {
   const std::string command = std::string(REACTGAN_BINARY) + " --help";

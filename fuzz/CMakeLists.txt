@@ -20,6 +20,7 @@ add_library(fuzz_parsers STATIC
   ${root}/pipeline/named_motion.cpp
   ${root}/model/runtime/decoder_step.cpp
   ${root}/model/runtime/lstm_weights.cpp
+  ${root}/model/runtime/model_config.cpp
   ${root}/model/runtime/runtime_generator.cpp
   ${root}/model/runtime/safetensors.cpp
   ${root}/retarget/joint_mapping.cpp

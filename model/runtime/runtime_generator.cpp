@@ -1,11 +1,10 @@
 #include "runtime/runtime_generator.h"
 
-#include <nlohmann/json.hpp>
-
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
 #include "runtime/decoder_step.h"
+#include "runtime/model_config.h"
 #include "runtime/safetensors.h"
 
 namespace reactgan::runtime {
@@ -40,35 +39,22 @@ LstmWeights lstm(const SafetensorsFile& file, const std::string& path, const std
   return w;
 }
 
+// The shape from the model's config (the one reader of it: runtime/model_config.h), which
+// also bounds every size before anything is allocated from it.
 GeneratorShape read_shape(const std::string& json, const std::string& path) {
+  const ModelConfig config = ModelConfig::from_json(json, path);
   GeneratorShape shape;
-  try {
-    const nlohmann::json j = nlohmann::json::parse(json);
-    shape.generator = j.value("generator", shape.generator);
-    shape.joints = j.value("joints", shape.joints);
-    shape.part_units = j.value("part_units", shape.part_units);
-    shape.decoder_units = j.value("decoder_units", shape.decoder_units);
-    shape.causal = j.value("causal", shape.causal);
-    shape.lookahead = j.value("lookahead", shape.lookahead);
-    shape.conditioned = j.value("condition", std::string("none")) == "start";
-    shape.residual = j.value("decode", std::string("absolute")) == "residual";
-    shape.decoder_sees_a = j.value("decoder_sees_a", false);
-    shape.default_start = j.value("default_start", std::vector<float>{});
-    shape.fps = j.value("fps", shape.fps);
-  } catch (const nlohmann::json::exception& error) {
-    throw InputError(at_place(path, 0, std::string("bad config in the metadata: ") + error.what()));
-  }
-  // Bounds before anything is allocated from them (a hostile config must not crash).
-  if (shape.joints <= 0 || shape.joints > 1000 || shape.part_units <= 0 ||
-      shape.part_units > 100000 || shape.decoder_units <= 0 || shape.decoder_units > 100000 ||
-      shape.lookahead < 0)
-    throw InputError(at_place(path, 0,
-                              "config in the metadata has an impossible size (joints, "
-                              "part_units, decoder_units must be positive, lookahead >= 0)"));
-  if (!plausible_frame_rate(shape.fps))
-    throw InputError(at_place(path, 0, "config 'fps' must be from 0.1 to 10000"));
-  if (!shape.default_start.empty() && shape.default_start.size() != size_t(shape.dims()))
-    throw InputError(at_place(path, 0, "config 'default_start' needs joints x 3 values"));
+  shape.generator = config.generator;
+  shape.joints = config.joints;
+  shape.part_units = config.part_units;
+  shape.decoder_units = config.decoder_units;
+  shape.causal = config.causal;
+  shape.lookahead = config.lookahead;
+  shape.conditioned = config.conditioned();
+  shape.residual = config.residual();
+  shape.decoder_sees_a = config.decoder_sees_a;
+  shape.default_start = config.default_start;
+  shape.fps = config.fps;
   return shape;
 }
 

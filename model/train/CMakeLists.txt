@@ -1,18 +1,18 @@
 # The LibTorch side of the model: modules, losses, trainer, evaluation. The headers the
-# CLI includes (model_config.h, trainer.h, reaction_model.h, evaluation.h) are free of
+# CLI includes (trainer.h, reaction_model.h, evaluation.h) are free of
 # torch includes, so only this library's translation units pay LibTorch's compile time.
 add_library(reactgan_train
   attention.cpp
   batch.cpp
   classifier.cpp
   crossval_report.cpp
+  gradient_group.cpp
   discriminator.cpp
   evaluation.cpp
   flops.cpp
   generator.cpp
   generator_io.cpp
   losses.cpp
-  model_config.cpp
   nearest_neighbour.cpp
   reaction_model.cpp
   trainer.cpp)

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/interaction.h"
-#include "train/model_config.h"
+#include "runtime/model_config.h"
 
 namespace reactgan {
 

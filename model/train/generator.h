@@ -8,8 +8,8 @@
 
 #include <vector>
 
+#include "runtime/model_config.h"
 #include "train/attention.h"
-#include "train/model_config.h"
 
 namespace reactgan {
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -17,6 +18,7 @@
 #include "train/discriminator.h"
 #include "train/generator.h"
 #include "train/generator_io.h"
+#include "train/gradient_group.h"
 #include "train/losses.h"
 
 namespace fs = std::filesystem;
@@ -262,23 +264,49 @@ std::vector<const Interaction*> epoch_order(const std::vector<const Interaction*
   return order;
 }
 
+// This worker's part of a batch: all of it alone; with a group, a contiguous share
+// (sizes differ by at most one), weighted by its share of the batch.
+struct Shard {
+  std::vector<const Interaction*> items;
+  double weight = 1.0;
+};
+Shard shard_of(const std::vector<const Interaction*>& items, const GradientGroup* group) {
+  if (!group) return {items, 1.0};
+  const size_t size = static_cast<size_t>(group->size()), rank = static_cast<size_t>(group->rank());
+  const size_t begin = items.size() * rank / size, end = items.size() * (rank + 1) / size;
+  return {std::vector<const Interaction*>(items.begin() + begin, items.begin() + end),
+          static_cast<double>(end - begin) / static_cast<double>(items.size())};
+}
+
+// Gradients averaged over the group (the whole batch's gradient), then the step.
+void step(torch::optim::Optimizer& optimizer, const std::vector<torch::Tensor>& parameters,
+          GradientGroup* group, double weight) {
+  if (group) group->average_gradients(parameters, weight);
+  optimizer.step();
+}
+
 // One step of D_b and D_m on the batch's real B and the generator's (detached) B.
-double discriminator_step(TrainingState& state, const ModelConfig& config, const Batch& batch,
-                          const torch::Tensor& fake) {
-  const DiscriminatorOutput real_out =
-      state.discriminator->forward(batch.b, batch.mask, batch.lengths);
-  const DiscriminatorOutput fake_out =
-      state.discriminator->forward(fake.detach(), batch.mask, batch.lengths);
-  torch::Tensor d_loss = torch::zeros({}, fake.options());
-  if (config.adversarial)
-    d_loss = d_loss + discriminator_unsupervised_loss(real_out, fake_out, config.real_label);
-  if (config.multiclass)
-    d_loss =
-        d_loss + discriminator_supervised_loss(real_out, fake_out, batch.labels, config.real_label);
+// batch: null for a worker whose share of the batch is empty (it still joins the step).
+double discriminator_step(TrainingState& state, const ModelConfig& config, const Batch* batch,
+                          const torch::Tensor& fake, GradientGroup* group, double weight) {
   state.discriminator_optimizer.zero_grad();
-  d_loss.backward();
-  state.discriminator_optimizer.step();
-  return d_loss.item<double>();
+  double loss = 0;
+  if (batch) {
+    const DiscriminatorOutput real_out =
+        state.discriminator->forward(batch->b, batch->mask, batch->lengths);
+    const DiscriminatorOutput fake_out =
+        state.discriminator->forward(fake.detach(), batch->mask, batch->lengths);
+    torch::Tensor d_loss = torch::zeros({}, fake.options());
+    if (config.adversarial)
+      d_loss = d_loss + discriminator_unsupervised_loss(real_out, fake_out, config.real_label);
+    if (config.multiclass)
+      d_loss = d_loss +
+               discriminator_supervised_loss(real_out, fake_out, batch->labels, config.real_label);
+    d_loss.backward();
+    loss = d_loss.item<double>();
+  }
+  step(state.discriminator_optimizer, state.discriminator->parameters(), group, weight);
+  return loss;
 }
 
 struct GeneratorLosses {
@@ -322,23 +350,44 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
 }
 
 // One training step on a batch: the discriminators, then the generator (and its moving
-// average). Adds the step's losses to report.
-void train_step(TrainingState& state, const ModelConfig& config, const Batch& batch,
-                const torch::Tensor& reference_bones, EpochReport& report) {
+// average). With a group, this worker runs its share and the gradients are averaged.
+// Adds the step's (whole-batch) losses to report.
+void train_step(TrainingState& state, const ModelConfig& config,
+                const std::vector<const Interaction*>& items, const torch::Tensor& reference_bones,
+                GradientGroup* group, EpochReport& report) {
   const bool adversarial = config.adversarial || config.multiclass;
-  const torch::Tensor fake =
-      state.generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
-  if (adversarial) report.discriminator_loss += discriminator_step(state, config, batch, fake);
-  const GeneratorLosses losses =
-      generator_losses(state, config, batch, fake, reference_bones, adversarial);
+  const Shard shard = shard_of(items, group);
+  std::optional<Batch> batch;
+  torch::Tensor fake;
+  if (!shard.items.empty()) {
+    batch = to_device(make_batch(shard.items, config), state.device);
+    fake = state.generator->forward(batch->a, batch->mask, batch->lengths, batch->start).poses;
+  }
+  std::vector<double> losses(5, 0.0);  // generator, discriminator, L1, bone, continuity
+  if (adversarial)
+    losses[1] =
+        discriminator_step(state, config, batch ? &*batch : nullptr, fake, group, shard.weight);
   state.generator_optimizer.zero_grad();
-  losses.total.backward();
-  state.generator_optimizer.step();
+  if (batch) {
+    const GeneratorLosses g =
+        generator_losses(state, config, *batch, fake, reference_bones, adversarial);
+    g.total.backward();
+    losses[0] = g.total.item<double>();
+    losses[2] = g.l1.item<double>();
+    losses[3] = g.bone.item<double>();
+    losses[4] = g.continuity.item<double>();
+  }
+  step(state.generator_optimizer, state.generator->parameters(), group, shard.weight);
   if (config.ema_decay > 0) state.update_average(config.ema_decay);
-  report.generator_loss += losses.total.item<double>();
-  report.l1 += losses.l1.item<double>();
-  report.bone += losses.bone.item<double>();
-  report.continuity += losses.continuity.item<double>();
+  if (group) {
+    for (double& value : losses) value *= shard.weight;
+    group->sum(losses);
+  }
+  report.generator_loss += losses[0];
+  report.discriminator_loss += losses[1];
+  report.l1 += losses[2];
+  report.bone += losses[3];
+  report.continuity += losses[4];
 }
 
 // After an epoch: the validation AFD (the training L1 without a validation split, said
@@ -348,6 +397,7 @@ void finish_epoch(TrainingState& state, const ModelConfig& config, const TrainRe
                   EpochReport& report) {
   const fs::path dir(request.model_dir);
   ++state.epoch;
+  if (!request.parallel.writes_files()) return;  // rank 0 validates and writes for the job
   report.has_validation = !validation.empty();
   report.validation_afd =
       validation.empty() ? report.l1
@@ -377,15 +427,23 @@ TrainResult train_reaction_gan(const TrainRequest& request,
   const std::vector<const Interaction*> validation = usable(validation_data, config);
   if (train.empty()) throw InputError("no training sequences of the model's classes");
 
+  // Every worker of a data-parallel job joins here, and starts from rank 0's weights.
+  const std::unique_ptr<GradientGroup> group =
+      request.parallel.enabled() ? std::make_unique<GradientGroup>(request.parallel) : nullptr;
   torch::manual_seed(config.seed);
   TrainingState state(config, preferred_device());
   if (request.resume) {
     if (!fs::exists(checkpoint_path))
       throw InputError(at_place(checkpoint_path, 0, "no checkpoint to resume from"));
     load_checkpoint(state, checkpoint_path);
-  } else {
+  } else if (request.parallel.writes_files()) {
     write_file_atomically((dir / kConfigFile).string(), config.to_json());
   }
+  if (group)
+    for (torch::nn::Module* module : {static_cast<torch::nn::Module*>(state.generator.get()),
+                                      static_cast<torch::nn::Module*>(state.average.get()),
+                                      static_cast<torch::nn::Module*>(state.discriminator.get())})
+      group->broadcast(module->parameters());
 
   const torch::Tensor reference_bones = torch::tensor(config.reference_bones).to(state.device);
   TrainResult result;
@@ -401,18 +459,22 @@ TrainResult train_reaction_gan(const TrainRequest& request,
     for (size_t begin = 0; begin < order.size(); begin += config.batch_size, ++batches) {
       const std::vector<const Interaction*> items(
           order.begin() + begin, order.begin() + std::min(order.size(), begin + config.batch_size));
-      train_step(state, config, to_device(make_batch(items, config), state.device), reference_bones,
-                 report);
+      train_step(state, config, items, reference_bones, group.get(), report);
     }
     for (double* value : {&report.generator_loss, &report.discriminator_loss, &report.l1,
                           &report.bone, &report.continuity})
       *value /= std::max(batches, 1);
-    const bool stopping = request.stop && request.stop->load();
+    bool stopping = request.stop && request.stop->load();
+    if (group) {  // all workers stop at the same epoch, or the others would wait forever
+      std::vector<double> stops = {stopping ? 1.0 : 0.0};
+      group->sum(stops);
+      stopping = stops[0] > 0;
+    }
     finish_epoch(state, config, request, validation, stopping, report);
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.history.push_back(report);
-    if (request.on_epoch) request.on_epoch(report);
+    if (request.on_epoch && request.parallel.writes_files()) request.on_epoch(report);
     if (stopping) {
       result.interrupted = true;
       break;

@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "core/interaction.h"
-#include "train/model_config.h"
+#include "runtime/model_config.h"
+#include "train/data_parallel.h"
 
 namespace reactgan {
 
@@ -32,6 +33,10 @@ struct TrainRequest {
   bool resume = false;  // continue from model_dir/checkpoint.pt
   std::function<void(const EpochReport&)> on_epoch;
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by Ctrl-C): checkpoint and return
+  // One worker of a data-parallel job: each step runs on this worker's share of the batch
+  // and the gradients are averaged over the job; rank 0 alone validates and writes files
+  // (and calls on_epoch). Every worker needs the same data and, to resume, the checkpoint.
+  DataParallelOptions parallel;
 };
 
 struct TrainResult {

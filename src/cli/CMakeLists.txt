@@ -26,7 +26,8 @@ add_library(reactgan_cli_training
   eval_command.cpp
   model_options.cpp
   training_progress.cpp
-  train_command.cpp)
+  train_command.cpp
+  worker_launcher.cpp)
 target_link_libraries(reactgan_cli_training
   PUBLIC reactgan_cli_commands reactgan_train PRIVATE nlohmann_json::nlohmann_json reactgan_warnings)
 

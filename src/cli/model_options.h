@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "cli/data_options.h"
+#include "runtime/model_config.h"
 #include "train/classifier.h"
-#include "train/model_config.h"
 
 namespace CLI {
 class App;

@@ -10,6 +10,7 @@
 #include "cli/model_options.h"
 #include "cli/training_commands.h"
 #include "cli/training_progress.h"
+#include "cli/worker_launcher.h"
 #include "train/trainer.h"
 
 namespace reactgan::cli {
@@ -25,6 +26,8 @@ void add_train_command(CLI::App& app) {
     int epochs = 200;
     int checkpoint_every = 10;
     bool resume = false;
+    int nproc = 1;
+    DataParallelOptions parallel;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command =
@@ -48,6 +51,29 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str();
   command->add_flag("--resume", options->resume,
                     "continue the run in --out exactly where it stopped");
+  auto* nproc =
+      command
+          ->add_option("--nproc", options->nproc,
+                       "data-parallel over N processes on this machine (c10d Gloo): each takes "
+                       "its share of every batch and the gradients are averaged")
+          ->check(CLI::Range(1, 256))
+          ->capture_default_str();
+  command
+      ->add_option("--rank", options->parallel.rank,
+                   "multi-machine job: this worker's rank (0 serves --master and writes the "
+                   "model)")
+      ->check(CLI::NonNegativeNumber)
+      ->excludes(nproc);
+  command
+      ->add_option("--world-size", options->parallel.world_size,
+                   "multi-machine job: the number of workers in it")
+      ->check(CLI::Range(1, 4096))
+      ->excludes(nproc);
+  command
+      ->add_option("--master", options->parallel.master,
+                   "multi-machine job: HOST:PORT of rank 0 (reachable from every worker)")
+      ->capture_default_str()
+      ->excludes(nproc);
   command->callback([options] {
     const ExperimentData data = load_experiment(options->source, options->split);
     std::printf("data: %s\n", data.description.c_str());
@@ -59,6 +85,19 @@ void add_train_command(CLI::App& app) {
     request.checkpoint_every = options->checkpoint_every;
     request.resume = options->resume;
     request.stop = interrupt_flag();
+    request.parallel = options->parallel;
+    std::unique_ptr<LocalWorkers> workers;
+    if (options->nproc > 1) {
+      request.parallel.rank = 0;
+      request.parallel.world_size = options->nproc;
+      workers = std::make_unique<LocalWorkers>(options->nproc, request.parallel.master);
+      std::printf(
+          "data-parallel: %d processes (c10d Gloo at %s), %d sequences each per batch "
+          "of %d\n",
+          options->nproc, request.parallel.master.c_str(),
+          (request.config.batch_size + options->nproc - 1) / options->nproc,
+          request.config.batch_size);
+    }
     catch_interrupts(true);
     std::printf("model: %s generator, %d units per part, %d decoder units; %s\n",
                 request.config.generator.c_str(), request.config.part_units,
@@ -66,8 +105,10 @@ void add_train_command(CLI::App& app) {
     TrainingProgress progress("training");
     request.on_epoch = [&](const EpochReport& report) { progress(report); };
     const TrainResult result = train_reaction_gan(request, data.train, data.validation);
+    if (workers) workers->wait();
     catch_interrupts(false);
     progress.finish();
+    if (!request.parallel.writes_files()) return;  // rank 0 reports for the job
     if (result.interrupted)
       std::printf("interrupted at epoch %d: checkpoint written; continue with --resume\n",
                   result.epochs_done);

@@ -4,8 +4,10 @@
 
 #include "cli/app.h"
 #include "cli/commands.h"
+#include "cli/worker_launcher.h"
 
 int main(int argc, char** argv) {
+  reactgan::cli::remember_command_line(argc, argv);  // for train --nproc's workers
   const std::unique_ptr<CLI::App> app = reactgan::cli::make_app();
   reactgan::cli::add_train_command(*app);
   reactgan::cli::add_eval_command(*app);

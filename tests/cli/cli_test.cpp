@@ -18,6 +18,7 @@
 #include "datasets/synthetic.h"
 #include "exporters/bvh.h"
 #include "exporters/exr.h"
+#include "runtime/safetensors.h"
 #include "temp_dir.h"
 
 namespace {
@@ -171,6 +172,51 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   CHECK_THAT(eval.output,
              Catch::Contains("kicking") && Catch::Contains("punching") && Catch::Contains("mean"));
   CHECK(std::filesystem::exists(dir.file("r.json")));
+}
+
+TEST_CASE("train --nproc 2 gives the weights of one process on the same global batch",
+          "[cli][parallel]") {
+  TempDir dir;
+  // Windows of equal length: every loss is then a mean over equally many frames, so the
+  // mean of the two workers' gradients (weighted by their share) is the batch's gradient.
+  const std::string settings =
+      "train --preset tiny --per-class 1 --classes kick,punch --windows --window 10 "
+      "--batch-size 8 --checkpoint-every 1 --out ";
+  const Result one = run(settings + dir.file("one") + " --epochs 2");
+  INFO(one.output);
+  REQUIRE(one.status == 0);
+  const Result two = run(settings + dir.file("two") + " --epochs 2 --nproc 2");
+  INFO(two.output);
+  REQUIRE(two.status == 0);
+  CHECK_THAT(two.output,
+             Catch::Contains("data-parallel: 2 processes") && Catch::Contains("epoch 2/2"));
+  const reactgan::SafetensorsFile a =
+      reactgan::read_safetensors(dir.file("one/generator.safetensors"));
+  const reactgan::SafetensorsFile b =
+      reactgan::read_safetensors(dir.file("two/generator.safetensors"));
+  REQUIRE(a.tensors.size() == b.tensors.size());
+  double worst = 0, largest = 0;
+  for (const auto& [name, tensor] : a.tensors) {
+    const auto other = b.tensors.find(name);
+    REQUIRE(other != b.tensors.end());
+    REQUIRE(other->second.values.size() == tensor.values.size());
+    for (size_t i = 0; i < tensor.values.size(); ++i) {
+      worst = std::max<double>(worst, std::abs(tensor.values[i] - other->second.values[i]));
+      largest = std::max<double>(largest, std::abs(tensor.values[i]));
+    }
+  }
+  CHECK(largest > 0.01);  // trained weights, not zeros
+  CHECK(worst < 1e-5);
+  // The job resumes like one process: both workers read rank 0's checkpoint.
+  const Result resumed = run(settings + dir.file("two") + " --nproc 2 --resume --epochs 3");
+  INFO(resumed.output);
+  CHECK(resumed.status == 0);
+  CHECK_THAT(resumed.output, Catch::Contains("epoch 3/3"));
+  // A worker of a multi-machine job with a master it cannot parse says so.
+  const Result bad =
+      run(settings + dir.file("bad") + " --epochs 1 --rank 1 --world-size 2 --master nowhere");
+  CHECK(bad.status == 1);
+  CHECK_THAT(bad.output, Catch::Contains("--master nowhere") && Catch::Contains("HOST:PORT"));
 }
 
 TEST_CASE("crossval trains and evaluates each fold, keeps the models and resumes",

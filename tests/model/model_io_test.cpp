@@ -2,9 +2,9 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "runtime/model_config.h"
 #include "runtime/safetensors.h"
 #include "temp_dir.h"
-#include "train/model_config.h"
 
 using namespace reactgan;
 

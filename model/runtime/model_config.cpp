@@ -1,4 +1,4 @@
-#include "train/model_config.h"
+#include "runtime/model_config.h"
 
 #include <nlohmann/json.hpp>
 
