@@ -24,6 +24,7 @@ add_executable(reactgan_tests
   exporters/bvh_test.cpp
   exporters/exr_test.cpp
   exporters/gltf_test.cpp
+  exporters/plot_test.cpp
   exporters/threejs_bvh_test.cpp
   pipeline/reaction_pipeline_test.cpp
   cli/cli_test.cpp)

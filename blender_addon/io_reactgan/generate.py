@@ -27,6 +27,11 @@ def register_properties():
     bpy.types.Scene.reactgan_contacts = BoolProperty(
         name="Contacts", default=True,
         description="Hands that come close meet, feet stay on the floor (react --contacts)")
+    bpy.types.Scene.reactgan_every_action = BoolProperty(
+        name="Every action", default=False,
+        description="React to each of the actor's actions (its current one, those in its NLA "
+                    "tracks and those kept with a fake user) in one reactgan call: each reaction "
+                    "gets its own armature, or its own action on the reactor")
     bpy.types.Scene.reactgan_model = StringProperty(
         name="Model", subtype="DIR_PATH",
         description="Model folder (empty: the add-on preferences' default, else reactgan's own)")
@@ -36,6 +41,7 @@ def register_properties():
 def unregister_properties():
     del bpy.types.WindowManager.reactgan_status
     del bpy.types.Scene.reactgan_model
+    del bpy.types.Scene.reactgan_every_action
     del bpy.types.Scene.reactgan_contacts
     del bpy.types.Scene.reactgan_reactor
     del bpy.types.Scene.reactgan_actor
@@ -44,6 +50,42 @@ def unregister_properties():
 def _last_line(text):
     lines = [line for line in text.strip().splitlines() if line.strip()]
     return lines[-1] if lines else "no output"
+
+
+def actor_actions(actor):
+    """The actor's actions (its current one first, then by name): those that animate its
+    bones and are its own, its current one, one in its NLA tracks, or one kept with a fake
+    user (Blender's way to keep a library of actions), and not another object's action."""
+    bones = {bone.name for bone in actor.data.bones}
+    data = actor.animation_data
+    current = data.action if data else None
+    in_tracks = {strip.action for track in data.nla_tracks for strip in track.strips} if data else set()
+    others = {o.animation_data.action for o in bpy.data.objects
+              if o != actor and o.animation_data and o.animation_data.action}
+
+    def animates_bones(action):
+        return any(c.data_path.startswith('pose.bones["') and c.data_path.split('"')[1] in bones
+                   for c in action.fcurves)
+
+    found = [current] if current else []
+    for action in sorted(bpy.data.actions, key=lambda a: a.name):
+        if action in found or action in others or not animates_bones(action):
+            continue
+        if action in in_tracks or action.use_fake_user:
+            found.append(action)
+    return found
+
+
+class Job:
+    """One reaction to make: the actor's frames start..end (under `action`, None for the
+    current motion), sampled into `motion`, reacted to into `output`."""
+
+    def __init__(self, action, start, end, motion, output):
+        self.action, self.start, self.end = action, start, end
+        self.motion, self.output = motion, output
+
+    def label(self, actor_name):
+        return self.action if self.action else actor_name
 
 
 class REACTGAN_OT_generate(bpy.types.Operator):
@@ -85,39 +127,75 @@ class REACTGAN_OT_generate(bpy.types.Operator):
             configured = preferences.get(context).binary_path
             raise importer.ReactganError(
                 f"reactgan binary not found ({configured or 'not on PATH'}): set its path in the add-on preferences")
-        start, end = sampling.action_range(actor, scene)
-        if end - start < 1:
-            raise importer.ReactganError(f"{actor.name} has fewer than two frames to react to")
         self._workdir = tempfile.TemporaryDirectory(prefix="reactgan-")
-        motion = os.path.join(self._workdir.name, "actor.json")
-        self._output = os.path.join(self._workdir.name, "reaction.glb")
-        sampling.write_sample(motion, sampling.sample_armature(scene, actor, start, end))
-        command = [binary, "react", "--input", motion, "--out", self._output]
+        self._jobs = self._sample_jobs(scene, actor)
+        start = self._jobs[0].start
+        if len(self._jobs) == 1:
+            command = [binary, "react", "--input", self._jobs[0].motion, "--out", self._jobs[0].output]
+        else:  # batch react: one process, one model load, every core
+            command = [binary, "react", "--input", os.path.join(self._workdir.name, "in"),
+                       "--out", os.path.join(self._workdir.name, "out"), "--formats", "glb"]
         if scene.reactgan_contacts:
             command.append("--contacts")
         reactor = scene.reactgan_reactor
         if reactor is not None:
             if reactor == actor:
                 raise importer.ReactganError("the reactor must be another armature than the actor")
-            # B starts as the reactor stands at the actor's first frame, on the reactor's rig.
+            # B starts as the reactor stands at the actor's first frame, on the reactor's rig
+            # (with Every action: the first action's first frame, for all of them).
             start_file = os.path.join(self._workdir.name, "start.json")
             rig_file = os.path.join(self._workdir.name, "reactor.fbx")
             sampling.write_sample(start_file, reactor_rig.start_sample(scene, reactor, start))
             reactor_rig.export_rig(context, reactor, rig_file)
             command += ["--start", start_file, "--rig", rig_file]
         self._reactor_name = reactor.name if reactor is not None else None
-        self._end_frame = end
         model = bpy.path.abspath(scene.reactgan_model or preferences.get(context).default_model)
         if model:
             command += ["--model", model]
-        self._motion = motion
-        self._start_frame = start
         self._actor_name = actor.name
         # Output goes to a file, not a pipe: a pipe that nobody reads until the process ends
         # fills up (64 KB) and both sides wait forever.
         self._log = open(os.path.join(self._workdir.name, "reactgan.log"), "w+", encoding="utf-8")
         self._process = subprocess.Popen(command, stdout=self._log, stderr=subprocess.STDOUT, text=True)
-        context.window_manager.reactgan_status = f"reacting to {end - start + 1} frames of {actor.name}..."
+        frames = sum(job.end - job.start + 1 for job in self._jobs)
+        what = f"{len(self._jobs)} actions" if len(self._jobs) > 1 else actor.name
+        context.window_manager.reactgan_status = f"reacting to {frames} frames of {what}..."
+
+    def _sample_jobs(self, scene, actor):
+        """The actor sampled into named-joint JSON: its current motion, or with Every action
+        each action that animates it (IN/000.json ... for one batch call)."""
+        work = self._workdir.name
+        if not scene.reactgan_every_action:
+            start, end = sampling.action_range(actor, scene)
+            if end - start < 1:
+                raise importer.ReactganError(f"{actor.name} has fewer than two frames to react to")
+            job = Job(None, start, end, os.path.join(work, "actor.json"), os.path.join(work, "reaction.glb"))
+            sampling.write_sample(job.motion, sampling.sample_armature(scene, actor, start, end))
+            return [job]
+        actions = actor_actions(actor)
+        if not actions:
+            raise importer.ReactganError(f"{actor.name} has no actions to react to")
+        os.makedirs(os.path.join(work, "in"))
+        if actor.animation_data is None:
+            actor.animation_data_create()
+        current = actor.animation_data.action
+        jobs = []
+        try:
+            for i, action in enumerate(actions):
+                actor.animation_data.action = action
+                start, end = sampling.action_range(actor, scene)
+                if end - start < 1:
+                    continue  # a pose, not a motion
+                # Numbered files: action names may hold any character.
+                job = Job(action.name, start, end, os.path.join(work, "in", f"{i:03d}.json"),
+                          os.path.join(work, "out", f"{i:03d}.glb"))
+                sampling.write_sample(job.motion, sampling.sample_armature(scene, actor, start, end))
+                jobs.append(job)
+        finally:
+            actor.animation_data.action = current
+        if not jobs:
+            raise importer.ReactganError(f"none of {actor.name}'s actions has two frames to react to")
+        return jobs
 
     def _read_log(self):
         self._process.wait()
@@ -128,52 +206,60 @@ class REACTGAN_OT_generate(bpy.types.Operator):
 
     def _finish(self, context):
         output = self._read_log()
-        if self._process.returncode != 0:
-            # reactgan names its input file; here that file is the sampled armature.
-            output = output.replace(self._motion, f"armature '{self._actor_name}'")
+        for job in self._jobs:  # reactgan names its input files; here they are the actor's
+            output = output.replace(job.motion, f"armature '{self._actor_name}'"
+                                    + (f" (action {job.action})" if job.action else ""))
+        done = [job for job in self._jobs if os.path.exists(job.output)]
+        if self._process.returncode != 0 and not done:
             return self.fail(context, "reactgan failed: " + _last_line(output))
+        messages = []
         try:
-            before = set(bpy.data.objects)
-            armatures = importer.import_reaction(context, self._output)
+            for job in done:
+                messages.append(self._import_reaction(context, job))
         except importer.ReactganError as error:
             return self.fail(context, str(error))
+        scene = context.scene
+        target = bpy.data.objects.get(self._reactor_name) if self._reactor_name else None
+        importer.fit_scene_range(scene, [target or bpy.data.objects.get(self._reaction_names[-1]),
+                                         scene.reactgan_actor])
+        failed = len(self._jobs) - len(done)
+        message = "; ".join(messages) if len(messages) == 1 else f"{len(messages)} reactions: " + ", ".join(messages)
+        if failed:
+            message += f"; {failed} failed: " + _last_line(output)
+        context.window_manager.reactgan_status = ("error: " if failed else "") + message
+        self.report({"WARNING" if failed else "INFO"}, message)
+        self._cleanup(context)
+        return {"FINISHED"}
+
+    def _import_reaction(self, context, job):
+        """Imports one reaction: B alone, starting at the job's first frame, as an armature
+        named after the actor (and action), or baked onto the reactor as a new action."""
+        before = set(bpy.data.objects)
+        armatures = importer.import_reaction(context, job.output)
         # The file holds A again (re-rigged) and B: keep B only, starting at the actor's frame.
         created = [o for o in bpy.data.objects if o not in before]
         reaction = next((a for a in armatures if a.name.startswith("B")), None)
         keep = {reaction} | {o for o in created if o.parent == reaction} if reaction else set()
         importer.remove_objects([o for o in created if o not in keep])
         if reaction is None:
-            return self.fail(context, "reactgan's file has no character B")
-        if self._reactor_name is not None:
-            return self._finish_on_reactor(context, reaction, keep)
-        reaction.name = self._actor_name + "_reaction"
-        shift_action(reaction, self._start_frame)
-        for child in reaction.children:
-            child.name = reaction.name + "_stickman"
-        importer.fit_scene_range(context.scene, [reaction, context.scene.reactgan_actor])
-        message = f"{reaction.name}: reaction to {self._actor_name}"
-        context.window_manager.reactgan_status = message
-        self.report({"INFO"}, message)
-        self._cleanup(context)
-        return {"FINISHED"}
-
-    def _finish_on_reactor(self, context, reaction, imported):
-        scene = context.scene
+            raise importer.ReactganError("reactgan's file has no character B")
+        shift_action(reaction, job.start)
+        label = job.label(self._actor_name)
+        if self._reactor_name is None:
+            reaction.name = (f"{self._actor_name}_{job.action}" if job.action else self._actor_name) + "_reaction"
+            for child in reaction.children:
+                child.name = reaction.name + "_stickman"
+            self._reaction_names = getattr(self, "_reaction_names", []) + [reaction.name]
+            return f"{reaction.name}: reaction to {label}"
         reactor = bpy.data.objects.get(self._reactor_name)
-        shift_action(reaction, self._start_frame)
         try:
-            action = reactor_rig.transfer_action(scene, reaction, reactor, self._start_frame,
-                                                 self._end_frame)
-        except importer.ReactganError as error:
-            importer.remove_objects(list(imported))
-            return self.fail(context, str(error))
-        importer.remove_objects(list(imported))
-        importer.fit_scene_range(scene, [reactor, scene.reactgan_actor])
-        message = f"{reactor.name}: new action {action.name}, reacting to {self._actor_name}"
-        context.window_manager.reactgan_status = message
-        self.report({"INFO"}, message)
-        self._cleanup(context)
-        return {"FINISHED"}
+            action = reactor_rig.transfer_action(context.scene, reaction, reactor, job.start, job.end)
+        finally:
+            importer.remove_objects(list(keep))
+        if job.action:
+            action.name = f"{reactor.name}_{job.action}_reaction"
+        self._reaction_names = [reactor.name]
+        return f"{reactor.name}: new action {action.name}, reacting to {label}"
 
     def execute(self, context):
         try:
@@ -224,6 +310,7 @@ class REACTGAN_PT_generate(bpy.types.Panel):
         layout.prop(context.scene, "reactgan_actor")
         layout.prop(context.scene, "reactgan_reactor")
         layout.prop(context.scene, "reactgan_contacts")
+        layout.prop(context.scene, "reactgan_every_action")
         layout.prop(context.scene, "reactgan_model")
         layout.operator(REACTGAN_OT_generate.bl_idname, icon="ARMATURE_DATA")
         layout.operator(mapping.REACTGAN_OT_show_mapping.bl_idname, icon="BONE_DATA")

@@ -15,7 +15,8 @@ add_library(reactgan_train
   losses.cpp
   nearest_neighbour.cpp
   reaction_model.cpp
-  trainer.cpp)
+  trainer.cpp
+  training_log.cpp)
 target_include_directories(reactgan_train PUBLIC ${PROJECT_SOURCE_DIR}/model)
 target_link_libraries(reactgan_train
   PUBLIC reactgan_core reactgan_datasets reactgan_runtime ${TORCH_LIBRARIES}

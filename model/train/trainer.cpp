@@ -20,6 +20,7 @@
 #include "train/generator_io.h"
 #include "train/gradient_group.h"
 #include "train/losses.h"
+#include "train/training_log.h"
 
 namespace fs = std::filesystem;
 
@@ -446,6 +447,8 @@ TrainResult train_reaction_gan(const TrainRequest& request,
       group->broadcast(module->parameters());
 
   const torch::Tensor reference_bones = torch::tensor(config.reference_bones).to(state.device);
+  std::optional<TrainingLog> log;
+  if (request.parallel.writes_files()) log.emplace(request.model_dir, state.epoch);
   TrainResult result;
   state.generator->train();
   state.discriminator->train();
@@ -473,6 +476,7 @@ TrainResult train_reaction_gan(const TrainRequest& request,
     finish_epoch(state, config, request, validation, stopping, report);
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (log) log->add(report);
     result.history.push_back(report);
     if (request.on_epoch && request.parallel.writes_files()) request.on_epoch(report);
     if (stopping) {

@@ -21,6 +21,7 @@ target_link_libraries(reactgan_cli_commands
 
 # reactgan-train's commands: LibTorch.
 add_library(reactgan_cli_training
+  crossval_charts.cpp
   crossval_command.cpp
   demo_command.cpp
   eval_command.cpp

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/crossval_charts.h"
 #include "cli/data_options.h"
 #include "cli/model_options.h"
 #include "cli/training_commands.h"
@@ -123,6 +124,7 @@ void add_crossval_command(CLI::App& app) {
     fs::create_directories(out);
     const std::string unit_name = o.split_kind == "loso" ? "subject" : "fold";
     std::vector<CrossvalUnit> units;
+    std::vector<std::string> unit_dirs;
     catch_interrupts(true);
     const std::vector<int> wanted = units_of(o);
     for (size_t k = 0; k < wanted.size(); ++k) {
@@ -141,14 +143,18 @@ void add_crossval_command(CLI::App& app) {
         return;
       }
       units.push_back(std::move(done));
+      unit_dirs.push_back(dir.string());
     }
     catch_interrupts(false);
     const nlohmann::json report = crossval_report(o.split_kind, units);
     const std::string markdown = crossval_markdown(report);
     write_file_atomically((out / "report.json").string(), report.dump(2) + "\n");
     write_file_atomically((out / "report.md").string(), markdown);
-    std::printf("\n%s\nreport: %s, %s\n", markdown.c_str(), (out / "report.json").c_str(),
-                (out / "report.md").c_str());
+    std::string charts;
+    for (const std::string& path : write_crossval_charts(report, unit_dirs, o.out))
+      charts += (charts.empty() ? "" : ", ") + path;
+    std::printf("\n%s\nreport: %s, %s\ncharts: %s\n", markdown.c_str(),
+                (out / "report.json").c_str(), (out / "report.md").c_str(), charts.c_str());
   });
 }
 

@@ -110,6 +110,46 @@ if reaction is not None:
     check(count == 15 * len(reference["b"]), f"all 15 joints compared over {len(reference['b'])} frames")
     check(mean < 0.03, f"mean joint distance to the CLI's reaction {mean * 1000:.1f} mm (< 30 mm: the IK's error)")
 
+# --- Generate for every action: one batch call, one reaction per action of the actor.
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.bvh)
+actor = bpy.data.objects["A"]
+for obj in [bpy.data.objects["B"], *bpy.data.objects["B"].children]:
+    bpy.data.objects.remove(obj, do_unlink=True)
+first = actor.animation_data.action
+second = first.copy()
+second.name = "kick again"  # any name: the files are numbered
+second.use_fake_user = True  # kept in the file as a user keeps a library of actions
+# The BVH pair's B action is left behind without users when B is deleted: not the actor's.
+for curve in second.fcurves:  # the same kick, 10 frames later
+    for key in curve.keyframe_points:
+        for point in (key.co, key.handle_left, key.handle_right):
+            point.x += 10
+scene = bpy.context.scene
+scene.reactgan_actor = actor
+scene.reactgan_every_action = True
+result = bpy.ops.reactgan.generate()
+status = bpy.context.window_manager.reactgan_status
+check(result == {"FINISHED"} and "2 reactions" in status, f"Every action makes two reactions ({status})")
+one = bpy.data.objects.get(f"A_{first.name}_reaction")
+two = bpy.data.objects.get("A_kick again_reaction")
+check(one is not None and two is not None, "one armature per action, named after it")
+check(actor.animation_data.action == first, "the actor keeps its own action")
+if one is not None and two is not None:
+    start_one = int(one.animation_data.action.frame_range[0])
+    start_two = int(two.animation_data.action.frame_range[0])
+    check(start_two - start_one == 10, f"each starts with its action ({start_one}, {start_two})")
+    # The same motion reacts the same: frame for frame, 10 frames apart.
+    worst = 0.0
+    for frame in range(0, args.frames, 3):
+        scene.frame_set(start_one + frame)
+        a = [(one.matrix_world @ b.head).copy() for b in one.pose.bones]
+        scene.frame_set(start_two + frame)
+        b = [(two.matrix_world @ b.head).copy() for b in two.pose.bones]
+        worst = max(worst, max((x - y).length for x, y in zip(a, b)))
+    check(worst < 0.002, f"the two reactions agree frame for frame (worst {worst * 1000:.2f} mm)")
+scene.reactgan_every_action = False
+
 # --- Generate onto the reactor's own character: an imported SBU handshake, A acting and B
 # reacting on its own rig; then a Mixamo-named rig standing where B stood.
 def heads(armature, names):

@@ -20,6 +20,7 @@
 #include "exporters/exr.h"
 #include "runtime/safetensors.h"
 #include "temp_dir.h"
+#include "train/training_log.h"
 
 namespace {
 struct Result {
@@ -137,11 +138,19 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   INFO(train.output);
   REQUIRE(train.status == 0);
   CHECK_THAT(train.output, Catch::Contains("epoch 2/2") && Catch::Contains("best validation AFD"));
+  // A row the checkpoint never saw (an epoch run after it, then killed) must not survive.
+  std::ofstream(model + "/training_log.csv", std::ios::app) << "7,1,1,1,1,1,1,1,1\n";
   train = run("train --preset tiny --epochs 3 --per-class 1 --classes kick,punch --resume --out " +
               model);
   CHECK(train.status == 0);
   CHECK_THAT(train.output, Catch::Contains("epoch 3/3"));
   CHECK(train.output.find("epoch 1/3") == std::string::npos);  // resumed, not restarted
+  // The training log: one row per epoch of the whole run, resumed epochs included.
+  const std::vector<reactgan::LoggedEpoch> log = reactgan::read_training_log(model);
+  REQUIRE(log.size() == 3);
+  for (int e = 0; e < 3; ++e) CHECK(log[e].epoch == e + 1);
+  CHECK(log[2].validation_afd > 0);
+  CHECK(log[2].validation_afd < log[0].validation_afd * 10);
 
   REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes punch").status == 0);
   const std::string input = dir.file("d/s01s02/08/001/skeleton_pos.txt");
@@ -241,6 +250,8 @@ TEST_CASE("crossval trains and evaluates each fold, keeps the models and resumes
   CHECK(report["folds"][0]["fold"] == 1);
   CHECK((report.contains("mean") && report.contains("std")));
   CHECK(fs::exists(out + "/report.md"));
+  for (const char* chart : {"afd_per_fold.png", "afd_per_class.png", "training_curves.png"})
+    CHECK(fs::file_size(fs::path(out) / chart) > 1000);
   // The report's fold-2 numbers are what eval says of the model it kept.
   const Result eval = run("eval --model " + out +
                           "/fold-2 --fold 2 --per-class 1 --classes "
