@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "core/atomic_file.h"
-#include "exporters/png.h"
+#include "exporters/internal/png.h"
 
 namespace reactgan {
 

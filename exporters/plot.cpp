@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "core/atomic_file.h"
-#include "exporters/png.h"
+#include "exporters/internal/png.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "exporters/png.h"
+#include "exporters/internal/png.h"
 
 #include <array>
 #include <stdexcept>

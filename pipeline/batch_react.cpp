@@ -6,7 +6,7 @@
 #include <mutex>
 
 #include "core/error.h"
-#include "pipeline/input_errors.h"
+#include "pipeline/internal/input_errors.h"
 
 namespace reactgan::pipeline {
 

@@ -10,7 +10,7 @@
 #include "datasets/sbu_writer.h"
 #include "exporters/attention_map.h"
 #include "exporters/exr.h"
-#include "pipeline/input_errors.h"
+#include "pipeline/internal/input_errors.h"
 #include "runtime/runtime_generator.h"
 
 namespace reactgan::pipeline {

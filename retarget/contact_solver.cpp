@@ -6,7 +6,7 @@
 
 #include "core/contact_metrics.h"
 #include "core/skeleton.h"
-#include "retarget/two_bone_ik.h"
+#include "retarget/internal/two_bone_ik.h"
 
 namespace reactgan {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "core/skeleton.h"
-#include "retarget/statistics.h"
-#include "retarget/two_bone_ik.h"
+#include "retarget/internal/statistics.h"
+#include "retarget/internal/two_bone_ik.h"
 
 namespace reactgan {
 

@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "core/skeleton.h"
-#include "retarget/bone_frame.h"
-#include "retarget/statistics.h"
+#include "retarget/internal/bone_frame.h"
+#include "retarget/internal/statistics.h"
 
 namespace reactgan {
 

@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "core/skeleton.h"
-#include "retarget/bone_frame.h"
+#include "retarget/internal/bone_frame.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "retarget/two_bone_ik.h"
+#include "retarget/internal/two_bone_ik.h"
 
 #include <Eigen/Geometry>  // unitOrthogonal
 #include <algorithm>

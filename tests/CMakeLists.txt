@@ -6,6 +6,7 @@ add_executable(reactgan_tests
   core/metrics_test.cpp
   core/body_size_test.cpp
   core/contact_metrics_test.cpp
+  core/feature_metrics_test.cpp
   core/motion_test.cpp
   core/normalisation_test.cpp
   core/skeleton_test.cpp

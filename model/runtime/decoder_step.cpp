@@ -1,4 +1,4 @@
-#include "runtime/decoder_step.h"
+#include "runtime/internal/decoder_step.h"
 
 namespace reactgan::runtime {
 

@@ -3,7 +3,7 @@
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
-#include "runtime/decoder_step.h"
+#include "runtime/internal/decoder_step.h"
 #include "runtime/model_config.h"
 #include "runtime/safetensors.h"
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
-#include "runtime/decoder_step.h"
+#include "runtime/internal/decoder_step.h"
 
 namespace reactgan::runtime {
 

@@ -16,8 +16,12 @@ struct ClassifierNetImpl : torch::nn::Module {
         torch::nn::LSTM(torch::nn::LSTMOptions(input, units).num_layers(layers).batch_first(true)));
     head = register_module("head", torch::nn::Linear(units, classes));
   }
+  // The penultimate layer: the last LSTM layer's state at each sequence's last frame.
+  torch::Tensor features(const torch::Tensor& x, const torch::Tensor& lengths) {
+    return last_valid(std::get<0>(lstm->forward(x)), lengths);
+  }
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& lengths) {
-    return head->forward(last_valid(std::get<0>(lstm->forward(x)), lengths));
+    return head->forward(features(x, lengths));
   }
   torch::nn::LSTM lstm{nullptr};
   torch::nn::Linear head{nullptr};
@@ -107,6 +111,23 @@ std::vector<int> InteractionClassifier::predict(const std::vector<const Motion*>
     const torch::Tensor best = impl_->net->forward(x, lengths).argmax(1);
     for (int64_t i = 0; i < best.size(0); ++i)
       out.push_back(impl_->class_ids[best[i].item<int64_t>()]);
+  }
+  return out;
+}
+
+std::vector<std::vector<float>> InteractionClassifier::features(
+    const std::vector<const Motion*>& a, const std::vector<const Motion*>& b) const {
+  torch::NoGradGuard no_grad;
+  std::vector<std::vector<float>> out;
+  for (size_t begin = 0; begin < a.size(); begin += 64) {
+    const size_t end = std::min(a.size(), begin + 64);
+    auto [x, lengths] =
+        pack({a.begin() + begin, a.begin() + end}, {b.begin() + begin, b.begin() + end});
+    const torch::Tensor features = impl_->net->features(x, lengths).contiguous();
+    for (int64_t i = 0; i < features.size(0); ++i) {
+      const float* row = features[i].data_ptr<float>();
+      out.emplace_back(row, row + features.size(1));
+    }
   }
   return out;
 }

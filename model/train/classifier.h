@@ -30,6 +30,9 @@ class InteractionClassifier {
   // The class id it sees in A and B (normalised, equal lengths).
   std::vector<int> predict(const std::vector<const Motion*>& a,
                            const std::vector<const Motion*>& b) const;
+  // Its penultimate layer for each pair (units values): what FID and diversity compare.
+  std::vector<std::vector<float>> features(const std::vector<const Motion*>& a,
+                                           const std::vector<const Motion*>& b) const;
 
  private:
   struct Impl;

@@ -61,6 +61,11 @@ std::string EvaluationReport::to_json() const {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, scores] : per_class) j[name] = scores_json(scores);
   j["mean"] = scores_json(mean);
+  j["mean"]["fid"] = distribution.fid;
+  j["mean"]["diversity"] = distribution.diversity;
+  j["mean"]["diversity_real"] = distribution.diversity_real;
+  j["mean"]["multimodality"] = distribution.multimodality;
+  j["mean"]["samples_per_input"] = distribution.samples_per_input;
   return j.dump(2);
 }
 
@@ -78,6 +83,13 @@ std::string EvaluationReport::to_table() const {
   };
   for (const auto& [name, scores] : per_class) row(name, scores);
   row("mean", mean);
+  std::snprintf(line, sizeof line,
+                "classifier features: FID %.3f (recorded vs generated B), diversity %.3f "
+                "(recorded %.3f), multimodality %.3f (%d sample%s per A)\n",
+                distribution.fid, distribution.diversity, distribution.diversity_real,
+                distribution.multimodality, distribution.samples_per_input,
+                distribution.samples_per_input == 1 ? "" : "s");
+  out += line;
   return out;
 }
 
@@ -161,6 +173,8 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
   for (const Motion& motion : generated) generated_b.push_back(&motion);
   const std::vector<int> on_generated = classifier.predict(test_a, generated_b);
   const std::vector<int> on_real = classifier.predict(test_a, test_b);
+  const FeatureSet real_features = classifier.features(test_a, test_b);
+  const FeatureSet generated_features = classifier.features(test_a, generated_b);
 
   std::map<int, ClassScores> by_class;
   for (size_t i = 0; i < test_items.size(); ++i) {
@@ -181,6 +195,12 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
     s.accuracy_prototype += on_real[i] == item.label;
   }
   EvaluationReport report;
+  if (test_items.size() >= 2)
+    report.distribution.fid = frechet_distance(real_features, generated_features);
+  report.distribution.diversity = mean_pairwise_distance(generated_features);
+  report.distribution.diversity_real = mean_pairwise_distance(real_features);
+  // One reaction per A: multimodality needs several (a sampler), so it is 0 here.
+  report.distribution.multimodality = 0;
   int with_approach = 0;
   for (auto& [label, s] : by_class) {
     for (double* value :

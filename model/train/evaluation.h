@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/contact_metrics.h"
+#include "core/feature_metrics.h"
 #include "core/interaction.h"
 #include "train/classifier.h"
 #include "train/reaction_model.h"
@@ -26,9 +27,20 @@ struct ClassScores {
   ContactMeasures recorded, generated;
 };
 
+// Over the whole test set, on the prototype classifier's penultimate features of (A, B):
+// how close the generated B's distribution is to the recorded one's, and how varied.
+struct DistributionScores {
+  double fid = 0;             // Fréchet distance, recorded vs generated B
+  double diversity = 0;       // mean feature distance between generated reactions
+  double diversity_real = 0;  // the same between recorded ones, for reference
+  double multimodality = 0;   // between reactions to the same A (0 with one sample each)
+  int samples_per_input = 1;  // reactions per A (1: a deterministic model)
+};
+
 struct EvaluationReport {
   std::vector<std::pair<std::string, ClassScores>> per_class;  // by class name
   ClassScores mean;  // the mean over classes (each class counts once)
+  DistributionScores distribution;
   std::string to_json() const;
   std::string to_table() const;        // AFD, baselines, accuracy
   std::string contacts_table() const;  // bones, feet, overlap, closest approach

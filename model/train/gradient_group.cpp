@@ -1,4 +1,4 @@
-#include "train/gradient_group.h"
+#include "train/internal/gradient_group.h"
 
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>

@@ -18,7 +18,7 @@
 #include "train/discriminator.h"
 #include "train/generator.h"
 #include "train/generator_io.h"
-#include "train/gradient_group.h"
+#include "train/internal/gradient_group.h"
 #include "train/losses.h"
 #include "train/training_log.h"
 

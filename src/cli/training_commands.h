@@ -17,7 +17,7 @@ inline constexpr TrainingCommand kTrainingCommands[] = {
      "folder"},
     {"eval",
      "Evaluate a model on the held-out fold: AFD, MPJPE, nearest-neighbour baseline, "
-     "classifier accuracy"},
+     "classifier accuracy, FID and diversity on its features"},
     {"crossval",
      "Cross-validate: train and evaluate every fold (or subject) of a split, keep each model "
      "under --out, resume where a run stopped, report mean and std over the units"},

@@ -3,6 +3,7 @@ add_library(reactgan_core
   body_size.cpp
   contact_metrics.cpp
   error.cpp
+  feature_metrics.cpp
   metrics.cpp
   motion.cpp
   normalisation.cpp

@@ -1,4 +1,4 @@
-#include "datasets/body_pose.h"
+#include "datasets/internal/body_pose.h"
 
 #include <cmath>
 

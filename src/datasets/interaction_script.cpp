@@ -1,4 +1,4 @@
-#include "datasets/interaction_script.h"
+#include "datasets/internal/interaction_script.h"
 
 #include <algorithm>
 #include <cmath>

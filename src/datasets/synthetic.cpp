@@ -7,9 +7,9 @@
 
 #include "core/atomic_file.h"
 #include "core/skeleton.h"
-#include "datasets/body_pose.h"
 #include "datasets/folds.h"
-#include "datasets/interaction_script.h"
+#include "datasets/internal/body_pose.h"
+#include "datasets/internal/interaction_script.h"
 #include "datasets/random.h"
 #include "datasets/sbu_format.h"
 #include "datasets/sbu_writer.h"

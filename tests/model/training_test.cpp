@@ -150,6 +150,20 @@ TEST_CASE("a perfect prediction scores AFD 0; the baseline on its own training d
   CHECK_THAT(report.to_json(), Catch::Contains("\"kicking\"") &&
                                    Catch::Contains("\"accuracy_prototype\"") &&
                                    Catch::Contains("\"mean\"") && Catch::Contains("\"afd_nn\""));
+  // On the classifier's features the recorded and the generated B are one distribution.
+  CHECK(report.distribution.fid == Approx(0.0).margin(1e-6));
+  CHECK(report.distribution.diversity > 0);
+  CHECK(report.distribution.diversity == Approx(report.distribution.diversity_real));
+  CHECK(report.distribution.multimodality == 0.0);  // one sample per A
+  CHECK_THAT(report.to_json(), Catch::Contains("\"fid\"") && Catch::Contains("\"diversity\"") &&
+                                   Catch::Contains("\"multimodality\""));
+  // A B half a metre to the side is another distribution: FID above 0.
+  std::vector<Motion> aside = perfect;
+  for (Motion& b : aside)
+    for (int f = 0; f < b.frames; ++f)
+      for (int j = 0; j < b.joints; ++j) b.at(f, j).x() += 0.5f;
+  const EvaluationReport moved = score_reactions(items, aside, items, {3, 4}, classifier);
+  CHECK(moved.distribution.fid > 1e-4);
 }
 
 TEST_CASE("the prototype classifier learns to tell synthetic classes apart", "[model][eval]") {

@@ -3,7 +3,7 @@
 // the active character A moves over time and how B reacts to it.
 #include <vector>
 
-#include "datasets/body_pose.h"
+#include "datasets/internal/body_pose.h"
 #include "datasets/random.h"
 
 namespace reactgan {
