@@ -18,6 +18,7 @@
 #include "train/flops.h"
 #include "train/generator.h"
 #include "train/generator_io.h"
+#include "train/losses.h"
 #include "train/trainer.h"
 
 using namespace reactgan;
@@ -153,6 +154,53 @@ void BM_StreamingFrame(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StreamingFrame)->Unit(benchmark::kMicrosecond);
+
+// One generator training step as ../shared/peers/pytorch_generator.py times it: the paper's
+// generator at the sbu preset (the paper's mode: no start condition), batch 32 of T frames,
+// forward, L1, backward, RMSprop step. Run the peer beside it to compare (same session).
+void BM_TrainStep(benchmark::State& state) {
+  const int frames = static_cast<int>(state.range(0)),
+            batch_size = static_cast<int>(state.range(1));
+  const int threads_before = torch::get_num_threads();
+  torch::set_num_threads(static_cast<int>(state.range(2)));
+  ModelConfig config = preset_config("sbu");
+  config.condition = "none", config.decode = "absolute";
+  config.class_ids = {3, 4, 5, 7, 8};
+  // Fold 1's first clips, each resampled in time to exactly T frames (SBU's run 10-46).
+  std::vector<Interaction> clips;
+  for (const Interaction& interaction : fold1().train) {
+    if (static_cast<int>(clips.size()) == batch_size) break;
+    Interaction clip = interaction;
+    const float fps = clip.a.fps * static_cast<float>(frames) / static_cast<float>(clip.a.frames);
+    clip.a = resample_motion(clip.a, fps, frames), clip.b = resample_motion(clip.b, fps, frames);
+    clips.push_back(std::move(clip));
+  }
+  std::vector<const Interaction*> items;
+  for (const Interaction& clip : clips) items.push_back(&clip);
+  torch::manual_seed(1);
+  ReactionGenerator generator(config);
+  torch::optim::RMSprop optimizer(generator->parameters(),
+                                  torch::optim::RMSpropOptions(config.learning_rate));
+  const Batch batch = make_batch(items, config);
+  for (auto _ : state) {
+    const torch::Tensor fake =
+        generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
+    const torch::Tensor loss = l1_loss(fake, batch.b, batch.mask);
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+  }
+  const double flops = generator_training_flops(config, frames) * batch_size;
+  state.counters["generator GFLOP/s"] = benchmark::Counter(
+      flops, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
+  torch::set_num_threads(threads_before);
+}
+BENCHMARK(BM_TrainStep)
+    ->ArgNames({"T", "batch", "threads"})
+    ->Args({40, 32, 1})
+    ->Args({40, 32, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
 
 // One training epoch (sbu preset, default losses, batch 32) on fold 1's training sets,
 // including the validation pass and the checkpoint write of that epoch.
