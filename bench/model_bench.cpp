@@ -158,7 +158,7 @@ BENCHMARK(BM_StreamingFrame)->Unit(benchmark::kMicrosecond);
 // One generator training step as ../shared/peers/pytorch_generator.py times it: the paper's
 // generator at the sbu preset (the paper's mode: no start condition), batch 32 of T frames,
 // forward, L1, backward, RMSprop step. Run the peer beside it to compare (same session).
-void BM_TrainStep(benchmark::State& state) {
+void train_step_benchmark(benchmark::State& state, bool fused_attention) {
   const int frames = static_cast<int>(state.range(0)),
             batch_size = static_cast<int>(state.range(1));
   const int threads_before = torch::get_num_threads();
@@ -179,6 +179,7 @@ void BM_TrainStep(benchmark::State& state) {
   for (const Interaction& clip : clips) items.push_back(&clip);
   torch::manual_seed(1);
   ReactionGenerator generator(config);
+  generator->attention->fused = fused_attention;
   torch::optim::RMSprop optimizer(generator->parameters(),
                                   torch::optim::RMSpropOptions(config.learning_rate));
   const Batch batch = make_batch(items, config);
@@ -195,7 +196,16 @@ void BM_TrainStep(benchmark::State& state) {
       flops, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
   torch::set_num_threads(threads_before);
 }
+void BM_TrainStep(benchmark::State& state) { train_step_benchmark(state, true); }
+// The same step with the attention as plain LibTorch expressions (before the fused ops).
+void BM_TrainStepUnfused(benchmark::State& state) { train_step_benchmark(state, false); }
 BENCHMARK(BM_TrainStep)
+    ->ArgNames({"T", "batch", "threads"})
+    ->Args({40, 32, 1})
+    ->Args({40, 32, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+BENCHMARK(BM_TrainStepUnfused)
     ->ArgNames({"T", "batch", "threads"})
     ->Args({40, 32, 1})
     ->Args({40, 32, 2})

@@ -40,6 +40,7 @@ catch_discover_tests(reactgan_tests)
 add_executable(reactgan_model_tests
   main.cpp
   model/crossval_report_test.cpp
+  model/fused_attention_test.cpp
   model/generator_test.cpp
   model/losses_test.cpp
   model/model_io_test.cpp

@@ -10,6 +10,7 @@ add_library(reactgan_train
   discriminator.cpp
   evaluation.cpp
   flops.cpp
+  fused_attention.cpp
   generator.cpp
   generator_io.cpp
   losses.cpp

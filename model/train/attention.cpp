@@ -1,5 +1,7 @@
 #include "train/attention.h"
 
+#include "train/internal/fused_attention.h"
+
 namespace reactgan {
 
 BahdanauAttentionImpl::BahdanauAttentionImpl(int64_t encoder_dim, int64_t decoder_dim,
@@ -19,13 +21,15 @@ torch::Tensor BahdanauAttentionImpl::project_keys(const torch::Tensor& encoder_s
 std::pair<torch::Tensor, torch::Tensor> BahdanauAttentionImpl::forward(
     const torch::Tensor& keys, const torch::Tensor& encoder_states,
     const torch::Tensor& decoder_state, const torch::Tensor& mask) {
-  const torch::Tensor query = query_projection->forward(decoder_state).unsqueeze(1);  // [B, 1, A]
-  torch::Tensor energy = score->forward(torch::tanh(keys + query)).squeeze(-1);       // [B, S]
+  const torch::Tensor query = query_projection->forward(decoder_state);  // [B, A]
+  torch::Tensor energy = fused ? fused_attention_energy(keys, query, score->weight)
+                               : reference_attention_energy(keys, query, score->weight);  // [B, S]
   energy = energy.masked_fill(mask <= 0, -1e9);
   const torch::Tensor weights = torch::softmax(energy, 1);
-  // sum_s alpha_s h_s as a broadcast multiply and a sum: a batch of 1 x S by S x E
-  // products is too small for BLAS's batched GEMM, which costs ~4x more here.
-  const torch::Tensor context = (weights.unsqueeze(2) * encoder_states).sum(1);  // [B, E]
+  // sum_s alpha_s h_s: one pass per sequence (a batch of 1 x S by S x E products is too
+  // small for BLAS's batched GEMM, which cost ~4x more here).
+  const torch::Tensor context = fused ? fused_attention_context(weights, encoder_states)
+                                      : reference_attention_context(weights, encoder_states);
   return {context, weights};
 }
 
