@@ -56,7 +56,10 @@ void add_demo_command(CLI::App& app) {
   struct Options {
     std::string out = "reactgan-demo";
     uint64_t seed = 1;
-    int epochs = 40;
+    // 80: the synthetic set's validation AFD first passes its epoch-1 value (a B that barely
+    // moves, close to "still") near epoch 50; with 40 the demo chose the epoch-1 model and
+    // showed a B that does nothing (test AFD 0.066 against still's 0.047; 80 epochs: ~0.03).
+    int epochs = 80;
     std::string preset = "sbu";
     ClassifierOptions classifier;
   };
