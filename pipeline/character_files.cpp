@@ -101,7 +101,15 @@ std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
 
 bool is_character_format(const std::string& path) {
   const std::string ext = lowercase_extension(path);
-  return ext == ".bvh" || ext == ".glb" || ext == ".gltf" || ext == ".exr";
+  return !ext.empty() && std::find(kCharacterFormats.begin(), kCharacterFormats.end(),
+                                   ext.substr(1)) != kCharacterFormats.end();
+}
+
+int distinct_files(const std::vector<WrittenCharacter>& written) {
+  std::vector<std::string> paths;
+  for (const WrittenCharacter& file : written) paths.push_back(file.path);
+  std::sort(paths.begin(), paths.end());
+  return static_cast<int>(std::unique(paths.begin(), paths.end()) - paths.begin());
 }
 
 std::vector<std::string> parse_formats(const std::string& list,

@@ -53,7 +53,9 @@ Interaction with_contacts(const Interaction& interaction, const ExportOptions& o
 std::vector<WrittenCharacter> write_character_files(const Interaction& interaction,
                                                     const std::string& out,
                                                     const ExportOptions& options = {});
-bool is_character_format(const std::string& path);
+bool is_character_format(const std::string& path);  // by extension, any case
+// The files among written, each path once (a glTF holds both characters: one entry each).
+int distinct_files(const std::vector<WrittenCharacter>& written);
 // "glb,bvh" -> {"glb", "bvh"} (case-insensitive, a leading dot allowed); throws InputError
 // naming one that is not in known.
 inline const std::vector<std::string> kCharacterFormats = {"glb", "gltf", "bvh", "exr"};

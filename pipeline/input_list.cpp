@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cctype>
 #include <map>
+#include <mutex>
 #include <thread>
 
 #include "core/error.h"
@@ -168,10 +169,14 @@ void drop_colliding_stems(InputList& list) {
   list.jobs = std::move(kept);
 }
 
+void sort_failures(std::vector<InputFailure>& failures) {
+  std::sort(failures.begin(), failures.end(),
+            [](const InputFailure& x, const InputFailure& y) { return x.input < y.input; });
+}
+
 void finish(InputList& list) {
   drop_colliding_stems(list);
-  std::sort(list.failures.begin(), list.failures.end(),
-            [](const InputFailure& x, const InputFailure& y) { return x.input < y.input; });
+  sort_failures(list.failures);
 }
 
 }  // namespace
@@ -209,6 +214,34 @@ void for_each_job(size_t count, int jobs, const std::function<void(size_t)>& wor
     threads.emplace_back(worker);
   worker();
   for (std::thread& thread : threads) thread.join();
+}
+
+BatchTally run_jobs(const InputList& list, int jobs,
+                    const std::function<int(const InputJob&)>& work,
+                    const std::function<void(int done, int total)>& on_progress) {
+  BatchTally tally;
+  tally.inputs = list.inputs;
+  tally.failures = list.failures;
+  std::mutex mutex;  // guards tally and progress
+  int done = 0;
+  for_each_job(list.jobs.size(), jobs, [&](size_t i) {
+    int files = 0;
+    std::string failure;
+    try {
+      files = work(list.jobs[i]);
+    } catch (const std::exception& error) {
+      failure = error.what();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    tally.files_written += files;
+    if (failure.empty())
+      ++tally.succeeded;
+    else
+      tally.failures.push_back({list.jobs[i].input, failure});
+    if (on_progress) on_progress(++done, static_cast<int>(list.jobs.size()));
+  });
+  sort_failures(tally.failures);
+  return tally;
 }
 
 }  // namespace reactgan::pipeline

@@ -41,4 +41,18 @@ InputList list_inputs(const std::vector<std::string>& paths, const std::string& 
 // safe to call from several threads at once.
 void for_each_job(size_t count, int jobs, const std::function<void(size_t)>& work);
 
+// What a batch command did with its list: the list's inputs and failures, plus one per job
+// that threw (its message), and the files the others wrote.
+struct BatchTally {
+  int inputs = 0;     // sequences found, good and bad
+  int succeeded = 0;  // jobs that did their whole work
+  int files_written = 0;
+  std::vector<InputFailure> failures;  // sorted by input path
+};
+// Runs work on every job of list on `jobs` threads; work returns the files it wrote and
+// throws for an input it cannot do. on_progress(done, total) is called serialised.
+BatchTally run_jobs(const InputList& list, int jobs,
+                    const std::function<int(const InputJob&)>& work,
+                    const std::function<void(int done, int total)>& on_progress);
+
 }  // namespace reactgan::pipeline

@@ -67,7 +67,8 @@ ReactedInput react_to_file(const runtime::RuntimeGenerator& model, const std::st
 
 bool is_reaction_format(const std::string& path) {
   const std::string ext = lowercase_extension(path);
-  return ext == ".txt" || ext == ".json" || is_character_format(path);
+  return !ext.empty() && std::find(kReactionFormats.begin(), kReactionFormats.end(),
+                                   ext.substr(1)) != kReactionFormats.end();
 }
 
 std::vector<WrittenCharacter> write_interaction_files(const Interaction& original,

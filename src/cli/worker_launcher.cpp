@@ -95,12 +95,12 @@ LocalWorkers::LocalWorkers(int count, std::string& master) {
 
 void LocalWorkers::wait() {
   std::string failed;
-  for (int& pid : pids_) {
+  for (size_t i = 0; i < pids_.size(); ++i) {  // pids_[i] is rank i + 1
     int status = 0;
-    waitpid(pid, &status, 0);
+    waitpid(pids_[i], &status, 0);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      failed += (failed.empty() ? "" : ", ") + std::to_string(&pid - pids_.data() + 1);
-    pid = -1;
+      failed += (failed.empty() ? "" : ", ") + std::to_string(i + 1);
+    pids_[i] = -1;
   }
   if (!failed.empty())
     throw InputError("--nproc: worker rank " + failed + " failed (its error is above)");
