@@ -28,18 +28,19 @@ BatchReactReport react_batch(const runtime::RuntimeGenerator& model,
   if (request.formats.empty()) throw InputError("--formats: name at least one format");
   if (request.inputs.empty()) throw InputError("--input: name at least one file or folder");
   const InputList list = list_inputs(request.inputs, request.out_dir, request.reacting.fps);
+  ReactOptions reacting = request.reacting;
+  load_start_pose(reacting);  // once, for every input
   std::atomic<int> placed_by_model{0};
   auto react = [&](const InputJob& job) {
     ReactedInput reacted;
     if (job.interaction)
-      naming_input(job.input, [&] {
-        reacted = react_to_interaction(model, *job.interaction, request.reacting);
-      });
+      naming_input(job.input,
+                   [&] { reacted = react_to_interaction(model, *job.interaction, reacting); });
     else
-      reacted = react_to_file(model, job.input, request.reacting);
+      reacted = react_to_file(model, job.input, reacting);
     placed_by_model += reacted.placed_by_model;
     return distinct_files(
-        write_reaction(reacted, output_paths(job.output_stem, request.formats), request.reacting));
+        write_reaction(reacted, output_paths(job.output_stem, request.formats), reacting));
   };
   const BatchTally tally = run_jobs(list, request.jobs, react, request.on_progress);
   BatchReactReport report;

@@ -18,20 +18,29 @@ namespace reactgan::pipeline {
 namespace {
 
 // B's start state in world space (one frame), or an empty motion for none: the start
-// file's B (or its only character), else the input's own recorded B unless no_start.
+// file's (read by load_start_pose, or here), else the input's own recorded B unless
+// no_start.
 Motion start_state(const ReactOptions& options, const Interaction& input) {
   if (!options.start_file.empty()) {
-    const Interaction source = read_any_input(options.start_file, options.fps);
-    const Motion& character = source.b.empty() ? source.a : source.b;
-    if (character.empty())
-      throw InputError(options.start_file + ": no frames to take B's start from");
-    return character.slice(0, 1);
+    if (!options.start_pose.empty()) return options.start_pose;
+    ReactOptions loaded = options;
+    load_start_pose(loaded);
+    return loaded.start_pose;
   }
   if (options.no_start || input.b.empty()) return Motion();
   return input.b.slice(0, 1);
 }
 
 }  // namespace
+
+void load_start_pose(ReactOptions& options) {
+  if (options.start_file.empty()) return;
+  const Interaction source = read_any_input(options.start_file, options.fps);
+  const Motion& character = source.b.empty() ? source.a : source.b;
+  if (character.empty())
+    throw InputError(options.start_file + ": no frames to take B's start from");
+  options.start_pose = character.slice(0, 1);
+}
 
 ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Interaction input,
                                   const ReactOptions& options, bool with_attention) {

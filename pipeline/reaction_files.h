@@ -20,6 +20,7 @@ struct ReactOptions {
   // B's start state: the first frame of B (or of the only character) in this file; empty:
   // the input's own recorded B, unless no_start.
   std::string start_file;
+  Motion start_pose;  // start_file's first frame once load_start_pose has read it
   bool no_start = false;
   bool truth = false;  // glTF: also show the input's recorded B in green
   float fps = 15.0f;   // of inputs that do not state one
@@ -34,6 +35,9 @@ struct ReactedInput {
   // placed B where it learned B usually stands.
   bool placed_by_model = false;
 };
+
+// Reads start_file's start pose into start_pose, so that many inputs share one read.
+void load_start_pose(ReactOptions& options);
 
 // Throws InputError naming the input (or the start file) for anything wrong with them.
 ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Interaction input,
