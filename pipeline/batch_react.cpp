@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "pipeline/internal/input_errors.h"
+#include "runtime/runtime_generator.h"
 
 namespace reactgan::pipeline {
 
@@ -31,16 +32,22 @@ BatchReactReport react_batch(const runtime::RuntimeGenerator& model,
   ReactOptions reacting = request.reacting;
   load_start_pose(reacting);  // once, for every input
   std::atomic<int> placed_by_model{0};
+  // Checked before any input is read: a model without a sampler refuses --samples.
+  sample_runs(model.shape(), reacting, {});
   auto react = [&](const InputJob& job) {
-    ReactedInput reacted;
-    if (job.interaction)
-      naming_input(job.input,
-                   [&] { reacted = react_to_interaction(model, *job.interaction, reacting); });
-    else
-      reacted = react_to_file(model, job.input, reacting);
-    placed_by_model += reacted.placed_by_model;
-    return distinct_files(
-        write_reaction(reacted, output_paths(job.output_stem, request.formats), reacting));
+    int files = 0;
+    bool placed = false;
+    const Interaction input =
+        job.interaction ? *job.interaction : read_reaction_input(job.input, reacting);
+    for (const SampleRun& run :
+         sample_runs(model.shape(), reacting, output_paths(job.output_stem, request.formats))) {
+      ReactedInput reacted;
+      naming_input(job.input, [&] { reacted = react_to_interaction(model, input, run.options); });
+      placed = reacted.placed_by_model;
+      files += distinct_files(write_reaction(reacted, run.outs, run.options));
+    }
+    placed_by_model += placed;
+    return files;
   };
   const BatchTally tally = run_jobs(list, request.jobs, react, request.on_progress);
   BatchReactReport report;

@@ -11,6 +11,7 @@
 #include "exporters/attention_map.h"
 #include "exporters/exr.h"
 #include "pipeline/internal/input_errors.h"
+#include "runtime/reaction_noise.h"
 #include "runtime/runtime_generator.h"
 
 namespace reactgan::pipeline {
@@ -54,24 +55,56 @@ ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Intera
                      ": B's start state needs " + std::to_string(shape.joints) + " joints");
   ReactedInput reacted;
   reacted.placed_by_model = shape.conditioned && start.empty();
-  reacted.reaction =
-      runtime::react_in_world(model, input.a, start.empty() ? nullptr : &start, with_attention);
+  naming_input(input.source_path, [&] {
+    reacted.reaction = runtime::react_in_world(model, input.a, start.empty() ? nullptr : &start,
+                                               with_attention, &options.noise);
+  });
   reacted.recorded_b = std::move(input.b);
   input.b = reacted.reaction.b;
   reacted.interaction = std::move(input);
   return reacted;
 }
 
-ReactedInput react_to_file(const runtime::RuntimeGenerator& model, const std::string& input,
-                           const ReactOptions& options, bool with_attention) {
-  ReactedInput reacted;
+Interaction read_reaction_input(const std::string& input, const ReactOptions& options) {
+  Interaction interaction;
   naming_input(input, [&] {
-    Interaction interaction = read_any_input(input, options.fps);
+    interaction = read_any_input(input, options.fps);
+    if (interaction.source_path.empty()) interaction.source_path = input;  // errors name it
     if (options.truth && interaction.b.empty())
       throw InputError("--truth: " + input + " has no recorded B to show");
-    reacted = react_to_interaction(model, std::move(interaction), options, with_attention);
   });
-  return reacted;
+  return interaction;
+}
+
+ReactedInput react_to_file(const runtime::RuntimeGenerator& model, const std::string& input,
+                           const ReactOptions& options, bool with_attention) {
+  return react_to_interaction(model, read_reaction_input(input, options), options,
+                              with_attention);
+}
+
+std::string sample_path(const std::string& path, int sample) {
+  const std::filesystem::path file(path);
+  return (file.parent_path() /
+          (file.stem().string() + "_" + std::to_string(sample) + file.extension().string()))
+      .string();
+}
+
+std::vector<SampleRun> sample_runs(const runtime::GeneratorShape& shape,
+                                   const ReactOptions& options,
+                                   const std::vector<std::string>& outs) {
+  if (options.samples <= 0) return {{0, options, outs}};
+  if (shape.noise_dims <= 0)
+    throw InputError(
+        "--samples: this model has no sampler, so it gives one reaction to each A; train one "
+        "with `reactgan train --noise 16` to sample several");
+  std::vector<SampleRun> runs;
+  for (int k = 1; k <= options.samples; ++k) {
+    SampleRun run{k, options, {}};
+    run.options.noise = runtime::reaction_noise(shape.noise_dims, options.seed, k);
+    for (const std::string& out : outs) run.outs.push_back(sample_path(out, k));
+    runs.push_back(std::move(run));
+  }
+  return runs;
 }
 
 bool is_reaction_format(const std::string& path) {

@@ -3,6 +3,7 @@
 // (any format read_any_input takes), find B's start state, react with the runtime model
 // (runtime/reaction_pipeline.h), and write A and B as .txt (SBU layout), .json, .glb/.gltf,
 // .bvh or .exr. What `reactgan react` does for one clip and batch react for each.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,8 @@
 
 namespace reactgan::runtime {
 class RuntimeGenerator;
-}
+struct GeneratorShape;
+}  // namespace reactgan::runtime
 
 namespace reactgan::pipeline {
 
@@ -25,7 +27,27 @@ struct ReactOptions {
   bool truth = false;  // glTF: also show the input's recorded B in green
   float fps = 15.0f;   // of inputs that do not state one
   ExportOptions exporting;
+  // Diverse reactions from a model with a sampler: 0 gives the one typical reaction (z = 0)
+  // under the names asked for; K gives K reactions, sample k with z = reaction_noise(seed,
+  // k), each output NAME.EXT written as NAME_k.EXT.
+  int samples = 0;
+  uint64_t seed = 1;
+  std::vector<float> noise;  // z of this reaction (set per sample by sample_runs); empty: 0
 };
+
+// One reaction to make for an input: the options with its z, and where it goes.
+struct SampleRun {
+  int sample = 0;  // 1..K, or 0 for the deterministic reaction
+  ReactOptions options;
+  std::vector<std::string> outs;
+};
+// The reactions options.samples asks for, writing to outs (renamed per sample). Throws
+// InputError when samples are asked of a model without a sampler.
+std::vector<SampleRun> sample_runs(const runtime::GeneratorShape& shape,
+                                   const ReactOptions& options,
+                                   const std::vector<std::string>& outs);
+// out/x.glb -> out/x_3.glb (the name of sample 3).
+std::string sample_path(const std::string& path, int sample);
 
 struct ReactedInput {
   Interaction interaction;  // A as read, B the reaction (world space)
@@ -42,6 +64,8 @@ void load_start_pose(ReactOptions& options);
 // Throws InputError naming the input (or the start file) for anything wrong with them.
 ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Interaction input,
                                   const ReactOptions& options, bool with_attention = false);
+// The input as react reads it (naming the file in any error; --truth needs a recorded B).
+Interaction read_reaction_input(const std::string& input, const ReactOptions& options);
 ReactedInput react_to_file(const runtime::RuntimeGenerator& model, const std::string& input,
                            const ReactOptions& options, bool with_attention = false);
 

@@ -7,7 +7,7 @@ import subprocess
 import tempfile
 
 import bpy
-from bpy.props import BoolProperty, PointerProperty, StringProperty
+from bpy.props import BoolProperty, IntProperty, PointerProperty, StringProperty
 
 from . import importer, mapping, preferences, reactor as reactor_rig, sampling
 
@@ -32,6 +32,14 @@ def register_properties():
         description="React to each of the actor's actions (its current one, those in its NLA "
                     "tracks and those kept with a fake user) in one reactgan call: each reaction "
                     "gets its own armature, or its own action on the reactor")
+    bpy.types.Scene.reactgan_variations = IntProperty(
+        name="Variations", default=1, min=1, max=20,
+        description="Different reactions to make (react --samples), each its own armature or "
+                    "action named ..._reaction_1, _2, ...; needs a model trained with --noise, such "
+                    "as models/sbu-fold1-sampler")
+    bpy.types.Scene.reactgan_seed = IntProperty(
+        name="Seed", default=1, min=0,
+        description="Which variations: the same seed gives the same ones (react --seed)")
     bpy.types.Scene.reactgan_model = StringProperty(
         name="Model", subtype="DIR_PATH",
         description="Model folder (empty: the add-on preferences' default, else reactgan's own)")
@@ -41,6 +49,8 @@ def register_properties():
 def unregister_properties():
     del bpy.types.WindowManager.reactgan_status
     del bpy.types.Scene.reactgan_model
+    del bpy.types.Scene.reactgan_seed
+    del bpy.types.Scene.reactgan_variations
     del bpy.types.Scene.reactgan_every_action
     del bpy.types.Scene.reactgan_contacts
     del bpy.types.Scene.reactgan_reactor
@@ -78,14 +88,32 @@ def actor_actions(actor):
 
 class Job:
     """One reaction to make: the actor's frames start..end (under `action`, None for the
-    current motion), sampled into `motion`, reacted to into `output`."""
+    current motion), sampled into `motion`, reacted to into `output`; `sample` is its
+    variation (1..K, 0 without variations)."""
 
-    def __init__(self, action, start, end, motion, output):
+    def __init__(self, action, start, end, motion, output, sample=0):
         self.action, self.start, self.end = action, start, end
-        self.motion, self.output = motion, output
+        self.motion, self.output, self.sample = motion, output, sample
 
     def label(self, actor_name):
         return self.action if self.action else actor_name
+
+    def suffix(self):
+        return f"_{self.sample}" if self.sample else ""
+
+
+def sample_path(path, sample):
+    """reaction.glb -> reaction_3.glb: where react --samples writes sample 3."""
+    stem, ext = os.path.splitext(path)
+    return f"{stem}_{sample}{ext}"
+
+
+def with_variations(jobs, variations):
+    """Each job once per variation, reading the file react --samples writes for it."""
+    if variations <= 1:
+        return jobs
+    return [Job(job.action, job.start, job.end, job.motion, sample_path(job.output, k), k)
+            for job in jobs for k in range(1, variations + 1)]
 
 
 class REACTGAN_OT_generate(bpy.types.Operator):
@@ -137,6 +165,9 @@ class REACTGAN_OT_generate(bpy.types.Operator):
                        "--out", os.path.join(self._workdir.name, "out"), "--formats", "glb"]
         if scene.reactgan_contacts:
             command.append("--contacts")
+        if scene.reactgan_variations > 1:
+            command += ["--samples", str(scene.reactgan_variations), "--seed", str(scene.reactgan_seed)]
+            self._jobs = with_variations(self._jobs, scene.reactgan_variations)
         reactor = scene.reactgan_reactor
         if reactor is not None:
             if reactor == actor:
@@ -157,8 +188,11 @@ class REACTGAN_OT_generate(bpy.types.Operator):
         # fills up (64 KB) and both sides wait forever.
         self._log = open(os.path.join(self._workdir.name, "reactgan.log"), "w+", encoding="utf-8")
         self._process = subprocess.Popen(command, stdout=self._log, stderr=subprocess.STDOUT, text=True)
-        frames = sum(job.end - job.start + 1 for job in self._jobs)
-        what = f"{len(self._jobs)} actions" if len(self._jobs) > 1 else actor.name
+        motions = {job.motion: job.end - job.start + 1 for job in self._jobs}
+        frames = sum(motions.values())
+        what = f"{len(motions)} actions" if len(motions) > 1 else actor.name
+        if scene.reactgan_variations > 1:
+            what += f", {scene.reactgan_variations} variations each"
         context.window_manager.reactgan_status = f"reacting to {frames} frames of {what}..."
 
     def _sample_jobs(self, scene, actor):
@@ -246,7 +280,8 @@ class REACTGAN_OT_generate(bpy.types.Operator):
         shift_action(reaction, job.start)
         label = job.label(self._actor_name)
         if self._reactor_name is None:
-            reaction.name = (f"{self._actor_name}_{job.action}" if job.action else self._actor_name) + "_reaction"
+            reaction.name = ((f"{self._actor_name}_{job.action}" if job.action else self._actor_name)
+                             + "_reaction" + job.suffix())
             for child in reaction.children:
                 child.name = reaction.name + "_stickman"
             self._reaction_names = getattr(self, "_reaction_names", []) + [reaction.name]
@@ -256,8 +291,8 @@ class REACTGAN_OT_generate(bpy.types.Operator):
             action = reactor_rig.transfer_action(context.scene, reaction, reactor, job.start, job.end)
         finally:
             importer.remove_objects(list(keep))
-        if job.action:
-            action.name = f"{reactor.name}_{job.action}_reaction"
+        if job.action or job.sample:
+            action.name = (f"{reactor.name}_{job.action}" if job.action else reactor.name) + "_reaction" + job.suffix()
         self._reaction_names = [reactor.name]
         return f"{reactor.name}: new action {action.name}, reacting to {label}"
 
@@ -311,6 +346,11 @@ class REACTGAN_PT_generate(bpy.types.Panel):
         layout.prop(context.scene, "reactgan_reactor")
         layout.prop(context.scene, "reactgan_contacts")
         layout.prop(context.scene, "reactgan_every_action")
+        row = layout.row(align=True)
+        row.prop(context.scene, "reactgan_variations")
+        sub = row.row(align=True)
+        sub.enabled = context.scene.reactgan_variations > 1
+        sub.prop(context.scene, "reactgan_seed")
         layout.prop(context.scene, "reactgan_model")
         layout.operator(REACTGAN_OT_generate.bl_idname, icon="ARMATURE_DATA")
         layout.operator(mapping.REACTGAN_OT_show_mapping.bl_idname, icon="BONE_DATA")

@@ -26,6 +26,9 @@ namespace reactgan {
   X(decoder_sees_a) \
   X(dropout) \
   X(ema_decay) \
+  X(noise_dims) \
+  X(diversity_weight) \
+  X(diversity_target) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \
@@ -90,12 +93,12 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
   // Bounded before any module is built from them: 1e9 units would die inside LibTorch.
   if (config.lookahead < 0 || config.joints <= 0 || config.joints > 1000 ||
       config.part_units <= 0 || config.part_units > 100000 || config.decoder_units <= 0 ||
-      config.decoder_units > 100000 || config.discriminator_units <= 0 ||
-      config.discriminator_units > 100000 || config.batch_size <= 0)
+      config.decoder_units > 100000 || config.discriminator_units <= 0 || config.noise_dims < 0 ||
+      config.noise_dims > 10000 || config.discriminator_units > 100000 || config.batch_size <= 0)
     throw InputError(at_place(source, 0,
                               "fields 'joints' (1-1000), 'part_units', 'decoder_units', "
-                              "'discriminator_units' (1-100000), 'batch_size' (> 0) and "
-                              "'lookahead' (>= 0) are out of range"));
+                              "'discriminator_units' (1-100000), 'noise_dims' (0-10000), "
+                              "'batch_size' (> 0) and 'lookahead' (>= 0) are out of range"));
   if (config.condition != "none" && config.condition != "start")
     throw InputError(at_place(
         source, 0, "field 'condition' is '" + config.condition + "'; expected none or start"));

@@ -40,6 +40,17 @@ struct ModelConfig {
   // (ema = decay * ema + (1 - decay) * weights after every step; 0 off, the paper), as GAN
   // generators since Karras et al. 2018 are: it damps the adversarial game's jitter.
   float ema_decay = 0.0f;
+  // Diverse reactions (the paper's future work, "accommodating random noise z"): a noise
+  // vector z of noise_dims values, drawn once per clip from N(0, I), joins the decoder's
+  // input at every frame. 0: deterministic (the paper). z = 0 is the model's typical
+  // reaction, what react gives without --samples.
+  int noise_dims = 0;
+  // Training draws two z per clip. Each sample takes every loss, and their mean squared
+  // joint distance (an AFD between the two, m^2) is pushed up to diversity_target by a
+  // hinge of this weight: the samples must differ, and the cheapest way for them to differ
+  // under the reconstruction and adversarial losses is where the recorded B's vary.
+  float diversity_weight = 30.0f;
+  float diversity_target = 0.015f;  // m^2
   // The start pose used when the caller has none: the mean first pose of B in training.
   std::vector<float> default_start;
 

@@ -68,10 +68,13 @@ WorldReaction react_in_world(const ForwardPass& forward, const ReactionModelInfo
 }
 
 WorldReaction react_in_world(const RuntimeGenerator& generator, const Motion& a_world,
-                             const Motion* start_world, bool with_attention) {
-  const ForwardPass forward = [&generator](const float* a, int frames,
-                                           std::vector<float>* attention, const float* start) {
-    return generator.forward(a, frames, attention, start);
+                             const Motion* start_world, bool with_attention,
+                             const std::vector<float>* noise) {
+  const float* z = noise && !noise->empty() ? noise->data() : nullptr;
+  // Long clips react in windows: each takes the same z, so B stays one sample throughout.
+  const ForwardPass forward = [&generator, z](const float* a, int frames,
+                                              std::vector<float>* attention, const float* start) {
+    return generator.forward(a, frames, attention, start, z);
   };
   const GeneratorShape& shape = generator.shape();
   return react_in_world(forward,

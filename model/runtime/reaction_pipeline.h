@@ -47,7 +47,9 @@ inline constexpr int kReactWindow = 128;
 WorldReaction react_in_world(const ForwardPass& forward, const ReactionModelInfo& model,
                              const Motion& a_world, const Motion* start_world,
                              bool with_attention = false);
+// noise: z for a model with a sampler (runtime/reaction_noise.h); null or empty: z = 0.
 WorldReaction react_in_world(const RuntimeGenerator& generator, const Motion& a_world,
-                             const Motion* start_world, bool with_attention = false);
+                             const Motion* start_world, bool with_attention = false,
+                             const std::vector<float>* noise = nullptr);
 
 }  // namespace reactgan::runtime

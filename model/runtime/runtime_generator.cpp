@@ -53,6 +53,7 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.conditioned = config.conditioned();
   shape.residual = config.residual();
   shape.decoder_sees_a = config.decoder_sees_a;
+  shape.noise_dims = config.noise_dims;
   shape.default_start = config.default_start;
   shape.fps = config.fps;
   return shape;
@@ -111,7 +112,7 @@ Eigen::VectorXf RuntimeGenerator::initial_pose(const float* start) const {
 
 std::vector<std::vector<float>> RuntimeGenerator::forward(
     const std::vector<const float*>& a, int frames, std::vector<float>* attention,
-    const std::vector<const float*>& starts) const {
+    const std::vector<const float*>& starts, const std::vector<const float*>& noises) const {
   const int batch = static_cast<int>(a.size()), dims = shape_.dims(),
             encoder_dim = shape_.encoder_dim();
   const int decoder_dim = shape_.decoder_units;
@@ -162,14 +163,19 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
 
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(decoder_dim, batch), c = h;
   Eigen::MatrixXf step_input =
-      Eigen::MatrixXf::Zero(shape_.decoder_input(), batch);  // [x_prev ; r ; (a_t) ; h]
+      Eigen::MatrixXf::Zero(shape_.decoder_input(), batch);  // [x_prev ; r ; (a_t) ; (z) ; h]
   if (!attentive)
     for (int k = 0; k < batch; ++k)
       step_input.col(k).segment(dims, encoder_dim) =
           states.col(static_cast<Eigen::Index>(k) * frames + frames - 1);
-  for (int k = 0; k < batch; ++k)
+  for (int k = 0; k < batch; ++k) {
     step_input.col(k).head(dims) =
         initial_pose(k < static_cast<int>(starts.size()) ? starts[k] : nullptr);
+    // z is the same at every frame; the steps never overwrite its rows.
+    if (shape_.noise_dims > 0 && k < static_cast<int>(noises.size()) && noises[k])
+      step_input.col(k).segment(shape_.noise_offset(), shape_.noise_dims) =
+          Eigen::Map<const Eigen::VectorXf>(noises[k], shape_.noise_dims);
+  }
   if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);
   std::vector<std::vector<float>> out(batch,
                                       std::vector<float>(static_cast<size_t>(frames) * dims));

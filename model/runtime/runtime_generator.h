@@ -20,13 +20,15 @@ struct GeneratorShape {
   bool conditioned = false;          // condition "start": x_hat(-1) is B's start pose
   bool residual = false;             // decode "residual": each frame adds to the previous
   bool decoder_sees_a = false;       // the decoder's input also holds A's current frame
+  int noise_dims = 0;                // z's size for a model with a sampler (0: none)
   std::vector<float> default_start;  // the start without one given (conditioned models)
   float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
-  // The decoder's fused input [x_prev ; r ; (a_t) ; h] and where its pieces start.
+  // The decoder's fused input [x_prev ; r ; (a_t) ; (z) ; h] and where its pieces start.
   int a_offset() const { return dims() + encoder_dim(); }
-  int hidden_offset() const { return a_offset() + (decoder_sees_a ? dims() : 0); }
+  int noise_offset() const { return a_offset() + (decoder_sees_a ? dims() : 0); }
+  int hidden_offset() const { return noise_offset() + noise_dims; }
   int decoder_input() const { return hidden_offset() + decoder_units; }
 };
 
@@ -39,14 +41,18 @@ class RuntimeGenerator {
   // frame after frame). Returns B for each, same layout. attention (optional) receives,
   // for sequence 0, frames x frames weights (row t: B's frame t over A's frames).
   // starts[k]: B's start pose (dims values, normalised) for conditioned models; empty or
-  // null entries use the model's default start.
+  // null entries use the model's default start. noises[k]: z for sequence k (noise_dims
+  // values, runtime/reaction_noise.h) for models with a sampler; empty or null: z = 0, the
+  // model's typical reaction.
   std::vector<std::vector<float>> forward(const std::vector<const float*>& a, int frames,
                                           std::vector<float>* attention = nullptr,
-                                          const std::vector<const float*>& starts = {}) const;
+                                          const std::vector<const float*>& starts = {},
+                                          const std::vector<const float*>& noises = {}) const;
   std::vector<float> forward(const float* a, int frames, std::vector<float>* attention = nullptr,
-                             const float* start = nullptr) const {
+                             const float* start = nullptr, const float* noise = nullptr) const {
     return std::move(forward(std::vector<const float*>{a}, frames, attention,
-                             std::vector<const float*>{start})[0]);
+                             std::vector<const float*>{start},
+                             std::vector<const float*>{noise})[0]);
   }
   // x_hat(-1) for one sequence: start, the default start, or zeros (the paper's mode).
   Eigen::VectorXf initial_pose(const float* start) const;
@@ -62,7 +68,7 @@ class RuntimeGenerator {
     Eigen::VectorXf key_bias;    // [A]
     RowMatrix query_projection;  // [A, D]
     Eigen::VectorXf score;       // [A]
-    RowMatrix decoder;           // [4D, decoder_input()]: [x_prev ; r ; (a_t) ; h] fused
+    RowMatrix decoder;           // [4D, decoder_input()]: [x_prev ; r ; (a_t) ; (z) ; h] fused
     Eigen::VectorXf decoder_bias;
     RowMatrix output;  // [dims, D]
     Eigen::VectorXf output_bias;

@@ -34,6 +34,13 @@ void StreamingReactor::set_start(const float* b_world) {
   start_world_.assign(b_world, b_world + generator_.shape().dims());
 }
 
+void StreamingReactor::set_noise(const float* z) {
+  if (frames_ > 0) throw std::logic_error("StreamingReactor::set_noise after the first frame");
+  const GeneratorShape& s = generator_.shape();
+  step_input_.segment(s.noise_offset(), s.noise_dims) =
+      Eigen::Map<const Eigen::VectorXf>(z, s.noise_dims);
+}
+
 std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
   const GeneratorShape& s = generator_.shape();
   const auto& w = generator_.weights();

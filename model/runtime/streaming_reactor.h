@@ -22,6 +22,9 @@ class StreamingReactor {
   // B's start state (joints x 3, world space) for a start-conditioned model: call before
   // the first push. Without it the model's default start is used.
   void set_start(const float* b_world);
+  // z for a model with a sampler (noise_dims values, runtime/reaction_noise.h): call before
+  // the first push. Without it z = 0, the model's typical reaction. reset() clears it.
+  void set_noise(const float* z);
   // B's remaining frames once A has ended (the look-ahead's worth).
   std::vector<std::vector<float>> finish();
   void reset();

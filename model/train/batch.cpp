@@ -49,8 +49,10 @@ Batch make_batch(const std::vector<const Interaction*>& items, const ModelConfig
   return batch;
 }
 
-Batch to_device(const Batch& batch, const torch::Device& device) {
-  if (device.is_cpu()) return batch;
+namespace {
+// The batch with change applied to each of its defined tensors.
+template <typename Change>
+Batch with_each_tensor(const Batch& batch, Change change) {
   Batch out;
   for (auto [from, to] : {std::pair{&batch.a, &out.a},
                           {&batch.b, &out.b},
@@ -58,8 +60,20 @@ Batch to_device(const Batch& batch, const torch::Device& device) {
                           {&batch.lengths, &out.lengths},
                           {&batch.labels, &out.labels},
                           {&batch.start, &out.start}})
-    if (from->defined()) *to = from->to(device);
+    if (from->defined()) *to = change(*from);
   return out;
+}
+}  // namespace
+
+Batch to_device(const Batch& batch, const torch::Device& device) {
+  if (device.is_cpu()) return batch;
+  return with_each_tensor(batch, [&](const torch::Tensor& t) { return t.to(device); });
+}
+
+Batch repeated(const Batch& batch, int times) {
+  return with_each_tensor(batch, [times](const torch::Tensor& t) {
+    return torch::cat(std::vector<torch::Tensor>(times, t), 0);
+  });
 }
 
 torch::Device preferred_device() {

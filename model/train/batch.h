@@ -22,6 +22,9 @@ struct Batch {
 
 Batch make_batch(const std::vector<const Interaction*>& items, const ModelConfig& config);
 Batch to_device(const Batch& batch, const torch::Device& device);
+// The batch `times` over, one copy after another along the batch (a sampler's training
+// step reacts to every clip with several z at once).
+Batch repeated(const Batch& batch, int times);
 // CUDA when this LibTorch build has a GPU, else the CPU.
 torch::Device preferred_device();
 // A single motion of A (for reacting), batch of one.

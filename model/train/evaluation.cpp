@@ -1,5 +1,6 @@
 #include "train/evaluation.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "core/error.h"
 #include "core/metrics.h"
 #include "datasets/sbu_format.h"
+#include "runtime/reaction_noise.h"
 #include "train/nearest_neighbour.h"
 
 namespace reactgan {
@@ -55,6 +57,42 @@ Motion still_reaction(const Motion& b) {
               still.positions.begin() + static_cast<size_t>(f) * b.joints * 3);
   return still;
 }
+// The mean over classes of the mean over each class's sequences, as ClassScores averages.
+double class_mean(const std::vector<const Interaction*>& items, const std::vector<double>& values) {
+  std::map<int, std::pair<double, int>> by_class;
+  for (size_t i = 0; i < items.size(); ++i) {
+    by_class[items[i]->label].first += values[i];
+    ++by_class[items[i]->label].second;
+  }
+  double sum = 0;
+  for (const auto& [label, total] : by_class) sum += total.first / total.second;
+  return by_class.empty() ? 0.0 : sum / static_cast<double>(by_class.size());
+}
+
+SamplingScores score_samples(const std::vector<const Interaction*>& items,
+                             const std::vector<std::vector<Motion>>& samples) {
+  SamplingScores scores;
+  scores.samples = static_cast<int>(samples.size());
+  const size_t count = items.size();
+  std::vector<double> best(count, 1e300), apd(count, 0.0);
+  for (const std::vector<Motion>& sample : samples) {
+    std::vector<double> afd(count);
+    for (size_t i = 0; i < count; ++i) {
+      afd[i] = average_frame_distance(sample[i], items[i]->b);
+      best[i] = std::min(best[i], afd[i]);
+    }
+    scores.afd_per_sample.push_back(class_mean(items, afd));
+    scores.afd_mean += scores.afd_per_sample.back() / static_cast<double>(samples.size());
+  }
+  const size_t pairs = samples.size() * (samples.size() - 1) / 2;
+  for (size_t k = 0; k < samples.size(); ++k)
+    for (size_t l = k + 1; l < samples.size(); ++l)
+      for (size_t i = 0; i < count; ++i)
+        apd[i] += average_frame_distance(samples[k][i], samples[l][i]) / static_cast<double>(pairs);
+  scores.afd_best_of_k = class_mean(items, best);
+  scores.apd = class_mean(items, apd);
+  return scores;
+}
 }  // namespace
 
 std::string EvaluationReport::to_json() const {
@@ -66,6 +104,13 @@ std::string EvaluationReport::to_json() const {
   j["mean"]["diversity_real"] = distribution.diversity_real;
   j["mean"]["multimodality"] = distribution.multimodality;
   j["mean"]["samples_per_input"] = distribution.samples_per_input;
+  if (sampling.samples > 0)
+    j["sampling"] = {{"samples", sampling.samples},
+                     {"seed", sampling.seed},
+                     {"afd_per_sample", sampling.afd_per_sample},
+                     {"afd_mean", sampling.afd_mean},
+                     {"afd_best_of_k", sampling.afd_best_of_k},
+                     {"apd", sampling.apd}};
   return j.dump(2);
 }
 
@@ -90,6 +135,15 @@ std::string EvaluationReport::to_table() const {
                 distribution.multimodality, distribution.samples_per_input,
                 distribution.samples_per_input == 1 ? "" : "s");
   out += line;
+  if (sampling.samples > 0) {
+    std::snprintf(line, sizeof line,
+                  "sampler, %d samples per A (seed %llu): AFD per sample %.4f (the typical "
+                  "reaction, z = 0: %.4f), best of %d %.4f, APD between samples %.4f\n",
+                  sampling.samples, static_cast<unsigned long long>(sampling.seed),
+                  sampling.afd_mean, mean.afd, sampling.samples, sampling.afd_best_of_k,
+                  sampling.apd);
+    out += line;
+  }
   return out;
 }
 
@@ -122,7 +176,7 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
                                 const std::vector<Interaction>& test,
                                 const ClassifierOptions& classifier_options,
                                 const std::function<void(const std::string&)>& progress,
-                                const ReactionRefiner& refine) {
+                                const ReactionRefiner& refine, const SampleRequest& sampling) {
   const ModelConfig& config = model.config();
   auto of_model = [&](const std::vector<Interaction>& data) {
     std::vector<const Interaction*> out;
@@ -143,12 +197,24 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
     test_a.push_back(&item->a);
     if (config.conditioned()) starts.push_back(item->b.positions.data());  // B's first frame
   }
-  std::vector<Motion> generated = model.react_normalised(test_a, starts);
-  if (refine)
-    for (size_t i = 0; i < generated.size(); ++i) generated[i] = refine(*test_a[i], generated[i]);
-
-  return score_reactions(test_items, generated, train_items, config.class_ids, classifier_options,
-                         progress);
+  auto react = [&](const std::vector<float>& noise) {
+    std::vector<Motion> reactions = model.react_normalised(test_a, starts, noise);
+    if (refine)
+      for (size_t i = 0; i < reactions.size(); ++i) reactions[i] = refine(*test_a[i], reactions[i]);
+    return reactions;
+  };
+  const std::vector<Motion> generated = react({});
+  std::vector<std::vector<Motion>> samples;
+  if (config.noise_dims > 0) {
+    const int count = sampling.samples > 0 ? sampling.samples : kDefaultEvalSamples;
+    if (progress) progress("sampling " + std::to_string(count) + " reactions per sequence");
+    for (int k = 1; k <= count; ++k)
+      samples.push_back(react(runtime::reaction_noise(config.noise_dims, sampling.seed, k)));
+  }
+  EvaluationReport report = score_reactions(test_items, generated, train_items, config.class_ids,
+                                            classifier_options, progress, samples);
+  report.sampling.seed = sampling.seed;
+  return report;
 }
 
 EvaluationReport score_reactions(const std::vector<const Interaction*>& test_items,
@@ -156,9 +222,13 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
                                  const std::vector<const Interaction*>& train_items,
                                  const std::vector<int>& class_ids,
                                  const ClassifierOptions& classifier_options,
-                                 const std::function<void(const std::string&)>& progress) {
+                                 const std::function<void(const std::string&)>& progress,
+                                 const std::vector<std::vector<Motion>>& samples) {
   if (generated.size() != test_items.size())
     throw std::invalid_argument("score_reactions: one reaction per test sequence");
+  for (const std::vector<Motion>& sample : samples)
+    if (sample.size() != test_items.size())
+      throw std::invalid_argument("score_reactions: each sample answers every test sequence");
   std::vector<const Motion*> test_a, test_b;
   for (const Interaction* item : test_items) test_a.push_back(&item->a), test_b.push_back(&item->b);
   if (progress) progress("nearest-neighbour baseline");
@@ -174,7 +244,17 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
   const std::vector<int> on_generated = classifier.predict(test_a, generated_b);
   const std::vector<int> on_real = classifier.predict(test_a, test_b);
   const FeatureSet real_features = classifier.features(test_a, test_b);
-  const FeatureSet generated_features = classifier.features(test_a, generated_b);
+  // With a sampler, the distribution scores are on its samples (all of them pooled).
+  FeatureSet generated_features;
+  std::vector<FeatureSet> features_per_input(test_items.size());
+  if (samples.empty()) generated_features = classifier.features(test_a, generated_b);
+  for (const std::vector<Motion>& sample : samples) {
+    std::vector<const Motion*> sample_b;
+    for (const Motion& motion : sample) sample_b.push_back(&motion);
+    const FeatureSet features = classifier.features(test_a, sample_b);
+    generated_features.insert(generated_features.end(), features.begin(), features.end());
+    for (size_t i = 0; i < features.size(); ++i) features_per_input[i].push_back(features[i]);
+  }
 
   std::map<int, ClassScores> by_class;
   for (size_t i = 0; i < test_items.size(); ++i) {
@@ -199,8 +279,10 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
     report.distribution.fid = frechet_distance(real_features, generated_features);
   report.distribution.diversity = mean_pairwise_distance(generated_features);
   report.distribution.diversity_real = mean_pairwise_distance(real_features);
-  // One reaction per A: multimodality needs several (a sampler), so it is 0 here.
-  report.distribution.multimodality = 0;
+  // With one reaction per A multimodality is 0: it needs several (a sampler).
+  report.distribution.multimodality = multimodality(features_per_input);
+  report.distribution.samples_per_input = samples.empty() ? 1 : static_cast<int>(samples.size());
+  if (!samples.empty()) report.sampling = score_samples(test_items, samples);
   int with_approach = 0;
   for (auto& [label, s] : by_class) {
     for (double* value :

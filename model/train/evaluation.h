@@ -37,10 +37,27 @@ struct DistributionScores {
   int samples_per_input = 1;  // reactions per A (1: a deterministic model)
 };
 
+// A sampler's K reactions to each A (z from reaction_noise(seed, k)), scored against the
+// recorded B. Means over classes, like ClassScores' (m^2).
+struct SamplingScores {
+  int samples = 0;  // K; 0: the model has no sampler and the rest is unset
+  uint64_t seed = 1;
+  std::vector<double> afd_per_sample;  // sample k's AFD over the test set
+  double afd_mean = 0;                 // the mean of afd_per_sample
+  double afd_best_of_k = 0;            // per A the best of its K samples
+  double apd = 0;  // diversity as APD: mean AFD between two samples of the same A
+};
+
+struct SampleRequest {
+  int samples = 0;  // K reactions per A for a model with a sampler (0: none)
+  uint64_t seed = 1;
+};
+
 struct EvaluationReport {
   std::vector<std::pair<std::string, ClassScores>> per_class;  // by class name
   ClassScores mean;  // the mean over classes (each class counts once)
   DistributionScores distribution;
+  SamplingScores sampling;
   std::string to_json() const;
   std::string to_table() const;        // AFD, baselines, accuracy
   std::string contacts_table() const;  // bones, feet, overlap, closest approach
@@ -49,22 +66,30 @@ struct EvaluationReport {
 // Scores given reactions (generated[i] answers test[i].a): the core of evaluate_model,
 // separate so that a perfect prediction can be checked to score AFD 0. Contact measures
 // use the floor under A and the recorded B, and B's own bones at its first frame.
+// samples (optional): samples[k][i], a sampler's k-th reaction to test[i].a; then the
+// classifier-feature scores (FID, diversity, multimodality) are on the samples, and
+// report.sampling is filled in.
 EvaluationReport score_reactions(const std::vector<const Interaction*>& test,
                                  const std::vector<Motion>& generated,
                                  const std::vector<const Interaction*>& train,
                                  const std::vector<int>& class_ids,
                                  const ClassifierOptions& classifier,
-                                 const std::function<void(const std::string&)>& progress = {});
+                                 const std::function<void(const std::string&)>& progress = {},
+                                 const std::vector<std::vector<Motion>>& samples = {});
 
 // train and test: normalised interactions (test: the held-out sets). Only classes of the
 // model count. A start-conditioned model gets each test clip's recorded first pose of B
 // as its start state. progress(stage) reports long stages.
 // refine (optional) post-processes each generated B given A (e.g. the contact solver).
+// The table scores the typical reaction (z = 0, what react gives by default); a model with
+// a sampler is also scored on sampling.samples reactions per A (default_samples when 0).
 using ReactionRefiner = std::function<Motion(const Motion& a, const Motion& b)>;
+inline constexpr int kDefaultEvalSamples = 5;
 EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<Interaction>& train,
                                 const std::vector<Interaction>& test,
                                 const ClassifierOptions& classifier,
                                 const std::function<void(const std::string&)>& progress = {},
-                                const ReactionRefiner& refine = {});
+                                const ReactionRefiner& refine = {},
+                                const SampleRequest& sampling = {});
 
 }  // namespace reactgan

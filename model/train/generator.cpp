@@ -34,7 +34,8 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.generator == "part_attentive")
     attention = register_module(
         "attention", BahdanauAttention(encoder_dim, config.decoder_units, config.decoder_units));
-  const int64_t decoder_input = dims + encoder_dim + (config.decoder_sees_a ? dims : 0);
+  const int64_t decoder_input =
+      dims + encoder_dim + (config.decoder_sees_a ? dims : 0) + config.noise_dims;
   decoder = register_module("decoder", torch::nn::LSTMCell(decoder_input, config.decoder_units));
   output = register_module("output", torch::nn::Linear(config.decoder_units, dims));
   if (config.residual()) {
@@ -67,8 +68,13 @@ torch::Tensor ReactionGeneratorImpl::initial_pose(const torch::Tensor& a,
 
 GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const torch::Tensor& mask,
                                                const torch::Tensor& lengths,
-                                               const torch::Tensor& start) {
+                                               const torch::Tensor& start,
+                                               const torch::Tensor& noise) {
   const int64_t batch = a.size(0), frames = a.size(1);
+  torch::Tensor z;  // the same at every frame
+  if (config.noise_dims > 0)
+    z = noise.defined() ? noise.to(a.options()).view({batch, config.noise_dims})
+                        : torch::zeros({batch, config.noise_dims}, a.options());
   const torch::Tensor states = encode(a);
   torch::Tensor keys, fixed_context;
   if (attention)
@@ -99,7 +105,8 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
       seen = torch::nn::functional::dropout(
           seen,
           torch::nn::functional::DropoutFuncOptions().p(config.dropout).training(is_training()));
-    const torch::Tensor input = torch::cat({previous, seen}, 1);
+    const torch::Tensor input =
+        z.defined() ? torch::cat({previous, seen, z}, 1) : torch::cat({previous, seen}, 1);
     std::tie(h, c) = decoder->forward(input, std::make_tuple(h, c));
     // Residual decoding: the output layer says how B moves from the previous frame.
     previous = config.residual() ? previous + output->forward(h) : output->forward(h);

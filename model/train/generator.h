@@ -23,9 +23,11 @@ struct ReactionGeneratorImpl : torch::nn::Module {
 
   // a [B, T, J*3], mask [B, T], lengths [B]. start [B, J*3]: B's first pose, for models
   // with condition "start"; undefined means the model's default start (ignored by
-  // unconditioned models).
+  // unconditioned models). noise [B, noise_dims]: z for a model with a sampler; undefined
+  // means z = 0, the typical reaction.
   GeneratorOutput forward(const torch::Tensor& a, const torch::Tensor& mask,
-                          const torch::Tensor& lengths, const torch::Tensor& start = {});
+                          const torch::Tensor& lengths, const torch::Tensor& start = {},
+                          const torch::Tensor& noise = {});
   // x_hat(-1): the start pose, the default start, or zeros (the paper).
   torch::Tensor initial_pose(const torch::Tensor& a, const torch::Tensor& start) const;
   // Per-frame encoder states h_s [B, T, E].

@@ -1,5 +1,7 @@
 #include "train/losses.h"
 
+#include <cmath>
+
 #include "core/skeleton.h"
 
 namespace reactgan {
@@ -29,6 +31,21 @@ torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth
 torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                       const torch::Tensor& mask) {
   return frame_mean((predicted - truth).pow(2).sum(2), mask);
+}
+
+torch::Tensor reaction_distance(const torch::Tensor& first, const torch::Tensor& second,
+                                const torch::Tensor& mask) {
+  const double joints = static_cast<double>(first.size(2)) / 3.0;
+  const torch::Tensor per_frame = (first - second).pow(2).sum(2) / joints;  // [B, T]
+  return (per_frame * mask).sum(1) / mask.sum(1).clamp_min(1.0);
+}
+
+torch::Tensor diversity_loss(const torch::Tensor& first, const torch::Tensor& second,
+                             const torch::Tensor& mask, float target) {
+  // On the root of the distance (metres): the squared distance's gradient vanishes where
+  // the samples coincide, so a collapsed sampler would never be pushed apart.
+  const torch::Tensor spread = (reaction_distance(first, second, mask) + 1e-8).sqrt();
+  return (std::sqrt(target) - spread).clamp_min(0.0).mean();
 }
 
 torch::Tensor bone_lengths(const torch::Tensor& poses,

@@ -40,6 +40,16 @@ torch::Tensor interaction_loss(const torch::Tensor& a, const torch::Tensor& pred
 torch::Tensor ground_loss(const torch::Tensor& a, const torch::Tensor& predicted,
                           const torch::Tensor& truth, const torch::Tensor& mask);
 
+// Per sequence, the AFD between two reactions [B, T, J*3]: the squared joint distance
+// averaged over joints and real frames (m^2). Returns [B].
+torch::Tensor reaction_distance(const torch::Tensor& first, const torch::Tensor& second,
+                                const torch::Tensor& mask);
+// The sampler's diversity hinge: mean over sequences of max(sqrt(target) - sqrt(distance),
+// 0) (metres), so two samples of the same A differ by an AFD of at least target (m^2) and
+// are not pushed further apart.
+torch::Tensor diversity_loss(const torch::Tensor& first, const torch::Tensor& second,
+                             const torch::Tensor& mask, float target);
+
 // L_con = sum_t max(| ||x_{t+dt}-x_t||^2 - ||x_{t+k dt}-x_t||^2 + lambda |, 0), over the t
 // where t + k dt is a real frame, per such t.
 torch::Tensor continuity_loss(const torch::Tensor& predicted, const torch::Tensor& mask, int k,

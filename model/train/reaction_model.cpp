@@ -57,7 +57,8 @@ Reaction ReactionModel::react(const Motion& a_world, const Motion* start_world) 
 }
 
 std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Motion*>& a,
-                                                    const std::vector<const float*>& starts) const {
+                                                    const std::vector<const float*>& starts,
+                                                    const std::vector<float>& noise) const {
   torch::NoGradGuard no_grad;
   const bool keep_bodies = !starts.empty() && config().conditioned();
   std::vector<Motion> out;
@@ -68,8 +69,14 @@ std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Moti
         starts.empty() ? std::vector<const float*>{}
                        : std::vector<const float*>(starts.begin() + begin, starts.begin() + end);
     const Batch batch = to_device(make_input_batch(chunk, chunk_starts), impl_->device);
+    torch::Tensor z;
+    if (!noise.empty() && config().noise_dims > 0)
+      z = torch::tensor(noise)
+              .to(batch.a.options())
+              .view({1, -1})
+              .expand({batch.a.size(0), config().noise_dims});
     const torch::Tensor poses =
-        impl_->generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
+        impl_->generator->forward(batch.a, batch.mask, batch.lengths, batch.start, z).poses;
     for (size_t i = 0; i < chunk.size(); ++i) {
       Motion b = tensor_to_motion(poses, static_cast<int>(i), chunk[i]->frames, config().joints,
                                   chunk[i]->fps);

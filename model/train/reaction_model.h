@@ -26,9 +26,12 @@ class ReactionModel {
   // null uses the model's default start. With a start, B keeps its bone lengths.
   Reaction react(const Motion& a_world, const Motion* start_world = nullptr) const;
   // Several already-normalised motions at once (evaluation); returns normalised B's.
-  // starts: B's start pose for each (normalised, joints x 3), or empty for none.
+  // starts: B's start pose for each (normalised, joints x 3), or empty for none. noise:
+  // one z for all (noise_dims values, runtime/reaction_noise.h) for a model with a
+  // sampler; empty: z = 0.
   std::vector<Motion> react_normalised(const std::vector<const Motion*>& a,
-                                       const std::vector<const float*>& starts = {}) const;
+                                       const std::vector<const float*>& starts = {},
+                                       const std::vector<float>& noise = {}) const;
   const ModelConfig& config() const;
 
  private:

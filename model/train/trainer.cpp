@@ -350,6 +350,34 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   return losses;
 }
 
+// What the generator reacts with in a training step: the batch, and for a model with a
+// sampler the batch twice over with a fresh z for each copy.
+struct StepInput {
+  Batch batch;
+  torch::Tensor noise;  // [2B, noise_dims], or undefined
+  int64_t clips = 0;    // B: the first B rows are sample 1, the next B sample 2
+};
+StepInput step_input(const std::vector<const Interaction*>& items, const ModelConfig& config,
+                     const torch::Device& device) {
+  StepInput in;
+  in.batch = to_device(make_batch(items, config), device);
+  in.clips = in.batch.a.size(0);
+  if (config.noise_dims > 0) {
+    in.batch = repeated(in.batch, 2);
+    in.noise = torch::randn({2 * in.clips, config.noise_dims}, in.batch.a.options());
+  }
+  return in;
+}
+
+// The sampler's hinge between each clip's two samples (zero without a sampler).
+torch::Tensor diversity_term(const ModelConfig& config, const StepInput& in,
+                             const torch::Tensor& fake) {
+  if (config.noise_dims <= 0) return torch::zeros({}, fake.options());
+  const torch::Tensor mask = in.batch.mask.narrow(0, 0, in.clips);
+  return diversity_loss(fake.narrow(0, 0, in.clips), fake.narrow(0, in.clips, in.clips), mask,
+                        config.diversity_target);
+}
+
 // One training step on a batch: the discriminators, then the generator (and its moving
 // average). With a group, this worker runs its share and the gradients are averaged.
 // Adds the step's (whole-batch) losses to report.
@@ -358,25 +386,31 @@ void train_step(TrainingState& state, const ModelConfig& config,
                 GradientGroup* group, EpochReport& report) {
   const bool adversarial = config.adversarial || config.multiclass;
   const Shard shard = shard_of(items, group);
-  std::optional<Batch> batch;
+  std::optional<StepInput> in;
   torch::Tensor fake;
   if (!shard.items.empty()) {
-    batch = to_device(make_batch(shard.items, config), state.device);
-    fake = state.generator->forward(batch->a, batch->mask, batch->lengths, batch->start).poses;
+    in = step_input(shard.items, config, state.device);
+    const Batch& batch = in->batch;
+    fake =
+        state.generator->forward(batch.a, batch.mask, batch.lengths, batch.start, in->noise).poses;
   }
-  std::vector<double> losses(5, 0.0);  // generator, discriminator, L1, bone, continuity
+  // generator, discriminator, L1, bone, continuity, diversity
+  std::vector<double> losses(6, 0.0);
   if (adversarial)
     losses[1] =
-        discriminator_step(state, config, batch ? &*batch : nullptr, fake, group, shard.weight);
+        discriminator_step(state, config, in ? &in->batch : nullptr, fake, group, shard.weight);
   state.generator_optimizer.zero_grad();
-  if (batch) {
+  if (in) {
     const GeneratorLosses g =
-        generator_losses(state, config, *batch, fake, reference_bones, adversarial);
-    g.total.backward();
-    losses[0] = g.total.item<double>();
+        generator_losses(state, config, in->batch, fake, reference_bones, adversarial);
+    const torch::Tensor diversity = diversity_term(config, *in, fake);
+    const torch::Tensor total = g.total + config.diversity_weight * diversity;
+    total.backward();
+    losses[0] = total.item<double>();
     losses[2] = g.l1.item<double>();
     losses[3] = g.bone.item<double>();
     losses[4] = g.continuity.item<double>();
+    losses[5] = diversity.item<double>();
   }
   step(state.generator_optimizer, state.generator->parameters(), group, shard.weight);
   if (config.ema_decay > 0) state.update_average(config.ema_decay);
@@ -389,6 +423,7 @@ void train_step(TrainingState& state, const ModelConfig& config,
   report.l1 += losses[2];
   report.bone += losses[3];
   report.continuity += losses[4];
+  report.diversity += losses[5];
 }
 
 // After an epoch: the validation AFD (the training L1 without a validation split, said
@@ -465,7 +500,7 @@ TrainResult train_reaction_gan(const TrainRequest& request,
       train_step(state, config, items, reference_bones, group.get(), report);
     }
     for (double* value : {&report.generator_loss, &report.discriminator_loss, &report.l1,
-                          &report.bone, &report.continuity})
+                          &report.bone, &report.continuity, &report.diversity})
       *value /= std::max(batches, 1);
     bool stopping = request.stop && request.stop->load();
     if (group) {  // all workers stop at the same epoch, or the others would wait forever

@@ -17,6 +17,7 @@ struct EpochReport {
   int epochs = 0;
   double generator_loss = 0, discriminator_loss = 0;
   double l1 = 0, bone = 0, continuity = 0;  // unweighted generator terms, epoch means
+  double diversity = 0;  // the sampler's hinge (0 without one): 0 once samples differ enough
   // AFD on the validation split (m^2); without validation sequences the model is chosen by
   // the training L1 instead, and this says so: has_validation false, validation_afd = l1.
   double validation_afd = 0;

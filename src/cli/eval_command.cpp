@@ -30,6 +30,7 @@ void add_eval_command(CLI::App& app) {
     ClassifierOptions classifier;
     bool contacts = false;
     float contact_reach = 0.25f, contact_approach = 0.6f;
+    SampleRequest sampling;
   };
   auto options = std::make_shared<Options>();
   CLI::App* command = app.add_subcommand("eval", std::string(training_command_description("eval")));
@@ -46,6 +47,15 @@ void add_eval_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--contact-reach", options->contact_reach, "see react --contact-reach")
       ->capture_default_str();
+  command
+      ->add_option("--samples", options->sampling.samples,
+                   "for a model with a sampler (train --noise): reactions per A to score "
+                   "(best-of-K AFD, APD, multimodality; default 5)")
+      ->check(CLI::Range(1, 1000));
+  command
+      ->add_option("--sample-seed", options->sampling.seed,
+                   "which samples: react --samples K --seed S gives the same reactions")
+      ->capture_default_str();
   command->callback([options] {
     const ReactionModel model = ReactionModel::load(options->model);
     if (options->split.classes.empty())
@@ -56,7 +66,12 @@ void add_eval_command(CLI::App& app) {
     const EvaluationReport report = evaluate_model(
         model, data.all_training(), data.test, options->classifier,
         [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); },
-        contact_refiner(options->contacts, options->contact_reach, options->contact_approach));
+        contact_refiner(options->contacts, options->contact_reach, options->contact_approach),
+        options->sampling);
+    if (options->sampling.samples > 0 && model.config().noise_dims == 0)
+      std::fprintf(stderr,
+                   "--samples: this model has no sampler; it was scored on its one "
+                   "reaction per A\n");
     std::printf("%s\n%s", report.to_table().c_str(), report.contacts_table().c_str());
     if (!options->report.empty()) {
       write_file_atomically(options->report, report.to_json());

@@ -81,13 +81,28 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command
       .add_option("--ema", o.ema,
                   "save the moving average of the generator's weights with this decay per "
-                  "step, e.g. 0.99 (default 0: the trained weights, as the paper)")
+                  "step (default 0.99; 0 saves the trained weights, as --paper does)")
       ->check(CLI::Range(0.0f, 0.9999f));
   command.add_option("--contact-weight", o.contact_weight, "contact loss weight (default 1)");
   command.add_option("--contact-reach", o.contact_reach,
                      "A-B joint distances below this count in the contact loss, metres "
                      "(default 0.3)");
   command.add_option("--ground-weight", o.ground_weight, "ground loss weight (default 1)");
+  command
+      .add_option("--noise", o.noise,
+                  "train a sampler: a noise vector z of this many values joins the decoder's "
+                  "input, so that `react --samples K` gives K different reactions "
+                  "(e.g. 16; default 0: one deterministic reaction, as the paper)")
+      ->check(CLI::Range(0, 1024));
+  command
+      .add_option("--diversity", o.diversity_weight,
+                  "weight of the sampler's diversity hinge (default 30)")
+      ->check(CLI::NonNegativeNumber);
+  command
+      .add_option("--diversity-target", o.diversity_target,
+                  "how far apart two samples of the same A are pushed: their AFD, m^2 "
+                  "(default 0.015)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
@@ -131,6 +146,9 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.contact_weight >= 0) config.interaction_weight = o.contact_weight;
   if (o.contact_reach >= 0) config.interaction_reach = o.contact_reach;
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;
+  config.noise_dims = o.paper ? 0 : o.noise;
+  if (o.diversity_weight >= 0) config.diversity_weight = o.diversity_weight;
+  if (o.diversity_target >= 0) config.diversity_target = o.diversity_target;
   config.seed = source.seed;
   config.fps = source.fps;
   return config;

@@ -31,6 +31,8 @@ struct ModelOptions {
   float dropout = -1;
   float ema = -1;
   float contact_weight = -1, contact_reach = -1, ground_weight = -1;
+  int noise = 0;  // --noise: z's size for a sampler (0: deterministic)
+  float diversity_weight = -1, diversity_target = -1;
 };
 
 // --preset NAME, checked against model_presets() (the one list of sizes).

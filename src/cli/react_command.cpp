@@ -57,23 +57,32 @@ void react_one(const runtime::RuntimeGenerator& model, const ReactCommandOptions
   if (!pipeline::is_reaction_format(options.out))
     throw InputError(options.out + ": unknown output format '" + lowercase_extension(options.out) +
                      "'; use .txt (SBU), .json, .glb, .gltf, .bvh or .exr");
-  const pipeline::ReactedInput reacted =
-      pipeline::react_to_file(model, input, options.reacting, !options.attention.empty());
-  warn_about_start(model.shape(), options, reacted.placed_by_model ? 1 : 0);
-  if (reacted.reaction.resampled)
-    std::printf("resampled A from %g to the model's %g fps and B back\n", reacted.interaction.a.fps,
-                model.shape().fps);
-  for (const pipeline::WrittenCharacter& file :
-       pipeline::write_reaction(reacted, {options.out}, options.reacting))
-    if (pipeline::is_character_format(file.path))
-      std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
-                  file.character.c_str(), 1000 * file.mean_error_m);
-  std::printf("reacted to %d frames of %s; wrote %s\n", reacted.interaction.a.frames, input.c_str(),
-              options.out.c_str());
-  if (!options.attention.empty()) {
-    const std::string base = pipeline::write_attention_files(reacted.reaction, options.attention);
-    std::printf("attention map: %s.csv, %s.png, %s.exr\n", base.c_str(), base.c_str(),
-                base.c_str());
+  const std::vector<pipeline::SampleRun> runs =
+      pipeline::sample_runs(model.shape(), options.reacting, {options.out});
+  const Interaction interaction = pipeline::read_reaction_input(input, options.reacting);
+  for (const pipeline::SampleRun& run : runs) {
+    const pipeline::ReactedInput reacted =
+        pipeline::react_to_interaction(model, interaction, run.options, !options.attention.empty());
+    if (run.sample <= 1) {
+      warn_about_start(model.shape(), options, reacted.placed_by_model ? 1 : 0);
+      if (reacted.reaction.resampled)
+        std::printf("resampled A from %g to the model's %g fps and B back\n",
+                    reacted.interaction.a.fps, model.shape().fps);
+    }
+    for (const pipeline::WrittenCharacter& file :
+         pipeline::write_reaction(reacted, run.outs, run.options))
+      if (pipeline::is_character_format(file.path))
+        std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
+                    file.character.c_str(), 1000 * file.mean_error_m);
+    std::printf("reacted to %d frames of %s; wrote %s\n", reacted.interaction.a.frames,
+                input.c_str(), run.outs[0].c_str());
+    if (!options.attention.empty()) {
+      const std::string attention_base =
+          run.sample > 0 ? pipeline::sample_path(options.attention, run.sample) : options.attention;
+      const std::string base = pipeline::write_attention_files(reacted.reaction, attention_base);
+      std::printf("attention map: %s.csv, %s.png, %s.exr\n", base.c_str(), base.c_str(),
+                  base.c_str());
+    }
   }
 }
 
@@ -152,6 +161,15 @@ void add_react_command(CLI::App& app) {
                       "file --input takes; default: the input's own B, when it has one");
   command->add_flag("--no-start", options->reacting.no_start,
                     "ignore the input's recorded B: the model places B by itself");
+  command
+      ->add_option("--samples", options->reacting.samples,
+                   "K different reactions from a model trained with --noise, written as "
+                   "NAME_1.EXT ... NAME_K.EXT (default: the one typical reaction, as named)")
+      ->check(CLI::Range(1, 1000));
+  command
+      ->add_option("--seed", options->reacting.seed,
+                   "which K reactions --samples gives: the same seed gives the same ones")
+      ->capture_default_str();
   command->add_flag("--truth", options->reacting.truth,
                     "glTF: also show the input's recorded B (when it has one) in green");
   add_export_options(*command, options->reacting.exporting);

@@ -31,6 +31,10 @@ blender -b --factory-startup -noaudio --python "$source_dir/scripts/make_rigify_
 "$reactgan" export --input "$shake" --rig "$work/rigs/metarig.fbx" --out "$work/shake_rigify.glb" >/dev/null
 # What the CLI answers for A's BVH: Generate must give the same reaction.
 "$reactgan" react --input "$work/kick_A.bvh" --contacts --out "$work/reference.json" >/dev/null
+# The CLI's sample 2 of 3 from the shipped sampler: Generate's variation 2 must be the same.
+sampler="$source_dir/models/sbu-fold1-sampler"
+"$reactgan" react --model "$sampler" --input "$work/kick_A.bvh" --contacts --samples 3 --seed 2 \
+  --out "$work/sampled.json" >/dev/null
 frames=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['a']))" "$work/reference.json")
 # The add-on is installed into a private user-scripts folder, never the user's own.
 export BLENDER_USER_SCRIPTS="$work/user-scripts"
@@ -43,6 +47,7 @@ blender -b --factory-startup -noaudio --python-exit-code 1 \
   --zip "$addon_zip" --binary "$reactgan" --work "$work" --glb "$work/kick.glb" \
   --bvh "$work/kick_A.bvh" --reference "$work/reference.json" --shake_glb "$work/shake.glb" \
   --shake_rigify_glb "$work/shake_rigify.glb" \
+  --sampler_model "$sampler" --sampled_reference "$work/sampled_2.json" \
   --frames "$frames" >"$work/blender.log" 2>&1 || status=$?
 grep -E "^(ok|FAIL) |failures|Error|Traceback|File \"|^  " "$work/blender.log" || true
 grep -qx "0 failures" "$work/blender.log" || status=${status/#0/1}

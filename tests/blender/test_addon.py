@@ -11,7 +11,8 @@ import bpy
 from mathutils import Vector
 
 parser = argparse.ArgumentParser()
-for name in ("zip", "binary", "work", "glb", "bvh", "reference", "shake_glb", "shake_rigify_glb"):
+for name in ("zip", "binary", "work", "glb", "bvh", "reference", "shake_glb", "shake_rigify_glb",
+             "sampler_model", "sampled_reference"):
     parser.add_argument("--" + name, required=True)
 parser.add_argument("--frames", type=int, required=True)
 args = parser.parse_args(sys.argv[sys.argv.index("--") + 1:])
@@ -149,6 +150,49 @@ if one is not None and two is not None:
         worst = max(worst, max((x - y).length for x, y in zip(a, b)))
     check(worst < 0.002, f"the two reactions agree frame for frame (worst {worst * 1000:.2f} mm)")
 scene.reactgan_every_action = False
+
+# --- Variations: a model with a sampler gives K different reactions, each its own armature,
+# variation k being the CLI's sample k (react --samples 3 --seed 2).
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.bvh)
+actor = bpy.data.objects["A"]
+for obj in [bpy.data.objects["B"], *bpy.data.objects["B"].children]:
+    bpy.data.objects.remove(obj, do_unlink=True)
+scene = bpy.context.scene  # reset() makes a new scene
+scene.reactgan_actor = actor
+scene.reactgan_model = args.sampler_model
+scene.reactgan_variations = 3
+scene.reactgan_seed = 2
+result = bpy.ops.reactgan.generate()
+status = bpy.context.window_manager.reactgan_status
+check(result == {"FINISHED"} and "3 reactions" in status, f"Variations 3 makes three reactions ({status})")
+variations = [bpy.data.objects.get(f"A_reaction_{k}") for k in (1, 2, 3)]
+check(all(v is not None for v in variations), "one armature per variation, A_reaction_1 to _3")
+if all(v is not None for v in variations):
+    start = int(actor.animation_data.action.frame_range[0])
+    check(all(int(v.animation_data.action.frame_range[0]) == start for v in variations),
+          "each variation starts with the actor")
+    poses = []
+    for v in variations:
+        pose = []
+        for frame in range(0, args.frames, 3):
+            scene.frame_set(start + frame)
+            pose += [(v.matrix_world @ b.head).copy() for b in v.pose.bones]
+        poses.append(pose)
+    apart = min(max((x - y).length for x, y in zip(poses[i], poses[j])) for i, j in ((0, 1), (0, 2), (1, 2)))
+    check(apart > 0.02, f"the variations differ from each other (every pair by up to {apart * 100:.1f} cm or more)")
+    with open(args.sampled_reference) as f:
+        reference = json.load(f)
+    total, count = 0.0, 0
+    for frame, pose in enumerate(reference["b"]):
+        scene.frame_set(start + frame)
+        for j, name in enumerate(reference["joint_names"]):
+            p = variations[1].matrix_world @ variations[1].pose.bones["B_" + name].head
+            total += (Vector((p.x, p.z, -p.y)) - Vector(pose[3 * j:3 * j + 3])).length
+            count += 1
+    check(total / count < 0.03, f"variation 2 is the CLI's sample 2 ({total / count * 1000:.1f} mm apart)")
+scene.reactgan_variations = 1
+scene.reactgan_model = ""
 
 # --- Generate onto the reactor's own character: an imported SBU handshake, A acting and B
 # reacting on its own rig; then a Mixamo-named rig standing where B stood.

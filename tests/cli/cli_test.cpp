@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/body_size.h"
+#include "core/metrics.h"
 #include "core/normalisation.h"
 #include "core/skeleton.h"
 #include "datasets/motion_io.h"
@@ -940,4 +941,91 @@ TEST_CASE("a long clip reacts in windows that join without a jump, B keeping its
   }
   INFO("largest step inside a window " << inner << " m, across a boundary " << boundary << " m");
   CHECK(boundary <= 2 * inner + 0.01f);
+}
+
+TEST_CASE("react --samples K --seed S writes K different reactions, the same for the same seed",
+          "[cli][sampler]") {
+  using namespace reactgan;
+  TempDir dir;
+  const std::string model = dir.file("model"), plain = dir.file("plain");
+  const Result train =
+      run("train --preset tiny --epochs 2 --per-class 1 --classes shake,punch "
+          "--noise 4 --out " +
+          model);
+  INFO(train.output);
+  REQUIRE(train.status == 0);
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 2 --classes shake").status == 0);
+  const std::string input = dir.file("d/s01s02/05/001/skeleton_pos.txt");
+  auto react = [&](const std::string& extra, const std::string& out) {
+    const Result result =
+        run("react --model " + model + " --input " + input + " --out " + out + " " + extra);
+    INFO(result.output);
+    REQUIRE(result.status == 0);
+  };
+  auto b_of = [&](const std::string& path) { return read_sbu_file(path, 15.0f).b; };
+
+  react("--samples 3 --seed 5", dir.file("s/r.txt"));
+  react("--samples 3 --seed 5", dir.file("again/r.txt"));
+  react("--samples 2 --seed 6", dir.file("other/r.txt"));
+  react("", dir.file("typical.txt"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("s/r.txt")));  // only the numbered ones
+  std::vector<Motion> samples;
+  for (int k = 1; k <= 3; ++k) {
+    const std::string name = "r_" + std::to_string(k) + ".txt";
+    REQUIRE(std::filesystem::exists(dir.file("s/" + name)));
+    samples.push_back(b_of(dir.file("s/" + name)));
+    CHECK(samples.back().positions == b_of(dir.file("again/" + name)).positions);  // same seed
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("s/r_4.txt")));
+  CHECK(average_frame_distance(samples[0], samples[1]) > 0);
+  CHECK(average_frame_distance(samples[1], samples[2]) > 0);
+  CHECK(average_frame_distance(samples[0], b_of(dir.file("other/r_1.txt"))) > 0);  // seed 6
+  // The typical reaction (z = 0) is none of the samples.
+  CHECK(average_frame_distance(samples[0], b_of(dir.file("typical.txt"))) > 0);
+
+  // Other formats are numbered the same way, BVH keeping its _A/_B.
+  react("--samples 2", dir.file("f/r.bvh"));
+  for (const char* name : {"f/r_1_A.bvh", "f/r_1_B.bvh", "f/r_2_A.bvh", "f/r_2_B.bvh"})
+    CHECK(std::filesystem::exists(dir.file(name)));
+
+  // Batch react gives each input its K samples.
+  const Result batch = run("react --model " + model + " --input " + dir.file("d") + " --out " +
+                           dir.file("batch") + " --samples 2 --seed 5 --formats txt,glb");
+  INFO(batch.output);
+  REQUIRE(batch.status == 0);
+  CHECK_THAT(batch.output, Catch::Contains("reacted to 42 of 42 sequences: 168 files"));
+  for (const char* name :
+       {"batch/s01s02/05/001_1.txt", "batch/s01s02/05/001_2.glb", "batch/s03s04/05/002_2.txt"})
+    CHECK(std::filesystem::exists(dir.file(name)));
+  // Batch sample k of an input is the single react's sample k.
+  CHECK(b_of(dir.file("batch/s01s02/05/001_1.txt")).positions ==
+        b_of(dir.file("again/r_1.txt")).positions);
+
+  // eval scores the samples: best of K, APD, multimodality.
+  const Result eval = run("eval --model " + model +
+                          " --per-class 1 --classifier-epochs 1 --classifier-units 8 --samples 3 "
+                          "--report " +
+                          dir.file("r.json"));
+  INFO(eval.output);
+  REQUIRE(eval.status == 0);
+  CHECK_THAT(eval.output, Catch::Contains("best of 3"));
+  std::ifstream in(dir.file("r.json"));
+  const nlohmann::json report = nlohmann::json::parse(in);
+  CHECK(report["sampling"]["samples"] == 3);
+  CHECK(report["sampling"]["afd_per_sample"].size() == 3);
+  CHECK(report["sampling"]["apd"].get<double>() > 0);
+  CHECK(report["sampling"]["afd_best_of_k"].get<double>() <=
+        report["sampling"]["afd_mean"].get<double>());
+  CHECK(report["mean"]["samples_per_input"] == 3);
+  CHECK(report["mean"]["multimodality"].get<double>() > 0);
+
+  // A model without a sampler refuses --samples before writing anything.
+  REQUIRE(
+      run("train --preset tiny --epochs 1 --per-class 1 --classes shake --out " + plain).status ==
+      0);
+  const Result refused = run("react --model " + plain + " --input " + input +
+                             " --samples 2 --out " + dir.file("no/r.txt"));
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.output, Catch::Contains("no sampler") && Catch::Contains("--noise"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("no")));
 }

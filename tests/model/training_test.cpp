@@ -5,25 +5,16 @@
 #include "core/metrics.h"
 #include "core/normalisation.h"
 #include "datasets/synthetic.h"
+#include "synthetic_data.h"
 #include "temp_dir.h"
 #include "train/evaluation.h"
 #include "train/nearest_neighbour.h"
 #include "train/reaction_model.h"
 
 using namespace reactgan;
+using reactgan::testing::synthetic;
 
 namespace {
-std::vector<Interaction> synthetic(int per_class, std::vector<int> classes,
-                                   std::vector<std::string> sets) {
-  SynthOptions options;
-  options.sequences_per_class = per_class;
-  options.classes = std::move(classes);
-  options.sets = std::move(sets);
-  options.max_frames = 30;
-  std::vector<Interaction> out = synthesise_dataset(options);
-  for (Interaction& interaction : out) normalise(interaction);
-  return out;
-}
 
 TrainRequest tiny_request(const std::string& dir, int epochs) {
   TrainRequest request;

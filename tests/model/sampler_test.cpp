@@ -1,0 +1,218 @@
+// The sampler (ModelConfig::noise_dims): z per seed, its path through both runtimes, the
+// diversity hinge, training that makes samples differ, and the sampling scores of eval.
+#include <cmath>
+#include <numeric>
+
+#include "core/metrics.h"
+#include "core/normalisation.h"
+#include "datasets/synthetic.h"
+#include "runtime/reaction_noise.h"
+#include "runtime/runtime_generator.h"
+#include "runtime/streaming_reactor.h"
+#include "runtime_compare.h"
+#include "synthetic_data.h"
+#include "temp_dir.h"
+#include "train/batch.h"
+#include "train/evaluation.h"
+#include "train/generator_io.h"
+#include "train/losses.h"
+#include "train/reaction_model.h"
+#include "train/trainer.h"
+
+// After the LibTorch headers: c10's logging defines a CHECK macro of its own.
+#include <catch2/catch.hpp>
+
+using namespace reactgan;
+using reactgan::testing::max_difference;
+using reactgan::testing::synthetic;
+
+namespace {
+
+ModelConfig sampler_config(bool causal) {
+  ModelConfig config = preset_config("tiny");
+  config.noise_dims = 6;
+  config.condition = "start";
+  config.decode = "residual";
+  config.decoder_sees_a = true;  // z's rows come after A's in the decoder's input
+  config.causal = causal;
+  config.lookahead = causal ? 2 : 0;
+  config.class_ids = {3, 8};
+  return config;
+}
+
+Motion shifted(const Motion& motion, float dx) {
+  Motion out = motion;
+  for (int f = 0; f < out.frames; ++f)
+    for (int j = 0; j < out.joints; ++j) out.at(f, j).x() += dx;
+  return out;
+}
+}  // namespace
+
+TEST_CASE("sample k of a seed is one z everywhere, drawn from N(0, 1)", "[model][sampler]") {
+  CHECK(runtime::reaction_noise(16, 7, 3) == runtime::reaction_noise(16, 7, 3));
+  CHECK(runtime::reaction_noise(16, 7, 3) != runtime::reaction_noise(16, 7, 4));
+  CHECK(runtime::reaction_noise(16, 7, 3) != runtime::reaction_noise(16, 8, 3));
+  CHECK(runtime::reaction_noise(5, 1, 1).size() == 5);  // odd sizes too
+  // Over many draws: mean 0, variance 1 (standard errors 0.007 and 0.01 for 20000 values).
+  std::vector<float> values;
+  for (int k = 1; k <= 1250; ++k) {
+    const std::vector<float> z = runtime::reaction_noise(16, 1, k);
+    values.insert(values.end(), z.begin(), z.end());
+  }
+  const double mean = std::accumulate(values.begin(), values.end(), 0.0) / values.size();
+  double variance = 0;
+  for (float v : values) variance += (v - mean) * (v - mean) / values.size();
+  CHECK(std::abs(mean) < 0.03);
+  CHECK(std::abs(variance - 1.0) < 0.04);
+}
+
+TEST_CASE("the Eigen runtime reacts with z as LibTorch does, offline and streaming",
+          "[model][sampler][runtime]") {
+  TempDir dir;
+  for (bool causal : {false, true}) {
+    INFO((causal ? "causal" : "offline"));
+    torch::manual_seed(11);
+    ReactionGenerator generator(sampler_config(causal));
+    generator->eval();
+    const std::string path = dir.file(causal ? "causal.safetensors" : "offline.safetensors");
+    save_generator_safetensors(generator, path);
+    const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
+    REQUIRE(runtime.shape().noise_dims == 6);
+    torch::NoGradGuard no_grad;
+
+    const int frames = 25;
+    const torch::Tensor a = (torch::randn({1, frames, 45}) * 0.4).contiguous();
+    const torch::Tensor start = (torch::randn({1, 45}) * 0.4).contiguous();
+    const torch::Tensor mask = torch::ones({1, frames});
+    const torch::Tensor lengths = torch::full({1}, frames, torch::kLong);
+    const std::vector<float> z = runtime::reaction_noise(6, 3, 1);
+    const torch::Tensor noise = torch::tensor(z).view({1, 6});
+    const torch::Tensor with_z = generator->forward(a, mask, lengths, start, noise).poses;
+    const torch::Tensor typical = generator->forward(a, mask, lengths, start).poses;
+    const std::vector<float> runtime_z =
+        runtime.forward(a.data_ptr<float>(), frames, nullptr, start.data_ptr<float>(), z.data());
+    const std::vector<float> runtime_typical =
+        runtime.forward(a.data_ptr<float>(), frames, nullptr, start.data_ptr<float>());
+    CHECK(max_difference(with_z[0], runtime_z) <= 1e-5f);
+    CHECK(max_difference(typical[0], runtime_typical) <= 1e-5f);  // no z is z = 0
+    CHECK(max_difference(with_z[0], runtime_typical) > 1e-3f);    // z changes B
+
+    if (!causal) continue;
+    // Streaming with set_noise gives the offline sample, frame for frame.
+    Motion a_world(frames, 15, 15.0f);
+    std::copy(a.data_ptr<float>(), a.data_ptr<float>() + frames * 45, a_world.positions.begin());
+    const NormalisingTransform transform = normalising_transform(a_world);
+    const Motion a_normalised = apply_transform(transform, a_world);
+    Motion start_world(1, 15, 15.0f);
+    std::copy(start.data_ptr<float>(), start.data_ptr<float>() + 45, start_world.positions.begin());
+    const Motion start_normalised = apply_transform(transform, start_world);
+    const std::vector<float> offline =
+        runtime.forward(a_normalised.positions.data(), frames, nullptr,
+                        start_normalised.positions.data(), z.data());
+    runtime::StreamingReactor reactor(runtime);
+    reactor.set_start(start_world.positions.data());
+    reactor.set_noise(z.data());
+    std::vector<std::vector<float>> streamed;
+    for (int f = 0; f < frames; ++f)
+      if (auto frame = reactor.push(a_world.positions.data() + f * 45)) streamed.push_back(*frame);
+    for (auto& frame : reactor.finish()) streamed.push_back(frame);
+    REQUIRE(streamed.size() == static_cast<size_t>(frames));
+    CHECK(reactor.frames_pushed() == frames);
+    CHECK(testing::streamed_vs_offline(streamed, offline, transform) <= 1e-4f);
+  }
+}
+
+TEST_CASE("the diversity hinge: sqrt(target) - sqrt(AFD between the samples), at least 0",
+          "[model][sampler][losses]") {
+  // Sequence 0: one joint 0.3 m apart on 3 real frames (AFD 0.09 / 15 = 0.006 m^2); its
+  // padded frames differ by metres and must not count. Sequence 1: 0.6 m (AFD 0.024).
+  torch::Tensor first = torch::zeros({2, 5, 45}), second = torch::zeros({2, 5, 45});
+  second.index_put_({0, torch::indexing::Slice(0, 3), 0}, 0.3);
+  second.index_put_({0, torch::indexing::Slice(3, 5)}, 9.0);
+  second.index_put_({1, torch::indexing::Slice(), 0}, 0.6);
+  torch::Tensor mask = torch::ones({2, 5});
+  mask.index_put_({0, torch::indexing::Slice(3, 5)}, 0.0);
+  const torch::Tensor distance = reaction_distance(first, second, mask);
+  CHECK(distance[0].item<float>() == Approx(0.006).epsilon(1e-5));
+  CHECK(distance[1].item<float>() == Approx(0.024).epsilon(1e-5));
+  // Target 0.015: sequence 0 falls short by sqrt(0.015) - sqrt(0.006); sequence 1 is past it.
+  const double expected = (std::sqrt(0.015) - std::sqrt(0.006)) / 2;
+  CHECK(diversity_loss(first, second, mask, 0.015f).item<float>() ==
+        Approx(expected).epsilon(1e-4));
+  CHECK(diversity_loss(first, second, mask, 0.005f).item<float>() == 0.0f);
+}
+
+TEST_CASE("training a sampler makes two samples of one A differ; without the hinge they do not",
+          "[model][sampler][training]") {
+  TempDir dir;
+  const auto train = synthetic(2, {3, 8}, {"s01s02", "s02s03"});
+  std::vector<const Motion*> a;
+  std::vector<const float*> starts;
+  for (const Interaction& interaction : train)
+    a.push_back(&interaction.a), starts.push_back(interaction.b.positions.data());
+  auto spread_after_training = [&](float weight, const std::string& name) {
+    TrainRequest request;
+    request.config = preset_config("tiny");
+    request.config.batch_size = 4;
+    request.config.noise_dims = 4;
+    request.config.condition = "start";
+    request.config.decode = "residual";
+    request.config.diversity_weight = weight;
+    request.config.diversity_target = 0.01f;
+    request.model_dir = dir.file(name);
+    request.epochs = 25;
+    train_reaction_gan(request, train, {});
+    const ReactionModel model = ReactionModel::load(request.model_dir);
+    const std::vector<Motion> one =
+        model.react_normalised(a, starts, runtime::reaction_noise(4, 1, 1));
+    const std::vector<Motion> two =
+        model.react_normalised(a, starts, runtime::reaction_noise(4, 1, 2));
+    // The same z gives the same reaction.
+    CHECK(model.react_normalised(a, starts, runtime::reaction_noise(4, 1, 1))[0].positions ==
+          one[0].positions);
+    double spread = 0;
+    for (size_t i = 0; i < one.size(); ++i)
+      spread += average_frame_distance(one[i], two[i]) / one.size();
+    return spread;
+  };
+  const double with_hinge = spread_after_training(30.0f, "hinge");
+  const double without = spread_after_training(0.0f, "none");
+  INFO("AFD between two samples: with the hinge " << with_hinge << ", without " << without);
+  CHECK(with_hinge > 0.5 * 0.01);  // most of the way to the target
+  CHECK(with_hinge > 3 * without);
+}
+
+TEST_CASE("eval's sampling scores: per-sample AFD, best of K and APD by hand",
+          "[model][sampler][eval]") {
+  const auto data = synthetic(1, {3, 4}, {"s01s02", "s02s03"});
+  std::vector<const Interaction*> items;
+  std::vector<Motion> typical, near, far;
+  for (const Interaction& interaction : data) {
+    items.push_back(&interaction);
+    typical.push_back(interaction.b);
+    near.push_back(shifted(interaction.b, 0.1f));  // AFD 0.01 m^2
+    far.push_back(shifted(interaction.b, -0.3f));  // AFD 0.09; 0.4 m from near: APD 0.16
+  }
+  ClassifierOptions classifier;
+  classifier.units = 8;
+  classifier.layers = 1;
+  classifier.epochs = 2;
+  const EvaluationReport report =
+      score_reactions(items, typical, items, {3, 4}, classifier, {}, {near, far});
+  CHECK(report.mean.afd == 0.0);  // the table scores the typical reaction
+  REQUIRE(report.sampling.samples == 2);
+  REQUIRE(report.sampling.afd_per_sample.size() == 2);
+  CHECK(report.sampling.afd_per_sample[0] == Approx(0.01).epsilon(1e-4));
+  CHECK(report.sampling.afd_per_sample[1] == Approx(0.09).epsilon(1e-4));
+  CHECK(report.sampling.afd_mean == Approx(0.05).epsilon(1e-4));
+  CHECK(report.sampling.afd_best_of_k == Approx(0.01).epsilon(1e-4));
+  CHECK(report.sampling.apd == Approx(0.16).epsilon(1e-4));
+  CHECK(report.distribution.samples_per_input == 2);
+  CHECK(report.distribution.multimodality > 0);  // two different samples per A
+  CHECK_THAT(report.to_json(), Catch::Contains("\"afd_best_of_k\"") && Catch::Contains("\"apd\"") &&
+                                   Catch::Contains("\"afd_per_sample\""));
+  // Without samples there is no sampling section.
+  const EvaluationReport single = score_reactions(items, typical, items, {3, 4}, classifier);
+  CHECK(single.sampling.samples == 0);
+  CHECK_THAT(single.to_json(), !Catch::Contains("\"sampling\""));
+}
