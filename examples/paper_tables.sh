@@ -9,7 +9,7 @@
 #
 # EPOCHS (100), PRESET (sbu), SPLIT (folds, or loso as the paper), ONLY (units, e.g. "1 2"),
 # CLASSIFIER_EPOCHS (40) change the run; without SBU_DIR it runs on the synthetic default.
-# A real run (5 folds, 100 epochs, 9 variants) takes about 2.5 hours on 2 CPU cores;
+# A real run (5 folds, 100 epochs, 8 distinct variants) takes about 2.5 hours on 2 CPU cores;
 # an interrupted run resumes where it stopped.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -35,7 +35,9 @@ variants=(
   "l1|Table 3: L1 alone|--losses l1"
   "seq2seq|Fig. 4: seq2seq generator|--generator seq2seq"
   "part|Fig. 4: part generator (no attention)|--generator part"
-  "part_attentive|Fig. 4: part + attention (the paper's)|--generator part_attentive"
+  # The paper's generator with its full loss is Table 3's "all": crossval finds those folds
+  # done and trains nothing again.
+  "all|Fig. 4: part + attention (the paper's)|--generator part_attentive"
   "no_dm|Table 4: without D_m|--no-dm"
 )
 mkdir -p "$out"

@@ -11,6 +11,7 @@ add_library(reactgan_train
   evaluation.cpp
   flops.cpp
   fused_attention.cpp
+  fused_decoder.cpp
   generator.cpp
   generator_io.cpp
   losses.cpp

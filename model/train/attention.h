@@ -22,8 +22,10 @@ struct BahdanauAttentionImpl : torch::nn::Module {
   torch::nn::Linear key_projection{nullptr};    // W's encoder half
   torch::nn::Linear query_projection{nullptr};  // W's decoder half (no bias: one bias suffices)
   torch::nn::Linear score{nullptr};             // V
-  // The energy and context as single operations with hand-written backward passes
-  // (train/internal/fused_attention.h); false: the plain LibTorch expressions, the same maths.
+  // Training runs the generator's whole attentive decoder loop as one operation
+  // (train/internal/fused_decoder.h), or where it cannot (dropout), the energy and context
+  // as single operations (train/internal/fused_attention.h); false: the plain LibTorch
+  // expressions, the same maths.
   bool fused = true;
 };
 TORCH_MODULE(BahdanauAttention);

@@ -1,17 +1,12 @@
 #include "train/internal/fused_attention.h"
 
-#include <ATen/Parallel.h>
-
-#include <Eigen/Core>
+#include "train/internal/fused_op.h"
 
 namespace reactgan {
 
 namespace {
 
-using torch::autograd::AutogradContext;
-using torch::autograd::tensor_list;
-using Vector = Eigen::Map<Eigen::VectorXf>;
-using ConstVector = Eigen::Map<const Eigen::VectorXf>;
+using namespace fused;
 
 bool fusable(std::initializer_list<const torch::Tensor*> tensors) {
   for (const torch::Tensor* t : tensors)

@@ -1,6 +1,7 @@
 #include "train/generator.h"
 
 #include "core/skeleton.h"
+#include "train/internal/fused_decoder.h"
 
 namespace reactgan {
 
@@ -82,9 +83,27 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   else
     fixed_context = last_valid(states, lengths);
 
+  torch::Tensor previous = initial_pose(a, start);  // x_hat(-1)
+  if (attention && attention->fused && !(config.dropout > 0 && is_training())) {
+    // The whole decoder loop as one operation (train/internal/fused_decoder.h).
+    FusedDecoderInputs in;
+    in.keys = keys, in.states = states, in.mask = mask, in.start = previous;
+    if (config.decoder_sees_a) in.a = a;
+    in.noise = z;
+    in.query_weight = attention->query_projection->weight;
+    in.score_weight = attention->score->weight;
+    in.w_ih = decoder->weight_ih, in.w_hh = decoder->weight_hh;
+    in.b_ih = decoder->bias_ih, in.b_hh = decoder->bias_hh;
+    in.w_out = output->weight, in.b_out = output->bias;
+    in.residual = config.residual(), in.causal = config.causal, in.lookahead = config.lookahead;
+    if (fused_decoder_applies(in)) {
+      const FusedDecoderOutputs out = fused_attentive_decoder(in);
+      return {out.poses, out.attention};
+    }
+  }
+
   torch::Tensor h = torch::zeros({batch, config.decoder_units}, a.options());
   torch::Tensor c = torch::zeros_like(h);
-  torch::Tensor previous = initial_pose(a, start);  // x_hat(-1)
   std::vector<torch::Tensor> poses, weights;
   poses.reserve(frames);
   const torch::Tensor steps = torch::arange(frames, a.options()).unsqueeze(0);  // [1, S]

@@ -1,5 +1,6 @@
-// The fused attention operations equal the LibTorch expressions they replace: values and
-// every gradient to 1e-5, alone and through a whole generator training step.
+// The fused attention operations and the fused decoder loop equal the LibTorch expressions
+// they replace: values and every gradient to 1e-5, alone and through a whole generator
+// training step in each decoder variant.
 #include "train/internal/fused_attention.h"
 
 #include <catch2/catch.hpp>
@@ -13,6 +14,12 @@ namespace {
 
 double worst_difference(const torch::Tensor& x, const torch::Tensor& y) {
   return (x - y).abs().max().item<double>();
+}
+
+// A second loss on the poses alone (squared, on real frames), so that the gradient flowing
+// back into the decoder is not only L1's signs.
+torch::Tensor squared_poses(const torch::Tensor& poses, const torch::Tensor& mask) {
+  return (poses.pow(2).sum(2) * mask).sum() * 0.01;
 }
 
 }  // namespace
@@ -49,27 +56,77 @@ TEST_CASE("fused attention energy and context equal the reference, gradients too
   }
 }
 
-TEST_CASE("a generator training step with fused attention equals the reference one",
+TEST_CASE("a generator training step with the fused decoder equals the reference one",
           "[model][fused]") {
-  ModelConfig config = preset_config("tiny");
-  config.class_ids = {3, 4};
+  struct Variant {
+    const char* name;
+    void (*adjust)(ModelConfig&);
+  };
+  const Variant variants[] = {
+      {"the paper's mode", [](ModelConfig&) {}},
+      {"start and residual", [](ModelConfig& c) { c.condition = "start", c.decode = "residual"; }},
+      {"decoder sees A, with z",
+       [](ModelConfig& c) { c.decoder_sees_a = true, c.noise_dims = 3, c.decode = "residual"; }},
+      {"causal, look-ahead 2", [](ModelConfig& c) { c.causal = true, c.lookahead = 2; }},
+  };
   torch::manual_seed(3);
   const torch::Tensor a = torch::randn({4, 7, 45}), b = torch::randn({4, 7, 45});
+  const torch::Tensor start = torch::randn({4, 45}) * 0.3, noise = torch::randn({4, 3});
   torch::Tensor mask = torch::ones({4, 7});
-  mask[2].slice(0, 5, 7).zero_();
+  mask[2].slice(0, 5, 7).zero_();  // a shorter sequence: padding must not count
   const torch::Tensor lengths = torch::tensor({7, 7, 5, 7}, torch::kLong);
-  auto step = [&](bool fused) {
+  for (const Variant& variant : variants) {
+    INFO(variant.name);
+    ModelConfig config = preset_config("tiny");
+    config.class_ids = {3, 4};
+    variant.adjust(config);
+    auto step = [&](bool fused) {
+      torch::manual_seed(1);
+      ReactionGenerator generator(config);
+      generator->attention->fused = fused;
+      const GeneratorOutput out = generator->forward(
+          a, mask, lengths, start, config.noise_dims > 0 ? noise : torch::Tensor());
+      const torch::Tensor loss = l1_loss(out.poses, b, mask) + squared_poses(out.poses, mask);
+      loss.backward();
+      std::vector<torch::Tensor> values = {loss.detach().clone(), out.poses.detach().clone(),
+                                           out.attention.detach().clone()};
+      for (const torch::Tensor& p : generator->parameters()) values.push_back(p.grad().clone());
+      return values;
+    };
+    const std::vector<torch::Tensor> reference = step(false), fused = step(true);
+    REQUIRE(reference.size() == fused.size());
+    for (size_t i = 0; i < reference.size(); ++i) {
+      INFO("value " << i << " (0 loss, 1 poses, 2 attention, then each parameter's gradient)");
+      REQUIRE(reference[i].sizes() == fused[i].sizes());
+      CHECK(worst_difference(reference[i], fused[i]) < 1e-5);
+    }
+    // Every parameter learns something, through the fused loop too.
+    for (size_t i = 3; i < fused.size(); ++i) CHECK(fused[i].abs().max().item<double>() > 0);
+  }
+}
+
+TEST_CASE("two fused forward passes alive at once keep their own saved activations",
+          "[model][fused]") {
+  // The fused decoder reuses its largest buffer between steps; a second graph built before
+  // the first one's backward must not overwrite what the first saved.
+  ModelConfig config = preset_config("tiny");
+  config.class_ids = {3, 4};
+  torch::manual_seed(4);
+  const torch::Tensor a1 = torch::randn({3, 6, 45}), a2 = torch::randn({3, 6, 45});
+  const torch::Tensor b = torch::randn({3, 6, 45}), mask = torch::ones({3, 6});
+  const torch::Tensor lengths = torch::full({3}, 6, torch::kLong);
+  auto gradients = [&](bool fused) {
     torch::manual_seed(1);
     ReactionGenerator generator(config);
     generator->attention->fused = fused;
-    const torch::Tensor loss = l1_loss(generator->forward(a, mask, lengths).poses, b, mask);
-    loss.backward();
-    std::vector<torch::Tensor> out = {loss.detach().clone()};
+    const torch::Tensor first = l1_loss(generator->forward(a1, mask, lengths).poses, b, mask);
+    const torch::Tensor second = l1_loss(generator->forward(a2, mask, lengths).poses, b, mask);
+    (first + second).backward();
+    std::vector<torch::Tensor> out;
     for (const torch::Tensor& p : generator->parameters()) out.push_back(p.grad().clone());
     return out;
   };
-  const std::vector<torch::Tensor> reference = step(false), fused = step(true);
-  REQUIRE(reference.size() == fused.size());
+  const std::vector<torch::Tensor> reference = gradients(false), fused = gradients(true);
   double worst = 0;
   for (size_t i = 0; i < reference.size(); ++i)
     worst = std::max(worst, worst_difference(reference[i], fused[i]));
