@@ -179,7 +179,7 @@ void train_step_benchmark(benchmark::State& state, bool fused_attention) {
   for (const Interaction& clip : clips) items.push_back(&clip);
   torch::manual_seed(1);
   ReactionGenerator generator(config);
-  generator->attention->fused = fused_attention;
+  generator->fused = generator->attention->fused = fused_attention;
   torch::optim::RMSprop optimizer(generator->parameters(),
                                   torch::optim::RMSpropOptions(config.learning_rate));
   const Batch batch = make_batch(items, config);

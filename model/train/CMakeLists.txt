@@ -12,9 +12,11 @@ add_library(reactgan_train
   flops.cpp
   fused_attention.cpp
   fused_decoder.cpp
+  fused_encoder.cpp
   generator.cpp
   generator_io.cpp
   losses.cpp
+  lstm_cell.cpp
   nearest_neighbour.cpp
   reaction_model.cpp
   trainer.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "train/internal/fused_op.h"
+#include "train/internal/lstm_cell.h"
 
 namespace reactgan {
 
@@ -119,7 +120,7 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
         }
       });
       torch::addmm_out(pre_gates, bias, fused_inputs[t], weights_t);
-      cell_forward(pre_gates, c[t], gates[t], c[t + 1], h[t + 1], n);
+      lstm_cell_forward(pre_gates, c[t], gates[t], c[t + 1], h[t + 1]);
       torch::addmm_out(step, b_out, h[t + 1], out_t);
       if (residual)
         previous.add_(step);
@@ -143,28 +144,6 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
     torch::Tensor attention = alpha.transpose(0, 1).contiguous();  // [B, T, S]
     ctx->mark_non_differentiable({attention});
     return {poses, attention};
-  }
-
-  // The LSTM cell on pre-activations [B, 4D] (PyTorch's gate order i, f, g, o): the
-  // activated gates, c(t) and h(t).
-  static void cell_forward(const torch::Tensor& pre, const torch::Tensor& c_prev,
-                           torch::Tensor gates, torch::Tensor c_next, torch::Tensor h_next,
-                           const Sizes& n) {
-    const float *z = pre.data_ptr<float>(), *cp = c_prev.data_ptr<float>();
-    float *g = gates.data_ptr<float>(), *cn = c_next.data_ptr<float>(),
-          *hn = h_next.data_ptr<float>();
-    const int64_t d = n.hidden;
-    at::parallel_for(0, n.batch, 1, [&](int64_t begin, int64_t end) {
-      for (int64_t b = begin; b < end; ++b) {
-        const ConstArray zb(z + b * 4 * d, 4 * d);
-        Array gb(g + b * 4 * d, 4 * d);
-        gb = 1.0f / (1.0f + (-zb).exp());  // sigmoid for i, f and o; g's tanh below
-        gb.segment(2 * d, d) = zb.segment(2 * d, d).tanh();
-        Array cell(cn + b * d, d);
-        cell = gb.segment(d, d) * ConstArray(cp + b * d, d) + gb.head(d) * gb.segment(2 * d, d);
-        Array(hn + b * d, d) = gb.segment(3 * d, d) * cell.tanh();
-      }
-    });
   }
 
   static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
@@ -209,7 +188,7 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
       torch::add_out(grad_pose, grad_poses.select(1, t), grad_previous);
       torch::mm_out(grad_h_out, grad_pose, w_out);
       grad_h_out.add_(grad_h);
-      cell_backward(grad_h_out, gates[t], c[t], c[t + 1], grad_c, grad_gates[t], n);
+      lstm_cell_backward(grad_h_out, gates[t], c[t], c[t + 1], grad_c, grad_gates[t]);
       torch::mm_out(grad_fused, grad_gates[t], weights);  // d [x ; h_prev]
       const float *gx = grad_fused.data_ptr<float>(), *w = alpha[t].data_ptr<float>(),
                   *u = hidden[t].data_ptr<float>();
@@ -275,33 +254,6 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
             none,
             none,
             none};
-  }
-
-  // The LSTM cell backwards: from d h(t) (grad_h) and d c(t) (grad_c, from step t+1;
-  // replaced by d c(t-1)) to the pre-activations' gradient.
-  static void cell_backward(const torch::Tensor& grad_h, const torch::Tensor& gates,
-                            const torch::Tensor& c_prev, const torch::Tensor& c_now,
-                            torch::Tensor& grad_c, torch::Tensor grad_pre, const Sizes& n) {
-    const float *dh = grad_h.data_ptr<float>(), *g = gates.data_ptr<float>(),
-                *cp = c_prev.data_ptr<float>(), *cn = c_now.data_ptr<float>();
-    float *dc = grad_c.data_ptr<float>(), *dz = grad_pre.data_ptr<float>();
-    const int64_t d = n.hidden;
-    at::parallel_for(0, n.batch, 1, [&](int64_t begin, int64_t end) {
-      Eigen::ArrayXf tc(d), dcell(d);
-      for (int64_t b = begin; b < end; ++b) {
-        const ConstArray gb(g + b * 4 * d, 4 * d), dhb(dh + b * d, d);
-        const auto i = gb.head(d), f = gb.segment(d, d), cand = gb.segment(2 * d, d),
-                   o = gb.segment(3 * d, d);
-        Array dcb(dc + b * d, d), dzb(dz + b * 4 * d, 4 * d);
-        tc = ConstArray(cn + b * d, d).tanh();
-        dcell = dhb * o * (1.0f - tc.square()) + dcb;
-        dzb.head(d) = dcell * cand * i * (1.0f - i);
-        dzb.segment(d, d) = dcell * ConstArray(cp + b * d, d) * f * (1.0f - f);
-        dzb.segment(2 * d, d) = dcell * i * (1.0f - cand.square());
-        dzb.segment(3 * d, d) = dhb * tc * o * (1.0f - o);
-        dcb = dcell * f;
-      }
-    });
   }
 };
 

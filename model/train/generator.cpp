@@ -2,6 +2,7 @@
 
 #include "core/skeleton.h"
 #include "train/internal/fused_decoder.h"
+#include "train/internal/fused_encoder.h"
 
 namespace reactgan {
 
@@ -50,6 +51,17 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
 
 torch::Tensor ReactionGeneratorImpl::encode(const torch::Tensor& a) {
   if (part_indices.empty()) return std::get<0>(encoders[0]->as<torch::nn::LSTM>()->forward(a));
+  if (fused) {
+    std::vector<FusedEncoderPart> parts;
+    for (size_t p = 0; p < part_indices.size(); ++p) {
+      const auto& lstm = encoders[p]->as<torch::nn::LSTM>();
+      parts.push_back(
+          {a.index_select(2, part_indices[p].to(a.device())),
+           lstm->named_parameters()["weight_ih_l0"], lstm->named_parameters()["weight_hh_l0"],
+           lstm->named_parameters()["bias_ih_l0"], lstm->named_parameters()["bias_hh_l0"]});
+    }
+    if (fused_encoder_applies(parts)) return fused_part_encoders(parts);
+  }
   std::vector<torch::Tensor> states;
   for (size_t p = 0; p < part_indices.size(); ++p) {
     const torch::Tensor part = a.index_select(2, part_indices[p].to(a.device()));
@@ -84,7 +96,7 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
     fixed_context = last_valid(states, lengths);
 
   torch::Tensor previous = initial_pose(a, start);  // x_hat(-1)
-  if (attention && attention->fused && !(config.dropout > 0 && is_training())) {
+  if (fused && attention && !(config.dropout > 0 && is_training())) {
     // The whole decoder loop as one operation (train/internal/fused_decoder.h).
     FusedDecoderInputs in;
     in.keys = keys, in.states = states, in.mask = mask, in.start = previous;

@@ -40,6 +40,10 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   torch::nn::LSTMCell decoder{nullptr};
   torch::nn::Linear output{nullptr};
   int64_t encoder_dim = 0;
+  // The part encoders and the attentive decoder loop each run as one operation with a
+  // hand-written backward pass (train/internal/fused_encoder.h, fused_decoder.h); false:
+  // LibTorch's modules and per-step expressions, the same maths (for the equality tests).
+  bool fused = true;
 };
 TORCH_MODULE(ReactionGenerator);
 

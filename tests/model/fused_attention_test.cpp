@@ -83,7 +83,7 @@ TEST_CASE("a generator training step with the fused decoder equals the reference
     auto step = [&](bool fused) {
       torch::manual_seed(1);
       ReactionGenerator generator(config);
-      generator->attention->fused = fused;
+      generator->fused = generator->attention->fused = fused;
       const GeneratorOutput out = generator->forward(
           a, mask, lengths, start, config.noise_dims > 0 ? noise : torch::Tensor());
       const torch::Tensor loss = l1_loss(out.poses, b, mask) + squared_poses(out.poses, mask);
@@ -118,7 +118,7 @@ TEST_CASE("two fused forward passes alive at once keep their own saved activatio
   auto gradients = [&](bool fused) {
     torch::manual_seed(1);
     ReactionGenerator generator(config);
-    generator->attention->fused = fused;
+    generator->fused = generator->attention->fused = fused;
     const torch::Tensor first = l1_loss(generator->forward(a1, mask, lengths).poses, b, mask);
     const torch::Tensor second = l1_loss(generator->forward(a2, mask, lengths).poses, b, mask);
     (first + second).backward();

@@ -1,0 +1,85 @@
+#include "train/internal/fused_encoder.h"
+
+#include "train/internal/fused_op.h"
+#include "train/internal/lstm_cell.h"
+
+namespace reactgan {
+
+namespace {
+
+using namespace fused;
+
+// One part's LSTM over all of A's frames: its states [B, T, U].
+struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
+  static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& input,
+                               const torch::Tensor& w_ih, const torch::Tensor& w_hh,
+                               const torch::Tensor& b_ih, const torch::Tensor& b_hh) {
+    const int64_t batch = input.size(0), steps = input.size(1), in = input.size(2),
+                  units = w_hh.size(1);
+    // Step-major, so that each step's rows are one contiguous block; A's projections for
+    // all steps in one product.
+    const torch::Tensor x = input.transpose(0, 1).contiguous();  // [T, B, in]
+    const torch::Tensor projected = torch::addmm(b_ih + b_hh, x.view({steps * batch, in}), w_ih.t())
+                                        .view({steps, batch, 4 * units});
+    torch::Tensor h = torch::empty({steps + 1, batch, units}, x.options());
+    torch::Tensor c = torch::empty({steps + 1, batch, units}, x.options());
+    torch::Tensor gates = torch::empty({steps, batch, 4 * units}, x.options());
+    torch::Tensor pre = torch::empty({batch, 4 * units}, x.options());
+    h[0].zero_(), c[0].zero_();
+    const torch::Tensor recurrent_t = w_hh.t();
+    for (int64_t s = 0; s < steps; ++s) {
+      torch::addmm_out(pre, projected[s], h[s], recurrent_t);
+      lstm_cell_forward(pre, c[s], gates[s], c[s + 1], h[s + 1]);
+    }
+    ctx->save_for_backward({w_hh});
+    ctx->saved_data["x"] = x;
+    ctx->saved_data["h"] = h;
+    ctx->saved_data["c"] = c;
+    ctx->saved_data["gates"] = gates;
+    return h.narrow(0, 1, steps).transpose(0, 1).contiguous();
+  }
+
+  static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
+    const torch::Tensor w_hh = ctx->get_saved_variables()[0];
+    const torch::Tensor x = ctx->saved_data["x"].toTensor(), h = ctx->saved_data["h"].toTensor(),
+                        c = ctx->saved_data["c"].toTensor(),
+                        gates = ctx->saved_data["gates"].toTensor();
+    const int64_t steps = gates.size(0), batch = gates.size(1), units = w_hh.size(1),
+                  in = x.size(2);
+    const torch::Tensor grad_out = grads[0].transpose(0, 1).contiguous();  // [T, B, U]
+    torch::Tensor grad_gates = torch::empty_like(gates);
+    torch::Tensor grad_h = torch::zeros({batch, units}, x.options());  // into h(s) from s+1
+    torch::Tensor grad_c = torch::zeros({batch, units}, x.options());
+    torch::Tensor grad_h_now = torch::empty({batch, units}, x.options());
+    for (int64_t s = steps - 1; s >= 0; --s) {
+      torch::add_out(grad_h_now, grad_out[s], grad_h);
+      lstm_cell_backward(grad_h_now, gates[s], c[s], c[s + 1], grad_c, grad_gates[s]);
+      torch::mm_out(grad_h, grad_gates[s], w_hh);
+    }
+    // The weight gradients over all steps, one product each; A needs none.
+    const torch::Tensor flat_gates = grad_gates.view({steps * batch, 4 * units});
+    const torch::Tensor grad_bias = flat_gates.sum(0);
+    return {torch::Tensor(), torch::mm(flat_gates.t(), x.view({steps * batch, in})),
+            torch::mm(flat_gates.t(), h.narrow(0, 0, steps).reshape({steps * batch, units})),
+            grad_bias, grad_bias.clone()};
+  }
+};
+
+}  // namespace
+
+bool fused_encoder_applies(const std::vector<FusedEncoderPart>& parts) {
+  for (const FusedEncoderPart& part : parts)
+    for (const torch::Tensor* t : {&part.input, &part.w_ih, &part.w_hh, &part.b_ih, &part.b_hh})
+      if (!t->defined() || !t->device().is_cpu() || t->scalar_type() != torch::kFloat) return false;
+  return !parts.empty();
+}
+
+torch::Tensor fused_part_encoders(const std::vector<FusedEncoderPart>& parts) {
+  std::vector<torch::Tensor> states;
+  for (const FusedEncoderPart& part : parts)
+    states.push_back(
+        PartEncoderFunction::apply(part.input, part.w_ih, part.w_hh, part.b_ih, part.b_hh));
+  return torch::cat(states, 2);  // h_s = h_s^1 (+) ... (+) h_s^5
+}
+
+}  // namespace reactgan
