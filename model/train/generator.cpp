@@ -54,11 +54,10 @@ torch::Tensor ReactionGeneratorImpl::encode(const torch::Tensor& a) {
   if (fused) {
     std::vector<FusedEncoderPart> parts;
     for (size_t p = 0; p < part_indices.size(); ++p) {
-      const auto& lstm = encoders[p]->as<torch::nn::LSTM>();
-      parts.push_back(
-          {a.index_select(2, part_indices[p].to(a.device())),
-           lstm->named_parameters()["weight_ih_l0"], lstm->named_parameters()["weight_hh_l0"],
-           lstm->named_parameters()["bias_ih_l0"], lstm->named_parameters()["bias_hh_l0"]});
+      // One lookup of the part's parameters (named_parameters builds a new dictionary).
+      const auto weights = encoders[p]->as<torch::nn::LSTM>()->named_parameters();
+      parts.push_back({a.index_select(2, part_indices[p].to(a.device())), weights["weight_ih_l0"],
+                       weights["weight_hh_l0"], weights["bias_ih_l0"], weights["bias_hh_l0"]});
     }
     if (fused_encoder_applies(parts)) return fused_part_encoders(parts);
   }
