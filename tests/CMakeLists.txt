@@ -48,7 +48,8 @@ add_executable(reactgan_model_tests
   model/training_test.cpp
   model/conditioning_test.cpp
   model/hostile_model_test.cpp
-  model/sampler_test.cpp)
+  model/sampler_test.cpp
+  model/small_gemm_test.cpp)
 target_include_directories(reactgan_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reactgan_model_tests PRIVATE reactgan_train Catch2::Catch2 reactgan_warnings)
 target_compile_options(reactgan_model_tests PRIVATE ${TORCH_CXX_FLAGS})

@@ -5,6 +5,7 @@
 
 #include "train/internal/fused_op.h"
 #include "train/internal/lstm_cell.h"
+#include "train/internal/small_gemm.h"
 
 namespace reactgan {
 
@@ -32,23 +33,188 @@ struct Sizes {
   int64_t fused() const { return input() + hidden; }               // [x ; h_prev]
 };
 
-// Whether A's frame s is attended to at decoder step t.
-bool attended(const float* mask, int64_t batch_row, int64_t s, int64_t t, const Sizes& n,
-              bool causal, int64_t lookahead) {
-  return mask[batch_row * n.steps + s] > 0 && (!causal || s <= t + lookahead);
+// The inputs and weights one call reads, as raw views; every per-step buffer is
+// step-major [T, B, ...], so that one thread's rows of a step are one contiguous block.
+struct Pass {
+  Sizes n;
+  bool residual, causal;
+  int64_t lookahead;
+  const float *keys, *states, *mask, *score, *a, *noise;  // a, noise: null when absent
+  float *h, *c, *fused_inputs, *gates, *hidden, *alpha;   // the saved activations
+  bool attended(int64_t b, int64_t s, int64_t t) const {
+    return mask[b * n.steps + s] > 0 && (!causal || s <= t + lookahead);
+  }
+  float* at(float* buffer, int64_t t, int64_t b, int64_t width) const {
+    return buffer + (t * n.batch + b) * width;
+  }
+};
+
+// The products' right-hand sides, packed once per call for all frames.
+struct ForwardWeights {
+  PackedMatrix query;  // W_q^T [D, A]
+  PackedMatrix gates;  // [W_ih W_hh]^T [x + D, 4D]
+  PackedMatrix out;    // W_out^T [D, P]
+  const float *gate_bias, *out_bias;
+};
+struct BackwardWeights {
+  PackedMatrix query;  // W_q [A, D]
+  PackedMatrix gates;  // [W_ih W_hh] [4D, x + D]
+  PackedMatrix out;    // W_out [P, D]
+};
+
+// Frame t of the attention for batch row b: the weights over A's frames, tanh(k + q) for
+// backward, and the LSTM's input [x_prev ; r ; (a_t) ; (z) ; h_prev].
+void attend(const Pass& p, int64_t t, int64_t b, const float* query, const float* x_prev,
+            Eigen::VectorXf& energy) {
+  const Sizes& n = p.n;
+  const ConstVector score_v(p.score, n.units), qb(query, n.units);
+  float* u = p.at(p.hidden, t, b, n.steps * n.units);
+  for (int64_t s = 0; s < n.steps; ++s) {
+    if (!p.attended(b, s, t)) {
+      energy[s] = kMaskedEnergy;
+      continue;
+    }
+    Vector us(u + s * n.units, n.units);
+    us = (ConstVector(p.keys + (b * n.steps + s) * n.units, n.units) + qb).array().tanh();
+    energy[s] = us.dot(score_v);
+  }
+  Vector wb(p.at(p.alpha, t, b, n.steps), n.steps);
+  wb = (energy.array() - energy.maxCoeff()).exp();
+  wb /= wb.sum();
+  float* xb = p.at(p.fused_inputs, t, b, n.fused());
+  std::copy(x_prev, x_prev + n.pose, xb);
+  const Eigen::Map<const Eigen::MatrixXf> states_b(p.states + b * n.steps * n.width, n.width,
+                                                   n.steps);
+  Vector(xb + n.pose, n.width).noalias() = states_b * wb;
+  float* rest = xb + n.pose + n.width;
+  if (p.a) rest = std::copy_n(p.a + (b * n.steps + t) * n.pose, n.pose, rest);
+  if (p.noise) rest = std::copy_n(p.noise + b * n.noise, n.noise, rest);
+  std::copy_n(p.at(p.h, t, b, n.hidden), n.hidden, rest);
+}
+
+// The whole loop over B's frames for batch rows [begin, end): rows are independent, so
+// each thread runs its own share without waiting for the others at any frame.
+void forward_rows(const Pass& p, const ForwardWeights& w, float* previous, float* poses,
+                  int64_t begin, int64_t end) {
+  const Sizes& n = p.n;
+  const int64_t rows = end - begin;
+  std::vector<float> query(rows * n.units), pre_gates(rows * 4 * n.hidden), step(rows * n.pose);
+  Eigen::VectorXf energy(n.steps);
+  for (int64_t t = 0; t < n.steps; ++t) {
+    small_gemm(p.at(p.h, t, begin, n.hidden), n.hidden, rows, w.query, query.data(), n.units,
+               Start::zero);  // W_q h_dec(t-1)
+    for (int64_t b = begin; b < end; ++b)
+      attend(p, t, b, query.data() + (b - begin) * n.units, previous + b * n.pose, energy);
+    small_gemm(p.at(p.fused_inputs, t, begin, n.fused()), n.fused(), rows, w.gates,
+               pre_gates.data(), 4 * n.hidden, Start::bias, w.gate_bias);
+    lstm_cell_forward(pre_gates.data(), p.at(p.c, t, begin, n.hidden),
+                      p.at(p.gates, t, begin, 4 * n.hidden), p.at(p.c, t + 1, begin, n.hidden),
+                      p.at(p.h, t + 1, begin, n.hidden), rows, n.hidden);
+    small_gemm(p.at(p.h, t + 1, begin, n.hidden), n.hidden, rows, w.out, step.data(), n.pose,
+               Start::bias, w.out_bias);
+    for (int64_t b = begin; b < end; ++b) {
+      Vector x(previous + b * n.pose, n.pose);
+      const ConstVector stepped(step.data() + (b - begin) * n.pose, n.pose);
+      if (p.residual)
+        x += stepped;
+      else
+        x = stepped;
+      std::copy_n(x.data(), n.pose, poses + (b * n.steps + t) * n.pose);
+    }
+  }
+}
+
+// The gradients the loop writes per batch row (all [B, ...] or step-major [T, B, ...]).
+struct Gradients {
+  const float* poses;  // [B, T, P] from the loss
+  float* gates;        // [T, B, 4D]
+  float* steps;        // [T, B, P]: into each frame's output layer
+  float* queries;      // [T, B, A]
+  float* keys;         // [B, S, A]
+  float* states;       // [B, S, E]
+  float* score_rows;   // [B, A]
+  float* previous;     // [B, P]: into x_hat(t) from t+1; at the end into the start
+};
+
+// Frame t of the attention's backward for batch row b, from d r (grad_r).
+void attend_backward(const Pass& p, const Gradients& g, int64_t t, int64_t b,
+                     const float* grad_r_in, Eigen::VectorXf& grad_alpha) {
+  const Sizes& n = p.n;
+  const ConstVector score_v(p.score, n.units), grad_r(grad_r_in, n.width);
+  const ConstVector wb(p.at(p.alpha, t, b, n.steps), n.steps);
+  const float* u = p.at(p.hidden, t, b, n.steps * n.units);
+  const Eigen::Map<const Eigen::MatrixXf> states_b(p.states + b * n.steps * n.width, n.width,
+                                                   n.steps);
+  grad_alpha.noalias() = states_b.transpose() * grad_r;
+  Eigen::Map<Eigen::MatrixXf>(g.states + b * n.steps * n.width, n.width, n.steps).noalias() +=
+      grad_r * wb.transpose();
+  const float expected = wb.dot(grad_alpha);  // softmax: d e = a (d a - sum a d a)
+  Vector gqb(g.queries + (t * n.batch + b) * n.units, n.units),
+      gvb(g.score_rows + b * n.units, n.units);
+  for (int64_t s = 0; s < n.steps; ++s) {
+    if (!p.attended(b, s, t)) continue;
+    const float grad_energy = wb[s] * (grad_alpha[s] - expected);
+    const ConstVector us(u + s * n.units, n.units);
+    Vector gks(g.keys + (b * n.steps + s) * n.units, n.units);
+    const Eigen::VectorXf grad_pre =
+        grad_energy * (score_v.array() * (1.0f - us.array().square())).matrix();
+    gks += grad_pre;
+    gqb += grad_pre;
+    gvb += grad_energy * us;
+  }
+}
+
+// Backward through time for batch rows [begin, end), each thread on its own rows.
+void backward_rows(const Pass& p, const BackwardWeights& w, const Gradients& g, int64_t begin,
+                   int64_t end) {
+  const Sizes& n = p.n;
+  const int64_t rows = end - begin, d = n.hidden;
+  std::vector<float> grad_h(rows * d, 0.0f), grad_c(rows * d, 0.0f), grad_h_out(rows * d),
+      grad_fused(rows * n.fused());
+  Eigen::VectorXf grad_alpha(n.steps);
+  for (int64_t t = n.steps - 1; t >= 0; --t) {
+    // x_hat(t) reaches the loss directly and through step t+1.
+    float* grad_pose = g.steps + (t * n.batch + begin) * n.pose;
+    for (int64_t b = begin; b < end; ++b)
+      Vector(grad_pose + (b - begin) * n.pose, n.pose) =
+          ConstVector(g.poses + (b * n.steps + t) * n.pose, n.pose) +
+          ConstVector(g.previous + b * n.pose, n.pose);
+    grad_h_out = grad_h;
+    small_gemm(grad_pose, n.pose, rows, w.out, grad_h_out.data(), d, Start::accumulate);
+    float* grad_gates = p.at(g.gates, t, begin, 4 * d);
+    lstm_cell_backward(grad_h_out.data(), p.at(p.gates, t, begin, 4 * d), p.at(p.c, t, begin, d),
+                       p.at(p.c, t + 1, begin, d), grad_c.data(), grad_gates, rows, d);
+    small_gemm(grad_gates, 4 * d, rows, w.gates, grad_fused.data(), n.fused(),
+               Start::zero);  // d [x ; h_prev]
+    for (int64_t b = begin; b < end; ++b)
+      attend_backward(p, g, t, b, grad_fused.data() + (b - begin) * n.fused() + n.pose, grad_alpha);
+    // Into h(t-1): the gates' product and the attention's query; into x_hat(t-1).
+    for (int64_t r = 0; r < rows; ++r) {
+      const float* row = grad_fused.data() + r * n.fused();
+      std::copy_n(row + n.input(), d, grad_h.data() + r * d);
+      Vector x(g.previous + (begin + r) * n.pose, n.pose);
+      x = ConstVector(row, n.pose);
+      if (p.residual) x += ConstVector(grad_pose + r * n.pose, n.pose);  // x(t) = x(t-1) + step
+    }
+    small_gemm(g.queries + (t * n.batch + begin) * n.units, n.units, rows, w.query, grad_h.data(),
+               d, Start::accumulate);
+  }
 }
 
 struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
   // Tensors in FusedDecoderInputs' order; an absent a or noise is an empty tensor.
   static tensor_list forward(AutogradContext* ctx, torch::Tensor keys_in, torch::Tensor states_in,
                              torch::Tensor mask_in, torch::Tensor start, torch::Tensor a_in,
-                             torch::Tensor noise_in, torch::Tensor query_weight,
+                             torch::Tensor noise_in, torch::Tensor query_weight_in,
                              torch::Tensor score_weight, torch::Tensor w_ih, torch::Tensor w_hh,
-                             torch::Tensor b_ih, torch::Tensor b_hh, torch::Tensor w_out,
-                             torch::Tensor b_out, bool residual, bool causal, int64_t lookahead) {
+                             torch::Tensor b_ih, torch::Tensor b_hh, torch::Tensor w_out_in,
+                             torch::Tensor b_out_in, bool residual, bool causal,
+                             int64_t lookahead) {
     const torch::Tensor keys = keys_in.contiguous(), states = states_in.contiguous(),
                         mask = mask_in.contiguous(), a = a_in.contiguous(),
-                        noise = noise_in.contiguous(), score = score_weight.contiguous();
+                        noise = noise_in.contiguous(), score = score_weight.contiguous(),
+                        query_weight = query_weight_in.contiguous(), w_out = w_out_in.contiguous(),
+                        b_out = b_out_in.contiguous();
     const Sizes n{keys.size(0),
                   keys.size(1),
                   keys.size(2),
@@ -71,63 +237,20 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
     torch::Tensor alpha = torch::empty({n.steps, n.batch, n.steps}, options);
     torch::Tensor poses = torch::empty({n.batch, n.steps, n.pose}, options);
     torch::Tensor previous = start.contiguous().clone();
-    torch::Tensor query = torch::empty({n.batch, n.units}, options);
-    torch::Tensor pre_gates = torch::empty({n.batch, 4 * n.hidden}, options);
-    torch::Tensor step = torch::empty({n.batch, n.pose}, options);
-    const torch::Tensor query_t = query_weight.t(), weights_t = weights.t(), out_t = w_out.t();
 
-    const float *k = keys.data_ptr<float>(), *hs = states.data_ptr<float>(),
-                *m = mask.data_ptr<float>(), *v = score.data_ptr<float>();
-    const float *ap = a.numel() ? a.data_ptr<float>() : nullptr,
-                *zp = noise.numel() ? noise.data_ptr<float>() : nullptr;
-    for (int64_t t = 0; t < n.steps; ++t) {
-      const torch::Tensor h_prev = h[t];
-      torch::mm_out(query, h_prev, query_t);  // W_q h_dec(t-1)
-      const float *q = query.data_ptr<float>(), *hp = h_prev.data_ptr<float>(),
-                  *x_prev = previous.data_ptr<float>();
-      float *u = hidden[t].data_ptr<float>(), *w = alpha[t].data_ptr<float>(),
-            *x = fused_inputs[t].data_ptr<float>();
-      at::parallel_for(0, n.batch, 1, [&](int64_t begin, int64_t end) {
-        const ConstVector score_v(v, n.units);
-        Eigen::VectorXf energy(n.steps);
-        for (int64_t b = begin; b < end; ++b) {
-          const ConstVector qb(q + b * n.units, n.units);
-          for (int64_t s = 0; s < n.steps; ++s) {
-            if (!attended(m, b, s, t, n, causal, lookahead)) {
-              energy[s] = kMaskedEnergy;
-              continue;
-            }
-            const int64_t at = (b * n.steps + s) * n.units;
-            Vector us(u + at, n.units);
-            us = (ConstVector(k + at, n.units) + qb).array().tanh();
-            energy[s] = us.dot(score_v);
-          }
-          Vector wb(w + b * n.steps, n.steps);
-          wb = (energy.array() - energy.maxCoeff()).exp();
-          wb /= wb.sum();
-          // x = [x_prev ; r ; (a_t) ; (z)], then h_prev: one GEMM for all four gates.
-          float* xb = x + b * n.fused();
-          std::copy(x_prev + b * n.pose, x_prev + (b + 1) * n.pose, xb);
-          const Eigen::Map<const Eigen::MatrixXf> states_b(hs + b * n.steps * n.width, n.width,
-                                                           n.steps);
-          Vector(xb + n.pose, n.width).noalias() = states_b * wb;
-          float* rest = xb + n.pose + n.width;
-          if (ap)
-            rest = std::copy(ap + (b * n.steps + t) * n.pose, ap + (b * n.steps + t + 1) * n.pose,
-                             rest);
-          if (zp) rest = std::copy(zp + b * n.noise, zp + (b + 1) * n.noise, rest);
-          std::copy(hp + b * n.hidden, hp + (b + 1) * n.hidden, rest);
-        }
-      });
-      torch::addmm_out(pre_gates, bias, fused_inputs[t], weights_t);
-      lstm_cell_forward(pre_gates, c[t], gates[t], c[t + 1], h[t + 1]);
-      torch::addmm_out(step, b_out, h[t + 1], out_t);
-      if (residual)
-        previous.add_(step);
-      else
-        previous.copy_(step);
-      poses.select(1, t).copy_(previous);
-    }
+    const Pass pass = make_pass(n, residual, causal, lookahead, keys, states, mask, score, a, noise,
+                                h, c, fused_inputs, gates, hidden, alpha);
+    const float* wp = weights.data_ptr<float>();
+    const ForwardWeights packed{
+        PackedMatrix(query_weight.data_ptr<float>(), n.hidden, n.units, 1, n.hidden),
+        PackedMatrix(wp, n.fused(), 4 * n.hidden, 1, n.fused()),
+        PackedMatrix(w_out.data_ptr<float>(), n.hidden, n.pose, 1, n.hidden),
+        bias.data_ptr<float>(), b_out.data_ptr<float>()};
+    float *previous_p = previous.data_ptr<float>(), *poses_p = poses.data_ptr<float>();
+    at::parallel_for(0, n.batch, 1, [&](int64_t begin, int64_t end) {
+      forward_rows(pass, packed, previous_p, poses_p, begin, end);
+    });
+
     ctx->save_for_backward({states, query_weight, score, weights, w_out});
     ctx->saved_data["h"] = h;
     ctx->saved_data["c"] = c;
@@ -158,9 +281,6 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
                         mask = ctx->saved_data["mask"].toTensor();
     const std::vector<int64_t> s = ctx->saved_data["sizes"].toIntVector();
     const Sizes n{s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]};
-    const bool residual = ctx->saved_data["residual"].toBool(),
-               causal = ctx->saved_data["causal"].toBool();
-    const int64_t lookahead = ctx->saved_data["lookahead"].toInt();
     const auto options = states.options();
     const torch::Tensor grad_poses = grads[0].defined()
                                          ? grads[0].contiguous()
@@ -174,59 +294,23 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
     torch::Tensor grad_keys = torch::zeros({n.batch, n.steps, n.units}, options);
     torch::Tensor grad_states = torch::zeros({n.batch, n.steps, n.width}, options);
     torch::Tensor grad_score_rows = torch::zeros({n.batch, n.units}, options);
-    torch::Tensor grad_h = torch::zeros({n.batch, n.hidden}, options);  // into h(t) from t+1
-    torch::Tensor grad_c = torch::zeros({n.batch, n.hidden}, options);
-    torch::Tensor grad_previous = torch::zeros({n.batch, n.pose}, options);  // into x_hat(t)
-    torch::Tensor grad_fused = torch::empty({n.batch, n.fused()}, options);
-    torch::Tensor grad_h_out = torch::empty({n.batch, n.hidden}, options);
+    torch::Tensor grad_previous = torch::zeros({n.batch, n.pose}, options);
 
-    const float *hs = states.data_ptr<float>(), *m = mask.data_ptr<float>(),
-                *v = score.data_ptr<float>();
-    for (int64_t t = n.steps - 1; t >= 0; --t) {
-      // x_hat(t) reaches the loss directly and through step t+1.
-      torch::Tensor grad_pose = grad_steps[t];
-      torch::add_out(grad_pose, grad_poses.select(1, t), grad_previous);
-      torch::mm_out(grad_h_out, grad_pose, w_out);
-      grad_h_out.add_(grad_h);
-      lstm_cell_backward(grad_h_out, gates[t], c[t], c[t + 1], grad_c, grad_gates[t]);
-      torch::mm_out(grad_fused, grad_gates[t], weights);  // d [x ; h_prev]
-      const float *gx = grad_fused.data_ptr<float>(), *w = alpha[t].data_ptr<float>(),
-                  *u = hidden[t].data_ptr<float>();
-      float *gk = grad_keys.data_ptr<float>(), *gh = grad_states.data_ptr<float>(),
-            *gv = grad_score_rows.data_ptr<float>(), *gq = grad_queries[t].data_ptr<float>();
-      at::parallel_for(0, n.batch, 1, [&](int64_t begin, int64_t end) {
-        const ConstVector score_v(v, n.units);
-        Eigen::VectorXf grad_alpha(n.steps);
-        for (int64_t b = begin; b < end; ++b) {
-          const ConstVector grad_r(gx + b * n.fused() + n.pose, n.width);
-          const ConstVector wb(w + b * n.steps, n.steps);
-          const Eigen::Map<const Eigen::MatrixXf> states_b(hs + b * n.steps * n.width, n.width,
-                                                           n.steps);
-          grad_alpha.noalias() = states_b.transpose() * grad_r;
-          Eigen::Map<Eigen::MatrixXf>(gh + b * n.steps * n.width, n.width, n.steps).noalias() +=
-              grad_r * wb.transpose();
-          const float expected = wb.dot(grad_alpha);  // softmax: d e = a (d a - sum a d a)
-          Vector gqb(gq + b * n.units, n.units), gvb(gv + b * n.units, n.units);
-          for (int64_t s = 0; s < n.steps; ++s) {
-            if (!attended(m, b, s, t, n, causal, lookahead)) continue;
-            const float grad_energy = wb[s] * (grad_alpha[s] - expected);
-            const int64_t at = (b * n.steps + s) * n.units;
-            const ConstVector us(u + at, n.units);
-            Vector gks(gk + at, n.units);
-            const Eigen::VectorXf grad_pre =
-                grad_energy * (score_v.array() * (1.0f - us.array().square())).matrix();
-            gks += grad_pre;
-            gqb += grad_pre;
-            gvb += grad_energy * us;
-          }
-        }
-      });
-      // Into h(t-1): the gates' product and the attention's query.
-      grad_h.copy_(grad_fused.narrow(1, n.input(), n.hidden));
-      grad_h.addmm_(grad_queries[t], query_weight);
-      grad_previous.copy_(grad_fused.narrow(1, 0, n.pose));
-      if (residual) grad_previous.add_(grad_pose);  // x_hat(t) = x_hat(t-1) + step
-    }
+    const Pass pass =
+        make_pass(n, ctx->saved_data["residual"].toBool(), ctx->saved_data["causal"].toBool(),
+                  ctx->saved_data["lookahead"].toInt(), torch::Tensor(), states, mask, score,
+                  torch::Tensor(), torch::Tensor(), h, c, fused_inputs, gates, hidden, alpha);
+    const BackwardWeights packed{
+        PackedMatrix(query_weight.data_ptr<float>(), n.units, n.hidden, n.hidden, 1),
+        PackedMatrix(weights.data_ptr<float>(), 4 * n.hidden, n.fused(), n.fused(), 1),
+        PackedMatrix(w_out.data_ptr<float>(), n.pose, n.hidden, n.hidden, 1)};
+    const Gradients g{grad_poses.data_ptr<float>(),      grad_gates.data_ptr<float>(),
+                      grad_steps.data_ptr<float>(),      grad_queries.data_ptr<float>(),
+                      grad_keys.data_ptr<float>(),       grad_states.data_ptr<float>(),
+                      grad_score_rows.data_ptr<float>(), grad_previous.data_ptr<float>()};
+    at::parallel_for(0, n.batch, 1, [&](int64_t begin, int64_t end) {
+      backward_rows(pass, packed, g, begin, end);
+    });
 
     const int64_t rows = n.steps * n.batch;
     const torch::Tensor grad_weights =
@@ -254,6 +338,34 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
             none,
             none,
             none};
+  }
+
+  static Pass make_pass(const Sizes& n, bool residual, bool causal, int64_t lookahead,
+                        const torch::Tensor& keys, const torch::Tensor& states,
+                        const torch::Tensor& mask, const torch::Tensor& score,
+                        const torch::Tensor& a, const torch::Tensor& noise, const torch::Tensor& h,
+                        const torch::Tensor& c, const torch::Tensor& fused_inputs,
+                        const torch::Tensor& gates, const torch::Tensor& hidden,
+                        const torch::Tensor& alpha) {
+    auto read = [](const torch::Tensor& t) {
+      return t.defined() && t.numel() ? t.data_ptr<float>() : nullptr;
+    };
+    return Pass{n,
+                residual,
+                causal,
+                lookahead,
+                read(keys),
+                read(states),
+                read(mask),
+                read(score),
+                read(a),
+                read(noise),
+                h.data_ptr<float>(),
+                c.data_ptr<float>(),
+                fused_inputs.data_ptr<float>(),
+                gates.data_ptr<float>(),
+                hidden.data_ptr<float>(),
+                alpha.data_ptr<float>()};
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include "train/internal/fused_op.h"
 #include "train/internal/lstm_cell.h"
+#include "train/internal/small_gemm.h"
 
 namespace reactgan {
 
@@ -24,13 +25,24 @@ struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
     torch::Tensor h = torch::empty({steps + 1, batch, units}, x.options());
     torch::Tensor c = torch::empty({steps + 1, batch, units}, x.options());
     torch::Tensor gates = torch::empty({steps, batch, 4 * units}, x.options());
-    torch::Tensor pre = torch::empty({batch, 4 * units}, x.options());
     h[0].zero_(), c[0].zero_();
-    const torch::Tensor recurrent_t = w_hh.t();
-    for (int64_t s = 0; s < steps; ++s) {
-      torch::addmm_out(pre, projected[s], h[s], recurrent_t);
-      lstm_cell_forward(pre, c[s], gates[s], c[s + 1], h[s + 1]);
-    }
+    const torch::Tensor recurrent = w_hh.contiguous();
+    const PackedMatrix recurrent_t(recurrent.data_ptr<float>(), units, 4 * units, 1, units);
+    float *pre = projected.data_ptr<float>(), *hp = h.data_ptr<float>(), *cp = c.data_ptr<float>(),
+          *gp = gates.data_ptr<float>();
+    // Each thread runs the whole loop on its own rows of the batch.
+    at::parallel_for(0, batch, 1, [&](int64_t begin, int64_t end) {
+      const int64_t rows = end - begin;
+      for (int64_t s = 0; s < steps; ++s) {
+        float* pre_s = pre + (s * batch + begin) * 4 * units;  // += h(s-1) W_hh^T, in place
+        small_gemm(hp + (s * batch + begin) * units, units, rows, recurrent_t, pre_s, 4 * units,
+                   Start::accumulate);
+        lstm_cell_forward(pre_s, cp + (s * batch + begin) * units,
+                          gp + (s * batch + begin) * 4 * units,
+                          cp + ((s + 1) * batch + begin) * units,
+                          hp + ((s + 1) * batch + begin) * units, rows, units);
+      }
+    });
     ctx->save_for_backward({w_hh});
     ctx->saved_data["x"] = x;
     ctx->saved_data["h"] = h;
@@ -48,14 +60,24 @@ struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
                   in = x.size(2);
     const torch::Tensor grad_out = grads[0].transpose(0, 1).contiguous();  // [T, B, U]
     torch::Tensor grad_gates = torch::empty_like(gates);
-    torch::Tensor grad_h = torch::zeros({batch, units}, x.options());  // into h(s) from s+1
-    torch::Tensor grad_c = torch::zeros({batch, units}, x.options());
-    torch::Tensor grad_h_now = torch::empty({batch, units}, x.options());
-    for (int64_t s = steps - 1; s >= 0; --s) {
-      torch::add_out(grad_h_now, grad_out[s], grad_h);
-      lstm_cell_backward(grad_h_now, gates[s], c[s], c[s + 1], grad_c, grad_gates[s]);
-      torch::mm_out(grad_h, grad_gates[s], w_hh);
-    }
+    const torch::Tensor recurrent = w_hh.contiguous();
+    const PackedMatrix packed(recurrent.data_ptr<float>(), 4 * units, units, units, 1);
+    const float *go = grad_out.data_ptr<float>(), *gp = gates.data_ptr<float>(),
+                *cp = c.data_ptr<float>();
+    float* dz = grad_gates.data_ptr<float>();
+    at::parallel_for(0, batch, 1, [&](int64_t begin, int64_t end) {
+      const int64_t rows = end - begin;
+      std::vector<float> grad_h(rows * units, 0.0f), grad_c(rows * units, 0.0f),
+          grad_h_now(rows * units);  // grad_h: into h(s) from s+1
+      for (int64_t s = steps - 1; s >= 0; --s) {
+        const int64_t at = (s * batch + begin) * units;
+        for (int64_t i = 0; i < rows * units; ++i) grad_h_now[i] = go[at + i] + grad_h[i];
+        float* dz_s = dz + (s * batch + begin) * 4 * units;
+        lstm_cell_backward(grad_h_now.data(), gp + (s * batch + begin) * 4 * units, cp + at,
+                           cp + at + batch * units, grad_c.data(), dz_s, rows, units);
+        small_gemm(dz_s, 4 * units, rows, packed, grad_h.data(), units, Start::zero);
+      }
+    });
     // The weight gradients over all steps, one product each; A needs none.
     const torch::Tensor flat_gates = grad_gates.view({steps * batch, 4 * units});
     const torch::Tensor grad_bias = flat_gates.sum(0);

@@ -2,8 +2,11 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <memory>
+#include <string>
 
 #include "core/error.h"
+#include "train/compute_threads.h"
 
 namespace reactgan::cli {
 
@@ -152,6 +155,17 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.seed = source.seed;
   config.fps = source.fps;
   return config;
+}
+
+void add_threads_option(CLI::App& command) {
+  auto threads = std::make_shared<int>(0);
+  command
+      .add_option("--threads", *threads,
+                  "CPU threads for LibTorch and the fused recurrences (default: OMP_NUM_THREADS, "
+                  "else all " +
+                      std::to_string(default_compute_threads()) + " here; --nproc shares them out)")
+      ->check(CLI::Range(1, 4096));
+  command.parse_complete_callback([threads] { set_compute_threads(*threads); });
 }
 
 void add_classifier_options(CLI::App& command, ClassifierOptions& options) {

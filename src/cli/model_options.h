@@ -39,6 +39,9 @@ struct ModelOptions {
 void add_preset_option(CLI::App& command, std::string& preset);
 void add_model_options(CLI::App& command, ModelOptions& options);
 ModelConfig make_model_config(const ModelOptions& options, const DataSource& source);
+// --threads N for a command that runs LibTorch: set once its options are parsed, before it
+// runs (default: OMP_NUM_THREADS, else every logical CPU).
+void add_threads_option(CLI::App& command);
 // --classifier-epochs and --classifier-units, for the commands that evaluate.
 void add_classifier_options(CLI::App& command, ClassifierOptions& options);
 

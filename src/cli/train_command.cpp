@@ -11,11 +11,10 @@
 #include "cli/training_commands.h"
 #include "cli/training_progress.h"
 #include "cli/worker_launcher.h"
+#include "train/compute_threads.h"
 #include "train/trainer.h"
 
 namespace reactgan::cli {
-
-namespace {}  // namespace
 
 void add_train_command(CLI::App& app) {
   struct Options {
@@ -74,7 +73,7 @@ void add_train_command(CLI::App& app) {
                    "multi-machine job: HOST:PORT of rank 0 (reachable from every worker)")
       ->capture_default_str()
       ->excludes(nproc);
-  command->callback([options] {
+  command->callback([options, command] {
     const ExperimentData data = load_experiment(options->source, options->split);
     std::printf("data: %s\n", data.description.c_str());
     TrainRequest request;
@@ -91,6 +90,8 @@ void add_train_command(CLI::App& app) {
       request.parallel.rank = 0;
       request.parallel.world_size = options->nproc;
       workers = std::make_unique<LocalWorkers>(options->nproc, request.parallel.master);
+      // The workers share the cores out (OMP_NUM_THREADS); rank 0 takes its share too.
+      if (command->count("--threads") == 0) set_compute_threads(0);
       std::printf(
           "data-parallel: %d processes (c10d Gloo at %s), %d sequences each per batch "
           "of %d\n",
@@ -99,9 +100,9 @@ void add_train_command(CLI::App& app) {
           request.config.batch_size);
     }
     catch_interrupts(true);
-    std::printf("model: %s generator, %d units per part, %d decoder units; %s\n",
+    std::printf("model: %s generator, %d units per part, %d decoder units; %d threads; %s\n",
                 request.config.generator.c_str(), request.config.part_units,
-                request.config.decoder_units, options->out.c_str());
+                request.config.decoder_units, compute_threads(), options->out.c_str());
     TrainingProgress progress("training");
     request.on_epoch = [&](const EpochReport& report) { progress(report); };
     const TrainResult result = train_reaction_gan(request, data.train, data.validation);

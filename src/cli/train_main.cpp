@@ -4,6 +4,7 @@
 
 #include "cli/app.h"
 #include "cli/commands.h"
+#include "cli/model_options.h"
 #include "cli/worker_launcher.h"
 
 int main(int argc, char** argv) {
@@ -13,5 +14,7 @@ int main(int argc, char** argv) {
   reactgan::cli::add_eval_command(*app);
   reactgan::cli::add_crossval_command(*app);
   reactgan::cli::add_demo_command(*app);
+  for (CLI::App* command : app->get_subcommands([](CLI::App*) { return true; }))
+    reactgan::cli::add_threads_option(*command);
   return reactgan::cli::run_app(*app, argc, argv);
 }

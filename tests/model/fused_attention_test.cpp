@@ -70,39 +70,45 @@ TEST_CASE("a generator training step with the fused decoder equals the reference
       {"causal, look-ahead 2", [](ModelConfig& c) { c.causal = true, c.lookahead = 2; }},
   };
   torch::manual_seed(3);
-  const torch::Tensor a = torch::randn({4, 7, 45}), b = torch::randn({4, 7, 45});
-  const torch::Tensor start = torch::randn({4, 45}) * 0.3, noise = torch::randn({4, 3});
-  torch::Tensor mask = torch::ones({4, 7});
+  const torch::Tensor a = torch::randn({5, 7, 45}), b = torch::randn({5, 7, 45});
+  const torch::Tensor start = torch::randn({5, 45}) * 0.3, noise = torch::randn({5, 3});
+  torch::Tensor mask = torch::ones({5, 7});
   mask[2].slice(0, 5, 7).zero_();  // a shorter sequence: padding must not count
-  const torch::Tensor lengths = torch::tensor({7, 7, 5, 7}, torch::kLong);
-  for (const Variant& variant : variants) {
-    INFO(variant.name);
-    ModelConfig config = preset_config("tiny");
-    config.class_ids = {3, 4};
-    variant.adjust(config);
-    auto step = [&](bool fused) {
-      torch::manual_seed(1);
-      ReactionGenerator generator(config);
-      generator->fused = generator->attention->fused = fused;
-      const GeneratorOutput out = generator->forward(
-          a, mask, lengths, start, config.noise_dims > 0 ? noise : torch::Tensor());
-      const torch::Tensor loss = l1_loss(out.poses, b, mask) + squared_poses(out.poses, mask);
-      loss.backward();
-      std::vector<torch::Tensor> values = {loss.detach().clone(), out.poses.detach().clone(),
-                                           out.attention.detach().clone()};
-      for (const torch::Tensor& p : generator->parameters()) values.push_back(p.grad().clone());
-      return values;
-    };
-    const std::vector<torch::Tensor> reference = step(false), fused = step(true);
-    REQUIRE(reference.size() == fused.size());
-    for (size_t i = 0; i < reference.size(); ++i) {
-      INFO("value " << i << " (0 loss, 1 poses, 2 attention, then each parameter's gradient)");
-      REQUIRE(reference[i].sizes() == fused[i].sizes());
-      CHECK(worst_difference(reference[i], fused[i]) < 1e-5);
+  const torch::Tensor lengths = torch::tensor({7, 7, 5, 7, 7}, torch::kLong);
+  const int threads_before = torch::get_num_threads();
+  // The fused loops run each thread's share of the batch on its own: 5 rows on 2 and 3
+  // threads are uneven shards (3 + 2, 2 + 2 + 1).
+  for (const int threads : {1, 2, 3})
+    for (const Variant& variant : variants) {
+      INFO(variant.name << ", " << threads << " threads");
+      torch::set_num_threads(threads);
+      ModelConfig config = preset_config("tiny");
+      config.class_ids = {3, 4};
+      variant.adjust(config);
+      auto step = [&](bool fused) {
+        torch::manual_seed(1);
+        ReactionGenerator generator(config);
+        generator->fused = generator->attention->fused = fused;
+        const GeneratorOutput out = generator->forward(
+            a, mask, lengths, start, config.noise_dims > 0 ? noise : torch::Tensor());
+        const torch::Tensor loss = l1_loss(out.poses, b, mask) + squared_poses(out.poses, mask);
+        loss.backward();
+        std::vector<torch::Tensor> values = {loss.detach().clone(), out.poses.detach().clone(),
+                                             out.attention.detach().clone()};
+        for (const torch::Tensor& p : generator->parameters()) values.push_back(p.grad().clone());
+        return values;
+      };
+      const std::vector<torch::Tensor> reference = step(false), fused = step(true);
+      REQUIRE(reference.size() == fused.size());
+      for (size_t i = 0; i < reference.size(); ++i) {
+        INFO("value " << i << " (0 loss, 1 poses, 2 attention, then each parameter's gradient)");
+        REQUIRE(reference[i].sizes() == fused[i].sizes());
+        CHECK(worst_difference(reference[i], fused[i]) < 1e-5);
+      }
+      // Every parameter learns something, through the fused loop too.
+      for (size_t i = 3; i < fused.size(); ++i) CHECK(fused[i].abs().max().item<double>() > 0);
     }
-    // Every parameter learns something, through the fused loop too.
-    for (size_t i = 3; i < fused.size(); ++i) CHECK(fused[i].abs().max().item<double>() > 0);
-  }
+  torch::set_num_threads(threads_before);
 }
 
 TEST_CASE("two fused forward passes alive at once keep their own saved activations",
