@@ -18,6 +18,7 @@
 #include "train/flops.h"
 #include "train/generator.h"
 #include "train/generator_io.h"
+#include "train/internal/small_gemm.h"
 #include "train/losses.h"
 #include "train/trainer.h"
 
@@ -72,6 +73,26 @@ BENCHMARK(BM_Gemm)
     ->ArgsProduct({{256, 512}, {1, 2}})
     ->ArgNames({"n", "threads"})
     ->Unit(benchmark::kMillisecond);
+
+// One frame's product in the fused decoder (B's LSTM gates at the sbu preset: [x ; h] is
+// 445 wide, 4 x 200 gates) on weights packed once, as the training step runs it per
+// thread: 32 rows on one thread, 16 on each of two.
+void BM_SmallGemm(benchmark::State& state) {
+  const int64_t rows = state.range(0), inner = 445, columns = 800;
+  const torch::Tensor a = torch::randn({rows, inner}), weights = torch::randn({columns, inner});
+  const fused::PackedMatrix packed(weights.data_ptr<float>(), inner, columns, 1, inner);
+  std::vector<float> c(static_cast<size_t>(rows * columns));
+  for (auto _ : state) {
+    fused::small_gemm(a.data_ptr<float>(), inner, rows, packed, c.data(), columns,
+                      fused::Start::zero);
+    benchmark::DoNotOptimize(c.data());
+  }
+  state.counters["GFLOP/s"] = benchmark::Counter(2.0 * rows * inner * columns,
+                                                 benchmark::Counter::kIsIterationInvariantRate,
+                                                 benchmark::Counter::kIs1000);
+  state.SetLabel(fused::small_gemm_vectorised() ? "AVX-512" : "portable (Eigen)");
+}
+BENCHMARK(BM_SmallGemm)->ArgName("rows")->Arg(16)->Arg(32)->Unit(benchmark::kMicrosecond);
 
 ModelConfig bench_config(const std::string& preset) {
   ModelConfig config = preset_config(preset);
@@ -216,6 +237,8 @@ BENCHMARK(BM_TrainStepUnfused)
 // including the validation pass and the checkpoint write of that epoch.
 void BM_TrainEpoch(benchmark::State& state) {
   const FoldData& data = fold1();
+  const int threads_before = torch::get_num_threads();
+  torch::set_num_threads(static_cast<int>(state.range(0)));
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "reactgan-bench-train";
   int epochs = 0;
   double frames = 0;
@@ -240,8 +263,14 @@ void BM_TrainEpoch(benchmark::State& state) {
       flops, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
   state.counters["generator GFLOP/epoch"] = flops / 1e9;
   state.SetLabel(data.source + " fold 1, " + std::to_string(data.train.size()) + " sequences");
+  torch::set_num_threads(threads_before);
 }
-BENCHMARK(BM_TrainEpoch)->Unit(benchmark::kSecond)->Iterations(3);
+BENCHMARK(BM_TrainEpoch)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(3);
 
 }  // namespace
 

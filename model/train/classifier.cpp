@@ -4,6 +4,7 @@
 
 #include "datasets/random.h"
 #include "train/generator.h"
+#include "train/internal/flush_denormals.h"
 
 namespace reactgan {
 
@@ -58,6 +59,7 @@ struct InteractionClassifier::Impl {
 InteractionClassifier InteractionClassifier::train(
     const std::vector<const Interaction*>& data, const std::vector<int>& class_ids,
     const ClassifierOptions& options, const std::function<void(int, double)>& on_epoch) {
+  const FlushDenormals flush;  // see flush_denormals.h: gradients through saturated gates
   torch::manual_seed(options.seed);
   InteractionClassifier classifier;
   classifier.impl_ = std::make_shared<Impl>();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "train/internal/flush_denormals.h"
 #include "train/internal/fused_op.h"
 #include "train/internal/lstm_cell.h"
 #include "train/internal/small_gemm.h"
@@ -248,6 +249,7 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
         bias.data_ptr<float>(), b_out.data_ptr<float>()};
     float *previous_p = previous.data_ptr<float>(), *poses_p = poses.data_ptr<float>();
     at::parallel_for(0, n.batch, 1, [&](int64_t begin, int64_t end) {
+      const FlushDenormals flush;
       forward_rows(pass, packed, previous_p, poses_p, begin, end);
     });
 
@@ -309,6 +311,7 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
                       grad_keys.data_ptr<float>(),       grad_states.data_ptr<float>(),
                       grad_score_rows.data_ptr<float>(), grad_previous.data_ptr<float>()};
     at::parallel_for(0, n.batch, 1, [&](int64_t begin, int64_t end) {
+      const FlushDenormals flush;
       backward_rows(pass, packed, g, begin, end);
     });
 

@@ -1,5 +1,6 @@
 #include "train/internal/fused_encoder.h"
 
+#include "train/internal/flush_denormals.h"
 #include "train/internal/fused_op.h"
 #include "train/internal/lstm_cell.h"
 #include "train/internal/small_gemm.h"
@@ -32,6 +33,7 @@ struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
           *gp = gates.data_ptr<float>();
     // Each thread runs the whole loop on its own rows of the batch.
     at::parallel_for(0, batch, 1, [&](int64_t begin, int64_t end) {
+      const FlushDenormals flush;
       const int64_t rows = end - begin;
       for (int64_t s = 0; s < steps; ++s) {
         float* pre_s = pre + (s * batch + begin) * 4 * units;  // += h(s-1) W_hh^T, in place
@@ -66,6 +68,7 @@ struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
                 *cp = c.data_ptr<float>();
     float* dz = grad_gates.data_ptr<float>();
     at::parallel_for(0, batch, 1, [&](int64_t begin, int64_t end) {
+      const FlushDenormals flush;
       const int64_t rows = end - begin;
       std::vector<float> grad_h(rows * units, 0.0f), grad_c(rows * units, 0.0f),
           grad_h_now(rows * units);  // grad_h: into h(s) from s+1

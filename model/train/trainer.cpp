@@ -18,6 +18,7 @@
 #include "train/discriminator.h"
 #include "train/generator.h"
 #include "train/generator_io.h"
+#include "train/internal/flush_denormals.h"
 #include "train/internal/gradient_group.h"
 #include "train/losses.h"
 #include "train/training_log.h"
@@ -454,6 +455,9 @@ void finish_epoch(TrainingState& state, const ModelConfig& config, const TrainRe
 TrainResult train_reaction_gan(const TrainRequest& request,
                                const std::vector<Interaction>& train_data,
                                const std::vector<Interaction>& validation_data) {
+  // For LibTorch's ops on this thread too (the discriminators' LSTMs): the fused
+  // recurrences set it on their own threads.
+  const FlushDenormals flush;
   const ModelConfig config = run_config(request, train_data);
   const fs::path dir(request.model_dir);
   const std::string checkpoint_path = (dir / kCheckpointFile).string();
