@@ -176,6 +176,19 @@ void BM_StreamingFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_StreamingFrame)->Unit(benchmark::kMicrosecond);
 
+// Fold 1's first clips, each resampled in time to exactly T frames (SBU's run 10-46).
+std::vector<Interaction> clips_of_length(int frames, int count) {
+  std::vector<Interaction> clips;
+  for (const Interaction& interaction : fold1().train) {
+    if (static_cast<int>(clips.size()) == count) break;
+    Interaction clip = interaction;
+    const float fps = clip.a.fps * static_cast<float>(frames) / static_cast<float>(clip.a.frames);
+    clip.a = resample_motion(clip.a, fps, frames), clip.b = resample_motion(clip.b, fps, frames);
+    clips.push_back(std::move(clip));
+  }
+  return clips;
+}
+
 // One generator training step as ../shared/peers/pytorch_generator.py times it: the paper's
 // generator at the sbu preset (the paper's mode: no start condition), batch 32 of T frames,
 // forward, L1, backward, RMSprop step. Run the peer beside it to compare (same session).
@@ -187,15 +200,7 @@ void train_step_benchmark(benchmark::State& state, bool fused_attention) {
   ModelConfig config = preset_config("sbu");
   config.condition = "none", config.decode = "absolute";
   config.class_ids = {3, 4, 5, 7, 8};
-  // Fold 1's first clips, each resampled in time to exactly T frames (SBU's run 10-46).
-  std::vector<Interaction> clips;
-  for (const Interaction& interaction : fold1().train) {
-    if (static_cast<int>(clips.size()) == batch_size) break;
-    Interaction clip = interaction;
-    const float fps = clip.a.fps * static_cast<float>(frames) / static_cast<float>(clip.a.frames);
-    clip.a = resample_motion(clip.a, fps, frames), clip.b = resample_motion(clip.b, fps, frames);
-    clips.push_back(std::move(clip));
-  }
+  const std::vector<Interaction> clips = clips_of_length(frames, batch_size);
   std::vector<const Interaction*> items;
   for (const Interaction& clip : clips) items.push_back(&clip);
   torch::manual_seed(1);
@@ -227,6 +232,30 @@ BENCHMARK(BM_TrainStep)
     ->Unit(benchmark::kMillisecond)
     ->MinTime(3.0);
 BENCHMARK(BM_TrainStepUnfused)
+    ->ArgNames({"T", "batch", "threads"})
+    ->Args({40, 32, 1})
+    ->Args({40, 32, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(3.0);
+
+// One step of train as it runs by default (B's start state, residual steps, the paper's
+// five losses): the discriminators on real and generated B, then the generator through
+// them, its moving average, both RMSprop steps; batch 32 of T frames.
+void BM_GanStep(benchmark::State& state) {
+  const int frames = static_cast<int>(state.range(0)),
+            batch_size = static_cast<int>(state.range(1));
+  const int threads_before = torch::get_num_threads();
+  torch::set_num_threads(static_cast<int>(state.range(2)));
+  ModelConfig config = preset_config("sbu");
+  config.class_ids = {3, 4, 5, 7, 8};
+  const std::vector<Interaction> clips = clips_of_length(frames, batch_size);
+  std::vector<const Interaction*> items;
+  for (const Interaction& clip : clips) items.push_back(&clip);
+  TrainingSteps steps(config, clips);
+  for (auto _ : state) steps.run(items);
+  torch::set_num_threads(threads_before);
+}
+BENCHMARK(BM_GanStep)
     ->ArgNames({"T", "batch", "threads"})
     ->Args({40, 32, 1})
     ->Args({40, 32, 2})

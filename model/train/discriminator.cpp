@@ -1,5 +1,7 @@
 #include "train/discriminator.h"
 
+#include "train/internal/fused_encoder.h"
+
 namespace reactgan {
 
 torch::Tensor reverse_within_length(const torch::Tensor& x, const torch::Tensor& lengths) {
@@ -21,12 +23,22 @@ DualDiscriminatorImpl::DualDiscriminatorImpl(const ModelConfig& config) {
       register_module("class_head", torch::nn::Linear(2 * units, config.class_count() + 1));
 }
 
+torch::Tensor DualDiscriminatorImpl::run(torch::nn::LSTM& lstm, const torch::Tensor& x) {
+  if (fused) {
+    const auto weights = lstm->named_parameters();  // one lookup: it builds a dictionary
+    const FusedEncoderPart fused_inputs{x, weights["weight_ih_l0"], weights["weight_hh_l0"],
+                                        weights["bias_ih_l0"], weights["bias_hh_l0"]};
+    if (fused_lstm_applies(fused_inputs)) return fused_lstm(fused_inputs);
+  }
+  return std::get<0>(lstm->forward(x));
+}
+
 DiscriminatorOutput DualDiscriminatorImpl::forward(const torch::Tensor& b,
                                                    const torch::Tensor& mask,
                                                    const torch::Tensor& lengths) {
-  const torch::Tensor forward_states = std::get<0>(forward_lstm->forward(b));
-  const torch::Tensor backward_states = reverse_within_length(
-      std::get<0>(backward_lstm->forward(reverse_within_length(b, lengths))), lengths);
+  const torch::Tensor forward_states = run(forward_lstm, b);
+  const torch::Tensor backward_states =
+      reverse_within_length(run(backward_lstm, reverse_within_length(b, lengths)), lengths);
   // Masked mean over real frames summarises the whole reaction.
   const torch::Tensor weights = (mask / mask.sum(1, true).clamp_min(1.0f)).unsqueeze(2);
   const torch::Tensor summary = (torch::cat({forward_states, backward_states}, 2) * weights).sum(1);

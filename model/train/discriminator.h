@@ -22,6 +22,12 @@ struct DualDiscriminatorImpl : torch::nn::Module {
   // its own length, so padding never flows into real frames.
   torch::nn::LSTM forward_lstm{nullptr}, backward_lstm{nullptr};
   torch::nn::Linear binary_head{nullptr}, class_head{nullptr};
+  // Both directions as fused LSTM operations (internal/fused_encoder.h) where they apply;
+  // false: torch::nn::LSTM (the reference the tests compare against).
+  bool fused = true;
+
+ private:
+  torch::Tensor run(torch::nn::LSTM& lstm, const torch::Tensor& x);
 };
 TORCH_MODULE(DualDiscriminator);
 

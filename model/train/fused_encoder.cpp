@@ -11,8 +11,8 @@ namespace {
 
 using namespace fused;
 
-// One part's LSTM over all of A's frames: its states [B, T, U].
-struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
+// A single-layer LSTM over whole padded sequences from zero state: its states [B, T, U].
+struct LstmFunction : torch::autograd::Function<LstmFunction> {
   static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& input,
                                const torch::Tensor& w_ih, const torch::Tensor& w_hh,
                                const torch::Tensor& b_ih, const torch::Tensor& b_hh) {
@@ -45,7 +45,7 @@ struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
                           hp + ((s + 1) * batch + begin) * units, rows, units);
       }
     });
-    ctx->save_for_backward({w_hh});
+    ctx->save_for_backward({w_ih, w_hh});
     ctx->saved_data["x"] = x;
     ctx->saved_data["h"] = h;
     ctx->saved_data["c"] = c;
@@ -54,7 +54,8 @@ struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
   }
 
   static tensor_list backward(AutogradContext* ctx, tensor_list grads) {
-    const torch::Tensor w_hh = ctx->get_saved_variables()[0];
+    const auto saved = ctx->get_saved_variables();
+    const torch::Tensor w_ih = saved[0], w_hh = saved[1];
     const torch::Tensor x = ctx->saved_data["x"].toTensor(), h = ctx->saved_data["h"].toTensor(),
                         c = ctx->saved_data["c"].toTensor(),
                         gates = ctx->saved_data["gates"].toTensor();
@@ -81,10 +82,15 @@ struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
         small_gemm(dz_s, 4 * units, rows, packed, grad_h.data(), units, Start::zero);
       }
     });
-    // The weight gradients over all steps, one product each; A needs none.
+    // The weight gradients over all steps, one product each, and the input's where it needs
+    // one (the discriminator's B; the encoders' A needs none).
     const torch::Tensor flat_gates = grad_gates.view({steps * batch, 4 * units});
     const torch::Tensor grad_bias = flat_gates.sum(0);
-    return {torch::Tensor(), torch::mm(flat_gates.t(), x.view({steps * batch, in})),
+    const torch::Tensor grad_input =
+        ctx->needs_input_grad(0)
+            ? torch::mm(flat_gates, w_ih).view({steps, batch, in}).transpose(0, 1).contiguous()
+            : torch::Tensor();
+    return {grad_input, torch::mm(flat_gates.t(), x.view({steps * batch, in})),
             torch::mm(flat_gates.t(), h.narrow(0, 0, steps).reshape({steps * batch, units})),
             grad_bias, grad_bias.clone()};
   }
@@ -92,18 +98,25 @@ struct PartEncoderFunction : torch::autograd::Function<PartEncoderFunction> {
 
 }  // namespace
 
+bool fused_lstm_applies(const FusedEncoderPart& lstm) {
+  for (const torch::Tensor* t : {&lstm.input, &lstm.w_ih, &lstm.w_hh, &lstm.b_ih, &lstm.b_hh})
+    if (!t->defined() || !t->device().is_cpu() || t->scalar_type() != torch::kFloat) return false;
+  return true;
+}
+
 bool fused_encoder_applies(const std::vector<FusedEncoderPart>& parts) {
   for (const FusedEncoderPart& part : parts)
-    for (const torch::Tensor* t : {&part.input, &part.w_ih, &part.w_hh, &part.b_ih, &part.b_hh})
-      if (!t->defined() || !t->device().is_cpu() || t->scalar_type() != torch::kFloat) return false;
+    if (!fused_lstm_applies(part)) return false;
   return !parts.empty();
+}
+
+torch::Tensor fused_lstm(const FusedEncoderPart& lstm) {
+  return LstmFunction::apply(lstm.input, lstm.w_ih, lstm.w_hh, lstm.b_ih, lstm.b_hh);
 }
 
 torch::Tensor fused_part_encoders(const std::vector<FusedEncoderPart>& parts) {
   std::vector<torch::Tensor> states;
-  for (const FusedEncoderPart& part : parts)
-    states.push_back(
-        PartEncoderFunction::apply(part.input, part.w_ih, part.w_hh, part.b_ih, part.b_hh));
+  for (const FusedEncoderPart& part : parts) states.push_back(fused_lstm(part));
   return torch::cat(states, 2);  // h_s = h_s^1 (+) ... (+) h_s^5
 }
 

@@ -530,4 +530,32 @@ TrainResult train_reaction_gan(const TrainRequest& request,
   return result;
 }
 
+struct TrainingSteps::State {
+  ModelConfig config;
+  TrainingState training;
+  torch::Tensor reference_bones;
+  explicit State(const ModelConfig& run)
+      : config(run),
+        training(run, preferred_device()),
+        reference_bones(torch::tensor(run.reference_bones).to(training.device)) {}
+};
+
+TrainingSteps::TrainingSteps(const ModelConfig& config, const std::vector<Interaction>& data) {
+  TrainRequest request;
+  request.config = config;
+  const ModelConfig run = run_config(request, data);
+  torch::manual_seed(run.seed);
+  state_ = std::make_unique<State>(run);
+  state_->training.generator->train();
+  state_->training.discriminator->train();
+}
+
+TrainingSteps::~TrainingSteps() = default;
+
+void TrainingSteps::run(const std::vector<const Interaction*>& batch) {
+  const FlushDenormals flush;  // as train_reaction_gan
+  EpochReport ignored;
+  train_step(state_->training, state_->config, batch, state_->reference_bones, nullptr, ignored);
+}
+
 }  // namespace reactgan

@@ -3,6 +3,7 @@
 // checkpoints, resume and validation-based model selection. No LibTorch in this header.
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,23 @@ struct TrainResult {
 // resume does not match the checkpoint.
 TrainResult train_reaction_gan(const TrainRequest& request, const std::vector<Interaction>& train,
                                const std::vector<Interaction>& validation);
+
+// Training steps exactly as train runs them (the discriminators, then the generator and its
+// moving average), one batch at a time, without epochs, validation or files: what the
+// benchmarks time as one step of train.
+class TrainingSteps {
+ public:
+  // config as in a TrainRequest; data sets what train derives from its training set (the
+  // classes, the reference bone lengths, the default start pose).
+  TrainingSteps(const ModelConfig& config, const std::vector<Interaction>& data);
+  ~TrainingSteps();
+  // batch: normalised interactions of the model's classes.
+  void run(const std::vector<const Interaction*>& batch);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 // skl_ref: per bone, the median over all frames of B in the data (metres).
 std::vector<float> reference_bone_lengths(const std::vector<Interaction>& interactions);

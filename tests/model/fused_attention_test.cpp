@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "train/discriminator.h"
 #include "train/generator.h"
 #include "train/losses.h"
 
@@ -137,4 +138,41 @@ TEST_CASE("two fused forward passes alive at once keep their own saved activatio
   for (size_t i = 0; i < reference.size(); ++i)
     worst = std::max(worst, worst_difference(reference[i], fused[i]));
   CHECK(worst < 1e-5);
+}
+
+TEST_CASE("the discriminator's fused LSTMs equal torch::nn::LSTM, with B's gradient too",
+          "[model][fused]") {
+  ModelConfig config = preset_config("tiny");
+  config.class_ids = {3, 4};
+  torch::manual_seed(5);
+  const torch::Tensor b = torch::randn({5, 7, 45}), upstream = torch::randn({5, 3});
+  torch::Tensor mask = torch::ones({5, 7});
+  mask[1].slice(0, 4, 7).zero_();  // a shorter sequence, reversed within its own length
+  const torch::Tensor lengths = torch::tensor({7, 4, 7, 7, 7}, torch::kLong);
+  const int threads_before = torch::get_num_threads();
+  for (const int threads : {1, 2}) {
+    INFO(threads << " threads");
+    torch::set_num_threads(threads);
+    auto run = [&](bool fused) {
+      torch::manual_seed(1);
+      DualDiscriminator discriminator(config);
+      discriminator->fused = fused;
+      const torch::Tensor input = b.clone().requires_grad_(true);
+      const DiscriminatorOutput out = discriminator->forward(input, mask, lengths);
+      (out.real_logit.sum() + (out.class_logits * upstream).sum()).backward();
+      std::vector<torch::Tensor> values = {out.real_logit.detach().clone(),
+                                           out.class_logits.detach().clone(), input.grad().clone()};
+      for (const torch::Tensor& p : discriminator->parameters()) values.push_back(p.grad().clone());
+      return values;
+    };
+    const std::vector<torch::Tensor> reference = run(false), fused = run(true);
+    REQUIRE(reference.size() == fused.size());
+    for (size_t i = 0; i < reference.size(); ++i) {
+      INFO("value " << i << " (0 D_b, 1 D_m, 2 d B, then each parameter's gradient)");
+      REQUIRE(reference[i].sizes() == fused[i].sizes());
+      CHECK(worst_difference(reference[i], fused[i]) < 1e-5);
+      CHECK(fused[i].abs().max().item<double>() > 0);
+    }
+  }
+  torch::set_num_threads(threads_before);
 }
