@@ -55,8 +55,11 @@ find_package(Ceres 2 REQUIRED)  # optional IK refinement (robust, smooth, joint 
 # dynamic linker's search order, so every sgemm_ (Ceres's too) is OpenBLAS's.
 find_library(REACTGAN_OPENBLAS NAMES openblas libopenblas.so.0 REQUIRED)  # libopenblas0-openmp
 add_library(reactgan_blas INTERFACE)
-target_link_libraries(reactgan_blas INTERFACE "-Wl,--push-state,--no-as-needed" ${REACTGAN_OPENBLAS}
-                                              "-Wl,--pop-state")
+# One link item: CMake de-duplicates a library path that several targets bring, and had
+# moved OpenBLAS out from between separate --no-as-needed flags, so reactgan-train dropped
+# it and ran LibTorch's GEMMs on ATLAS (`train` printing its BLAS shows which).
+target_link_libraries(reactgan_blas
+                      INTERFACE "-Wl,--push-state,--no-as-needed,${REACTGAN_OPENBLAS},--pop-state")
 # Debian's libdraco (which Assimp links) carries its own copy of tinygltf and exports its
 # symbols: when libdraco comes first in a binary's search order, tinygltf::TinyGLTF calls
 # bind to draco's copy, a different version of the class (reading a .glb then failed with

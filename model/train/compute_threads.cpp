@@ -2,7 +2,10 @@
 
 #include <torch/torch.h>
 
+#include <dlfcn.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <thread>
 
@@ -23,5 +26,12 @@ void set_compute_threads(int threads) {
 }
 
 int compute_threads() { return torch::get_num_threads(); }
+
+std::string blas_library() {
+  void* sgemm = dlsym(RTLD_DEFAULT, "sgemm_");
+  Dl_info info{};
+  if (!sgemm || !dladdr(sgemm, &info) || !info.dli_fname) return "unknown";
+  return std::filesystem::path(info.dli_fname).filename().string();
+}
 
 }  // namespace reactgan

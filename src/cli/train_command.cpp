@@ -100,9 +100,11 @@ void add_train_command(CLI::App& app) {
           request.config.batch_size);
     }
     catch_interrupts(true);
-    std::printf("model: %s generator, %d units per part, %d decoder units; %d threads; %s\n",
+    std::printf("model: %s generator, %d units per part, %d decoder units; %s\n",
                 request.config.generator.c_str(), request.config.part_units,
-                request.config.decoder_units, compute_threads(), options->out.c_str());
+                request.config.decoder_units, options->out.c_str());
+    std::printf("compute: %d thread%s, BLAS %s\n", compute_threads(),
+                compute_threads() == 1 ? "" : "s", blas_library().c_str());
     TrainingProgress progress("training");
     request.on_epoch = [&](const EpochReport& report) { progress(report); };
     const TrainResult result = train_reaction_gan(request, data.train, data.validation);

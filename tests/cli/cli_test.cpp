@@ -139,11 +139,16 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   INFO(train.output);
   REQUIRE(train.status == 0);
   CHECK_THAT(train.output, Catch::Contains("epoch 2/2") && Catch::Contains("best validation AFD"));
+  // LibTorch's GEMMs on OpenBLAS, not on the ATLAS that Ceres links (4x slower).
+  CHECK_THAT(train.output, Catch::Contains("BLAS libopenblas"));
   // A row the checkpoint never saw (an epoch run after it, then killed) must not survive.
   std::ofstream(model + "/training_log.csv", std::ios::app) << "7,1,1,1,1,1,1,1,1\n";
-  train = run("train --preset tiny --epochs 3 --per-class 1 --classes kick,punch --resume --out " +
-              model);
+  train =
+      run("train --preset tiny --epochs 3 --per-class 1 --classes kick,punch --threads 1 --resume "
+          "--out " +
+          model);
   CHECK(train.status == 0);
+  CHECK_THAT(train.output, Catch::Contains("compute: 1 thread,"));
   CHECK_THAT(train.output, Catch::Contains("epoch 3/3"));
   CHECK(train.output.find("epoch 1/3") == std::string::npos);  // resumed, not restarted
   // The training log: one row per epoch of the whole run, resumed epochs included.
