@@ -70,7 +70,7 @@ void add_demo_command(CLI::App& app) {
       ->capture_default_str();
   command
       ->add_option("--epochs", options->epochs,
-                   "training epochs (about 1.5 s each with the sbu preset)")
+                   "training epochs (about 0.4 s each with the sbu preset on two cores)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   add_preset_option(*command, options->preset);
