@@ -176,17 +176,23 @@ void BM_StreamingFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_StreamingFrame)->Unit(benchmark::kMicrosecond);
 
-// Fold 1's first clips, each resampled in time to exactly T frames (SBU's run 10-46).
-std::vector<Interaction> clips_of_length(int frames, int count) {
+// Fold 1's first clips, each resampled in time to exactly T frames (SBU's run 10-46), and
+// pointers to them as a batch.
+struct Clips {
   std::vector<Interaction> clips;
+  std::vector<const Interaction*> items;
+};
+Clips clips_of_length(int frames, int count) {
+  Clips out;
   for (const Interaction& interaction : fold1().train) {
-    if (static_cast<int>(clips.size()) == count) break;
+    if (static_cast<int>(out.clips.size()) == count) break;
     Interaction clip = interaction;
     const float fps = clip.a.fps * static_cast<float>(frames) / static_cast<float>(clip.a.frames);
     clip.a = resample_motion(clip.a, fps, frames), clip.b = resample_motion(clip.b, fps, frames);
-    clips.push_back(std::move(clip));
+    out.clips.push_back(std::move(clip));
   }
-  return clips;
+  for (const Interaction& clip : out.clips) out.items.push_back(&clip);
+  return out;
 }
 
 // One generator training step as ../shared/peers/pytorch_generator.py times it: the paper's
@@ -200,15 +206,13 @@ void train_step_benchmark(benchmark::State& state, bool fused_attention) {
   ModelConfig config = preset_config("sbu");
   config.condition = "none", config.decode = "absolute";
   config.class_ids = {3, 4, 5, 7, 8};
-  const std::vector<Interaction> clips = clips_of_length(frames, batch_size);
-  std::vector<const Interaction*> items;
-  for (const Interaction& clip : clips) items.push_back(&clip);
+  const Clips clips = clips_of_length(frames, batch_size);
   torch::manual_seed(1);
   ReactionGenerator generator(config);
   generator->fused = generator->attention->fused = fused_attention;
   torch::optim::RMSprop optimizer(generator->parameters(),
                                   torch::optim::RMSpropOptions(config.learning_rate));
-  const Batch batch = make_batch(items, config);
+  const Batch batch = make_batch(clips.items, config);
   for (auto _ : state) {
     const torch::Tensor fake =
         generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses;
@@ -248,11 +252,9 @@ void BM_GanStep(benchmark::State& state) {
   torch::set_num_threads(static_cast<int>(state.range(2)));
   ModelConfig config = preset_config("sbu");
   config.class_ids = {3, 4, 5, 7, 8};
-  const std::vector<Interaction> clips = clips_of_length(frames, batch_size);
-  std::vector<const Interaction*> items;
-  for (const Interaction& clip : clips) items.push_back(&clip);
-  TrainingSteps steps(config, clips);
-  for (auto _ : state) steps.run(items);
+  const Clips clips = clips_of_length(frames, batch_size);
+  TrainingSteps steps(config, clips.clips);
+  for (auto _ : state) steps.run(clips.items);
   torch::set_num_threads(threads_before);
 }
 BENCHMARK(BM_GanStep)

@@ -23,6 +23,29 @@ torch::Tensor squared_poses(const torch::Tensor& poses, const torch::Tensor& mas
   return (poses.pow(2).sum(2) * mask).sum() * 0.01;
 }
 
+// The fused run's values equal the reference's to 1e-5; from nonzero_from on, none is all
+// zero (every parameter learns something through the fused operations too).
+void check_same_values(const std::vector<torch::Tensor>& reference,
+                       const std::vector<torch::Tensor>& fused, const char* legend,
+                       size_t nonzero_from) {
+  REQUIRE(reference.size() == fused.size());
+  for (size_t i = 0; i < reference.size(); ++i) {
+    INFO("value " << i << " (" << legend << ")");
+    REQUIRE(reference[i].sizes() == fused[i].sizes());
+    CHECK(worst_difference(reference[i], fused[i]) < 1e-5);
+    if (i >= nonzero_from) CHECK(fused[i].abs().max().item<double>() > 0);
+  }
+}
+
+// LibTorch's thread count for one scope (the fused loops split the batch among threads).
+struct ThreadCount {
+  explicit ThreadCount(int threads) : before(torch::get_num_threads()) {
+    torch::set_num_threads(threads);
+  }
+  ~ThreadCount() { torch::set_num_threads(before); }
+  int before;
+};
+
 }  // namespace
 
 TEST_CASE("fused attention energy and context equal the reference, gradients too",
@@ -76,13 +99,12 @@ TEST_CASE("a generator training step with the fused decoder equals the reference
   torch::Tensor mask = torch::ones({5, 7});
   mask[2].slice(0, 5, 7).zero_();  // a shorter sequence: padding must not count
   const torch::Tensor lengths = torch::tensor({7, 7, 5, 7, 7}, torch::kLong);
-  const int threads_before = torch::get_num_threads();
   // The fused loops run each thread's share of the batch on its own: 5 rows on 2 and 3
   // threads are uneven shards (3 + 2, 2 + 2 + 1).
   for (const int threads : {1, 2, 3})
     for (const Variant& variant : variants) {
       INFO(variant.name << ", " << threads << " threads");
-      torch::set_num_threads(threads);
+      const ThreadCount thread_count(threads);
       ModelConfig config = preset_config("tiny");
       config.class_ids = {3, 4};
       variant.adjust(config);
@@ -99,17 +121,9 @@ TEST_CASE("a generator training step with the fused decoder equals the reference
         for (const torch::Tensor& p : generator->parameters()) values.push_back(p.grad().clone());
         return values;
       };
-      const std::vector<torch::Tensor> reference = step(false), fused = step(true);
-      REQUIRE(reference.size() == fused.size());
-      for (size_t i = 0; i < reference.size(); ++i) {
-        INFO("value " << i << " (0 loss, 1 poses, 2 attention, then each parameter's gradient)");
-        REQUIRE(reference[i].sizes() == fused[i].sizes());
-        CHECK(worst_difference(reference[i], fused[i]) < 1e-5);
-      }
-      // Every parameter learns something, through the fused loop too.
-      for (size_t i = 3; i < fused.size(); ++i) CHECK(fused[i].abs().max().item<double>() > 0);
+      check_same_values(step(false), step(true),
+                        "0 loss, 1 poses, 2 attention, then each parameter's gradient", 3);
     }
-  torch::set_num_threads(threads_before);
 }
 
 TEST_CASE("two fused forward passes alive at once keep their own saved activations",
@@ -149,10 +163,9 @@ TEST_CASE("the discriminator's fused LSTMs equal torch::nn::LSTM, with B's gradi
   torch::Tensor mask = torch::ones({5, 7});
   mask[1].slice(0, 4, 7).zero_();  // a shorter sequence, reversed within its own length
   const torch::Tensor lengths = torch::tensor({7, 4, 7, 7, 7}, torch::kLong);
-  const int threads_before = torch::get_num_threads();
   for (const int threads : {1, 2}) {
     INFO(threads << " threads");
-    torch::set_num_threads(threads);
+    const ThreadCount thread_count(threads);
     auto run = [&](bool fused) {
       torch::manual_seed(1);
       DualDiscriminator discriminator(config);
@@ -165,14 +178,7 @@ TEST_CASE("the discriminator's fused LSTMs equal torch::nn::LSTM, with B's gradi
       for (const torch::Tensor& p : discriminator->parameters()) values.push_back(p.grad().clone());
       return values;
     };
-    const std::vector<torch::Tensor> reference = run(false), fused = run(true);
-    REQUIRE(reference.size() == fused.size());
-    for (size_t i = 0; i < reference.size(); ++i) {
-      INFO("value " << i << " (0 D_b, 1 D_m, 2 d B, then each parameter's gradient)");
-      REQUIRE(reference[i].sizes() == fused[i].sizes());
-      CHECK(worst_difference(reference[i], fused[i]) < 1e-5);
-      CHECK(fused[i].abs().max().item<double>() > 0);
-    }
+    check_same_values(run(false), run(true), "0 D_b, 1 D_m, 2 d B, then each parameter's gradient",
+                      0);
   }
-  torch::set_num_threads(threads_before);
 }
