@@ -37,7 +37,12 @@ if(REACTGAN_FUZZ)
   return()
 endif()
 
-add_subdirectory(src/core)
+# The layers of DESIGN.md, checked over every include line on every build (and by a test).
+add_custom_target(check_layers ALL COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake
+                  COMMENT "Checking that no folder includes a layer above it")
+
+add_subdirectory(core)
 add_subdirectory(model/runtime)
 if(REACTGAN_RUNTIME_ONLY)
   return()  # core + runtime: Eigen and nlohmann_json only, no LibTorch
@@ -70,7 +75,7 @@ find_library(REACTGAN_TINYGLTF NAMES tinygltf libtinygltf.so.2d REQUIRED)
 add_library(reactgan_gltf_first INTERFACE)
 target_link_libraries(reactgan_gltf_first INTERFACE "-Wl,--push-state,--no-as-needed"
                                                     ${REACTGAN_TINYGLTF} "-Wl,--pop-state")
-add_subdirectory(src/datasets)
+add_subdirectory(datasets)
 add_subdirectory(model/train)
 add_subdirectory(retarget)
 add_subdirectory(exporters)

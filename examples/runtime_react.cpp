@@ -12,9 +12,9 @@
 #include "core/body_size.h"
 #include "core/error.h"
 #include "datasets/motion_io.h"
-#include "runtime/reaction_pipeline.h"
-#include "runtime/runtime_generator.h"
-#include "runtime/streaming_reactor.h"
+#include "model/runtime/reaction_pipeline.h"
+#include "model/runtime/runtime_generator.h"
+#include "model/runtime/streaming_reactor.h"
 
 int main(int argc, char** argv) {
   using namespace reactgan;

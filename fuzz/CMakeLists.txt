@@ -8,15 +8,15 @@ endif()
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 add_library(fuzz_parsers STATIC
-  ${root}/src/core/atomic_file.cpp
-  ${root}/src/core/body_size.cpp
-  ${root}/src/core/error.cpp
-  ${root}/src/core/motion.cpp
-  ${root}/src/core/normalisation.cpp
-  ${root}/src/core/skeleton.cpp
-  ${root}/src/datasets/motion_io.cpp
-  ${root}/src/datasets/sbu_format.cpp
-  ${root}/src/datasets/sbu_reader.cpp
+  ${root}/core/atomic_file.cpp
+  ${root}/core/body_size.cpp
+  ${root}/core/error.cpp
+  ${root}/core/motion.cpp
+  ${root}/core/normalisation.cpp
+  ${root}/core/skeleton.cpp
+  ${root}/datasets/motion_io.cpp
+  ${root}/datasets/sbu_format.cpp
+  ${root}/datasets/sbu_reader.cpp
   ${root}/pipeline/named_motion.cpp
   ${root}/model/runtime/decoder_step.cpp
   ${root}/model/runtime/lstm_weights.cpp
@@ -27,7 +27,7 @@ add_library(fuzz_parsers STATIC
   ${root}/retarget/rig.cpp
   ${root}/retarget/skeleton_structure.cpp
   ${root}/exporters/bvh.cpp)
-target_include_directories(fuzz_parsers PUBLIC ${root}/src ${root}/model ${root})
+target_include_directories(fuzz_parsers PUBLIC ${root})
 target_compile_options(fuzz_parsers PUBLIC -g -O1 -fsanitize=fuzzer-no-link ${sanitizers})
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 

@@ -1,6 +1,6 @@
 // BVH: the hierarchy, then the motion.
 #include "exporters/bvh.h"
-#include "fuzz_input.h"
+#include "fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,6 +1,6 @@
 // The 15-joint CSV and JSON motions (and interactions) react and export read.
 #include "datasets/motion_io.h"
-#include "fuzz_input.h"
+#include "fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string csv = reactgan::fuzz::input_file(data, size, ".csv");

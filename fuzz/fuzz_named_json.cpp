@@ -1,5 +1,5 @@
 // Named-joint JSON of any skeleton ({"fps", "joint_names", "frames"}): what Blender sends.
-#include "fuzz_input.h"
+#include "fuzz/fuzz_input.h"
 #include "pipeline/named_motion.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,5 +1,5 @@
 // A --map joint map: {"left_shoulder": "upperarm_L", ...}.
-#include "fuzz_input.h"
+#include "fuzz/fuzz_input.h"
 #include "retarget/joint_mapping.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,7 +1,7 @@
 // A model's generator.safetensors: the byte ranges, the tensors and the config in its
 // metadata, as the Eigen runtime loads them.
-#include "fuzz_input.h"
-#include "runtime/runtime_generator.h"
+#include "fuzz/fuzz_input.h"
+#include "model/runtime/runtime_generator.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = reactgan::fuzz::input_file(data, size, ".safetensors");

@@ -1,6 +1,6 @@
 // SBU skeleton_pos.txt: comma-separated frames of 91 numbers.
 #include "datasets/sbu_reader.h"
-#include "fuzz_input.h"
+#include "fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = reactgan::fuzz::input_file(data, size, "_skeleton_pos.txt");

@@ -9,7 +9,6 @@ add_library(reactgan_pipeline
   model_location.cpp
   named_motion.cpp
   reaction_files.cpp)
-target_include_directories(reactgan_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reactgan_pipeline
   PUBLIC reactgan_core reactgan_datasets reactgan_runtime reactgan_retarget reactgan_exporters
   PRIVATE nlohmann_json::nlohmann_json reactgan_warnings)

@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "model/runtime/runtime_generator.h"
 #include "pipeline/internal/input_errors.h"
-#include "runtime/runtime_generator.h"
 
 namespace reactgan::pipeline {
 

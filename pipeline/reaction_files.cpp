@@ -10,9 +10,9 @@
 #include "datasets/sbu_writer.h"
 #include "exporters/attention_map.h"
 #include "exporters/exr.h"
+#include "model/runtime/reaction_noise.h"
+#include "model/runtime/runtime_generator.h"
 #include "pipeline/internal/input_errors.h"
-#include "runtime/reaction_noise.h"
-#include "runtime/runtime_generator.h"
 
 namespace reactgan::pipeline {
 
@@ -78,8 +78,7 @@ Interaction read_reaction_input(const std::string& input, const ReactOptions& op
 
 ReactedInput react_to_file(const runtime::RuntimeGenerator& model, const std::string& input,
                            const ReactOptions& options, bool with_attention) {
-  return react_to_interaction(model, read_reaction_input(input, options), options,
-                              with_attention);
+  return react_to_interaction(model, read_reaction_input(input, options), options, with_attention);
 }
 
 std::string sample_path(const std::string& path, int sample) {

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/interaction.h"
+#include "model/runtime/reaction_pipeline.h"
 #include "pipeline/character_files.h"
-#include "runtime/reaction_pipeline.h"
 
 namespace reactgan::runtime {
 class RuntimeGenerator;

@@ -29,7 +29,6 @@ add_executable(reactgan_tests
   exporters/threejs_bvh_test.cpp
   pipeline/reaction_pipeline_test.cpp
   cli/cli_test.cpp)
-target_include_directories(reactgan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reactgan_tests PRIVATE reactgan_cli_training reactgan_datasets reactgan_retarget reactgan_exporters TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE:reactgan>"
   REACTGAN_RUNTIME_EXAMPLE="$<TARGET_FILE:runtime_react>" REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -50,7 +49,6 @@ add_executable(reactgan_model_tests
   model/hostile_model_test.cpp
   model/sampler_test.cpp
   model/small_gemm_test.cpp)
-target_include_directories(reactgan_model_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reactgan_model_tests PRIVATE reactgan_train Catch2::Catch2 reactgan_warnings)
 target_compile_options(reactgan_model_tests PRIVATE ${TORCH_CXX_FLAGS})
 target_compile_definitions(reactgan_model_tests PRIVATE
@@ -60,7 +58,6 @@ catch_discover_tests(reactgan_model_tests)
 # Tests on the real SBU copy. When the data is absent the binary says so and exits 77,
 # which ctest shows as skipped.
 add_executable(reactgan_sbu_tests sbu_main.cpp datasets/sbu_real_data_test.cpp retarget/sbu_retarget_test.cpp)
-target_include_directories(reactgan_sbu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(reactgan_sbu_tests PRIVATE reactgan_datasets reactgan_retarget reactgan_exporters Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_sbu_tests PRIVATE
   REACTGAN_DEFAULT_SBU_DIR="${PROJECT_SOURCE_DIR}/../shared/data/sbu")
@@ -97,3 +94,6 @@ if(REACTGAN_CLANGXX AND REACTGAN_LIBFUZZER)
   add_test(NAME fuzz_short COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run.sh 20)
   set_tests_properties(fuzz_short PROPERTIES ENVIRONMENT FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz)
 endif()
+
+# No folder includes a layer above it (cmake/check_layers.cmake, also run by every build).
+add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "sbu_location.h"
+#include "tests/sbu_location.h"
 
 int main(int argc, char** argv) {
   const std::string dir = sbu_test_dir();

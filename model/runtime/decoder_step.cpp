@@ -1,4 +1,4 @@
-#include "runtime/internal/decoder_step.h"
+#include "model/runtime/internal/decoder_step.h"
 
 namespace reactgan::runtime {
 

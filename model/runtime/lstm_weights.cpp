@@ -1,4 +1,4 @@
-#include "runtime/lstm_weights.h"
+#include "model/runtime/lstm_weights.h"
 
 namespace reactgan::runtime {
 

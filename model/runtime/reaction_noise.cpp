@@ -1,4 +1,4 @@
-#include "runtime/reaction_noise.h"
+#include "model/runtime/reaction_noise.h"
 
 #include <cmath>
 

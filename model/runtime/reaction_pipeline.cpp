@@ -1,11 +1,11 @@
-#include "runtime/reaction_pipeline.h"
+#include "model/runtime/reaction_pipeline.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/body_size.h"
 #include "core/normalisation.h"
-#include "runtime/runtime_generator.h"
+#include "model/runtime/runtime_generator.h"
 
 namespace reactgan::runtime {
 

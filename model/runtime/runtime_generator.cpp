@@ -1,11 +1,11 @@
-#include "runtime/runtime_generator.h"
+#include "model/runtime/runtime_generator.h"
 
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
-#include "runtime/internal/decoder_step.h"
-#include "runtime/model_config.h"
-#include "runtime/safetensors.h"
+#include "model/runtime/internal/decoder_step.h"
+#include "model/runtime/model_config.h"
+#include "model/runtime/safetensors.h"
 
 namespace reactgan::runtime {
 

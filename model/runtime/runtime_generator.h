@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/lstm_weights.h"
+#include "model/runtime/lstm_weights.h"
 
 namespace reactgan::runtime {
 

@@ -1,4 +1,4 @@
-#include "runtime/safetensors.h"
+#include "model/runtime/safetensors.h"
 
 #include <cmath>
 
@@ -99,10 +99,11 @@ SafetensorsFile read_safetensors(const std::string& path) {
       const int64_t count =
           element_count(tensor.shape, static_cast<int64_t>(data_size / sizeof(float)));
       if (count < 0)
-        throw InputError(at_place(path, 0,
-                                  "tensor '" + name +
-                                      "': byte range too short: its shape holds more values than the "
-                                      "file"));
+        throw InputError(
+            at_place(path, 0,
+                     "tensor '" + name +
+                         "': byte range too short: its shape holds more values than the "
+                         "file"));
       const uint64_t expected = static_cast<uint64_t>(count) * sizeof(float);
       // Compared without adding to offsets: a huge offset must not wrap around.
       if (offsets.size() != 2 || offsets[1] < offsets[0] || offsets[1] > data_size ||

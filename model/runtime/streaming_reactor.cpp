@@ -1,9 +1,9 @@
-#include "runtime/streaming_reactor.h"
+#include "model/runtime/streaming_reactor.h"
 
 #include <stdexcept>
 
 #include "core/error.h"
-#include "runtime/internal/decoder_step.h"
+#include "model/runtime/internal/decoder_step.h"
 
 namespace reactgan::runtime {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/normalisation.h"
-#include "runtime/runtime_generator.h"
+#include "model/runtime/runtime_generator.h"
 
 namespace reactgan::runtime {
 

@@ -23,7 +23,6 @@ add_library(reactgan_train
   reaction_model.cpp
   trainer.cpp
   training_log.cpp)
-target_include_directories(reactgan_train PUBLIC ${PROJECT_SOURCE_DIR}/model)
 target_link_libraries(reactgan_train
   PUBLIC reactgan_core reactgan_datasets reactgan_runtime ${TORCH_LIBRARIES}
   PRIVATE nlohmann_json::nlohmann_json reactgan_warnings)

@@ -1,6 +1,6 @@
-#include "train/attention.h"
+#include "model/train/attention.h"
 
-#include "train/internal/fused_attention.h"
+#include "model/train/internal/fused_attention.h"
 
 namespace reactgan {
 

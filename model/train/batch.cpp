@@ -1,4 +1,4 @@
-#include "train/batch.h"
+#include "model/train/batch.h"
 
 #include <algorithm>
 

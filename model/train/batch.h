@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/interaction.h"
-#include "runtime/model_config.h"
+#include "model/runtime/model_config.h"
 
 namespace reactgan {
 

@@ -1,10 +1,10 @@
-#include "train/classifier.h"
+#include "model/train/classifier.h"
 
 #include <torch/torch.h>
 
 #include "datasets/random.h"
-#include "train/generator.h"
-#include "train/internal/flush_denormals.h"
+#include "model/train/generator.h"
+#include "model/train/internal/flush_denormals.h"
 
 namespace reactgan {
 

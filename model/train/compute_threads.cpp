@@ -1,4 +1,4 @@
-#include "train/compute_threads.h"
+#include "model/train/compute_threads.h"
 
 #include <torch/torch.h>
 

@@ -1,4 +1,4 @@
-#include "train/crossval_report.h"
+#include "model/train/crossval_report.h"
 
 #include <cmath>
 #include <cstdio>

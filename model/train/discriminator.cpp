@@ -1,6 +1,6 @@
-#include "train/discriminator.h"
+#include "model/train/discriminator.h"
 
-#include "train/internal/fused_encoder.h"
+#include "model/train/internal/fused_encoder.h"
 
 namespace reactgan {
 

@@ -4,7 +4,7 @@
 // outputs (the N classes plus "synthetic").
 #include <torch/torch.h>
 
-#include "runtime/model_config.h"
+#include "model/runtime/model_config.h"
 
 namespace reactgan {
 

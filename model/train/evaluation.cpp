@@ -1,4 +1,4 @@
-#include "train/evaluation.h"
+#include "model/train/evaluation.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -10,8 +10,8 @@
 #include "core/error.h"
 #include "core/metrics.h"
 #include "datasets/sbu_format.h"
-#include "runtime/reaction_noise.h"
-#include "train/nearest_neighbour.h"
+#include "model/runtime/reaction_noise.h"
+#include "model/train/nearest_neighbour.h"
 
 namespace reactgan {
 

@@ -9,8 +9,8 @@
 #include "core/contact_metrics.h"
 #include "core/feature_metrics.h"
 #include "core/interaction.h"
-#include "train/classifier.h"
-#include "train/reaction_model.h"
+#include "model/train/classifier.h"
+#include "model/train/reaction_model.h"
 
 namespace reactgan {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Analytic floating-point operation counts of the generator (multiply and add count as
 // two), to compare measured speed with what the machine's GEMM rate allows.
-#include "runtime/model_config.h"
+#include "model/runtime/model_config.h"
 
 namespace reactgan {
 

@@ -1,6 +1,6 @@
-#include "train/internal/fused_attention.h"
+#include "model/train/internal/fused_attention.h"
 
-#include "train/internal/fused_op.h"
+#include "model/train/internal/fused_op.h"
 
 namespace reactgan {
 

@@ -1,12 +1,12 @@
-#include "train/internal/fused_decoder.h"
+#include "model/train/internal/fused_decoder.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "train/internal/flush_denormals.h"
-#include "train/internal/fused_op.h"
-#include "train/internal/lstm_cell.h"
-#include "train/internal/small_gemm.h"
+#include "model/train/internal/flush_denormals.h"
+#include "model/train/internal/fused_op.h"
+#include "model/train/internal/lstm_cell.h"
+#include "model/train/internal/small_gemm.h"
 
 namespace reactgan {
 

@@ -1,8 +1,8 @@
-#include "train/generator.h"
+#include "model/train/generator.h"
 
 #include "core/skeleton.h"
-#include "train/internal/fused_decoder.h"
-#include "train/internal/fused_encoder.h"
+#include "model/train/internal/fused_decoder.h"
+#include "model/train/internal/fused_encoder.h"
 
 namespace reactgan {
 

@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "runtime/model_config.h"
-#include "train/attention.h"
+#include "model/runtime/model_config.h"
+#include "model/train/attention.h"
 
 namespace reactgan {
 

@@ -1,11 +1,11 @@
-#include "train/generator_io.h"
+#include "model/train/generator_io.h"
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
-#include "runtime/safetensors.h"
+#include "model/runtime/safetensors.h"
 
 namespace reactgan {
 

@@ -3,7 +3,7 @@
 // the config in its metadata) and the model folder's file names.
 #include <string>
 
-#include "train/generator.h"
+#include "model/train/generator.h"
 
 namespace reactgan {
 

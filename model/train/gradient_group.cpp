@@ -1,4 +1,4 @@
-#include "train/internal/gradient_group.h"
+#include "model/train/internal/gradient_group.h"
 
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "train/discriminator.h"
+#include "model/train/discriminator.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "train/internal/lstm_cell.h"
+#include "model/train/internal/lstm_cell.h"
 
 #include <Eigen/Core>
 

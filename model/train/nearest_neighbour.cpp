@@ -1,4 +1,4 @@
-#include "train/nearest_neighbour.h"
+#include "model/train/nearest_neighbour.h"
 
 #include <stdexcept>
 

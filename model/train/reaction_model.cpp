@@ -1,4 +1,4 @@
-#include "train/reaction_model.h"
+#include "model/train/reaction_model.h"
 
 #include <filesystem>
 
@@ -6,9 +6,9 @@
 #include "core/error.h"
 #include "core/interaction.h"
 #include "core/normalisation.h"
-#include "runtime/reaction_pipeline.h"
-#include "train/batch.h"
-#include "train/generator_io.h"
+#include "model/runtime/reaction_pipeline.h"
+#include "model/train/batch.h"
+#include "model/train/generator_io.h"
 
 namespace reactgan {
 

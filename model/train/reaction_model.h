@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/motion.h"
-#include "runtime/model_config.h"
+#include "model/runtime/model_config.h"
 
 namespace reactgan {
 

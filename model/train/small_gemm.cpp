@@ -1,4 +1,4 @@
-#include "train/internal/small_gemm.h"
+#include "model/train/internal/small_gemm.h"
 
 #include <Eigen/Core>
 #include <algorithm>

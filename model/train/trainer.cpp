@@ -1,4 +1,4 @@
-#include "train/trainer.h"
+#include "model/train/trainer.h"
 
 #include <torch/torch.h>
 
@@ -14,14 +14,14 @@
 #include "core/metrics.h"
 #include "core/skeleton.h"
 #include "datasets/random.h"
-#include "train/batch.h"
-#include "train/discriminator.h"
-#include "train/generator.h"
-#include "train/generator_io.h"
-#include "train/internal/flush_denormals.h"
-#include "train/internal/gradient_group.h"
-#include "train/losses.h"
-#include "train/training_log.h"
+#include "model/train/batch.h"
+#include "model/train/discriminator.h"
+#include "model/train/generator.h"
+#include "model/train/generator_io.h"
+#include "model/train/internal/flush_denormals.h"
+#include "model/train/internal/gradient_group.h"
+#include "model/train/losses.h"
+#include "model/train/training_log.h"
 
 namespace fs = std::filesystem;
 

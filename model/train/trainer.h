@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/interaction.h"
-#include "runtime/model_config.h"
-#include "train/data_parallel.h"
+#include "model/runtime/model_config.h"
+#include "model/train/data_parallel.h"
 
 namespace reactgan {
 

@@ -1,4 +1,4 @@
-#include "train/training_log.h"
+#include "model/train/training_log.h"
 
 #include <cstdio>
 #include <filesystem>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "train/trainer.h"
+#include "model/train/trainer.h"
 
 namespace reactgan {
 

@@ -15,7 +15,6 @@ add_library(reactgan_cli_commands
   summary_table.cpp
   synth_command.cpp
   training_launcher.cpp)
-target_include_directories(reactgan_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reactgan_cli_commands
   PUBLIC reactgan_pipeline reactgan_datasets CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json reactgan_warnings)
 

@@ -1,4 +1,4 @@
-#include "cli/app.h"
+#include "src/cli/app.h"
 
 #include <cstdio>
 #include <exception>

@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/export_options.h"
-#include "cli/progress.h"
 #include "core/error.h"
 #include "pipeline/batch_convert.h"
+#include "src/cli/commands.h"
+#include "src/cli/export_options.h"
+#include "src/cli/progress.h"
 
 namespace reactgan::cli {
 

@@ -1,9 +1,9 @@
-#include "cli/crossval_charts.h"
+#include "src/cli/crossval_charts.h"
 
 #include <filesystem>
 #include <map>
 
-#include "train/training_log.h"
+#include "model/train/training_log.h"
 
 namespace reactgan::cli {
 

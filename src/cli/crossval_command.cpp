@@ -9,17 +9,17 @@
 #include <fstream>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/crossval_charts.h"
-#include "cli/data_options.h"
-#include "cli/model_options.h"
-#include "cli/training_commands.h"
-#include "cli/training_progress.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "train/crossval_report.h"
-#include "train/evaluation.h"
-#include "train/reaction_model.h"
+#include "model/train/crossval_report.h"
+#include "model/train/evaluation.h"
+#include "model/train/reaction_model.h"
+#include "src/cli/commands.h"
+#include "src/cli/crossval_charts.h"
+#include "src/cli/data_options.h"
+#include "src/cli/model_options.h"
+#include "src/cli/training_commands.h"
+#include "src/cli/training_progress.h"
 
 namespace reactgan::cli {
 

@@ -1,4 +1,4 @@
-#include "cli/data_options.h"
+#include "src/cli/data_options.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>

@@ -4,19 +4,19 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/data_options.h"
-#include "cli/model_options.h"
-#include "cli/progress.h"
-#include "cli/summary_table.h"
-#include "cli/training_commands.h"
 #include "core/normalisation.h"
 #include "datasets/motion_io.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
+#include "model/train/evaluation.h"
+#include "model/train/trainer.h"
 #include "pipeline/reaction_files.h"
-#include "train/evaluation.h"
-#include "train/trainer.h"
+#include "src/cli/commands.h"
+#include "src/cli/data_options.h"
+#include "src/cli/model_options.h"
+#include "src/cli/progress.h"
+#include "src/cli/summary_table.h"
+#include "src/cli/training_commands.h"
 
 namespace reactgan::cli {
 

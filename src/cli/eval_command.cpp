@@ -2,13 +2,13 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/data_options.h"
-#include "cli/model_options.h"
-#include "cli/training_commands.h"
 #include "core/atomic_file.h"
+#include "model/train/evaluation.h"
 #include "retarget/contact_solver.h"
-#include "train/evaluation.h"
+#include "src/cli/commands.h"
+#include "src/cli/data_options.h"
+#include "src/cli/model_options.h"
+#include "src/cli/training_commands.h"
 
 namespace reactgan::cli {
 

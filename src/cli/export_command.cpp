@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/export_options.h"
 #include "core/error.h"
 #include "datasets/motion_io.h"
 #include "pipeline/character_files.h"
+#include "src/cli/commands.h"
+#include "src/cli/export_options.h"
 
 namespace reactgan::cli {
 

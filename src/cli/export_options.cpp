@@ -1,4 +1,4 @@
-#include "cli/export_options.h"
+#include "src/cli/export_options.h"
 
 #include <CLI/CLI.hpp>
 

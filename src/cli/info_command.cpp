@@ -2,9 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/data_options.h"
-#include "cli/summary_table.h"
+#include "src/cli/commands.h"
+#include "src/cli/data_options.h"
+#include "src/cli/summary_table.h"
 
 namespace reactgan::cli {
 

@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <exception>
 
-#include "cli/app.h"
-#include "cli/commands.h"
-#include "cli/training_commands.h"
-#include "cli/training_launcher.h"
+#include "src/cli/app.h"
+#include "src/cli/commands.h"
+#include "src/cli/training_commands.h"
+#include "src/cli/training_launcher.h"
 
 int main(int argc, char** argv) {
   if (argc >= 2 && !reactgan::cli::training_command_description(argv[1]).empty())

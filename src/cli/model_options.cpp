@@ -1,4 +1,4 @@
-#include "cli/model_options.h"
+#include "src/cli/model_options.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "train/compute_threads.h"
+#include "model/train/compute_threads.h"
 
 namespace reactgan::cli {
 

@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/data_options.h"
-#include "runtime/model_config.h"
-#include "train/classifier.h"
+#include "model/runtime/model_config.h"
+#include "model/train/classifier.h"
+#include "src/cli/data_options.h"
 
 namespace CLI {
 class App;

@@ -1,4 +1,4 @@
-#include "cli/progress.h"
+#include "src/cli/progress.h"
 
 #include <unistd.h>
 

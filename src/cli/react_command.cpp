@@ -5,15 +5,15 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/export_options.h"
-#include "cli/progress.h"
 #include "core/error.h"
 #include "core/file_names.h"
+#include "model/runtime/runtime_generator.h"
 #include "pipeline/batch_react.h"
 #include "pipeline/model_location.h"
 #include "pipeline/reaction_files.h"
-#include "runtime/runtime_generator.h"
+#include "src/cli/commands.h"
+#include "src/cli/export_options.h"
+#include "src/cli/progress.h"
 
 namespace reactgan::cli {
 

@@ -5,10 +5,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
 #include "core/atomic_file.h"
 #include "core/skeleton.h"
 #include "retarget/rig_import.h"
+#include "src/cli/commands.h"
 
 namespace reactgan::cli {
 

@@ -1,4 +1,4 @@
-#include "cli/summary_table.h"
+#include "src/cli/summary_table.h"
 
 #include "datasets/dataset_summary.h"
 #include "datasets/folds.h"

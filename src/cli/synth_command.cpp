@@ -3,11 +3,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/progress.h"
 #include "core/error.h"
 #include "datasets/sbu_format.h"
 #include "datasets/synthetic.h"
+#include "src/cli/commands.h"
+#include "src/cli/progress.h"
 
 namespace reactgan::cli {
 

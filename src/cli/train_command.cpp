@@ -5,14 +5,14 @@
 #include <cstdio>
 #include <memory>
 
-#include "cli/commands.h"
-#include "cli/data_options.h"
-#include "cli/model_options.h"
-#include "cli/training_commands.h"
-#include "cli/training_progress.h"
-#include "cli/worker_launcher.h"
-#include "train/compute_threads.h"
-#include "train/trainer.h"
+#include "model/train/compute_threads.h"
+#include "model/train/trainer.h"
+#include "src/cli/commands.h"
+#include "src/cli/data_options.h"
+#include "src/cli/model_options.h"
+#include "src/cli/training_commands.h"
+#include "src/cli/training_progress.h"
+#include "src/cli/worker_launcher.h"
 
 namespace reactgan::cli {
 

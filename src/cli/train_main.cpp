@@ -2,10 +2,10 @@
 // `reactgan train ...` runs this; it can be run directly too.
 #include <CLI/CLI.hpp>
 
-#include "cli/app.h"
-#include "cli/commands.h"
-#include "cli/model_options.h"
-#include "cli/worker_launcher.h"
+#include "src/cli/app.h"
+#include "src/cli/commands.h"
+#include "src/cli/model_options.h"
+#include "src/cli/worker_launcher.h"
 
 int main(int argc, char** argv) {
   reactgan::cli::remember_command_line(argc, argv);  // for train --nproc's workers

@@ -1,4 +1,4 @@
-#include "cli/training_launcher.h"
+#include "src/cli/training_launcher.h"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "cli/training_commands.h"
+#include "src/cli/training_commands.h"
 
 namespace reactgan::cli {
 

@@ -1,4 +1,4 @@
-#include "cli/training_progress.h"
+#include "src/cli/training_progress.h"
 
 #include <csignal>
 #include <cstdio>

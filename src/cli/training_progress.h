@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "cli/progress.h"
-#include "train/trainer.h"
+#include "model/train/trainer.h"
+#include "src/cli/progress.h"
 
 namespace reactgan::cli {
 

@@ -1,4 +1,4 @@
-#include "cli/worker_launcher.h"
+#include "src/cli/worker_launcher.h"
 
 #include <arpa/inet.h>
 #include <fcntl.h>

@@ -19,9 +19,9 @@
 #include "datasets/synthetic.h"
 #include "exporters/bvh.h"
 #include "exporters/exr.h"
-#include "runtime/safetensors.h"
-#include "temp_dir.h"
-#include "train/training_log.h"
+#include "model/runtime/safetensors.h"
+#include "model/train/training_log.h"
+#include "tests/temp_dir.h"
 
 namespace {
 struct Result {

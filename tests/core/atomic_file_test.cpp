@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
-#include "test_motion.h"
+#include "tests/test_motion.h"
 
 using namespace reactgan;
 

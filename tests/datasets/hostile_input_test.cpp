@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "datasets/motion_io.h"
 #include "datasets/sbu_reader.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -7,7 +7,7 @@
 #include "datasets/sbu_format.h"
 #include "datasets/sbu_writer.h"
 #include "datasets/synthetic.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -7,7 +7,7 @@
 #include "datasets/dataset_summary.h"
 #include "datasets/folds.h"
 #include "datasets/sbu_reader.h"
-#include "sbu_location.h"
+#include "tests/sbu_location.h"
 
 using namespace reactgan;
 

@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "datasets/synthetic.h"
 #include "retarget/humanoid_fit.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

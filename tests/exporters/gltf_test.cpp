@@ -6,7 +6,7 @@
 #include "exporters/gltf_writer.h"
 #include "exporters/stickman.h"
 #include "retarget/humanoid_fit.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

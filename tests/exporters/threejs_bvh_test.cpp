@@ -11,7 +11,7 @@
 #include "datasets/synthetic.h"
 #include "exporters/bvh.h"
 #include "retarget/humanoid_fit.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -1,5 +1,5 @@
 // crossval's report: units kept in order, mean and sample std over units by hand.
-#include "train/crossval_report.h"
+#include "model/train/crossval_report.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,13 +1,13 @@
 // The fused attention operations and the fused decoder loop equal the LibTorch expressions
 // they replace: values and every gradient to 1e-5, alone and through a whole generator
 // training step in each decoder variant.
-#include "train/internal/fused_attention.h"
+#include "model/train/internal/fused_attention.h"
 
 #include <catch2/catch.hpp>
 
-#include "train/discriminator.h"
-#include "train/generator.h"
-#include "train/losses.h"
+#include "model/train/discriminator.h"
+#include "model/train/generator.h"
+#include "model/train/losses.h"
 
 using namespace reactgan;
 

@@ -1,9 +1,9 @@
-#include "train/generator.h"
+#include "model/train/generator.h"
 
 #include <catch2/catch.hpp>
 
-#include "train/batch.h"
-#include "train/discriminator.h"
+#include "model/train/batch.h"
+#include "model/train/discriminator.h"
 
 using namespace reactgan;
 

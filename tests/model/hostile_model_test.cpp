@@ -5,10 +5,10 @@
 #include <limits>
 
 #include "core/error.h"
-#include "runtime/runtime_generator.h"
-#include "runtime/safetensors.h"
-#include "temp_dir.h"
-#include "train/generator_io.h"
+#include "model/runtime/runtime_generator.h"
+#include "model/runtime/safetensors.h"
+#include "model/train/generator_io.h"
+#include "tests/temp_dir.h"
 
 // After the LibTorch headers: c10's logging defines a CHECK macro of its own.
 #include <catch2/catch.hpp>

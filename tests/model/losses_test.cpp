@@ -1,4 +1,4 @@
-#include "train/losses.h"
+#include "model/train/losses.h"
 
 #include <catch2/catch.hpp>
 

@@ -2,9 +2,9 @@
 #include <fstream>
 
 #include "core/error.h"
-#include "runtime/model_config.h"
-#include "runtime/safetensors.h"
-#include "temp_dir.h"
+#include "model/runtime/model_config.h"
+#include "model/runtime/safetensors.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -5,12 +5,12 @@
 #include "core/normalisation.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
-#include "runtime/runtime_generator.h"
-#include "runtime/streaming_reactor.h"
-#include "runtime_compare.h"
-#include "temp_dir.h"
-#include "train/batch.h"
-#include "train/generator_io.h"
+#include "model/runtime/runtime_generator.h"
+#include "model/runtime/streaming_reactor.h"
+#include "model/train/batch.h"
+#include "model/train/generator_io.h"
+#include "tests/model/runtime_compare.h"
+#include "tests/temp_dir.h"
 
 // After the LibTorch headers: c10's logging defines a CHECK macro of its own.
 #include <catch2/catch.hpp>

@@ -1,15 +1,15 @@
-#include "train/trainer.h"
+#include "model/train/trainer.h"
 
 #include <catch2/catch.hpp>
 
 #include "core/metrics.h"
 #include "core/normalisation.h"
 #include "datasets/synthetic.h"
-#include "synthetic_data.h"
-#include "temp_dir.h"
-#include "train/evaluation.h"
-#include "train/nearest_neighbour.h"
-#include "train/reaction_model.h"
+#include "model/train/evaluation.h"
+#include "model/train/nearest_neighbour.h"
+#include "model/train/reaction_model.h"
+#include "tests/model/synthetic_data.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 using reactgan::testing::synthetic;

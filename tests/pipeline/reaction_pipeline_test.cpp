@@ -1,6 +1,6 @@
 // The one reaction pipeline (normalise, resample, forward, windows, resample back, ease into
 // the start, denormalise), driven by generators whose answer is known by hand.
-#include "runtime/reaction_pipeline.h"
+#include "model/runtime/reaction_pipeline.h"
 
 #include <catch2/catch.hpp>
 

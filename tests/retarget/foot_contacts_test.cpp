@@ -5,7 +5,7 @@
 #include "core/skeleton.h"
 #include "retarget/foot_contacts.h"
 #include "retarget/humanoid_fit.h"
-#include "test_motion.h"
+#include "tests/test_motion.h"
 
 using namespace reactgan;
 

@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "retarget/rig_file_checks.h"
 #include "retarget/rig_import.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -10,7 +10,7 @@
 #include "exporters/gltf_writer.h"
 #include "retarget/rig_import.h"
 #include "retarget/rig_retarget.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -4,7 +4,7 @@
 #include "datasets/sbu_reader.h"
 #include "exporters/bvh.h"
 #include "retarget/humanoid_fit.h"
-#include "sbu_location.h"
+#include "tests/sbu_location.h"
 
 using namespace reactgan;
 

@@ -14,7 +14,7 @@
 #include "retarget/rig_import.h"
 #include "retarget/rig_retarget.h"
 #include "retarget/skeleton_structure.h"
-#include "temp_dir.h"
+#include "tests/temp_dir.h"
 
 using namespace reactgan;
 

@@ -4,7 +4,7 @@
 // at a time), so the two cannot compute B differently.
 #include <Eigen/Core>
 
-#include "runtime/runtime_generator.h"
+#include "model/runtime/runtime_generator.h"
 
 namespace reactgan::runtime {
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "train/data_parallel.h"
+#include "model/train/data_parallel.h"
 
 namespace reactgan {
 

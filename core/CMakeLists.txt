@@ -8,5 +8,5 @@ add_library(reactgan_core
   motion.cpp
   normalisation.cpp
   skeleton.cpp)
-target_include_directories(reactgan_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(reactgan_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reactgan_core PUBLIC Eigen3::Eigen PRIVATE reactgan_warnings)

@@ -10,5 +10,4 @@ add_library(reactgan_datasets
   sbu_reader.cpp
   sbu_writer.cpp
   synthetic.cpp)
-target_include_directories(reactgan_datasets PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(reactgan_datasets PUBLIC reactgan_core PRIVATE nlohmann_json::nlohmann_json reactgan_warnings)
