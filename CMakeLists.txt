@@ -88,7 +88,8 @@ add_subdirectory(blender_addon)
 # LibTorch commands) finds P/share/reactgan/models.
 include(GNUInstallDirs)
 install(TARGETS reactgan reactgan-train RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/reactgan/models)
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/reactgan/models
+        PATTERN "classifiers" EXCLUDE)
 
 if(REACTGAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

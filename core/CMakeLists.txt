@@ -7,6 +7,7 @@ add_library(reactgan_core
   metrics.cpp
   motion.cpp
   normalisation.cpp
+  reaction_metrics.cpp
   skeleton.cpp)
 target_include_directories(reactgan_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reactgan_core PUBLIC Eigen3::Eigen PRIVATE reactgan_warnings)

@@ -49,21 +49,27 @@ ExperimentData prepare_experiment(const DataSource& source, const SplitOptions& 
       normalise(interaction);
       kept.push_back(std::move(interaction));
     }
-  const Split held_out = split.subject > 0 ? split_leave_subject_out(kept, split.subject)
-                                           : split_by_official_fold(kept, split.fold);
+  Split held_out;
+  if (split.subject > 0)
+    held_out = split_leave_subject_out(kept, split.subject);
+  else if (split.fold > 0)
+    held_out = split_by_official_fold(kept, split.fold);
+  else
+    for (size_t i = 0; i < kept.size(); ++i) held_out.train.push_back(static_cast<int>(i));
   const Split carved = carve_validation(kept, held_out.train, split.validation_every);
   for (int i : carved.train) data.train.push_back(kept[i]);
   for (int i : carved.test) data.validation.push_back(kept[i]);
   for (int i : held_out.test) data.test.push_back(kept[i]);
-  if (data.train.empty() || data.test.empty())
+  if (data.train.empty() || (data.test.empty() && (split.fold > 0 || split.subject > 0)))
     throw InputError(scan.root + ": the split leaves no training or no test sequences");
   std::string classes;
   for (int id : data.class_ids)
     classes += (classes.empty() ? "" : ", ") + sbu_format::class_name(id);
   data.description = source.describe() + "; " +
-                     (split.subject > 0 ? "subject " + std::to_string(split.subject)
-                                        : "fold " + std::to_string(split.fold)) +
-                     " held out; " + std::to_string(data.train.size()) + " train, " +
+                     (split.subject > 0 ? "subject " + std::to_string(split.subject) + " held out"
+                      : split.fold > 0  ? "fold " + std::to_string(split.fold) + " held out"
+                                        : "every clip trains, none held out") +
+                     "; " + std::to_string(data.train.size()) + " train, " +
                      std::to_string(data.validation.size()) + " validation, " +
                      std::to_string(data.test.size()) + " test sequences; classes: " + classes;
   return data;

@@ -11,7 +11,7 @@
 namespace reactgan {
 
 struct SplitOptions {
-  int fold = 1;                      // official fold held out (1-5)
+  int fold = 1;                      // official fold held out (1-5); 0: none (every clip trains)
   int subject = 0;                   // > 0: leave this subject out instead
   std::vector<std::string> classes;  // empty: the paper's six, as far as the data holds them
   int validation_every = 6;

@@ -218,12 +218,11 @@ void exchange_object(Actors& p, float t, const Timing& k, const float* x) {
   step_forward(p.b, x[1], smoothstep(k.reaction - 0.4f, k.reaction, t));
 }
 
-}  // namespace
-
-ScriptedInteraction script_interaction(int label, int frames, float fps, Random& rng) {
+// The class's choreography, with the standing distance and the class-specific step lengths
+// it draws (in this order: the same seed gives the same files).
+Choreography choose_choreography(int label, Random& rng, ScriptedInteraction& script,
+                                 float extra[2]) {
   Choreography choreography = nullptr;
-  ScriptedInteraction script;
-  float extra[2] = {0.0f, 0.0f};  // class-specific step lengths
   switch (label) {
     case 3:
       choreography = kick;
@@ -272,6 +271,15 @@ ScriptedInteraction script_interaction(int label, int frames, float fps, Random&
       throw std::invalid_argument("the synthetic generator has no choreography for class " +
                                   std::to_string(label) + " (it makes 3, 4, 5, 6, 7, 8)");
   }
+  return choreography;
+}
+
+}  // namespace
+
+ScriptedInteraction script_interaction(int label, int frames, float fps, Random& rng) {
+  ScriptedInteraction script;
+  float extra[2] = {0.0f, 0.0f};  // class-specific step lengths
+  const Choreography choreography = choose_choreography(label, rng, script, extra);
   const Timing timing = draw_timing(frames, fps, rng);
   script.impact_time = timing.impact;
   const BodyPose relaxed_a = relaxed_pose(rng), relaxed_b = relaxed_pose(rng);

@@ -1,11 +1,13 @@
 // A game engine's view of reactgan: react with the Eigen runtime alone (no LibTorch),
 // offline for a whole clip and live, frame by frame, with a streaming model.
 //
-//   runtime_react MODEL/generator.safetensors A.csv [B_START.csv] > B.csv
+//   runtime_react MODEL/generator.safetensors A [B_START] > B.csv
 //
-// A.csv: one frame per line, 45 numbers (x,y,z of SBU's 15 joints, metres, +Y up).
-// B_START.csv (optional): its first line is B's start pose, for start-conditioned models:
-// B starts there and keeps that pose's bone lengths. Prints B's frames like A.csv.
+// A: a .csv of one frame per line, 45 numbers (x,y,z of SBU's 15 joints, metres, +Y up), a
+// 15-joint .json or an SBU skeleton_pos.txt (which carries B too: its first frame is then B's
+// start). B_START (optional, any of those): B's start pose is its B's first frame, or its only
+// character's, for start-conditioned models: B starts there and keeps that pose's bone
+// lengths. Prints B's frames like A.csv.
 #include <cstdio>
 #include <exception>
 
@@ -19,14 +21,19 @@
 int main(int argc, char** argv) {
   using namespace reactgan;
   if (argc != 3 && argc != 4) {
-    std::fprintf(stderr, "usage: %s MODEL/generator.safetensors A.csv [B_START.csv] > B.csv\n",
-                 argv[0]);
+    std::fprintf(
+        stderr,
+        "usage: %s MODEL/generator.safetensors A.csv|skeleton_pos.txt|A.json [B_START] > B.csv\n",
+        argv[0]);
     return 2;
   }
   try {
     const runtime::RuntimeGenerator generator = runtime::RuntimeGenerator::load(argv[1]);
-    const Motion a = read_motion_csv(argv[2], 15.0f);
-    const Motion start_world = argc == 4 ? read_motion_csv(argv[3], 15.0f).slice(0, 1) : Motion();
+    const Interaction input = read_interaction_input(argv[2], 15.0f);
+    const Motion& a = input.a;
+    const Interaction start = argc == 4 ? read_interaction_input(argv[3], 15.0f) : input;
+    const Motion& start_character = start.b.empty() && argc == 4 ? start.a : start.b;
+    const Motion start_world = start_character.empty() ? Motion() : start_character.slice(0, 1);
     Motion b(a.frames, a.joints, a.fps);
     if (generator.shape().causal) {
       // Live: one frame in, one frame out (after the model's look-ahead).

@@ -222,7 +222,10 @@ void write_bvh(const std::string& path, const Rig& rig, const RigAnimation& anim
   write_file_atomically(path, format_bvh(rig, animation));
 }
 
-BvhFile parse_bvh(const std::string& text, const std::string& path) {
+namespace {
+
+// The file's words, each with its line ("Frame Time:" and "Frames:" keep their colon).
+Tokens tokenize(const std::string& text, const std::string& path) {
   Tokens t;
   t.path = path;
   std::istringstream lines(text);
@@ -232,16 +235,13 @@ BvhFile parse_bvh(const std::string& text, const std::string& path) {
     ++line_number;
     std::istringstream words(line_text);
     std::string word;
-    while (words >> word) {
-      // "Frame Time:" and "Frames:" keep their colon as part of the word.
-      t.items.emplace_back(word, line_number);
-    }
+    while (words >> word) t.items.emplace_back(word, line_number);
   }
-  BvhFile bvh;
-  std::vector<Channels> channels;
-  t.expect("HIERARCHY");
-  t.expect("ROOT");
-  parse_joint(t, bvh, channels, -1, 0);
+  return t;
+}
+
+// MOTION's header: the frame count and the frame time, checked against what follows.
+void parse_motion_header(Tokens& t, const std::vector<Channels>& channels, BvhFile& bvh) {
   t.expect("MOTION");
   t.expect("Frames:");
   const long frames_line = t.line();
@@ -252,52 +252,66 @@ BvhFile parse_bvh(const std::string& text, const std::string& path) {
   const float frame_time = t.number();
   // 0.1 ms to 10 s a frame: a denormal or huge Frame Time would make the rate inf or 0.
   if (!(frame_time >= 1e-4f && frame_time <= 10.0f))
-    throw InputError(at_place(path, time_line, "Frame Time must be from 0.0001 to 10 seconds"));
+    throw InputError(at_place(t.path, time_line, "Frame Time must be from 0.0001 to 10 seconds"));
   size_t values_per_frame = 0;
   for (const Channels& c : channels) values_per_frame += c.kinds.size();
   // The values must be there before frames are allocated for them, and no more than that.
   const size_t needed = values_per_frame * static_cast<size_t>(frames);
   if (t.remaining() != needed)
-    throw InputError(at_place(path, frames_line,
+    throw InputError(at_place(t.path, frames_line,
                               "Frames says " + std::to_string(frames) + " frames of " +
                                   std::to_string(values_per_frame) + " values (" +
                                   std::to_string(needed) + "), but the file has " +
                                   std::to_string(t.remaining()) + " values after it"));
   bvh.animation.fps = 1.0f / frame_time;
   bvh.animation.frames = static_cast<int>(frames);
+}
+
+// One frame's values, joint by joint in file (depth-first) order.
+void parse_frame(Tokens& t, const std::vector<Channels>& channels, bool joints_move, BvhFile& bvh) {
   const int joints = bvh.rig.joint_count();
+  Eigen::Vector3f root = Eigen::Vector3f::Zero();
+  std::vector<Eigen::Vector3f> translations;
+  std::vector<Eigen::Quaternionf> rotations(joints, Eigen::Quaternionf::Identity());
+  for (int j = 0; j < joints; ++j) {
+    Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
+    Eigen::Vector3f position = bvh.rig.offsets[j];
+    bool has_position = false;
+    for (int kind : channels[j].kinds) {
+      const float value = t.number();
+      if (kind < 3) {
+        position[kind] = value;
+        has_position = true;
+      } else {
+        const Eigen::Vector3f axis = Eigen::Vector3f::Unit(kind - 3);
+        q = q * Eigen::Quaternionf(Eigen::AngleAxisf(value / kDegrees, axis));
+      }
+    }
+    rotations[j] = q.normalized();
+    // The root's position channels are absolute (Blender's reading), so FK puts it there.
+    if (bvh.rig.parents[j] < 0 && has_position) root = position - bvh.rig.offsets[j];
+    if (joints_move) translations.push_back(bvh.rig.parents[j] < 0 ? bvh.rig.offsets[j] : position);
+  }
+  if (joints_move) bvh.animation.translations.push_back(std::move(translations));
+  bvh.animation.root_translation.push_back(root);
+  bvh.animation.rotations.push_back(rotations);
+}
+
+}  // namespace
+
+BvhFile parse_bvh(const std::string& text, const std::string& path) {
+  Tokens t = tokenize(text, path);
+  BvhFile bvh;
+  std::vector<Channels> channels;
+  t.expect("HIERARCHY");
+  t.expect("ROOT");
+  parse_joint(t, bvh, channels, -1, 0);
+  parse_motion_header(t, channels, bvh);
   // Position channels below the root move that joint from its parent (the translations).
   bool joints_move = false;
-  for (int j = 1; j < joints; ++j)
+  for (int j = 1; j < bvh.rig.joint_count(); ++j)
     for (int kind : channels[j].kinds) joints_move |= kind < 3;
-  for (int f = 0; f < bvh.animation.frames; ++f) {
-    Eigen::Vector3f root = Eigen::Vector3f::Zero();
-    std::vector<Eigen::Vector3f> translations;
-    std::vector<Eigen::Quaternionf> rotations(joints, Eigen::Quaternionf::Identity());
-    for (int j = 0; j < joints; ++j) {  // joints were numbered in file (depth-first) order
-      Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
-      Eigen::Vector3f position = bvh.rig.offsets[j];
-      bool has_position = false;
-      for (int kind : channels[j].kinds) {
-        const float value = t.number();
-        if (kind < 3) {
-          position[kind] = value;
-          has_position = true;
-        } else {
-          const Eigen::Vector3f axis = Eigen::Vector3f::Unit(kind - 3);
-          q = q * Eigen::Quaternionf(Eigen::AngleAxisf(value / kDegrees, axis));
-        }
-      }
-      rotations[j] = q.normalized();
-      // The root's position channels are absolute (Blender's reading), so FK puts it there.
-      if (bvh.rig.parents[j] < 0 && has_position) root = position - bvh.rig.offsets[j];
-      if (joints_move)
-        translations.push_back(bvh.rig.parents[j] < 0 ? bvh.rig.offsets[j] : position);
-    }
-    if (joints_move) bvh.animation.translations.push_back(std::move(translations));
-    bvh.animation.root_translation.push_back(root);
-    bvh.animation.rotations.push_back(rotations);
-  }
+  for (int f = 0; f < bvh.animation.frames; ++f) parse_frame(t, channels, joints_move, bvh);
   return bvh;
 }
 

@@ -17,7 +17,7 @@ add_library(fuzz_parsers STATIC
   ${root}/datasets/motion_io.cpp
   ${root}/datasets/sbu_format.cpp
   ${root}/datasets/sbu_reader.cpp
-  ${root}/pipeline/named_motion.cpp
+  ${root}/pipeline/internal/named_motion.cpp
   ${root}/model/runtime/decoder_step.cpp
   ${root}/model/runtime/lstm_weights.cpp
   ${root}/model/runtime/model_config.cpp

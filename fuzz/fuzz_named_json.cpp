@@ -1,6 +1,6 @@
 // Named-joint JSON of any skeleton ({"fps", "joint_names", "frames"}): what Blender sends.
 #include "fuzz/fuzz_input.h"
-#include "pipeline/named_motion.h"
+#include "pipeline/internal/named_motion.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = reactgan::fuzz::input_file(data, size, "_named.json");

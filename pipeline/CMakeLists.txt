@@ -7,7 +7,9 @@ add_library(reactgan_pipeline
   character_files.cpp
   input_list.cpp
   model_location.cpp
-  named_motion.cpp
+  internal/bvh_motion.cpp
+  internal/named_motion.cpp
+  read_input.cpp
   reaction_files.cpp)
 target_link_libraries(reactgan_pipeline
   PUBLIC reactgan_core reactgan_datasets reactgan_runtime reactgan_retarget reactgan_exporters

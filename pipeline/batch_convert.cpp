@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "pipeline/input_list.h"
+#include "pipeline/read_input.h"
 
 namespace reactgan::pipeline {
 

@@ -1,14 +1,11 @@
 #include "pipeline/character_files.h"
-#include "pipeline/named_motion.h"
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 
 #include "core/error.h"
-#include "datasets/motion_io.h"
 #include "exporters/bvh.h"
-#include "exporters/bvh_motion.h"
 #include "exporters/exr.h"
 #include "exporters/gltf_writer.h"
 #include "retarget/contact_solver.h"
@@ -152,20 +149,6 @@ std::vector<WrittenCharacter> write_character_files(const Interaction& original,
   if (ext == ".exr") return write_exr_pair(interaction, out, options);
   if (ext == ".glb" || ext == ".gltf") return write_gltf_file(interaction, out, options);
   throw InputError(out + ": unknown format '" + ext + "'; use .glb, .gltf, .bvh or .exr");
-}
-
-Interaction read_any_input(const std::string& path, float fps) {
-  const std::string ext = lowercase_extension(path);
-  Interaction interaction;
-  interaction.source_path = path;
-  if (ext == ".bvh")
-    interaction.a = sbu_motion_from_bvh(read_bvh(path), path);
-  else if (std::optional<Motion> named =
-               ext == ".json" ? read_named_motion(path, fps) : std::nullopt)
-    interaction.a = std::move(*named);
-  else
-    return read_interaction_input(path, fps);
-  return interaction;
 }
 
 }  // namespace reactgan::pipeline

@@ -61,7 +61,4 @@ int distinct_files(const std::vector<WrittenCharacter>& written);
 inline const std::vector<std::string> kCharacterFormats = {"glb", "gltf", "bvh", "exr"};
 std::vector<std::string> parse_formats(const std::string& list,
                                        const std::vector<std::string>& known = kCharacterFormats);
-// Like read_interaction_input, and also .bvh (a user's mocap as A).
-Interaction read_any_input(const std::string& path, float fps);
-
 }  // namespace reactgan::pipeline

@@ -13,6 +13,7 @@
 #include "model/runtime/reaction_noise.h"
 #include "model/runtime/runtime_generator.h"
 #include "pipeline/internal/input_errors.h"
+#include "pipeline/read_input.h"
 
 namespace reactgan::pipeline {
 

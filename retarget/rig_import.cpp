@@ -117,6 +117,72 @@ FileSkeleton skeleton_of(const std::vector<SceneNode>& nodes) {
   return out;
 }
 
+// The mapping of the file's joints onto reactgan's; a failure says how to write a map.
+HumanoidLayout map_rig(const SkeletonGraph& graph, const std::string& path,
+                       const JointMapOverride& overrides) {
+  try {
+    return map_humanoid(graph, path, overrides);
+  } catch (const InputError& error) {
+    throw InputError(std::string(error.what()) + ". `reactgan rig " + path +
+                     " --write-map map.json` writes a map to edit; pass it with --map map.json");
+  }
+}
+
+// The rig's root: the pelvis, or above it when a deform-only export hangs the body's bones
+// from the armature; every mapped joint must hang from it.
+int find_rig_root(const SkeletonGraph& graph, const HumanoidLayout& mapping,
+                  const std::string& path) {
+  const std::vector<int>& mapped = mapping.sbu_joints;
+  int root = mapping.pelvis;
+  for (int j : mapped) root = common_ancestor(graph.parents, root, j);
+  for (int j = 0; j < sbu::kJointCount; ++j)
+    if (root < 0 || common_ancestor(graph.parents, root, mapped[j]) != root)
+      throw InputError(path + ": " + graph.names[mapped[j]] + " (" + sbu_skeleton().joint_names[j] +
+                       ") is not below the pelvis " + graph.names[mapping.pelvis]);
+  return root;
+}
+
+// The root's subtree, in depth-first order (parents first); to_rig maps a file joint to
+// its place in it (-1: outside).
+std::vector<int> subtree_joints(const SkeletonGraph& graph, int root, std::vector<int>& to_rig) {
+  std::vector<int> rig_joints = {root};
+  to_rig.assign(graph.size(), -1);
+  to_rig[root] = 0;
+  for (int n = root + 1; n < graph.size(); ++n) {
+    const int parent = graph.parents[n];
+    if (parent < 0 || to_rig[parent] < 0) continue;
+    to_rig[n] = static_cast<int>(rig_joints.size());
+    rig_joints.push_back(n);
+  }
+  return rig_joints;
+}
+
+// Joint r of the rig from its scene node: offset and rest rotation relative to its parent
+// (in metres), and the joint it moves with (a loose bone's body part, else its parent).
+void add_rig_joint(const std::vector<SceneNode>& nodes, const FileSkeleton& file,
+                   const HumanoidLayout& mapping, const std::vector<int>& rig_joints,
+                   const std::vector<int>& to_rig, size_t r, UserRig& user) {
+  const SkeletonGraph& graph = file.graph;
+  Rig& rig = user.rig;
+  const SceneNode& node = nodes[file.node_of[rig_joints[r]]];
+  rig.joint_names.push_back(node.name);
+  const bool is_root = r == 0;
+  const int parent_joint = graph.parents[rig_joints[r]];
+  rig.parents.push_back(is_root ? -1 : to_rig[parent_joint]);
+  const SceneNode* parent = is_root ? nullptr : &nodes[file.node_of[parent_joint]];
+  rig.offsets.push_back(
+      is_root ? Eigen::Vector3f::Zero()
+              : Eigen::Vector3f(parent->rotation.conjugate() *
+                                ((node.position - parent->position) * user.unit_scale)));
+  rig.rest_rotations.push_back(
+      is_root ? node.rotation : (parent->rotation.conjugate() * node.rotation).normalized());
+  rig.end_sites.push_back(Eigen::Vector3f::Zero());
+  const int moves_with = mapping.motion_parents[rig_joints[r]];
+  user.motion_parents.push_back(is_root || moves_with < 0 || to_rig[moves_with] < 0
+                                    ? rig.parents.back()
+                                    : to_rig[moves_with]);
+}
+
 }  // namespace
 
 UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides) {
@@ -125,34 +191,11 @@ UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides
   const std::vector<SceneNode> nodes = read_scene(path);
   const FileSkeleton file = skeleton_of(nodes);
   const SkeletonGraph& graph = file.graph;
-  HumanoidLayout mapping;
-  try {
-    mapping = map_humanoid(graph, path, overrides);
-  } catch (const InputError& error) {
-    throw InputError(std::string(error.what()) + ". `reactgan rig " + path +
-                     " --write-map map.json` writes a map to edit; pass it with --map map.json");
-  }
+  const HumanoidLayout mapping = map_rig(graph, path, overrides);
   const std::vector<int>& mapped = mapping.sbu_joints;
-
-  // The rig's root: the pelvis, or above it when a deform-only export hangs the body's
-  // bones from the armature; every mapped joint must hang from it.
-  int root = mapping.pelvis;
-  for (int j : mapped) root = common_ancestor(graph.parents, root, j);
-  for (int j = 0; j < sbu::kJointCount; ++j)
-    if (root < 0 || common_ancestor(graph.parents, root, mapped[j]) != root)
-      throw InputError(path + ": " + graph.names[mapped[j]] + " (" + sbu_skeleton().joint_names[j] +
-                       ") is not below the pelvis " + graph.names[mapping.pelvis]);
-
-  // The root's subtree, in depth-first order (parents first).
-  std::vector<int> rig_joints = {root};
-  std::vector<int> to_rig(graph.size(), -1);
-  to_rig[root] = 0;
-  for (int n = root + 1; n < graph.size(); ++n) {
-    const int parent = graph.parents[n];
-    if (parent < 0 || to_rig[parent] < 0) continue;
-    to_rig[n] = static_cast<int>(rig_joints.size());
-    rig_joints.push_back(n);
-  }
+  std::vector<int> to_rig;
+  const std::vector<int> rig_joints =
+      subtree_joints(graph, find_rig_root(graph, mapping, path), to_rig);
 
   UserRig user;
   user.source = path;
@@ -160,33 +203,15 @@ UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides
       (graph.positions[mapped[sbu::kHead]] - graph.positions[mapping.pelvis]).norm();
   if (torso_height < 1e-6f) throw InputError(path + ": the rig has no height (head on the pelvis)");
   user.unit_scale = metres_per_file_unit(torso_height);
-  Rig& rig = user.rig;
-  for (size_t r = 0; r < rig_joints.size(); ++r) {
-    const SceneNode& node = nodes[file.node_of[rig_joints[r]]];
-    rig.joint_names.push_back(node.name);
-    const bool is_root = r == 0;
-    const int parent_joint = graph.parents[rig_joints[r]];
-    rig.parents.push_back(is_root ? -1 : to_rig[parent_joint]);
-    const SceneNode* parent = is_root ? nullptr : &nodes[file.node_of[parent_joint]];
-    rig.offsets.push_back(
-        is_root ? Eigen::Vector3f::Zero()
-                : Eigen::Vector3f(parent->rotation.conjugate() *
-                                  ((node.position - parent->position) * user.unit_scale)));
-    rig.rest_rotations.push_back(
-        is_root ? node.rotation : (parent->rotation.conjugate() * node.rotation).normalized());
-    rig.end_sites.push_back(Eigen::Vector3f::Zero());
-    const int moves_with = mapping.motion_parents[rig_joints[r]];
-    user.motion_parents.push_back(is_root || moves_with < 0 || to_rig[moves_with] < 0
-                                      ? rig.parents.back()
-                                      : to_rig[moves_with]);
-  }
+  for (size_t r = 0; r < rig_joints.size(); ++r)
+    add_rig_joint(nodes, file, mapping, rig_joints, to_rig, r, user);
   user.pelvis = to_rig[mapping.pelvis];
   user.mapped_by = mapping.mapped_by;
   for (int j : mapping.spine) user.spine.push_back(to_rig[j]);
   for (int j : mapping.neck) user.neck.push_back(to_rig[j]);
   user.height_m = mapping.height * user.unit_scale;
   for (size_t r = 0; r < rig_joints.size(); ++r)
-    user.loose_bones += user.motion_parents[r] != rig.parents[r];
+    user.loose_bones += user.motion_parents[r] != user.rig.parents[r];
   for (int j = 0; j < sbu::kJointCount; ++j) user.sbu_to_rig.push_back(to_rig[mapped[j]]);
   return user;
 }

@@ -92,17 +92,17 @@ void spread_turn(const SpreadChain& stretch, const Rig& rig, const RestPose& res
                        rest.rotations[joints[i]].toRotationMatrix();
 }
 
-// A rig whose joints all hang from the pelvis (joint 0), each mapped joint turning as the
-// humanoid's does; the spine and neck (`chain`, pelvis to head) bend evenly through the
-// joints between mapped ones; other joints keep their rest pose relative to their parent.
-IkResult retarget_connected(const Motion& motion, const Rig& rig,
-                            const std::vector<int>& sbu_to_rig, const std::vector<int>& chain,
-                            const IkOptions& options) {
-  const IkResult humanoid = fit_humanoid(motion, options);
-  const int joints = rig.joint_count();
-  const RestPose rest = rest_pose(rig);
-  auto rest_at = [&](int sbu_joint) { return rest.positions[sbu_to_rig[sbu_joint]]; };
+// Per user joint: the humanoid joint it follows (-1: none), and the constant rotation taking
+// the user's rest frame onto the humanoid's (rest_alignment * user rest frame = humanoid's).
+struct Following {
+  std::vector<int> follows;
+  std::vector<Mat> rest_alignment;
+};
 
+Following follow_humanoid(const IkResult& humanoid, const Rig& rig, const RestPose& rest,
+                          const std::vector<int>& sbu_to_rig) {
+  const int joints = rig.joint_count();
+  auto rest_at = [&](int sbu_joint) { return rest.positions[sbu_to_rig[sbu_joint]]; };
   // The user's rest pose: which way the character faces, and its shoulder line. Up and
   // left are measured from the hip centre, as the humanoid's pelvis frame is.
   const Vec hip_centre = 0.5f * (rest_at(sbu::kLeftHip) + rest_at(sbu::kRightHip));
@@ -111,15 +111,12 @@ IkResult retarget_connected(const Motion& motion, const Rig& rig,
   const Vec forward = left.cross(up).normalized();
   const Vec shoulder_line = rest_at(sbu::kLeftShoulder) - rest_at(sbu::kRightShoulder);
 
-  // Per user joint: the humanoid joint it follows, and the constant rotation taking the
-  // user's rest frame onto the humanoid's (rest_alignment * user rest frame = humanoid's).
-  std::vector<int> follows(joints, -1);
-  std::vector<Mat> rest_alignment(joints, Mat::Identity());
+  Following out{std::vector<int>(joints, -1), std::vector<Mat>(joints, Mat::Identity())};
   std::vector<int> humanoid_of_sbu(sbu::kJointCount, -1);
   for (int h = 0; h < humanoid.rig.joint_count(); ++h)
     if (humanoid.rig_to_motion[h] >= 0) humanoid_of_sbu[humanoid.rig_to_motion[h]] = h;
-  follows[0] = 0;  // the pelvis follows the humanoid's pelvis
-  rest_alignment[0] = humanoid_rest_frame(humanoid.rig, 0) * frame_of(up, left).transpose();
+  out.follows[0] = 0;  // the pelvis follows the humanoid's pelvis
+  out.rest_alignment[0] = humanoid_rest_frame(humanoid.rig, 0) * frame_of(up, left).transpose();
   for (int s = 0; s < sbu::kJointCount; ++s) {
     const int aimed = aimed_sbu_joint(s);
     const int j = sbu_to_rig[s];
@@ -129,22 +126,87 @@ IkResult retarget_connected(const Motion& motion, const Rig& rig,
     Vec reference = shoulder_line;
     if (s != sbu::kTorso && s != sbu::kNeck)
       reference = is_arm(s) ? Vec(bone.cross(forward)) : Vec(bone.cross(-forward));
-    follows[j] = humanoid_of_sbu[s];
-    rest_alignment[j] = humanoid_rest_frame(humanoid.rig, humanoid_of_sbu[s]) *
-                        frame_of(bone, reference).transpose();
+    out.follows[j] = humanoid_of_sbu[s];
+    out.rest_alignment[j] = humanoid_rest_frame(humanoid.rig, humanoid_of_sbu[s]) *
+                            frame_of(bone, reference).transpose();
   }
+  return out;
+}
 
-  const std::vector<SpreadChain> stretches = spread_chains(chain, follows);
-  std::vector<int> stretch_at(joints, -1);
-  std::vector<char> spread_joint(joints, 0);
-  for (size_t k = 0; k < stretches.size(); ++k) {
-    stretch_at[stretches[k].top] = static_cast<int>(k);
-    for (int j : stretches[k].between) spread_joint[j] = 1;
+// The spine's and neck's stretches, indexed by joint: the stretch a joint tops (-1: none),
+// and whether a joint lies inside one (its rotation is set with the stretch's top).
+struct StretchIndex {
+  std::vector<SpreadChain> stretches;
+  std::vector<int> stretch_at;
+  std::vector<char> spread_joint;
+};
+
+StretchIndex index_stretches(const std::vector<int>& chain, const std::vector<int>& follows) {
+  StretchIndex index{spread_chains(chain, follows), std::vector<int>(follows.size(), -1),
+                     std::vector<char>(follows.size(), 0)};
+  for (size_t k = 0; k < index.stretches.size(); ++k) {
+    index.stretch_at[index.stretches[k].top] = static_cast<int>(k);
+    for (int j : index.stretches[k].between) index.spread_joint[j] = 1;
   }
+  return index;
+}
+
+// Frame f of the user's rig: every joint's world rotation from the humanoid's, then local
+// rotations (kept on the previous frame's side of the quaternion double cover), appended to
+// animation; returns the pelvis's world rotation.
+Mat pose_frame(const IkResult& humanoid, int f, const Rig& rig, const RestPose& rest,
+               const Following& following, const StretchIndex& index, const IkOptions& options,
+               RigAnimation& animation) {
+  const int joints = rig.joint_count();
+  std::vector<Quat> humanoid_world;
+  forward_kinematics(humanoid.rig, humanoid.animation, f, nullptr, &humanoid_world);
+  std::vector<Mat> world(joints);
+  std::vector<Quat> local(joints);
+  for (int j = 0; j < joints; ++j) {
+    const int parent = rig.parents[j];
+    if (following.follows[j] >= 0)
+      world[j] = humanoid_world[following.follows[j]].toRotationMatrix() *
+                 following.rest_alignment[j] * rest.rotations[j].toRotationMatrix();
+    else if (!index.spread_joint[j])  // spread joints were set with their stretch's top
+      world[j] = world[parent] * rig.rest_rotation(j).toRotationMatrix();
+    if (index.stretch_at[j] >= 0)
+      spread_turn(index.stretches[index.stretch_at[j]], rig, rest, world);
+    local[j] = Quat(parent < 0 ? world[j] : Mat(world[parent].transpose() * world[j])).normalized();
+    if (f > 0 && options.quaternion_continuity && local[j].dot(animation.rotations[f - 1][j]) < 0)
+      local[j].coeffs() = -local[j].coeffs();
+  }
+  animation.rotations.push_back(local);
+  return world[0];
+}
+
+// The fit's mean and largest distance from the motion's joints, over all frames.
+void measure_fit_error(const Motion& motion, const std::vector<int>& sbu_to_rig, IkResult& out) {
+  double sum = 0;
+  for (int f = 0; f < out.animation.frames; ++f) {
+    const std::vector<Vec> positions = forward_kinematics(out.rig, out.animation, f);
+    for (int s = 0; s < sbu::kJointCount; ++s) {
+      const double error = (positions[sbu_to_rig[s]] - motion.at(f, s)).norm();
+      sum += error;
+      out.max_error_m = std::max(out.max_error_m, error);
+    }
+  }
+  out.mean_error_m = sum / (static_cast<double>(out.animation.frames) * sbu::kJointCount);
+}
+
+// A rig whose joints all hang from the pelvis (joint 0), each mapped joint turning as the
+// humanoid's does; the spine and neck (`chain`, pelvis to head) bend evenly through the
+// joints between mapped ones; other joints keep their rest pose relative to their parent.
+IkResult retarget_connected(const Motion& motion, const Rig& rig,
+                            const std::vector<int>& sbu_to_rig, const std::vector<int>& chain,
+                            const IkOptions& options) {
+  const IkResult humanoid = fit_humanoid(motion, options);
+  const RestPose rest = rest_pose(rig);
+  const Following following = follow_humanoid(humanoid, rig, rest, sbu_to_rig);
+  const StretchIndex index = index_stretches(chain, following.follows);
 
   IkResult out;
   out.rig = rig;
-  out.rig_to_motion.assign(joints, -1);
+  out.rig_to_motion.assign(rig.joint_count(), -1);
   for (int s = 0; s < sbu::kJointCount; ++s) out.rig_to_motion[sbu_to_rig[s]] = s;
   out.planted_foot_frames = humanoid.planted_foot_frames;
   out.limited_turns = humanoid.limited_turns;
@@ -152,42 +214,17 @@ IkResult retarget_connected(const Motion& motion, const Rig& rig,
   animation.fps = humanoid.animation.fps;
   animation.frames = humanoid.animation.frames;
   // The pelvis joint sits off the hip line's midpoint by this much, in the rest pose.
+  const Vec hip_centre = 0.5f * (rest.positions[sbu_to_rig[sbu::kLeftHip]] +
+                                 rest.positions[sbu_to_rig[sbu::kRightHip]]);
   const Vec pelvis_from_hip_centre = rest.positions[0] - hip_centre;
   for (int f = 0; f < animation.frames; ++f) {
-    std::vector<Quat> humanoid_world;
-    forward_kinematics(humanoid.rig, humanoid.animation, f, nullptr, &humanoid_world);
-    std::vector<Mat> world(joints);
-    std::vector<Quat> local(joints);
-    for (int j = 0; j < joints; ++j) {
-      const int parent = rig.parents[j];
-      if (follows[j] >= 0)
-        world[j] = humanoid_world[follows[j]].toRotationMatrix() * rest_alignment[j] *
-                   rest.rotations[j].toRotationMatrix();
-      else if (!spread_joint[j])  // spread joints were set with their stretch's top
-        world[j] = world[parent] * rig.rest_rotation(j).toRotationMatrix();
-      if (stretch_at[j] >= 0) spread_turn(stretches[stretch_at[j]], rig, rest, world);
-      local[j] =
-          Quat(parent < 0 ? world[j] : Mat(world[parent].transpose() * world[j])).normalized();
-      if (f > 0 && options.quaternion_continuity && local[j].dot(animation.rotations[f - 1][j]) < 0)
-        local[j].coeffs() = -local[j].coeffs();
-    }
-    animation.rotations.push_back(local);
+    const Mat pelvis = pose_frame(humanoid, f, rig, rest, following, index, options, animation);
     // The humanoid's root is the hip centre; the user's pelvis sits where its own offset says.
-    animation.root_translation.push_back(
-        humanoid.animation.root_translation[f] +
-        world[0] * rest.rotations[0].conjugate().toRotationMatrix() * pelvis_from_hip_centre);
+    animation.root_translation.push_back(humanoid.animation.root_translation[f] +
+                                         pelvis * rest.rotations[0].conjugate().toRotationMatrix() *
+                                             pelvis_from_hip_centre);
   }
-
-  double sum = 0;
-  for (int f = 0; f < animation.frames; ++f) {
-    const std::vector<Vec> positions = forward_kinematics(rig, animation, f);
-    for (int s = 0; s < sbu::kJointCount; ++s) {
-      const double error = (positions[sbu_to_rig[s]] - motion.at(f, s)).norm();
-      sum += error;
-      out.max_error_m = std::max(out.max_error_m, error);
-    }
-  }
-  out.mean_error_m = sum / (static_cast<double>(animation.frames) * sbu::kJointCount);
+  measure_fit_error(motion, sbu_to_rig, out);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "retarget/skeleton_structure.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -274,24 +275,21 @@ struct Search {
   }
 };
 
-HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<int>& parents,
-                               const Vec& up, const std::string& source) {
-  const Tree tree(skeleton, parents, up);
-  Search search{tree, source};
-  const auto [pelvis, legs_from, leg_branches] = search.find_pelvis();
-  search.floor = std::min(tree.lowest[leg_branches[0]], tree.lowest[leg_branches[1]]);
+// The pelvis's child that reaches highest and is no leg: where the spine starts.
+int find_up_branch(const Tree& tree, int pelvis, int legs_from, const int leg_branches[2]) {
   int up_branch = -1;
   for (int c : tree.children[pelvis])
     if (c != leg_branches[0] && c != leg_branches[1] && c != legs_from &&
         (up_branch < 0 || tree.highest[c] > tree.highest[up_branch]))
       up_branch = c;
-  search.body_height = tree.highest[up_branch] - search.floor;
-  const float body_height = search.body_height;
-  Leg legs[2] = {search.find_leg(legs_from, leg_branches[0]),
-                 search.find_leg(legs_from, leg_branches[1])};
+  return up_branch;
+}
 
-  // Left and right: the feet point forward; left = up x forward. Names decide only when
-  // the feet have no toes.
+// Left and right: the feet point forward; left = up x forward. Names decide only when the
+// feet have no toes. Puts the left leg first and returns the left direction.
+Vec order_legs_left_first(Search& search, const SkeletonGraph& skeleton, const Vec& up,
+                          Leg legs[2]) {
+  const Tree& tree = search.tree;
   Vec left;
   if (const auto forward = search.forward_from_feet(legs[0], legs[1])) {
     left = up.cross(*forward);
@@ -303,11 +301,14 @@ HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<
     left.normalize();
   }
   if (left.dot(tree.at(legs[0].ankle) - tree.at(legs[1].ankle)) < 0) std::swap(legs[0], legs[1]);
+  return left;
+}
 
-  // The spine up to the head, and the arms that branch sideways from it.
-  std::vector<int> chain = upward_chain(tree, up_branch);
-  chain.insert(chain.begin(), pelvis);
-  int arm_root[2] = {-1, -1};  // left, right
+// The arms: the deepest branches of the spine (chain) that reach sideways, left and right.
+std::array<int, 2> find_arm_roots(Search& search, const std::vector<int>& chain, int pelvis,
+                                  const Vec& left) {
+  const Tree& tree = search.tree;
+  std::array<int, 2> arm_root = {-1, -1};  // left, right
   float arm_depth[2] = {0, 0};
   for (size_t k = 1; k < chain.size(); ++k)
     for (int c : tree.children[chain[k]]) {
@@ -322,11 +323,61 @@ HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<
       // Sideways by a tenth of the height at least (arms hanging down in a first frame
       // used as the rest pose still do; a face reaches forward, not sideways), and three
       // joints long (not a breast or a clavicle).
-      if (std::abs(far) < 0.1f * body_height || depth < 3) continue;
+      if (std::abs(far) < 0.1f * search.body_height || depth < 3) continue;
       const int s = far > 0 ? 0 : 1;
       if (arm_root[s] < 0 || depth > arm_depth[s]) arm_root[s] = c, arm_depth[s] = depth;
     }
   if (arm_root[0] < 0 || arm_root[1] < 0) search.fail("no two arms branching from the spine");
+  return arm_root;
+}
+
+// The torso joint: the spine joint halfway up from the pelvis to the neck.
+int find_torso(const Tree& tree, const std::vector<int>& chain, int chest_index, int neck) {
+  const int pelvis = chain[0];
+  const float middle = 0.5f * (tree.height[pelvis] + tree.height[neck]);
+  int torso = chain[std::min(1, chest_index)];
+  for (int k = 1; k <= chest_index; ++k)
+    if (std::abs(tree.height[chain[k]] - middle) < std::abs(tree.height[torso] - middle))
+      torso = chain[k];
+  return torso;
+}
+
+// Shoulder, elbow and wrist of each arm, hip, knee and ankle of each leg (left first).
+void map_limbs(Search& search, const std::array<int, 2>& arm_root, const Leg legs[2],
+               HumanoidLayout& layout) {
+  const Tree& tree = search.tree;
+  const int shoulder_joint[2] = {sbu::kLeftShoulder, sbu::kRightShoulder};
+  const int hip_joint[2] = {sbu::kLeftHip, sbu::kRightHip};
+  for (int s = 0; s < 2; ++s) {
+    const int wrist = find_wrist(tree, arm_root[s], search.body_height);
+    const auto arm = limb_joints(tree, tree.parents[arm_root[s]],
+                                 tree.path_below(tree.parents[arm_root[s]], wrist));
+    if (wrist < 0 || !arm) search.fail("an arm without shoulder, elbow and wrist joints");
+    layout.sbu_joints[shoulder_joint[s]] = arm->first;
+    layout.sbu_joints[shoulder_joint[s] + 1] = arm->second;
+    layout.sbu_joints[shoulder_joint[s] + 2] = wrist;
+    layout.sbu_joints[hip_joint[s]] = legs[s].hip;
+    layout.sbu_joints[hip_joint[s] + 1] = legs[s].knee;
+    layout.sbu_joints[hip_joint[s] + 2] = legs[s].ankle;
+  }
+}
+
+HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<int>& parents,
+                               const Vec& up, const std::string& source) {
+  const Tree tree(skeleton, parents, up);
+  Search search{tree, source};
+  const auto [pelvis, legs_from, leg_branches] = search.find_pelvis();
+  search.floor = std::min(tree.lowest[leg_branches[0]], tree.lowest[leg_branches[1]]);
+  const int up_branch = find_up_branch(tree, pelvis, legs_from, leg_branches.data());
+  search.body_height = tree.highest[up_branch] - search.floor;
+  Leg legs[2] = {search.find_leg(legs_from, leg_branches[0]),
+                 search.find_leg(legs_from, leg_branches[1])};
+  const Vec left = order_legs_left_first(search, skeleton, up, legs);
+
+  // The spine up to the head, and the arms that branch sideways from it.
+  std::vector<int> chain = upward_chain(tree, up_branch);
+  chain.insert(chain.begin(), pelvis);
+  const std::array<int, 2> arm_root = find_arm_roots(search, chain, pelvis, left);
   auto chain_index = [&](int node) {
     return static_cast<int>(std::find(chain.begin(), chain.end(), node) - chain.begin());
   };
@@ -342,33 +393,14 @@ HumanoidLayout search_humanoid(const SkeletonGraph& skeleton, const std::vector<
   layout.sbu_joints.assign(sbu::kJointCount, -1);
   layout.pelvis = pelvis;
   layout.up = up;
-  layout.height = body_height;
+  layout.height = search.body_height;
   layout.motion_parents = parents;
   layout.spine.assign(chain.begin(), chain.begin() + chest_index + 1);
   layout.neck = tree.path_below(chain[chest_index], head);
-  // The torso joint: the spine joint halfway up from the pelvis to the neck.
-  const float middle = 0.5f * (tree.height[pelvis] + tree.height[neck]);
-  int torso = chain[std::min(1, chest_index)];
-  for (int k = 1; k <= chest_index; ++k)
-    if (std::abs(tree.height[chain[k]] - middle) < std::abs(tree.height[torso] - middle))
-      torso = chain[k];
   layout.sbu_joints[sbu::kHead] = head;
   layout.sbu_joints[sbu::kNeck] = neck;
-  layout.sbu_joints[sbu::kTorso] = torso;
-  const int shoulder_joint[2] = {sbu::kLeftShoulder, sbu::kRightShoulder};
-  const int hip_joint[2] = {sbu::kLeftHip, sbu::kRightHip};
-  for (int s = 0; s < 2; ++s) {
-    const int wrist = find_wrist(tree, arm_root[s], body_height);
-    const auto arm = limb_joints(tree, tree.parents[arm_root[s]],
-                                 tree.path_below(tree.parents[arm_root[s]], wrist));
-    if (wrist < 0 || !arm) search.fail("an arm without shoulder, elbow and wrist joints");
-    layout.sbu_joints[shoulder_joint[s]] = arm->first;
-    layout.sbu_joints[shoulder_joint[s] + 1] = arm->second;
-    layout.sbu_joints[shoulder_joint[s] + 2] = wrist;
-    layout.sbu_joints[hip_joint[s]] = legs[s].hip;
-    layout.sbu_joints[hip_joint[s] + 1] = legs[s].knee;
-    layout.sbu_joints[hip_joint[s] + 2] = legs[s].ankle;
-  }
+  layout.sbu_joints[sbu::kTorso] = find_torso(tree, chain, chest_index, neck);
+  map_limbs(search, arm_root, legs, layout);
   return layout;
 }
 

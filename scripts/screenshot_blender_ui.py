@@ -25,10 +25,10 @@ def setup():
     for obj in list(bpy.data.objects):
         bpy.data.objects.remove(obj, do_unlink=True)
     bpy.ops.import_scene.reactgan(filepath=args.input)
-    for obj in [bpy.data.objects["B"], *bpy.data.objects["B"].children]:
-        bpy.data.objects.remove(obj, do_unlink=True)
+    # The recorded B is the reactor: the reaction is baked onto it, starting where it stood.
     scene = bpy.context.scene
     scene.reactgan_actor = bpy.data.objects["A"]
+    scene.reactgan_reactor = bpy.data.objects["B"]
     window = bpy.context.window_manager.windows[0]
     area = next(a for a in window.screen.areas if a.type == "VIEW_3D")
     with bpy.context.temp_override(window=window, area=area):

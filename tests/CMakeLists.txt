@@ -8,6 +8,7 @@ add_executable(reactgan_tests
   core/contact_metrics_test.cpp
   core/feature_metrics_test.cpp
   core/motion_test.cpp
+  core/reaction_metrics_test.cpp
   core/normalisation_test.cpp
   core/skeleton_test.cpp
   core/atomic_file_test.cpp
@@ -57,10 +58,11 @@ catch_discover_tests(reactgan_model_tests)
 
 # Tests on the real SBU copy. When the data is absent the binary says so and exits 77,
 # which ctest shows as skipped.
-add_executable(reactgan_sbu_tests sbu_main.cpp datasets/sbu_real_data_test.cpp retarget/sbu_retarget_test.cpp)
-target_link_libraries(reactgan_sbu_tests PRIVATE reactgan_datasets reactgan_retarget reactgan_exporters Catch2::Catch2 reactgan_warnings)
+add_executable(reactgan_sbu_tests sbu_main.cpp datasets/sbu_real_data_test.cpp retarget/sbu_retarget_test.cpp
+  pipeline/sbu_frame_rate_test.cpp)
+target_link_libraries(reactgan_sbu_tests PRIVATE reactgan_datasets reactgan_runtime reactgan_retarget reactgan_exporters Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_sbu_tests PRIVATE
-  REACTGAN_DEFAULT_SBU_DIR="${PROJECT_SOURCE_DIR}/../shared/data/sbu")
+  REACTGAN_DEFAULT_SBU_DIR="${PROJECT_SOURCE_DIR}/../shared/data/sbu" REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME sbu_real_data COMMAND reactgan_sbu_tests)
 set_tests_properties(sbu_real_data PROPERTIES SKIP_RETURN_CODE 77)
 
@@ -97,3 +99,6 @@ endif()
 
 # No folder includes a layer above it (cmake/check_layers.cmake, also run by every build).
 add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJECT_SOURCE_DIR})
+
+# Every shell block of the README and docs/ runs as written.
+add_test(NAME docs_blocks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

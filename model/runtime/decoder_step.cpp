@@ -1,14 +1,18 @@
 #include "model/runtime/internal/decoder_step.h"
 
+#include "model/runtime/attention_prior.h"
+
 namespace reactgan::runtime {
 
 void attention_weights(const Eigen::Ref<const Eigen::MatrixXf>& keys, int visible,
                        const Eigen::Ref<const Eigen::VectorXf>& query, const Eigen::VectorXf& score,
-                       Eigen::VectorXf& hidden, Eigen::VectorXf& alpha) {
+                       Eigen::VectorXf& hidden, Eigen::VectorXf& alpha, int step,
+                       float prior_sigma) {
   alpha.resize(visible);
   for (int s = 0; s < visible; ++s) {  // one contiguous column at a time: tanh and dot vectorise
     hidden = keys.col(s) + query;
-    alpha[s] = hidden.array().tanh().matrix().dot(score);
+    alpha[s] =
+        hidden.array().tanh().matrix().dot(score) + attention_prior_energy(s, step, prior_sigma);
   }
   const float peak = alpha.maxCoeff();
   alpha = (alpha.array() - peak).exp();

@@ -18,6 +18,7 @@ namespace reactgan {
   X(joints) \
   X(causal) \
   X(lookahead) \
+  X(attention_prior) \
   X(class_ids) \
   X(reference_bones) \
   X(condition) \
@@ -48,6 +49,10 @@ namespace reactgan {
   X(interaction_weight) \
   X(interaction_reach) \
   X(ground_weight) \
+  X(motion_loss) \
+  X(motion_weight) \
+  X(velocity_loss) \
+  X(velocity_weight) \
   X(learning_rate) \
   X(batch_size) \
   X(seed) \
@@ -99,6 +104,8 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
                               "fields 'joints' (1-1000), 'part_units', 'decoder_units', "
                               "'discriminator_units' (1-100000), 'noise_dims' (0-10000), "
                               "'batch_size' (> 0) and 'lookahead' (>= 0) are out of range"));
+  if (!(config.attention_prior >= 0 && config.attention_prior <= 1000))
+    throw InputError(at_place(source, 0, "field 'attention_prior' must be from 0 to 1000 frames"));
   if (config.condition != "none" && config.condition != "start")
     throw InputError(at_place(
         source, 0, "field 'condition' is '" + config.condition + "'; expected none or start"));

@@ -20,6 +20,8 @@ struct ModelConfig {
   // frame t is ready once A's frame t + lookahead has arrived (the encoder is causal).
   bool causal = false;
   int lookahead = 0;
+  // The attention's prior on time (model/runtime/attention_prior.h): sigma in frames, 0 none.
+  float attention_prior = 0;
   std::vector<int> class_ids;          // SBU class ids in the order of D_m's outputs
   std::vector<float> reference_bones;  // skl_ref: one uniform reference skeleton (metres)
 
@@ -79,6 +81,12 @@ struct ModelConfig {
   float interaction_weight = 1.0f;
   float interaction_reach = 0.3f;  // metres
   float ground_weight = 1.0f;
+  // The amount of movement and the velocity against the recording (not in the paper):
+  // train/losses.h's motion_loss and velocity_loss.
+  bool motion_loss = false;
+  float motion_weight = 1.0f;
+  bool velocity_loss = false;
+  float velocity_weight = 1.0f;
 
   // Optimisation.
   // RMSprop. The paper's 0.01 diverges here (SBU fold 1, sbu preset: validation AFD

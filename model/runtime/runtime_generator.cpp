@@ -1,5 +1,8 @@
 #include "model/runtime/runtime_generator.h"
 
+#include <algorithm>
+#include <cstdint>
+
 #include "core/error.h"
 #include "core/motion.h"
 #include "core/skeleton.h"
@@ -50,6 +53,7 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.decoder_units = config.decoder_units;
   shape.causal = config.causal;
   shape.lookahead = config.lookahead;
+  shape.attention_prior = config.attention_prior;
   shape.conditioned = config.conditioned();
   shape.residual = config.residual();
   shape.decoder_sees_a = config.decoder_sees_a;
@@ -110,61 +114,78 @@ Eigen::VectorXf RuntimeGenerator::initial_pose(const float* start) const {
   return Eigen::VectorXf::Zero(dims);
 }
 
-std::vector<std::vector<float>> RuntimeGenerator::forward(
-    const std::vector<const float*>& a, int frames, std::vector<float>* attention,
-    const std::vector<const float*>& starts, const std::vector<const float*>& noises) const {
-  const int batch = static_cast<int>(a.size()), dims = shape_.dims(),
-            encoder_dim = shape_.encoder_dim();
-  const int decoder_dim = shape_.decoder_units;
-  const Weights& w = weights_;
-  const Eigen::Index columns = static_cast<Eigen::Index>(frames) * batch;
+namespace {
 
-  // A, step-major: column t * batch + k is sequence k's frame t.
-  Eigen::MatrixXf input(dims, columns);
+using Weights = RuntimeGenerator::Weights;
+
+// Frames of A that causal step t sees: t + lookahead + 1, in 64 bits (a config's lookahead may
+// be as large as an int), at most all of them.
+int visible_frames(int frames, int t, int lookahead) {
+  return static_cast<int>(std::min<int64_t>(frames, int64_t{t} + lookahead + 1));
+}
+
+// A, step-major: column t * batch + k is sequence k's frame t.
+Eigen::MatrixXf step_major_input(const std::vector<const float*>& a, int frames, int dims) {
+  const int batch = static_cast<int>(a.size());
+  Eigen::MatrixXf input(dims, static_cast<Eigen::Index>(frames) * batch);
   for (int k = 0; k < batch; ++k)
     for (int t = 0; t < frames; ++t)
       input.col(static_cast<Eigen::Index>(t) * batch + k) =
           Eigen::Map<const Eigen::VectorXf>(a[k] + static_cast<size_t>(t) * dims, dims);
+  return input;
+}
 
-  // Encoder: input projections of all frames in one product, then the recurrence.
-  Eigen::MatrixXf states(encoder_dim, columns);  // sequence-major after the loop below
+// One part's LSTM over all frames: the input projections in one product, then the
+// recurrence; its states go to rows [row, row + units) of step_states (step-major).
+void encode_part(const LstmWeights& lstm, const Eigen::MatrixXf& part_input, int frames, int batch,
+                 int row, Eigen::MatrixXf& step_states) {
+  const Eigen::MatrixXf projected = (lstm.input * part_input).colwise() + lstm.bias;
+  const int units = lstm.units();
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(units, batch), c = h;
+  for (int t = 0; t < frames; ++t) {
+    const Eigen::MatrixXf z =
+        projected.middleCols(static_cast<Eigen::Index>(t) * batch, batch) + lstm.recurrent * h;
+    lstm_cell_update(z, h, c);
+    step_states.block(row, static_cast<Eigen::Index>(t) * batch, units, batch) = h;
+  }
+}
+
+// The encoder's states of every part, stacked, sequence-major: column k * frames + t.
+Eigen::MatrixXf encode(const Weights& w, const Eigen::MatrixXf& input, int frames, int batch,
+                       int encoder_dim) {
+  const Eigen::Index columns = input.cols();
   Eigen::MatrixXf step_states(encoder_dim, columns);
   int row = 0;
   for (size_t p = 0; p < w.encoders.size(); ++p) {
-    const LstmWeights& lstm = w.encoders[p];
-    Eigen::MatrixXf part_input;
     if (w.part_coordinates.empty()) {
-      part_input = input;
+      encode_part(w.encoders[p], input, frames, batch, row, step_states);
     } else {
-      part_input.resize(static_cast<Eigen::Index>(w.part_coordinates[p].size()), columns);
+      Eigen::MatrixXf part_input(static_cast<Eigen::Index>(w.part_coordinates[p].size()), columns);
       for (size_t i = 0; i < w.part_coordinates[p].size(); ++i)
         part_input.row(i) = input.row(w.part_coordinates[p][i]);
+      encode_part(w.encoders[p], part_input, frames, batch, row, step_states);
     }
-    const Eigen::MatrixXf projected = (lstm.input * part_input).colwise() + lstm.bias;
-    const int units = lstm.units();
-    Eigen::MatrixXf h = Eigen::MatrixXf::Zero(units, batch), c = h;
-    for (int t = 0; t < frames; ++t) {
-      const Eigen::MatrixXf z =
-          projected.middleCols(static_cast<Eigen::Index>(t) * batch, batch) + lstm.recurrent * h;
-      lstm_cell_update(z, h, c);
-      step_states.block(row, static_cast<Eigen::Index>(t) * batch, units, batch) = h;
-    }
-    row += units;
+    row += w.encoders[p].units();
   }
+  Eigen::MatrixXf states(encoder_dim, columns);
   for (int k = 0; k < batch; ++k)
     for (int t = 0; t < frames; ++t)
       states.col(static_cast<Eigen::Index>(k) * frames + t) =
           step_states.col(static_cast<Eigen::Index>(t) * batch + k);
+  return states;
+}
 
-  const bool attentive = w.key_projection.size() > 0;
-  Eigen::MatrixXf keys;
-  if (attentive)
-    keys = (w.key_projection * states).colwise() + w.key_bias;  // [A, B*T], sequence-major
+}  // namespace
 
-  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(decoder_dim, batch), c = h;
+Eigen::MatrixXf RuntimeGenerator::first_step_input(const Eigen::MatrixXf& states, int frames,
+                                                   const std::vector<const float*>& starts,
+                                                   const std::vector<const float*>& noises,
+                                                   bool attentive) const {
+  const int batch = static_cast<int>(states.cols() / frames), dims = shape_.dims(),
+            encoder_dim = shape_.encoder_dim();
   Eigen::MatrixXf step_input =
       Eigen::MatrixXf::Zero(shape_.decoder_input(), batch);  // [x_prev ; r ; (a_t) ; (z) ; h]
-  if (!attentive)
+  if (!attentive)  // seq2seq: the context is the encoder's last state throughout
     for (int k = 0; k < batch; ++k)
       step_input.col(k).segment(dims, encoder_dim) =
           states.col(static_cast<Eigen::Index>(k) * frames + frames - 1);
@@ -176,24 +197,48 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
       step_input.col(k).segment(shape_.noise_offset(), shape_.noise_dims) =
           Eigen::Map<const Eigen::VectorXf>(noises[k], shape_.noise_dims);
   }
+  return step_input;
+}
+
+void RuntimeGenerator::attend(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& states,
+                              const Eigen::MatrixXf& h, int frames, int t,
+                              Eigen::MatrixXf& step_input, std::vector<float>* attention) const {
+  const Weights& w = weights_;
+  const int batch = static_cast<int>(h.cols()), dims = shape_.dims(),
+            encoder_dim = shape_.encoder_dim();
+  const Eigen::MatrixXf query = w.query_projection * h;  // uses h_dec(t-1)
+  const int visible = shape_.causal ? visible_frames(frames, t, shape_.lookahead) : frames;
+  Eigen::VectorXf alpha, hidden;
+  for (int k = 0; k < batch; ++k) {
+    attention_weights(keys.middleCols(static_cast<Eigen::Index>(k) * frames, frames), visible,
+                      query.col(k), w.score, hidden, alpha, t, shape_.attention_prior);
+    step_input.col(k).segment(dims, encoder_dim).noalias() =
+        states.middleCols(static_cast<Eigen::Index>(k) * frames, visible) * alpha;
+    if (attention && k == 0)
+      std::copy(alpha.data(), alpha.data() + visible,
+                attention->data() + static_cast<size_t>(t) * frames);
+  }
+}
+
+std::vector<std::vector<float>> RuntimeGenerator::forward(
+    const std::vector<const float*>& a, int frames, std::vector<float>* attention,
+    const std::vector<const float*>& starts, const std::vector<const float*>& noises) const {
+  const int batch = static_cast<int>(a.size()), dims = shape_.dims();
+  const Weights& w = weights_;
+  const Eigen::MatrixXf input = step_major_input(a, frames, dims);
+  const Eigen::MatrixXf states = encode(w, input, frames, batch, shape_.encoder_dim());
+  const bool attentive = w.key_projection.size() > 0;
+  Eigen::MatrixXf keys;
+  if (attentive)
+    keys = (w.key_projection * states).colwise() + w.key_bias;  // [A, B*T], sequence-major
+
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(shape_.decoder_units, batch), c = h;
+  Eigen::MatrixXf step_input = first_step_input(states, frames, starts, noises, attentive);
   if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);
   std::vector<std::vector<float>> out(batch,
                                       std::vector<float>(static_cast<size_t>(frames) * dims));
-  Eigen::VectorXf alpha, hidden;
   for (int t = 0; t < frames; ++t) {
-    if (attentive) {
-      const Eigen::MatrixXf query = w.query_projection * h;  // uses h_dec(t-1)
-      const int visible = shape_.causal ? std::min(frames, t + shape_.lookahead + 1) : frames;
-      for (int k = 0; k < batch; ++k) {
-        attention_weights(keys.middleCols(static_cast<Eigen::Index>(k) * frames, frames), visible,
-                          query.col(k), w.score, hidden, alpha);
-        step_input.col(k).segment(dims, encoder_dim).noalias() =
-            states.middleCols(static_cast<Eigen::Index>(k) * frames, visible) * alpha;
-        if (attention && k == 0)
-          std::copy(alpha.data(), alpha.data() + visible,
-                    attention->data() + static_cast<size_t>(t) * frames);
-      }
-    }
+    if (attentive) attend(keys, states, h, frames, t, step_input, attention);
     if (shape_.decoder_sees_a)
       step_input.middleRows(shape_.a_offset(), dims) =
           input.middleCols(static_cast<Eigen::Index>(t) * batch, batch);

@@ -17,6 +17,7 @@ struct GeneratorShape {
   int decoder_units = 200;
   bool causal = false;
   int lookahead = 0;
+  float attention_prior = 0;         // sigma in frames (model/runtime/attention_prior.h)
   bool conditioned = false;          // condition "start": x_hat(-1) is B's start pose
   bool residual = false;             // decode "residual": each frame adds to the previous
   bool decoder_sees_a = false;       // the decoder's input also holds A's current frame
@@ -76,6 +77,14 @@ class RuntimeGenerator {
   const Weights& weights() const { return weights_; }
 
  private:
+  // The decoder's input before step 0: [x_hat(-1) ; context ; (a_t) ; (z)] per sequence.
+  Eigen::MatrixXf first_step_input(const Eigen::MatrixXf& states, int frames,
+                                   const std::vector<const float*>& starts,
+                                   const std::vector<const float*>& noises, bool attentive) const;
+  // Step t's attention over A's encoder states: the context goes into step_input.
+  void attend(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& states, const Eigen::MatrixXf& h,
+              int frames, int t, Eigen::MatrixXf& step_input, std::vector<float>* attention) const;
+
   GeneratorShape shape_;
   Weights weights_;
   std::string config_json_;

@@ -54,12 +54,19 @@ void write_safetensors(const std::string& path, const SafetensorsFile& file) {
   write_file_atomically(path, encode_safetensors(file));
 }
 
-SafetensorsFile read_safetensors(const std::string& path) {
+namespace {
+
+std::string read_whole_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(at_place(path, 0, "cannot open the model weights"));
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string bytes = buffer.str();
+  return buffer.str();
+}
+
+// The JSON header: its 8-byte little-endian length, then the JSON. header_end is where the
+// tensors' bytes start.
+nlohmann::json parse_header(const std::string& bytes, const std::string& path, size_t& header_end) {
   if (bytes.size() < 8)
     throw InputError(at_place(path, 0, "not a safetensors file (shorter than its 8-byte header)"));
   uint64_t length = 0;
@@ -67,15 +74,55 @@ SafetensorsFile read_safetensors(const std::string& path) {
     length |= static_cast<uint64_t>(static_cast<unsigned char>(bytes[i])) << (8 * i);
   if (length > bytes.size() - 8)
     throw InputError(at_place(path, 0, "safetensors header runs past the end of the file"));
-  nlohmann::json header;
+  header_end = 8 + length;
   try {
-    header =
-        nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + 8 + static_cast<long>(length));
+    return nlohmann::json::parse(bytes.begin() + 8, bytes.begin() + static_cast<long>(header_end));
   } catch (const nlohmann::json::exception& error) {
     throw InputError(
         at_place(path, 0, std::string("bad safetensors JSON header: ") + error.what()));
   }
-  const size_t data_start = 8 + length;
+}
+
+// One tensor's entry: F32, its byte range exactly its shape's size and inside the file, and
+// every value finite.
+NamedTensor read_tensor(const std::string& bytes, size_t data_start, const std::string& name,
+                        const nlohmann::json& entry, const std::string& path) {
+  if (entry.at("dtype") != "F32")
+    throw InputError(at_place(path, 0,
+                              "tensor '" + name + "' has dtype " +
+                                  entry.at("dtype").get<std::string>() +
+                                  "; only F32 is supported"));
+  NamedTensor tensor;
+  tensor.shape = entry.at("shape").get<std::vector<int64_t>>();
+  const auto offsets = entry.at("data_offsets").get<std::vector<uint64_t>>();
+  const size_t data_size = bytes.size() - data_start;
+  const int64_t count =
+      element_count(tensor.shape, static_cast<int64_t>(data_size / sizeof(float)));
+  if (count < 0)
+    throw InputError(at_place(path, 0,
+                              "tensor '" + name +
+                                  "': byte range too short: its shape holds more values than "
+                                  "the file"));
+  const uint64_t expected = static_cast<uint64_t>(count) * sizeof(float);
+  // Compared without adding to offsets: a huge offset must not wrap around.
+  if (offsets.size() != 2 || offsets[1] < offsets[0] || offsets[1] > data_size ||
+      offsets[1] - offsets[0] != expected)
+    throw InputError(at_place(
+        path, 0, "tensor '" + name + "': byte range does not match its shape or the file size"));
+  tensor.values.resize(expected / sizeof(float));
+  std::memcpy(tensor.values.data(), bytes.data() + data_start + offsets[0], expected);
+  for (float value : tensor.values)
+    if (!std::isfinite(value))
+      throw InputError(at_place(path, 0, "tensor '" + name + "' holds NaN or infinite weights"));
+  return tensor;
+}
+
+}  // namespace
+
+SafetensorsFile read_safetensors(const std::string& path) {
+  const std::string bytes = read_whole_file(path);
+  size_t data_start = 0;
+  const nlohmann::json header = parse_header(bytes, path, data_start);
   SafetensorsFile file;
   for (const auto& [name, entry] : header.items()) {
     if (name == "__metadata__") {
@@ -87,37 +134,7 @@ SafetensorsFile read_safetensors(const std::string& path) {
       continue;
     }
     try {
-      if (entry.at("dtype") != "F32")
-        throw InputError(at_place(path, 0,
-                                  "tensor '" + name + "' has dtype " +
-                                      entry.at("dtype").get<std::string>() +
-                                      "; only F32 is supported"));
-      NamedTensor tensor;
-      tensor.shape = entry.at("shape").get<std::vector<int64_t>>();
-      const auto offsets = entry.at("data_offsets").get<std::vector<uint64_t>>();
-      const size_t data_size = bytes.size() - data_start;
-      const int64_t count =
-          element_count(tensor.shape, static_cast<int64_t>(data_size / sizeof(float)));
-      if (count < 0)
-        throw InputError(
-            at_place(path, 0,
-                     "tensor '" + name +
-                         "': byte range too short: its shape holds more values than the "
-                         "file"));
-      const uint64_t expected = static_cast<uint64_t>(count) * sizeof(float);
-      // Compared without adding to offsets: a huge offset must not wrap around.
-      if (offsets.size() != 2 || offsets[1] < offsets[0] || offsets[1] > data_size ||
-          offsets[1] - offsets[0] != expected)
-        throw InputError(at_place(
-            path, 0,
-            "tensor '" + name + "': byte range does not match its shape or the file size"));
-      tensor.values.resize(expected / sizeof(float));
-      std::memcpy(tensor.values.data(), bytes.data() + data_start + offsets[0], expected);
-      for (float value : tensor.values)
-        if (!std::isfinite(value))
-          throw InputError(
-              at_place(path, 0, "tensor '" + name + "' holds NaN or infinite weights"));
-      file.tensors.emplace(name, std::move(tensor));
+      file.tensors.emplace(name, read_tensor(bytes, data_start, name, entry, path));
     } catch (const nlohmann::json::exception& error) {
       throw InputError(at_place(path, 0, "tensor '" + name + "': " + error.what()));
     }

@@ -1,5 +1,7 @@
 #include "model/runtime/streaming_reactor.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -90,9 +92,9 @@ std::vector<std::vector<float>> StreamingReactor::finish() {
 std::vector<float> StreamingReactor::decode_step(int visible) {
   const GeneratorShape& s = generator_.shape();
   const auto& w = generator_.weights();
-  visible = std::min(visible, decoded_ + s.lookahead + 1);
+  visible = static_cast<int>(std::min<int64_t>(visible, int64_t{decoded_} + s.lookahead + 1));
   const Eigen::VectorXf query = w.query_projection * h_;
-  attention_weights(keys_, visible, query, w.score, hidden_, alpha_);
+  attention_weights(keys_, visible, query, w.score, hidden_, alpha_, decoded_, s.attention_prior);
   step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha_;
   if (s.decoder_sees_a) step_input_.segment(s.a_offset(), s.dims()) = a_.col(decoded_);
   const Eigen::VectorXf pose = decoder_step(w, s, step_input_, h_, c_);

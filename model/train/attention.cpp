@@ -20,10 +20,11 @@ torch::Tensor BahdanauAttentionImpl::project_keys(const torch::Tensor& encoder_s
 
 std::pair<torch::Tensor, torch::Tensor> BahdanauAttentionImpl::forward(
     const torch::Tensor& keys, const torch::Tensor& encoder_states,
-    const torch::Tensor& decoder_state, const torch::Tensor& mask) {
+    const torch::Tensor& decoder_state, const torch::Tensor& mask, const torch::Tensor& prior) {
   const torch::Tensor query = query_projection->forward(decoder_state);  // [B, A]
   torch::Tensor energy = fused ? fused_attention_energy(keys, query, score->weight)
                                : reference_attention_energy(keys, query, score->weight);  // [B, S]
+  if (prior.defined()) energy = energy + prior;
   energy = energy.masked_fill(mask <= 0, -1e9);
   const torch::Tensor weights = torch::softmax(energy, 1);
   // sum_s alpha_s h_s: one pass per sequence (a batch of 1 x S by S x E products is too

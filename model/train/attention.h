@@ -13,11 +13,13 @@ struct BahdanauAttentionImpl : torch::nn::Module {
   // [B, S, E] -> [B, S, A]; includes W's bias.
   torch::Tensor project_keys(const torch::Tensor& encoder_states);
   // Context r_t [B, E] and weights alpha [B, S] for decoder state h [B, D]. mask [B, S]:
-  // padded encoder steps get zero weight.
+  // padded encoder steps get zero weight. prior (optional) [1, S]: added to the energies
+  // (model/runtime/attention_prior.h).
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& keys,
                                                   const torch::Tensor& encoder_states,
                                                   const torch::Tensor& decoder_state,
-                                                  const torch::Tensor& mask);
+                                                  const torch::Tensor& mask,
+                                                  const torch::Tensor& prior = {});
 
   torch::nn::Linear key_projection{nullptr};    // W's encoder half
   torch::nn::Linear query_projection{nullptr};  // W's decoder half (no bias: one bias suffices)

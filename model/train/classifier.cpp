@@ -2,6 +2,11 @@
 
 #include <torch/torch.h>
 
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "core/atomic_file.h"
 #include "datasets/random.h"
 #include "model/train/generator.h"
 #include "model/train/internal/flush_denormals.h"
@@ -132,6 +137,82 @@ std::vector<std::vector<float>> InteractionClassifier::features(
     }
   }
   return out;
+}
+
+namespace {
+
+// FNV-1a, 64 bits: a stable hash of bytes (std::hash may differ between builds).
+struct Fnv1a {
+  uint64_t value = 1469598103934665603ull;
+  void add(const void* data, size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) value = (value ^ p[i]) * 1099511628211ull;
+  }
+  template <typename T>
+  void add(const T& plain) {
+    add(&plain, sizeof plain);
+  }
+  void add(const Motion& m) {
+    add(m.frames), add(m.joints);
+    add(m.positions.data(), m.positions.size() * sizeof(float));
+  }
+};
+
+}  // namespace
+
+std::string classifier_cache_key(const std::vector<const Interaction*>& data,
+                                 const std::vector<int>& class_ids,
+                                 const ClassifierOptions& options) {
+  Fnv1a hash;
+  for (int value : {options.units, options.layers, options.epochs, options.batch_size})
+    hash.add(value);
+  hash.add(options.learning_rate), hash.add(options.seed);
+  for (int id : class_ids) hash.add(id);
+  hash.add(data.size());
+  for (const Interaction* item : data) hash.add(item->label), hash.add(item->a), hash.add(item->b);
+  char key[17];
+  std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(hash.value));
+  return key;
+}
+
+InteractionClassifier InteractionClassifier::train_or_load(
+    const std::vector<const Interaction*>& data, const std::vector<int>& class_ids,
+    const ClassifierOptions& options, bool* cached) {
+  if (cached) *cached = false;
+  if (options.cache_dir.empty()) return train(data, class_ids, options);
+  namespace fs = std::filesystem;
+  const fs::path path = fs::path(options.cache_dir) /
+                        ("classifier-" + classifier_cache_key(data, class_ids, options) + ".pt");
+  if (fs::is_regular_file(path)) {
+    try {
+      InteractionClassifier classifier;
+      classifier.impl_ = std::make_shared<Impl>();
+      classifier.impl_->class_ids = class_ids;
+      classifier.impl_->net = ClassifierNet(2 * data.front()->a.joints * 3, options.units,
+                                            options.layers, static_cast<int64_t>(class_ids.size()));
+      torch::serialize::InputArchive archive;
+      archive.load_from(path.string());
+      classifier.impl_->net->load(archive);
+      classifier.impl_->net->eval();
+      if (cached) *cached = true;
+      return classifier;
+    } catch (const c10::Error&) {
+      // Not one of ours (or cut short): train it again below, and replace it.
+    }
+  }
+  InteractionClassifier classifier = train(data, class_ids, options);
+  try {
+    fs::create_directories(path.parent_path());
+    std::ostringstream bytes;
+    torch::serialize::OutputArchive archive;
+    classifier.impl_->net->save(archive);
+    archive.save_to(bytes);
+    write_file_atomically(path.string(), bytes.str());
+  } catch (const std::exception&) {
+    // The cache only saves time: a folder that cannot be written (an installed model's)
+    // means the next evaluation trains it again.
+  }
+  return classifier;
 }
 
 }  // namespace reactgan

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace reactgan {
@@ -29,6 +31,46 @@ double sample_std(const std::vector<double>& values) {
   return std::sqrt(sum / (values.size() - 1));
 }
 
+// A number at a path of keys in an eval report's class entry, or nothing (an older report,
+// a class without an approach, a model without attention).
+std::optional<double> number_at(const nlohmann::json& scores,
+                                std::initializer_list<const char*> keys) {
+  const nlohmann::json* at = &scores;
+  for (const char* key : keys) {
+    if (!at->is_object() || !at->contains(key)) return std::nullopt;
+    at = &(*at)[key];
+  }
+  if (!at->is_number()) return std::nullopt;
+  return at->get<double>();
+}
+
+// What B does per class, averaged over the units that have the class: the reaction's size,
+// speed and timing against the recording, the network's own closest approach, attention.
+nlohmann::json reaction_per_class(const std::vector<CrossvalUnit>& units) {
+  using Path = std::initializer_list<const char*>;
+  const std::vector<std::pair<std::string, Path>> fields = {
+      {"afd", {"afd"}},
+      {"afd_still", {"afd_still"}},
+      {"movement_ratio", {"reaction", "movement_ratio"}},
+      {"speed_ratio", {"reaction", "speed_ratio"}},
+      {"onset_error_frames", {"reaction", "onset_error_frames"}},
+      {"attention_alignment", {"reaction", "attention_alignment"}},
+      {"closest_approach_cm", {"generated", "closest_approach_cm"}},
+      {"closest_approach_recorded_cm", {"recorded", "closest_approach_cm"}}};
+  std::map<std::string, std::map<std::string, std::vector<double>>> values;
+  for (const CrossvalUnit& unit : units)
+    for (const auto& [name, scores] : unit.eval.items()) {
+      if (name == "mean") continue;
+      for (const auto& [field, path] : fields)
+        if (const std::optional<double> value = number_at(scores, path))
+          values[name][field].push_back(*value);
+    }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, by_field] : values)
+    for (const auto& [field, list] : by_field) out[name][field] = mean_of(list);
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json crossval_report(const std::string& split, const std::vector<CrossvalUnit>& units) {
@@ -47,8 +89,42 @@ nlohmann::json crossval_report(const std::string& split, const std::vector<Cross
     report["mean"][field] = mean_of(per_field[field]);
     report["std"][field] = sample_std(per_field[field]);
   }
+  report["classes"] = reaction_per_class(units);
   return report;
 }
+
+namespace {
+
+// What B does per class, over the units: beside AFD and "still", how far and how fast B
+// moves against the recording, its onset error, the network's own closest approach (no
+// contact solver) against the recording's, and the attention's alignment with time.
+std::string reaction_markdown(const nlohmann::json& report) {
+  if (!report.contains("classes") || report.at("classes").empty()) return "";
+  std::string out =
+      "\n| what B does, mean over units | AFD | AFD \"still\" | movement / recorded | peak "
+      "speed / recorded | onset error (frames) | closest approach, generated / recorded (cm) "
+      "| attention alignment |\n|---|---|---|---|---|---|---|---|\n";
+  auto cell = [](const nlohmann::json& scores, const char* field, const char* format) {
+    if (!scores.contains(field)) return std::string("-");
+    char text[32];
+    std::snprintf(text, sizeof text, format, scores.at(field).get<double>());
+    return std::string(text);
+  };
+  for (const auto& [name, scores] : report.at("classes").items()) {
+    std::string approach = "-";
+    if (scores.contains("closest_approach_cm"))
+      approach = cell(scores, "closest_approach_cm", "%.1f") + " / " +
+                 cell(scores, "closest_approach_recorded_cm", "%.1f");
+    out += "| " + name + " | " + cell(scores, "afd", "%.4f") + " | " +
+           cell(scores, "afd_still", "%.4f") + " | " + cell(scores, "movement_ratio", "%.2f") +
+           " | " + cell(scores, "speed_ratio", "%.2f") + " | " +
+           cell(scores, "onset_error_frames", "%.1f") + " | " + approach + " | " +
+           cell(scores, "attention_alignment", "%.2f") + " |\n";
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string crossval_markdown(const nlohmann::json& report) {
   std::string out;
@@ -103,6 +179,7 @@ std::string crossval_markdown(const nlohmann::json& report) {
     }
     out += "\n";
   }
+  out += reaction_markdown(report);
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "model/train/evaluation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -25,7 +26,24 @@ nlohmann::json contacts_json(const ContactMeasures& m) {
   return j;
 }
 
+nlohmann::json reaction_json(const ReactionMeasures& m) {
+  return {
+      {"movement_cm", m.movement_cm}, {"peak_speed", m.peak_speed}, {"onset_frame", m.onset_frame}};
+}
+
+double ratio(double generated, double recorded) {
+  return recorded > 0 ? generated / recorded : 0.0;
+}
+
 nlohmann::json scores_json(const ClassScores& s) {
+  nlohmann::json reaction = {
+      {"recorded", reaction_json(s.recorded_reaction)},
+      {"generated", reaction_json(s.generated_reaction)},
+      {"movement_ratio", ratio(s.generated_reaction.movement_cm, s.recorded_reaction.movement_cm)},
+      {"speed_ratio", ratio(s.generated_reaction.peak_speed, s.recorded_reaction.peak_speed)},
+      {"onset_error_frames", s.onset_error_frames}};
+  reaction["attention_alignment"] =
+      s.attention_alignment > -1 ? nlohmann::json(s.attention_alignment) : nlohmann::json();
   return {{"sequences", s.sequences},
           {"afd", s.afd},
           {"afd_nn", s.afd_nn},
@@ -34,7 +52,8 @@ nlohmann::json scores_json(const ClassScores& s) {
           {"accuracy", s.accuracy},
           {"accuracy_prototype", s.accuracy_prototype},
           {"recorded", contacts_json(s.recorded)},
-          {"generated", contacts_json(s.generated)}};
+          {"generated", contacts_json(s.generated)},
+          {"reaction", reaction}};
 }
 
 std::vector<double*> contact_fields(ContactMeasures& m) {
@@ -44,6 +63,15 @@ std::vector<double*> contact_fields(ContactMeasures& m) {
 void add_contacts(ContactMeasures& sum, ContactMeasures m) {
   const std::vector<double*> to = contact_fields(sum), from = contact_fields(m);
   for (size_t i = 0; i < to.size(); ++i) *to[i] += *from[i];
+}
+std::vector<double*> reaction_fields(ClassScores& s) {
+  return {&s.recorded_reaction.movement_cm,
+          &s.recorded_reaction.peak_speed,
+          &s.recorded_reaction.onset_frame,
+          &s.generated_reaction.movement_cm,
+          &s.generated_reaction.peak_speed,
+          &s.generated_reaction.onset_frame,
+          &s.onset_error_frames};
 }
 void divide_contacts(ContactMeasures& m, double count, bool has_approach) {
   for (double* value : contact_fields(m)) *value /= count;
@@ -172,6 +200,30 @@ std::string EvaluationReport::contacts_table() const {
   return out;
 }
 
+std::string EvaluationReport::reaction_table() const {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-16s %-24s %-22s %-19s %9s\n", "class",
+                "movement cm (gen/rec)", "peak speed m/s", "onset frame (err)", "attention");
+  out += line;
+  auto row = [&](const std::string& name, const ClassScores& s) {
+    const ReactionMeasures &r = s.recorded_reaction, &g = s.generated_reaction;
+    char attention[32] = "-";
+    if (s.attention_alignment > -1)
+      std::snprintf(attention, sizeof attention, "%.2f", s.attention_alignment);
+    std::snprintf(line, sizeof line,
+                  "%-16s %5.1f / %5.1f = %4.2f   %4.2f / %4.2f = %4.2f   %4.1f / %4.1f (%4.1f)   "
+                  "%9s\n",
+                  name.c_str(), g.movement_cm, r.movement_cm, ratio(g.movement_cm, r.movement_cm),
+                  g.peak_speed, r.peak_speed, ratio(g.peak_speed, r.peak_speed), g.onset_frame,
+                  r.onset_frame, s.onset_error_frames, attention);
+    out += line;
+  };
+  for (const auto& [name, scores] : per_class) row(name, scores);
+  row("mean", mean);
+  return out;
+}
+
 EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<Interaction>& train,
                                 const std::vector<Interaction>& test,
                                 const ClassifierOptions& classifier_options,
@@ -197,8 +249,10 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
     test_a.push_back(&item->a);
     if (config.conditioned()) starts.push_back(item->b.positions.data());  // B's first frame
   }
+  std::vector<std::vector<float>> attention;
   auto react = [&](const std::vector<float>& noise) {
-    std::vector<Motion> reactions = model.react_normalised(test_a, starts, noise);
+    std::vector<Motion> reactions =
+        model.react_normalised(test_a, starts, noise, noise.empty() ? &attention : nullptr);
     if (refine)
       for (size_t i = 0; i < reactions.size(); ++i) reactions[i] = refine(*test_a[i], reactions[i]);
     return reactions;
@@ -212,51 +266,70 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
       samples.push_back(react(runtime::reaction_noise(config.noise_dims, sampling.seed, k)));
   }
   EvaluationReport report = score_reactions(test_items, generated, train_items, config.class_ids,
-                                            classifier_options, progress, samples);
+                                            classifier_options, progress, samples, attention);
   report.sampling.seed = sampling.seed;
   return report;
 }
 
-EvaluationReport score_reactions(const std::vector<const Interaction*>& test_items,
-                                 const std::vector<Motion>& generated,
-                                 const std::vector<const Interaction*>& train_items,
-                                 const std::vector<int>& class_ids,
-                                 const ClassifierOptions& classifier_options,
-                                 const std::function<void(const std::string&)>& progress,
-                                 const std::vector<std::vector<Motion>>& samples) {
-  if (generated.size() != test_items.size())
-    throw std::invalid_argument("score_reactions: one reaction per test sequence");
-  for (const std::vector<Motion>& sample : samples)
-    if (sample.size() != test_items.size())
-      throw std::invalid_argument("score_reactions: each sample answers every test sequence");
+namespace {
+
+std::vector<const Motion*> pointers_to(const std::vector<Motion>& motions) {
+  std::vector<const Motion*> out;
+  for (const Motion& motion : motions) out.push_back(&motion);
+  return out;
+}
+
+// What the prototype classifier says of the test set: its class for real A with the
+// generated and with the recorded B, and its penultimate features for the distribution
+// scores (with a sampler, on every sample pooled, and per input for multimodality).
+struct ClassifierVerdict {
+  std::vector<int> on_generated, on_real;
+  FeatureSet real_features, generated_features;
+  std::vector<FeatureSet> features_per_input;
+};
+
+ClassifierVerdict classify(const InteractionClassifier& classifier,
+                           const std::vector<const Interaction*>& test_items,
+                           const std::vector<Motion>& generated,
+                           const std::vector<std::vector<Motion>>& samples) {
   std::vector<const Motion*> test_a, test_b;
   for (const Interaction* item : test_items) test_a.push_back(&item->a), test_b.push_back(&item->b);
-  if (progress) progress("nearest-neighbour baseline");
-  const NearestNeighbourBaseline baseline(train_items);
-
-  if (progress)
-    progress("training the prototype classifier on " + std::to_string(train_items.size()) +
-             " real interactions");
-  const InteractionClassifier classifier =
-      InteractionClassifier::train(train_items, class_ids, classifier_options);
-  std::vector<const Motion*> generated_b;
-  for (const Motion& motion : generated) generated_b.push_back(&motion);
-  const std::vector<int> on_generated = classifier.predict(test_a, generated_b);
-  const std::vector<int> on_real = classifier.predict(test_a, test_b);
-  const FeatureSet real_features = classifier.features(test_a, test_b);
-  // With a sampler, the distribution scores are on its samples (all of them pooled).
-  FeatureSet generated_features;
-  std::vector<FeatureSet> features_per_input(test_items.size());
-  if (samples.empty()) generated_features = classifier.features(test_a, generated_b);
+  const std::vector<const Motion*> generated_b = pointers_to(generated);
+  ClassifierVerdict verdict;
+  verdict.on_generated = classifier.predict(test_a, generated_b);
+  verdict.on_real = classifier.predict(test_a, test_b);
+  verdict.real_features = classifier.features(test_a, test_b);
+  verdict.features_per_input.resize(test_items.size());
+  if (samples.empty()) verdict.generated_features = classifier.features(test_a, generated_b);
   for (const std::vector<Motion>& sample : samples) {
-    std::vector<const Motion*> sample_b;
-    for (const Motion& motion : sample) sample_b.push_back(&motion);
-    const FeatureSet features = classifier.features(test_a, sample_b);
-    generated_features.insert(generated_features.end(), features.begin(), features.end());
-    for (size_t i = 0; i < features.size(); ++i) features_per_input[i].push_back(features[i]);
+    const FeatureSet features = classifier.features(test_a, pointers_to(sample));
+    verdict.generated_features.insert(verdict.generated_features.end(), features.begin(),
+                                      features.end());
+    for (size_t i = 0; i < features.size(); ++i)
+      verdict.features_per_input[i].push_back(features[i]);
   }
+  return verdict;
+}
 
+void add_reaction(ClassScores& s, const ReactionMeasures& recorded,
+                  const ReactionMeasures& generated) {
+  s.recorded_reaction.movement_cm += recorded.movement_cm;
+  s.recorded_reaction.peak_speed += recorded.peak_speed;
+  s.recorded_reaction.onset_frame += recorded.onset_frame;
+  s.generated_reaction.movement_cm += generated.movement_cm;
+  s.generated_reaction.peak_speed += generated.peak_speed;
+  s.generated_reaction.onset_frame += generated.onset_frame;
+  s.onset_error_frames += std::abs(generated.onset_frame - recorded.onset_frame);
+}
+
+// Sums per class of every score, over its test sequences (attention alignment: its mean).
+std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& test_items,
+                                         const std::vector<Motion>& generated,
+                                         const NearestNeighbourBaseline& baseline,
+                                         const ClassifierVerdict& verdict,
+                                         const std::vector<std::vector<float>>& attention) {
   std::map<int, ClassScores> by_class;
+  std::map<int, int> with_attention;
   for (size_t i = 0; i < test_items.size(); ++i) {
     const Interaction& item = *test_items[i];
     ClassScores& s = by_class[item.label];
@@ -271,23 +344,27 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
     add_contacts(s.recorded, measure_contacts(item.a, item.b, floor, own_bones, approach));
     add_contacts(s.generated, measure_contacts(item.a, generated[i], floor, own_bones, approach));
     s.mpjpe_cm += mpjpe_cm(generated[i], item.b);
-    s.accuracy += on_generated[i] == item.label;
-    s.accuracy_prototype += on_real[i] == item.label;
+    s.accuracy += verdict.on_generated[i] == item.label;
+    s.accuracy_prototype += verdict.on_real[i] == item.label;
+    add_reaction(s, measure_reaction(item.b), measure_reaction(generated[i]));
+    if (i < attention.size() && !attention[i].empty()) {
+      if (with_attention[item.label]++ == 0) s.attention_alignment = 0;
+      s.attention_alignment += attention_alignment(attention[i], generated[i].frames);
+    }
   }
-  EvaluationReport report;
-  if (test_items.size() >= 2)
-    report.distribution.fid = frechet_distance(real_features, generated_features);
-  report.distribution.diversity = mean_pairwise_distance(generated_features);
-  report.distribution.diversity_real = mean_pairwise_distance(real_features);
-  // With one reaction per A multimodality is 0: it needs several (a sampler).
-  report.distribution.multimodality = multimodality(features_per_input);
-  report.distribution.samples_per_input = samples.empty() ? 1 : static_cast<int>(samples.size());
-  if (!samples.empty()) report.sampling = score_samples(test_items, samples);
-  int with_approach = 0;
+  for (auto& [label, count] : with_attention) by_class[label].attention_alignment /= count;
+  return by_class;
+}
+
+// Each class's means, into report.per_class, and the mean over classes (the closest
+// approach over the classes that have one), into report.mean.
+void average_classes(std::map<int, ClassScores>& by_class, EvaluationReport& report) {
+  int with_approach = 0, with_attention = 0;
   for (auto& [label, s] : by_class) {
     for (double* value :
          {&s.afd, &s.afd_nn, &s.afd_still, &s.mpjpe_cm, &s.accuracy, &s.accuracy_prototype})
       *value /= s.sequences;
+    for (double* value : reaction_fields(s)) *value /= s.sequences;
     const bool has_approach = approach_for_class(label) != Approach::None;
     divide_contacts(s.recorded, s.sequences, has_approach);
     divide_contacts(s.generated, s.sequences, has_approach);
@@ -300,7 +377,13 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
                             {&report.mean.accuracy, s.accuracy},
                             {&report.mean.accuracy_prototype, s.accuracy_prototype}})
       *to += from;
-    // The mean closest approach is over the classes that have one.
+    const std::vector<double*> to = reaction_fields(report.mean), from = reaction_fields(s);
+    for (size_t i = 0; i < to.size(); ++i) *to[i] += *from[i];
+    if (s.attention_alignment > -1) {
+      report.mean.attention_alignment = std::max(report.mean.attention_alignment, 0.0);
+      report.mean.attention_alignment += s.attention_alignment;
+      ++with_attention;
+    }
     ContactMeasures recorded = s.recorded, generated = s.generated;
     if (!has_approach) recorded.closest_approach_cm = generated.closest_approach_cm = 0;
     with_approach += has_approach;
@@ -312,11 +395,53 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
        {&report.mean.afd, &report.mean.afd_nn, &report.mean.afd_still, &report.mean.mpjpe_cm,
         &report.mean.accuracy, &report.mean.accuracy_prototype})
     *value /= classes;
+  for (double* value : reaction_fields(report.mean)) *value /= classes;
+  if (with_attention > 0) report.mean.attention_alignment /= with_attention;
   for (ContactMeasures* m : {&report.mean.recorded, &report.mean.generated}) {
     const double approach_sum = m->closest_approach_cm;
     divide_contacts(*m, classes, true);
     m->closest_approach_cm = with_approach ? approach_sum / with_approach : -1;
   }
+}
+
+}  // namespace
+
+EvaluationReport score_reactions(const std::vector<const Interaction*>& test_items,
+                                 const std::vector<Motion>& generated,
+                                 const std::vector<const Interaction*>& train_items,
+                                 const std::vector<int>& class_ids,
+                                 const ClassifierOptions& classifier_options,
+                                 const std::function<void(const std::string&)>& progress,
+                                 const std::vector<std::vector<Motion>>& samples,
+                                 const std::vector<std::vector<float>>& attention) {
+  if (generated.size() != test_items.size())
+    throw std::invalid_argument("score_reactions: one reaction per test sequence");
+  for (const std::vector<Motion>& sample : samples)
+    if (sample.size() != test_items.size())
+      throw std::invalid_argument("score_reactions: each sample answers every test sequence");
+  if (progress) progress("nearest-neighbour baseline");
+  const NearestNeighbourBaseline baseline(train_items);
+  if (progress)
+    progress("training the prototype classifier on " + std::to_string(train_items.size()) +
+             " real interactions");
+  bool cached = false;
+  const InteractionClassifier classifier =
+      InteractionClassifier::train_or_load(train_items, class_ids, classifier_options, &cached);
+  if (progress && cached) progress("  the same classifier was trained before: read from the cache");
+  const ClassifierVerdict verdict = classify(classifier, test_items, generated, samples);
+  std::map<int, ClassScores> by_class =
+      sum_per_class(test_items, generated, baseline, verdict, attention);
+
+  EvaluationReport report;
+  if (test_items.size() >= 2)
+    report.distribution.fid = frechet_distance(verdict.real_features, verdict.generated_features);
+  report.distribution.diversity = mean_pairwise_distance(verdict.generated_features);
+  report.distribution.diversity_real = mean_pairwise_distance(verdict.real_features);
+  // With one reaction per A multimodality is 0: it needs several (a sampler).
+  report.distribution.multimodality = multimodality(verdict.features_per_input);
+  report.distribution.samples_per_input = samples.empty() ? 1 : static_cast<int>(samples.size());
+  if (!samples.empty()) report.sampling = score_samples(test_items, samples);
+  average_classes(by_class, report);
   return report;
 }
 

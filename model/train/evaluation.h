@@ -9,6 +9,7 @@
 #include "core/contact_metrics.h"
 #include "core/feature_metrics.h"
 #include "core/interaction.h"
+#include "core/reaction_metrics.h"
 #include "model/train/classifier.h"
 #include "model/train/reaction_model.h"
 
@@ -25,6 +26,12 @@ struct ClassScores {
   // What an animator sees, for the recorded and the generated B (means over sequences;
   // closest_approach_cm is -1 for classes without one).
   ContactMeasures recorded, generated;
+  // How much, how fast and when B reacts (core/reaction_metrics.h), recorded and generated
+  // (means over sequences), and the generated onset's distance from the recorded one.
+  ReactionMeasures recorded_reaction, generated_reaction;
+  double onset_error_frames = 0;
+  // Mean over sequences of attention_alignment (core/reaction_metrics.h); -1: no attention.
+  double attention_alignment = -1;
 };
 
 // Over the whole test set, on the prototype classifier's penultimate features of (A, B):
@@ -61,6 +68,7 @@ struct EvaluationReport {
   std::string to_json() const;
   std::string to_table() const;        // AFD, baselines, accuracy
   std::string contacts_table() const;  // bones, feet, overlap, closest approach
+  std::string reaction_table() const;  // movement, speed, onset, attention alignment
 };
 
 // Scores given reactions (generated[i] answers test[i].a): the core of evaluate_model,
@@ -68,14 +76,16 @@ struct EvaluationReport {
 // use the floor under A and the recorded B, and B's own bones at its first frame.
 // samples (optional): samples[k][i], a sampler's k-th reaction to test[i].a; then the
 // classifier-feature scores (FID, diversity, multimodality) are on the samples, and
-// report.sampling is filled in.
+// report.sampling is filled in. attention (optional): attention[i], generated[i]'s
+// weights (frames x frames), for the alignment score.
 EvaluationReport score_reactions(const std::vector<const Interaction*>& test,
                                  const std::vector<Motion>& generated,
                                  const std::vector<const Interaction*>& train,
                                  const std::vector<int>& class_ids,
                                  const ClassifierOptions& classifier,
                                  const std::function<void(const std::string&)>& progress = {},
-                                 const std::vector<std::vector<Motion>>& samples = {});
+                                 const std::vector<std::vector<Motion>>& samples = {},
+                                 const std::vector<std::vector<float>>& attention = {});
 
 // train and test: normalised interactions (test: the held-out sets). Only classes of the
 // model count. A start-conditioned model gets each test clip's recorded first pose of B

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/runtime/attention_prior.h"
 #include "model/train/internal/flush_denormals.h"
 #include "model/train/internal/fused_op.h"
 #include "model/train/internal/lstm_cell.h"
@@ -40,6 +41,7 @@ struct Pass {
   Sizes n;
   bool residual, causal;
   int64_t lookahead;
+  float attention_prior;                                  // sigma (model/runtime/attention_prior.h)
   const float *keys, *states, *mask, *score, *a, *noise;  // a, noise: null when absent
   float *h, *c, *fused_inputs, *gates, *hidden, *alpha;   // the saved activations
   bool attended(int64_t b, int64_t s, int64_t t) const {
@@ -77,7 +79,7 @@ void attend(const Pass& p, int64_t t, int64_t b, const float* query, const float
     }
     Vector us(u + s * n.units, n.units);
     us = (ConstVector(p.keys + (b * n.steps + s) * n.units, n.units) + qb).array().tanh();
-    energy[s] = us.dot(score_v);
+    energy[s] = us.dot(score_v) + attention_prior_energy(s, t, p.attention_prior);
   }
   Vector wb(p.at(p.alpha, t, b, n.steps), n.steps);
   wb = (energy.array() - energy.maxCoeff()).exp();
@@ -209,21 +211,14 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
                              torch::Tensor noise_in, torch::Tensor query_weight_in,
                              torch::Tensor score_weight, torch::Tensor w_ih, torch::Tensor w_hh,
                              torch::Tensor b_ih, torch::Tensor b_hh, torch::Tensor w_out_in,
-                             torch::Tensor b_out_in, bool residual, bool causal,
-                             int64_t lookahead) {
+                             torch::Tensor b_out_in, bool residual, bool causal, int64_t lookahead,
+                             double attention_prior) {
     const torch::Tensor keys = keys_in.contiguous(), states = states_in.contiguous(),
                         mask = mask_in.contiguous(), a = a_in.contiguous(),
                         noise = noise_in.contiguous(), score = score_weight.contiguous(),
                         query_weight = query_weight_in.contiguous(), w_out = w_out_in.contiguous(),
                         b_out = b_out_in.contiguous();
-    const Sizes n{keys.size(0),
-                  keys.size(1),
-                  keys.size(2),
-                  states.size(2),
-                  w_hh.size(1),
-                  start.size(1),
-                  a.numel() ? start.size(1) : 0,
-                  noise.numel() ? noise.size(1) : 0};
+    const Sizes n = sizes_of(keys, states, w_hh, start, a, noise);
     TORCH_CHECK(w_ih.size(1) == n.input(), "fused decoder: the LSTM's input size does not match");
     const torch::Tensor weights = torch::cat({w_ih, w_hh}, 1).contiguous();  // [4D, x + D]
     const torch::Tensor bias = (b_ih + b_hh).contiguous();
@@ -239,8 +234,8 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
     torch::Tensor poses = torch::empty({n.batch, n.steps, n.pose}, options);
     torch::Tensor previous = start.contiguous().clone();
 
-    const Pass pass = make_pass(n, residual, causal, lookahead, keys, states, mask, score, a, noise,
-                                h, c, fused_inputs, gates, hidden, alpha);
+    const Pass pass = make_pass(n, residual, causal, lookahead, attention_prior, keys, states, mask,
+                                score, a, noise, h, c, fused_inputs, gates, hidden, alpha);
     const float* wp = weights.data_ptr<float>();
     const ForwardWeights packed{
         PackedMatrix(query_weight.data_ptr<float>(), n.hidden, n.units, 1, n.hidden),
@@ -254,15 +249,7 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
     });
 
     ctx->save_for_backward({states, query_weight, score, weights, w_out});
-    ctx->saved_data["h"] = h;
-    ctx->saved_data["c"] = c;
-    ctx->saved_data["fused_inputs"] = fused_inputs;
-    ctx->saved_data["gates"] = gates;
-    ctx->saved_data["hidden"] = hidden;
-    ctx->saved_data["alpha"] = alpha;
-    ctx->saved_data["mask"] = mask;
-    ctx->saved_data["sizes"] = std::vector<int64_t>{n.batch,  n.steps, n.units,  n.width,
-                                                    n.hidden, n.pose,  n.seen_a, n.noise};
+    save_activations(ctx, {h, c, fused_inputs, gates, hidden, alpha, mask}, n);
     ctx->saved_data["residual"] = residual;
     ctx->saved_data["causal"] = causal;
     ctx->saved_data["lookahead"] = lookahead;
@@ -275,14 +262,11 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
     const auto saved = ctx->get_saved_variables();
     const torch::Tensor states = saved[0], query_weight = saved[1], score = saved[2],
                         weights = saved[3], w_out = saved[4];
-    const torch::Tensor h = ctx->saved_data["h"].toTensor(), c = ctx->saved_data["c"].toTensor(),
-                        fused_inputs = ctx->saved_data["fused_inputs"].toTensor(),
-                        gates = ctx->saved_data["gates"].toTensor(),
-                        hidden = ctx->saved_data["hidden"].toTensor(),
-                        alpha = ctx->saved_data["alpha"].toTensor(),
-                        mask = ctx->saved_data["mask"].toTensor();
-    const std::vector<int64_t> s = ctx->saved_data["sizes"].toIntVector();
-    const Sizes n{s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]};
+    const Activations act = saved_activations(ctx);
+    const torch::Tensor &h = act.h, &c = act.c, &fused_inputs = act.fused_inputs,
+                        &gates = act.gates, &hidden = act.hidden, &alpha = act.alpha,
+                        &mask = act.mask;
+    const Sizes n = saved_sizes(ctx);
     const auto options = states.options();
     const torch::Tensor grad_poses = grads[0].defined()
                                          ? grads[0].contiguous()
@@ -300,7 +284,7 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
 
     const Pass pass =
         make_pass(n, ctx->saved_data["residual"].toBool(), ctx->saved_data["causal"].toBool(),
-                  ctx->saved_data["lookahead"].toInt(), torch::Tensor(), states, mask, score,
+                  ctx->saved_data["lookahead"].toInt(), 0.0, torch::Tensor(), states, mask, score,
                   torch::Tensor(), torch::Tensor(), h, c, fused_inputs, gates, hidden, alpha);
     const BackwardWeights packed{
         PackedMatrix(query_weight.data_ptr<float>(), n.units, n.hidden, n.hidden, 1),
@@ -315,14 +299,67 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
       backward_rows(pass, packed, g, begin, end);
     });
 
+    return input_gradients(n, act, grad_gates, grad_steps, grad_queries, grad_keys, grad_states,
+                           grad_score_rows, grad_previous);
+  }
+
+  // The activations forward keeps for backward (beside the saved variables).
+  struct Activations {
+    torch::Tensor h, c, fused_inputs, gates, hidden, alpha, mask;
+  };
+
+  static Sizes sizes_of(const torch::Tensor& keys, const torch::Tensor& states,
+                        const torch::Tensor& w_hh, const torch::Tensor& start,
+                        const torch::Tensor& a, const torch::Tensor& noise) {
+    return Sizes{keys.size(0),
+                 keys.size(1),
+                 keys.size(2),
+                 states.size(2),
+                 w_hh.size(1),
+                 start.size(1),
+                 a.numel() ? start.size(1) : 0,
+                 noise.numel() ? noise.size(1) : 0};
+  }
+
+  static void save_activations(AutogradContext* ctx, const Activations& act, const Sizes& n) {
+    ctx->saved_data["h"] = act.h;
+    ctx->saved_data["c"] = act.c;
+    ctx->saved_data["fused_inputs"] = act.fused_inputs;
+    ctx->saved_data["gates"] = act.gates;
+    ctx->saved_data["hidden"] = act.hidden;
+    ctx->saved_data["alpha"] = act.alpha;
+    ctx->saved_data["mask"] = act.mask;
+    ctx->saved_data["sizes"] = std::vector<int64_t>{n.batch,  n.steps, n.units,  n.width,
+                                                    n.hidden, n.pose,  n.seen_a, n.noise};
+  }
+
+  static Activations saved_activations(AutogradContext* ctx) {
+    auto get = [&](const char* name) { return ctx->saved_data[name].toTensor(); };
+    return {get("h"),      get("c"),     get("fused_inputs"), get("gates"),
+            get("hidden"), get("alpha"), get("mask")};
+  }
+
+  static Sizes saved_sizes(AutogradContext* ctx) {
+    const std::vector<int64_t> s = ctx->saved_data["sizes"].toIntVector();
+    return Sizes{s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]};
+  }
+
+  // Every input's gradient, in forward's order: the weight gradients are one product each
+  // of the per-step gradients with the inputs of their products, over all frames.
+  static tensor_list input_gradients(
+      const Sizes& n, const Activations& act, const torch::Tensor& grad_gates,
+      const torch::Tensor& grad_steps, const torch::Tensor& grad_queries,
+      const torch::Tensor& grad_keys, const torch::Tensor& grad_states,
+      const torch::Tensor& grad_score_rows, const torch::Tensor& grad_previous) {
     const int64_t rows = n.steps * n.batch;
-    const torch::Tensor grad_weights =
-        torch::mm(grad_gates.view({rows, 4 * n.hidden}).t(), fused_inputs.view({rows, n.fused()}));
+    const torch::Tensor grad_weights = torch::mm(grad_gates.view({rows, 4 * n.hidden}).t(),
+                                                 act.fused_inputs.view({rows, n.fused()}));
     const torch::Tensor grad_bias = grad_gates.sum(std::vector<int64_t>{0, 1});
-    const torch::Tensor grad_w_out = torch::mm(grad_steps.view({rows, n.pose}).t(),
-                                               h.narrow(0, 1, n.steps).reshape({rows, n.hidden}));
-    const torch::Tensor grad_query_weight = torch::mm(
-        grad_queries.view({rows, n.units}).t(), h.narrow(0, 0, n.steps).reshape({rows, n.hidden}));
+    const torch::Tensor grad_w_out = torch::mm(
+        grad_steps.view({rows, n.pose}).t(), act.h.narrow(0, 1, n.steps).reshape({rows, n.hidden}));
+    const torch::Tensor grad_query_weight =
+        torch::mm(grad_queries.view({rows, n.units}).t(),
+                  act.h.narrow(0, 0, n.steps).reshape({rows, n.hidden}));
     const torch::Tensor none;
     return {grad_keys,
             grad_states,
@@ -340,16 +377,18 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
             grad_steps.sum(std::vector<int64_t>{0, 1}),
             none,
             none,
+            none,
             none};
   }
 
+  // attention_prior only matters forward: backward reads the weights forward saved.
   static Pass make_pass(const Sizes& n, bool residual, bool causal, int64_t lookahead,
-                        const torch::Tensor& keys, const torch::Tensor& states,
-                        const torch::Tensor& mask, const torch::Tensor& score,
-                        const torch::Tensor& a, const torch::Tensor& noise, const torch::Tensor& h,
-                        const torch::Tensor& c, const torch::Tensor& fused_inputs,
-                        const torch::Tensor& gates, const torch::Tensor& hidden,
-                        const torch::Tensor& alpha) {
+                        double attention_prior, const torch::Tensor& keys,
+                        const torch::Tensor& states, const torch::Tensor& mask,
+                        const torch::Tensor& score, const torch::Tensor& a,
+                        const torch::Tensor& noise, const torch::Tensor& h, const torch::Tensor& c,
+                        const torch::Tensor& fused_inputs, const torch::Tensor& gates,
+                        const torch::Tensor& hidden, const torch::Tensor& alpha) {
     auto read = [](const torch::Tensor& t) {
       return t.defined() && t.numel() ? t.data_ptr<float>() : nullptr;
     };
@@ -357,6 +396,7 @@ struct DecoderFunction : torch::autograd::Function<DecoderFunction> {
                 residual,
                 causal,
                 lookahead,
+                static_cast<float>(attention_prior),
                 read(keys),
                 read(states),
                 read(mask),
@@ -388,10 +428,11 @@ bool fused_decoder_applies(const FusedDecoderInputs& in) {
 
 FusedDecoderOutputs fused_attentive_decoder(const FusedDecoderInputs& in) {
   const torch::Tensor empty = torch::empty({0}, in.keys.options());
-  const tensor_list out = DecoderFunction::apply(
-      in.keys, in.states, in.mask, in.start, in.a.defined() ? in.a : empty,
-      in.noise.defined() ? in.noise : empty, in.query_weight, in.score_weight, in.w_ih, in.w_hh,
-      in.b_ih, in.b_hh, in.w_out, in.b_out, in.residual, in.causal, in.lookahead);
+  const tensor_list out =
+      DecoderFunction::apply(in.keys, in.states, in.mask, in.start, in.a.defined() ? in.a : empty,
+                             in.noise.defined() ? in.noise : empty, in.query_weight,
+                             in.score_weight, in.w_ih, in.w_hh, in.b_ih, in.b_hh, in.w_out,
+                             in.b_out, in.residual, in.causal, in.lookahead, in.attention_prior);
   return {out[0], out[1]};
 }
 

@@ -78,11 +78,36 @@ torch::Tensor ReactionGeneratorImpl::initial_pose(const torch::Tensor& a,
   return torch::tensor(config.default_start).to(a.options()).view({1, dims}).expand({batch, dims});
 }
 
+namespace {
+
+// The fused decoder's inputs: the generator's weights and this batch's tensors.
+FusedDecoderInputs fused_decoder_inputs_of(const ReactionGeneratorImpl& g,
+                                           const torch::Tensor& keys, const torch::Tensor& states,
+                                           const torch::Tensor& mask, const torch::Tensor& previous,
+                                           const torch::Tensor& a, const torch::Tensor& z) {
+  FusedDecoderInputs in;
+  in.keys = keys, in.states = states, in.mask = mask, in.start = previous;
+  if (g.config.decoder_sees_a) in.a = a;
+  in.noise = z;
+  in.query_weight = g.attention->query_projection->weight;
+  in.score_weight = g.attention->score->weight;
+  in.w_ih = g.decoder->weight_ih, in.w_hh = g.decoder->weight_hh;
+  in.b_ih = g.decoder->bias_ih, in.b_hh = g.decoder->bias_hh;
+  in.w_out = g.output->weight, in.b_out = g.output->bias;
+  in.residual = g.config.residual();
+  in.causal = g.config.causal;
+  in.lookahead = g.config.lookahead;
+  in.attention_prior = g.config.attention_prior;
+  return in;
+}
+
+}  // namespace
+
 GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const torch::Tensor& mask,
                                                const torch::Tensor& lengths,
                                                const torch::Tensor& start,
                                                const torch::Tensor& noise) {
-  const int64_t batch = a.size(0), frames = a.size(1);
+  const int64_t batch = a.size(0);
   torch::Tensor z;  // the same at every frame
   if (config.noise_dims > 0)
     z = noise.defined() ? noise.to(a.options()).view({batch, config.noise_dims})
@@ -97,22 +122,22 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   torch::Tensor previous = initial_pose(a, start);  // x_hat(-1)
   if (fused && attention && !(config.dropout > 0 && is_training())) {
     // The whole decoder loop as one operation (train/internal/fused_decoder.h).
-    FusedDecoderInputs in;
-    in.keys = keys, in.states = states, in.mask = mask, in.start = previous;
-    if (config.decoder_sees_a) in.a = a;
-    in.noise = z;
-    in.query_weight = attention->query_projection->weight;
-    in.score_weight = attention->score->weight;
-    in.w_ih = decoder->weight_ih, in.w_hh = decoder->weight_hh;
-    in.b_ih = decoder->bias_ih, in.b_hh = decoder->bias_hh;
-    in.w_out = output->weight, in.b_out = output->bias;
-    in.residual = config.residual(), in.causal = config.causal, in.lookahead = config.lookahead;
+    const FusedDecoderInputs in =
+        fused_decoder_inputs_of(*this, keys, states, mask, previous, a, z);
     if (fused_decoder_applies(in)) {
       const FusedDecoderOutputs out = fused_attentive_decoder(in);
       return {out.poses, out.attention};
     }
   }
 
+  return decode_stepwise(a, mask, keys, states, fixed_context, z, previous);
+}
+
+GeneratorOutput ReactionGeneratorImpl::decode_stepwise(
+    const torch::Tensor& a, const torch::Tensor& mask, const torch::Tensor& keys,
+    const torch::Tensor& states, const torch::Tensor& fixed_context, const torch::Tensor& z,
+    torch::Tensor previous) {
+  const int64_t batch = a.size(0), frames = a.size(1);
   torch::Tensor h = torch::zeros({batch, config.decoder_units}, a.options());
   torch::Tensor c = torch::zeros_like(h);
   std::vector<torch::Tensor> poses, weights;
@@ -126,7 +151,11 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
           config.causal
               ? mask * (steps <= static_cast<double>(t + config.lookahead)).to(mask.dtype())
               : mask;
-      auto [r, alpha] = attention->forward(keys, states, h, visible);  // uses h_dec(t-1)
+      torch::Tensor prior;
+      if (config.attention_prior > 0)
+        prior = -(steps - static_cast<double>(t)).square() /
+                (2.0 * config.attention_prior * config.attention_prior);
+      auto [r, alpha] = attention->forward(keys, states, h, visible, prior);  // uses h_dec(t-1)
       context = r;
       weights.push_back(alpha);
     }

@@ -28,6 +28,27 @@ torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth
   return frame_mean((predicted - truth).abs().sum(2), mask);
 }
 
+torch::Tensor motion_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                          const torch::Tensor& mask) {
+  // The norm's gradient is undefined at 0 (frame 0 itself): a small epsilon inside the root.
+  auto moved = [](const torch::Tensor& poses) {
+    const torch::Tensor joints = joints_of(poses);
+    return ((joints - joints.narrow(1, 0, 1)).pow(2).sum(3) + 1e-8).sqrt();  // [B, T, J]
+  };
+  return frame_mean((moved(predicted) - moved(truth)).abs().sum(2), mask);
+}
+
+torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                            const torch::Tensor& mask) {
+  const int64_t steps = predicted.size(1) - 1;
+  if (steps < 1) return torch::zeros({}, predicted.options());
+  auto step = [&](const torch::Tensor& poses) {
+    return poses.narrow(1, 1, steps) - poses.narrow(1, 0, steps);
+  };
+  const torch::Tensor both_real = mask.narrow(1, 1, steps) * mask.narrow(1, 0, steps);
+  return frame_mean((step(predicted) - step(truth)).abs().sum(2), both_real);
+}
+
 torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                       const torch::Tensor& mask) {
   return frame_mean((predicted - truth).pow(2).sum(2), mask);

@@ -25,6 +25,18 @@ torch::Tensor bone_loss(const torch::Tensor& predicted, const torch::Tensor& mas
 torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                       const torch::Tensor& mask);
 
+// L_motion = sum_j | |x_hat_tj - x_hat_0j| - |x_tj - x_0j| |, per real frame: how far each
+// joint has come from B's first frame, whatever the direction. L1 alone lets an uncertain
+// model hedge with the mean reaction, a B that moves half as far as people do; this term
+// asks for the recorded amount of movement.
+torch::Tensor motion_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                          const torch::Tensor& mask);
+
+// L_vel = sum_t |(x_hat_t - x_hat_t-1) - (x_t - x_t-1)| (all coordinates), per real pair of
+// frames: B's speed and timing against the recording's.
+torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                            const torch::Tensor& mask);
+
 // Bone lengths [..., bones] of poses [..., J*3].
 torch::Tensor bone_lengths(const torch::Tensor& poses,
                            const std::vector<std::pair<int, int>>& bones);

@@ -12,6 +12,18 @@
 
 namespace reactgan {
 
+namespace {
+
+// Sequence i's attention [frames, frames] from a batch's [B, T, T] (undefined: none).
+std::vector<float> attention_of(const torch::Tensor& batch_attention, int i, int frames) {
+  if (!batch_attention.defined()) return {};
+  const torch::Tensor weights =
+      batch_attention[i].narrow(0, 0, frames).narrow(1, 0, frames).contiguous().to(torch::kCPU);
+  return std::vector<float>(weights.data_ptr<float>(), weights.data_ptr<float>() + weights.numel());
+}
+
+}  // namespace
+
 struct ReactionModel::Impl {
   ReactionGenerator generator{nullptr};
   torch::Device device = torch::kCPU;
@@ -56,10 +68,11 @@ Reaction ReactionModel::react(const Motion& a_world, const Motion* start_world) 
   return {std::move(world.b), std::move(world.b_normalised), std::move(world.attention)};
 }
 
-std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Motion*>& a,
-                                                    const std::vector<const float*>& starts,
-                                                    const std::vector<float>& noise) const {
+std::vector<Motion> ReactionModel::react_normalised(
+    const std::vector<const Motion*>& a, const std::vector<const float*>& starts,
+    const std::vector<float>& noise, std::vector<std::vector<float>>* attention) const {
   torch::NoGradGuard no_grad;
+  if (attention) attention->clear();
   const bool keep_bodies = !starts.empty() && config().conditioned();
   std::vector<Motion> out;
   for (size_t begin = 0; begin < a.size(); begin += 64) {
@@ -75,8 +88,12 @@ std::vector<Motion> ReactionModel::react_normalised(const std::vector<const Moti
               .to(batch.a.options())
               .view({1, -1})
               .expand({batch.a.size(0), config().noise_dims});
-    const torch::Tensor poses =
-        impl_->generator->forward(batch.a, batch.mask, batch.lengths, batch.start, z).poses;
+    const GeneratorOutput output =
+        impl_->generator->forward(batch.a, batch.mask, batch.lengths, batch.start, z);
+    const torch::Tensor& poses = output.poses;
+    if (attention)
+      for (size_t i = 0; i < chunk.size(); ++i)
+        attention->push_back(attention_of(output.attention, static_cast<int>(i), chunk[i]->frames));
     for (size_t i = 0; i < chunk.size(); ++i) {
       Motion b = tensor_to_motion(poses, static_cast<int>(i), chunk[i]->frames, config().joints,
                                   chunk[i]->fps);

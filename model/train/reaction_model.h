@@ -28,10 +28,12 @@ class ReactionModel {
   // Several already-normalised motions at once (evaluation); returns normalised B's.
   // starts: B's start pose for each (normalised, joints x 3), or empty for none. noise:
   // one z for all (noise_dims values, runtime/reaction_noise.h) for a model with a
-  // sampler; empty: z = 0.
+  // sampler; empty: z = 0. attention (optional): per motion, its frames x frames weights
+  // (row t: B's frame t over A's frames), empty for generators without attention.
   std::vector<Motion> react_normalised(const std::vector<const Motion*>& a,
                                        const std::vector<const float*>& starts = {},
-                                       const std::vector<float>& noise = {}) const;
+                                       const std::vector<float>& noise = {},
+                                       std::vector<std::vector<float>>* attention = nullptr) const;
   const ModelConfig& config() const;
 
  private:

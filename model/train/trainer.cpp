@@ -347,6 +347,10 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   if (config.l2_loss) g_loss = g_loss + config.l2_weight * l2_loss(fake, batch.b, batch.mask);
   if (config.ground_loss)
     g_loss = g_loss + config.ground_weight * ground_loss(batch.a, fake, batch.b, batch.mask);
+  if (config.motion_loss)
+    g_loss = g_loss + config.motion_weight * motion_loss(fake, batch.b, batch.mask);
+  if (config.velocity_loss)
+    g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, batch.mask);
   losses.total = g_loss;
   return losses;
 }
@@ -450,28 +454,12 @@ void finish_epoch(TrainingState& state, const ModelConfig& config, const TrainRe
     save_checkpoint(state, (dir / kCheckpointFile).string());
 }
 
-}  // namespace
-
-TrainResult train_reaction_gan(const TrainRequest& request,
-                               const std::vector<Interaction>& train_data,
-                               const std::vector<Interaction>& validation_data) {
-  // For LibTorch's ops on this thread too (the discriminators' LSTMs): the fused
-  // recurrences set it on their own threads.
-  const FlushDenormals flush;
-  const ModelConfig config = run_config(request, train_data);
+// A new run writes its config; a resumed one continues from its checkpoint. Every worker
+// of a data-parallel job then starts from rank 0's weights.
+void start_or_resume(TrainingState& state, const ModelConfig& config, const TrainRequest& request,
+                     GradientGroup* group) {
   const fs::path dir(request.model_dir);
   const std::string checkpoint_path = (dir / kCheckpointFile).string();
-  const std::vector<Interaction> windows = sliding_windows(
-      config.mirror ? with_mirrored(train_data) : train_data, config.window, config.window_stride);
-  const std::vector<const Interaction*> train = usable(windows, config);
-  const std::vector<const Interaction*> validation = usable(validation_data, config);
-  if (train.empty()) throw InputError("no training sequences of the model's classes");
-
-  // Every worker of a data-parallel job joins here, and starts from rank 0's weights.
-  const std::unique_ptr<GradientGroup> group =
-      request.parallel.enabled() ? std::make_unique<GradientGroup>(request.parallel) : nullptr;
-  torch::manual_seed(config.seed);
-  TrainingState state(config, preferred_device());
   if (request.resume) {
     if (!fs::exists(checkpoint_path))
       throw InputError(at_place(checkpoint_path, 0, "no checkpoint to resume from"));
@@ -484,6 +472,61 @@ TrainResult train_reaction_gan(const TrainRequest& request,
                                       static_cast<torch::nn::Module*>(state.average.get()),
                                       static_cast<torch::nn::Module*>(state.discriminator.get())})
       group->broadcast(module->parameters());
+}
+
+// One epoch's steps over the shuffled training set; the report holds the mean losses.
+EpochReport train_epoch(TrainingState& state, const ModelConfig& config,
+                        const std::vector<const Interaction*>& train,
+                        const torch::Tensor& reference_bones, GradientGroup* group, int epochs) {
+  const std::vector<const Interaction*> order = epoch_order(train, config, state.epoch);
+  EpochReport report;
+  report.epoch = state.epoch + 1;
+  report.epochs = epochs;
+  int batches = 0;
+  for (size_t begin = 0; begin < order.size(); begin += config.batch_size, ++batches) {
+    const std::vector<const Interaction*> items(
+        order.begin() + begin, order.begin() + std::min(order.size(), begin + config.batch_size));
+    train_step(state, config, items, reference_bones, group, report);
+  }
+  for (double* value : {&report.generator_loss, &report.discriminator_loss, &report.l1,
+                        &report.bone, &report.continuity, &report.diversity})
+    *value /= std::max(batches, 1);
+  return report;
+}
+
+// Whether to stop after this epoch (Ctrl-C): all workers stop at the same epoch, or the
+// others would wait forever.
+bool stop_requested(const TrainRequest& request, GradientGroup* group) {
+  bool stopping = request.stop && request.stop->load();
+  if (group) {
+    std::vector<double> stops = {stopping ? 1.0 : 0.0};
+    group->sum(stops);
+    stopping = stops[0] > 0;
+  }
+  return stopping;
+}
+
+}  // namespace
+
+TrainResult train_reaction_gan(const TrainRequest& request,
+                               const std::vector<Interaction>& train_data,
+                               const std::vector<Interaction>& validation_data) {
+  // For LibTorch's ops on this thread too (the discriminators' LSTMs): the fused
+  // recurrences set it on their own threads.
+  const FlushDenormals flush;
+  const ModelConfig config = run_config(request, train_data);
+  const std::vector<Interaction> windows = sliding_windows(
+      config.mirror ? with_mirrored(train_data) : train_data, config.window, config.window_stride);
+  const std::vector<const Interaction*> train = usable(windows, config);
+  const std::vector<const Interaction*> validation = usable(validation_data, config);
+  if (train.empty()) throw InputError("no training sequences of the model's classes");
+
+  // Every worker of a data-parallel job joins here.
+  const std::unique_ptr<GradientGroup> group =
+      request.parallel.enabled() ? std::make_unique<GradientGroup>(request.parallel) : nullptr;
+  torch::manual_seed(config.seed);
+  TrainingState state(config, preferred_device());
+  start_or_resume(state, config, request, group.get());
 
   const torch::Tensor reference_bones = torch::tensor(config.reference_bones).to(state.device);
   std::optional<TrainingLog> log;
@@ -493,25 +536,9 @@ TrainResult train_reaction_gan(const TrainRequest& request,
   state.discriminator->train();
   while (state.epoch < request.epochs) {
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<const Interaction*> order = epoch_order(train, config, state.epoch);
-    EpochReport report;
-    report.epoch = state.epoch + 1;
-    report.epochs = request.epochs;
-    int batches = 0;
-    for (size_t begin = 0; begin < order.size(); begin += config.batch_size, ++batches) {
-      const std::vector<const Interaction*> items(
-          order.begin() + begin, order.begin() + std::min(order.size(), begin + config.batch_size));
-      train_step(state, config, items, reference_bones, group.get(), report);
-    }
-    for (double* value : {&report.generator_loss, &report.discriminator_loss, &report.l1,
-                          &report.bone, &report.continuity, &report.diversity})
-      *value /= std::max(batches, 1);
-    bool stopping = request.stop && request.stop->load();
-    if (group) {  // all workers stop at the same epoch, or the others would wait forever
-      std::vector<double> stops = {stopping ? 1.0 : 0.0};
-      group->sum(stops);
-      stopping = stops[0] > 0;
-    }
+    EpochReport report =
+        train_epoch(state, config, train, reference_bones, group.get(), request.epochs);
+    const bool stopping = stop_requested(request, group.get());
     finish_epoch(state, config, request, validation, stopping, report);
     report.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

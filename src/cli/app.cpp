@@ -1,7 +1,12 @@
 #include "src/cli/app.h"
 
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <sstream>
+#include <string>
 
 #include "core/error.h"
 
@@ -17,7 +22,49 @@ std::unique_ptr<CLI::App> make_app() {
   return app;
 }
 
+namespace {
+
+// REACTGAN_CHECK_ARGS=1: parse and validate the command line (options, values, required
+// ones, the files CLI11 checks), then stop before the work. tests/docs runs the docs' long
+// trainings so. The top-level app's parse-complete callback runs after all of that and
+// before any command's own callback (replacing those would free the options they own).
+void skip_work_when_checking(CLI::App& app) {
+  const char* check = std::getenv("REACTGAN_CHECK_ARGS");
+  if (!check || std::string(check) != "1") return;
+  app.parse_complete_callback([] { throw CLI::Success(); });
+}
+
+// Every floating-point option of every command is finite: CLI11's Range lets NaN through
+// (every comparison with it is false), and a NaN --contact-approach spun the contact
+// solver forever.
+void require_finite_numbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& value) {
+        std::istringstream in(value);
+        double number = 0;
+        if ((in >> number) && !std::isfinite(number)) return std::string("must be a finite number");
+        const std::string lower = [&] {
+          std::string text = value;
+          for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+          return text;
+        }();
+        if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
+          return std::string("must be a finite number");
+        return std::string();
+      },
+      "FINITE");
+  std::vector<CLI::App*> commands = app.get_subcommands([](CLI::App*) { return true; });
+  commands.push_back(&app);
+  for (CLI::App* command : commands)
+    for (CLI::Option* option : command->get_options())
+      if (option->get_type_name().find("FLOAT") != std::string::npos) option->check(finite);
+}
+
+}  // namespace
+
 int run_app(CLI::App& app, int argc, char** argv) {
+  skip_work_when_checking(app);
+  require_finite_numbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -69,10 +69,13 @@ bool run_unit(const CrossvalOptions& o, int unit, const fs::path& dir, nlohmann:
   const ReactionModel model = ReactionModel::load(dir.string());
   ClassifierOptions classifier = o.classifier;
   classifier.seed = o.source.seed;
+  // One cache for every unit (and, given --classifier-cache, for other candidates' runs).
+  classifier.cache_dir =
+      classifier_cache_dir(o.classifier.cache_dir, (fs::path(o.out) / "classifiers").string());
   const EvaluationReport report = evaluate_model(
       model, data.all_training(), data.test, classifier,
       [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); });
-  std::printf("%s", report.to_table().c_str());
+  std::printf("%s\n%s", report.to_table().c_str(), report.reaction_table().c_str());
   write_file_atomically((dir / kUnitReport).string(), report.to_json());
   eval = nlohmann::json::parse(report.to_json());
   return true;
@@ -84,6 +87,49 @@ nlohmann::json read_unit_report(const fs::path& path) {
   if (json.is_discarded() || !json.is_object() || !json.contains("mean"))
     throw InputError(path.string() + ": not an evaluation report; delete it to redo that unit");
   return json;
+}
+
+// Trains and evaluates every unit not finished in an earlier run, then writes the report
+// and its charts.
+void run_crossval(const CrossvalOptions& o) {
+  if (o.split_kind == "folds")
+    for (int unit : o.only)
+      if (unit > 5) throw InputError("--only: folds are 1-5");
+  const fs::path out(o.out);
+  fs::create_directories(out);
+  const std::string unit_name = o.split_kind == "loso" ? "subject" : "fold";
+  std::vector<CrossvalUnit> units;
+  std::vector<std::string> unit_dirs;
+  catch_interrupts(true);
+  const std::vector<int> wanted = units_of(o);
+  for (size_t k = 0; k < wanted.size(); ++k) {
+    const int unit = wanted[k];
+    const fs::path dir = out / (unit_name + "-" + std::to_string(unit));
+    std::printf("== %s %d (%zu of %zu): %s\n", unit_name.c_str(), unit, k + 1, wanted.size(),
+                dir.c_str());
+    CrossvalUnit done{unit, {}};
+    if (fs::exists(dir / kUnitReport)) {
+      done.eval = read_unit_report(dir / kUnitReport);
+      std::printf("finished in an earlier run\n");
+    } else if (!run_unit(o, unit, dir, done.eval)) {
+      catch_interrupts(false);
+      std::printf("interrupted: run the same command again to resume %s %d\n", unit_name.c_str(),
+                  unit);
+      return;
+    }
+    units.push_back(std::move(done));
+    unit_dirs.push_back(dir.string());
+  }
+  catch_interrupts(false);
+  const nlohmann::json report = crossval_report(o.split_kind, units);
+  const std::string markdown = crossval_markdown(report);
+  write_file_atomically((out / "report.json").string(), report.dump(2) + "\n");
+  write_file_atomically((out / "report.md").string(), markdown);
+  std::string charts;
+  for (const std::string& path : write_crossval_charts(report, unit_dirs, o.out))
+    charts += (charts.empty() ? "" : ", ") + path;
+  std::printf("\n%s\nreport: %s, %s\ncharts: %s\n", markdown.c_str(), (out / "report.json").c_str(),
+              (out / "report.md").c_str(), charts.c_str());
 }
 
 }  // namespace
@@ -115,47 +161,7 @@ void add_crossval_command(CLI::App& app) {
   command->add_option("--epochs", options->epochs, "epochs per unit")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->callback([options] {
-    const CrossvalOptions& o = *options;
-    if (o.split_kind == "folds")
-      for (int unit : o.only)
-        if (unit > 5) throw InputError("--only: folds are 1-5");
-    const fs::path out(o.out);
-    fs::create_directories(out);
-    const std::string unit_name = o.split_kind == "loso" ? "subject" : "fold";
-    std::vector<CrossvalUnit> units;
-    std::vector<std::string> unit_dirs;
-    catch_interrupts(true);
-    const std::vector<int> wanted = units_of(o);
-    for (size_t k = 0; k < wanted.size(); ++k) {
-      const int unit = wanted[k];
-      const fs::path dir = out / (unit_name + "-" + std::to_string(unit));
-      std::printf("== %s %d (%zu of %zu): %s\n", unit_name.c_str(), unit, k + 1, wanted.size(),
-                  dir.c_str());
-      CrossvalUnit done{unit, {}};
-      if (fs::exists(dir / kUnitReport)) {
-        done.eval = read_unit_report(dir / kUnitReport);
-        std::printf("finished in an earlier run\n");
-      } else if (!run_unit(o, unit, dir, done.eval)) {
-        catch_interrupts(false);
-        std::printf("interrupted: run the same command again to resume %s %d\n", unit_name.c_str(),
-                    unit);
-        return;
-      }
-      units.push_back(std::move(done));
-      unit_dirs.push_back(dir.string());
-    }
-    catch_interrupts(false);
-    const nlohmann::json report = crossval_report(o.split_kind, units);
-    const std::string markdown = crossval_markdown(report);
-    write_file_atomically((out / "report.json").string(), report.dump(2) + "\n");
-    write_file_atomically((out / "report.md").string(), markdown);
-    std::string charts;
-    for (const std::string& path : write_crossval_charts(report, unit_dirs, o.out))
-      charts += (charts.empty() ? "" : ", ") + path;
-    std::printf("\n%s\nreport: %s, %s\ncharts: %s\n", markdown.c_str(),
-                (out / "report.json").c_str(), (out / "report.md").c_str(), charts.c_str());
-  });
+  command->callback([options] { run_crossval(*options); });
 }
 
 }  // namespace reactgan::cli

@@ -19,8 +19,11 @@ void add_data_source_options(CLI::App& command, DataSource& source) {
 }
 
 void add_split_options(CLI::App& command, SplitOptions& split) {
-  command.add_option("--fold", split.fold, "official SBU fold held out for testing (1-5)")
-      ->check(CLI::Range(1, 5))
+  command
+      .add_option("--fold", split.fold,
+                  "official SBU fold held out for testing (1-5); 0: none, every clip trains (the "
+                  "model users get; its held-out scores come from crossval)")
+      ->check(CLI::Range(0, 5))
       ->capture_default_str();
   command.add_option("--loso", split.subject, "leave this subject (1-7) out instead of a fold")
       ->check(CLI::PositiveNumber);

@@ -1,5 +1,6 @@
 // reactgan eval: the paper's evaluation on held-out sets.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <memory>
 
 #include "core/atomic_file.h"
@@ -63,6 +64,9 @@ void add_eval_command(CLI::App& app) {
     const ExperimentData data = load_experiment(options->source, options->split);
     std::printf("data: %s\n", data.description.c_str());
     options->classifier.seed = options->source.seed;
+    options->classifier.cache_dir =
+        classifier_cache_dir(options->classifier.cache_dir,
+                             (std::filesystem::path(options->model) / "classifiers").string());
     const EvaluationReport report = evaluate_model(
         model, data.all_training(), data.test, options->classifier,
         [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); },
@@ -72,7 +76,8 @@ void add_eval_command(CLI::App& app) {
       std::fprintf(stderr,
                    "--samples: this model has no sampler; it was scored on its one "
                    "reaction per A\n");
-    std::printf("%s\n%s", report.to_table().c_str(), report.contacts_table().c_str());
+    std::printf("%s\n%s\n%s", report.to_table().c_str(), report.contacts_table().c_str(),
+                report.reaction_table().c_str());
     if (!options->report.empty()) {
       write_file_atomically(options->report, report.to_json());
       std::printf("report: %s\n", options->report.c_str());

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "datasets/motion_io.h"
 #include "pipeline/character_files.h"
+#include "pipeline/read_input.h"
 #include "src/cli/commands.h"
 #include "src/cli/export_options.h"
 

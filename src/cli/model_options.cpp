@@ -30,9 +30,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       .add_option("--losses", o.losses,
                   "loss terms: the paper's adv (D_b), dm (D_m), skl (bone), con (continuity), l1, "
                   "and l2 (squared error, what AFD measures), contact (A-B joint distances where "
-                  "they are close) and ground (feet below the floor); e.g. --losses l1")
+                  "they are close), ground (feet below the floor), motion (each joint's distance "
+                  "from B's first frame against the recording's) and velocity (frame-to-frame "
+                  "steps against the recording's); e.g. --losses l1")
       ->delimiter(',')
-      ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground"}))
+      ->check(CLI::IsMember(
+          {"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground", "motion", "velocity"}))
       ->capture_default_str();
   command
       .add_option("--condition", o.condition,
@@ -56,6 +59,16 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       "RMSprop learning rate (default 0.001; the paper's 0.01 diverges, see README)");
   command.add_option("--batch-size", o.batch_size, "sequences per batch")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command.add_option("--motion-weight", o.motion_weight, "weight of --losses ...,motion (1)")
+      ->check(CLI::Range(0.0f, 1000.0f));
+  command.add_option("--velocity-weight", o.velocity_weight, "weight of --losses ...,velocity (1)")
+      ->check(CLI::Range(0.0f, 1000.0f));
+  command
+      .add_option("--attention-prior", o.attention_prior,
+                  "a prior on when B attends to A: decoder step t favours A's frames near t, "
+                  "sigma in frames at the model's rate (0: the paper's attention)")
+      ->check(CLI::Range(0.0f, 1000.0f))
       ->capture_default_str();
   command.add_flag("--decoder-a,!--no-decoder-a", o.decoder_sees_a,
                    "the decoder also sees A's pose at the frame it decodes (the paper's decoder "
@@ -122,11 +135,14 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.interaction_loss = has("contact");
   config.l2_loss = has("l2");
   config.ground_loss = has("ground");
+  config.motion_loss = has("motion");
+  config.velocity_loss = has("velocity");
   config.condition = o.condition;
   config.decode = o.decode;
   if (o.paper) {
     config.condition = "none", config.decode = "absolute";
     config.interaction_loss = config.ground_loss = config.l2_loss = false;
+    config.motion_loss = config.velocity_loss = false;
   }
   if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
       !config.l1_loss && !has("l2"))
@@ -149,6 +165,9 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.contact_weight >= 0) config.interaction_weight = o.contact_weight;
   if (o.contact_reach >= 0) config.interaction_reach = o.contact_reach;
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;
+  if (o.motion_weight >= 0) config.motion_weight = o.motion_weight;
+  if (o.velocity_weight >= 0) config.velocity_weight = o.velocity_weight;
+  config.attention_prior = o.paper ? 0.0f : o.attention_prior;
   config.noise_dims = o.paper ? 0 : o.noise;
   if (o.diversity_weight >= 0) config.diversity_weight = o.diversity_weight;
   if (o.diversity_target >= 0) config.diversity_target = o.diversity_target;
@@ -177,6 +196,15 @@ void add_classifier_options(CLI::App& command, ClassifierOptions& options) {
                   "LSTM units of the prototype classifier (paper: 512)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command.add_option("--classifier-cache", options.cache_dir,
+                     "folder of prototype classifiers trained before, reused for the same data "
+                     "and options (eval: MODEL/classifiers; crossval: OUT/classifiers; 'none': "
+                     "train it every time)");
+}
+
+std::string classifier_cache_dir(const std::string& given, const std::string& default_dir) {
+  if (given == "none") return "";
+  return given.empty() ? default_dir : given;
 }
 
 }  // namespace reactgan::cli

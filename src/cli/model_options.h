@@ -33,6 +33,8 @@ struct ModelOptions {
   float contact_weight = -1, contact_reach = -1, ground_weight = -1;
   int noise = 0;  // --noise: z's size for a sampler (0: deterministic)
   float diversity_weight = -1, diversity_target = -1;
+  float motion_weight = -1, velocity_weight = -1;
+  float attention_prior = 0;  // --attention-prior SIGMA (frames); 0: the paper's attention
 };
 
 // --preset NAME, checked against model_presets() (the one list of sizes).
@@ -44,5 +46,8 @@ ModelConfig make_model_config(const ModelOptions& options, const DataSource& sou
 void add_threads_option(CLI::App& command);
 // --classifier-epochs and --classifier-units, for the commands that evaluate.
 void add_classifier_options(CLI::App& command, ClassifierOptions& options);
+
+// --classifier-cache as given: its folder, default_dir when not given, none for "none".
+std::string classifier_cache_dir(const std::string& given, const std::string& default_dir);
 
 }  // namespace reactgan::cli

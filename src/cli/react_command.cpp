@@ -120,6 +120,22 @@ void react_many(const runtime::RuntimeGenerator& model, const ReactCommandOption
                    " inputs could not be reacted to (listed above)");
 }
 
+// One input to files, or a batch: the runtime model loaded once, the rig once.
+void run_react(ReactCommandOptions& options) {
+  pipeline::load_export_rig(options.reacting.exporting);
+  const bool single = is_single(options);
+  // The Eigen runtime: no LibTorch is needed to react (it matches LibTorch to 1e-5 m).
+  const runtime::RuntimeGenerator model =
+      runtime::RuntimeGenerator::load(pipeline::generator_weights(options.model));
+  if (!options.attention.empty() && model.shape().generator != "part_attentive")
+    throw InputError("--attention: this model's generator (" + model.shape().generator +
+                     ") has no attention");
+  if (single)
+    react_one(model, options);
+  else
+    react_many(model, options);
+}
+
 }  // namespace
 
 void add_react_command(CLI::App& app) {
@@ -176,20 +192,7 @@ void add_react_command(CLI::App& app) {
   command->add_option("--fps", options->reacting.fps, "frame rate of inputs that do not state one")
       ->check(CLI::Range(0.1f, 10000.0f))
       ->capture_default_str();
-  command->callback([options] {
-    pipeline::load_export_rig(options->reacting.exporting);
-    const bool single = is_single(*options);
-    // The Eigen runtime: no LibTorch is needed to react (it matches LibTorch to 1e-5 m).
-    const runtime::RuntimeGenerator model =
-        runtime::RuntimeGenerator::load(pipeline::generator_weights(options->model));
-    if (!options->attention.empty() && model.shape().generator != "part_attentive")
-      throw InputError("--attention: this model's generator (" + model.shape().generator +
-                       ") has no attention");
-    if (single)
-      react_one(model, *options);
-    else
-      react_many(model, *options);
-  });
+  command->callback([options] { run_react(*options); });
 }
 
 }  // namespace reactgan::cli

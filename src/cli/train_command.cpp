@@ -16,19 +16,71 @@
 
 namespace reactgan::cli {
 
+namespace {
+
+struct TrainOptions {
+  DataSource source;
+  SplitOptions split;
+  ModelOptions model;
+  std::string out;
+  int epochs = 200;
+  int checkpoint_every = 10;
+  bool resume = false;
+  int nproc = 1;
+  DataParallelOptions parallel;
+};
+
+// Trains into options.out (with --nproc, rank 0 of local workers) and says what it did.
+void run_train(const TrainOptions& o, const CLI::App& command) {
+  const ExperimentData data = load_experiment(o.source, o.split);
+  std::printf("data: %s\n", data.description.c_str());
+  TrainRequest request;
+  request.config = make_model_config(o.model, o.source);
+  request.config.class_ids = data.class_ids;
+  request.model_dir = o.out;
+  request.epochs = o.epochs;
+  request.checkpoint_every = o.checkpoint_every;
+  request.resume = o.resume;
+  request.stop = interrupt_flag();
+  request.parallel = o.parallel;
+  std::unique_ptr<LocalWorkers> workers;
+  if (o.nproc > 1) {
+    request.parallel.rank = 0;
+    request.parallel.world_size = o.nproc;
+    workers = std::make_unique<LocalWorkers>(o.nproc, request.parallel.master);
+    // The workers share the cores out (OMP_NUM_THREADS); rank 0 takes its share too.
+    if (command.count("--threads") == 0) set_compute_threads(0);
+    std::printf(
+        "data-parallel: %d processes (c10d Gloo at %s), %d sequences each per batch "
+        "of %d\n",
+        o.nproc, request.parallel.master.c_str(),
+        (request.config.batch_size + o.nproc - 1) / o.nproc, request.config.batch_size);
+  }
+  catch_interrupts(true);
+  std::printf("model: %s generator, %d units per part, %d decoder units; %s\n",
+              request.config.generator.c_str(), request.config.part_units,
+              request.config.decoder_units, o.out.c_str());
+  std::printf("compute: %d thread%s, BLAS %s\n", compute_threads(),
+              compute_threads() == 1 ? "" : "s", blas_library().c_str());
+  TrainingProgress progress("training");
+  request.on_epoch = [&](const EpochReport& report) { progress(report); };
+  const TrainResult result = train_reaction_gan(request, data.train, data.validation);
+  if (workers) workers->wait();
+  catch_interrupts(false);
+  progress.finish();
+  if (!request.parallel.writes_files()) return;  // rank 0 reports for the job
+  if (result.interrupted)
+    std::printf("interrupted at epoch %d: checkpoint written; continue with --resume\n",
+                result.epochs_done);
+  std::printf("best %s %.4f at epoch %d; model in %s\n",
+              result.has_validation ? "validation AFD" : "training L1 (no validation sequences)",
+              result.best_validation_afd, result.best_epoch, o.out.c_str());
+}
+
+}  // namespace
+
 void add_train_command(CLI::App& app) {
-  struct Options {
-    DataSource source;
-    SplitOptions split;
-    ModelOptions model;
-    std::string out;
-    int epochs = 200;
-    int checkpoint_every = 10;
-    bool resume = false;
-    int nproc = 1;
-    DataParallelOptions parallel;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<TrainOptions>();
   CLI::App* command =
       app.add_subcommand("train", std::string(training_command_description("train")));
   add_data_source_options(*command, options->source);
@@ -73,52 +125,7 @@ void add_train_command(CLI::App& app) {
                    "multi-machine job: HOST:PORT of rank 0 (reachable from every worker)")
       ->capture_default_str()
       ->excludes(nproc);
-  command->callback([options, command] {
-    const ExperimentData data = load_experiment(options->source, options->split);
-    std::printf("data: %s\n", data.description.c_str());
-    TrainRequest request;
-    request.config = make_model_config(options->model, options->source);
-    request.config.class_ids = data.class_ids;
-    request.model_dir = options->out;
-    request.epochs = options->epochs;
-    request.checkpoint_every = options->checkpoint_every;
-    request.resume = options->resume;
-    request.stop = interrupt_flag();
-    request.parallel = options->parallel;
-    std::unique_ptr<LocalWorkers> workers;
-    if (options->nproc > 1) {
-      request.parallel.rank = 0;
-      request.parallel.world_size = options->nproc;
-      workers = std::make_unique<LocalWorkers>(options->nproc, request.parallel.master);
-      // The workers share the cores out (OMP_NUM_THREADS); rank 0 takes its share too.
-      if (command->count("--threads") == 0) set_compute_threads(0);
-      std::printf(
-          "data-parallel: %d processes (c10d Gloo at %s), %d sequences each per batch "
-          "of %d\n",
-          options->nproc, request.parallel.master.c_str(),
-          (request.config.batch_size + options->nproc - 1) / options->nproc,
-          request.config.batch_size);
-    }
-    catch_interrupts(true);
-    std::printf("model: %s generator, %d units per part, %d decoder units; %s\n",
-                request.config.generator.c_str(), request.config.part_units,
-                request.config.decoder_units, options->out.c_str());
-    std::printf("compute: %d thread%s, BLAS %s\n", compute_threads(),
-                compute_threads() == 1 ? "" : "s", blas_library().c_str());
-    TrainingProgress progress("training");
-    request.on_epoch = [&](const EpochReport& report) { progress(report); };
-    const TrainResult result = train_reaction_gan(request, data.train, data.validation);
-    if (workers) workers->wait();
-    catch_interrupts(false);
-    progress.finish();
-    if (!request.parallel.writes_files()) return;  // rank 0 reports for the job
-    if (result.interrupted)
-      std::printf("interrupted at epoch %d: checkpoint written; continue with --resume\n",
-                  result.epochs_done);
-    std::printf("best %s %.4f at epoch %d; model in %s\n",
-                result.has_validation ? "validation AFD" : "training L1 (no validation sequences)",
-                result.best_validation_afd, result.best_epoch, options->out.c_str());
-  });
+  command->callback([options, command] { run_train(*options, *command); });
 }
 
 }  // namespace reactgan::cli

@@ -1034,3 +1034,53 @@ TEST_CASE("react --samples K --seed S writes K different reactions, the same for
   CHECK_THAT(refused.output, Catch::Contains("no sampler") && Catch::Contains("--noise"));
   CHECK_FALSE(std::filesystem::exists(dir.file("no")));
 }
+
+TEST_CASE("a NaN or infinite number in any option is refused, naming the option",
+          "[cli][hostile]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes shake").status == 0);
+  const std::string input = dir.file("d/s01s02/05/001/skeleton_pos.txt");
+  for (const std::string option :
+       {"--contact-approach nan", "--contact-reach NaN", "--fps nan", "--max-turn -nan"}) {
+    INFO(option);
+    const Result result =
+        run("react --input " + input + " --out " + dir.file("b.glb") + " --contacts " + option);
+    CHECK(result.status != 0);
+    CHECK_THAT(result.output,
+               Catch::Contains(option.substr(0, option.find(' '))) && Catch::Contains("finite"));
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("b.glb")));
+  // The same in reactgan-train's commands.
+  const Result train = run("train --out " + dir.file("m") + " --lr nan --epochs 1");
+  CHECK(train.status != 0);
+  CHECK_THAT(train.output, Catch::Contains("--lr") && Catch::Contains("finite"));
+}
+
+TEST_CASE("REACTGAN_CHECK_ARGS=1 checks a command line without doing its work", "[cli]") {
+  TempDir dir;
+  const Result checked = run_program("env REACTGAN_CHECK_ARGS=1 " + std::string(REACTGAN_BINARY),
+                                     "synth --out " + dir.file("d") + " --per-class 1");
+  CHECK(checked.status == 0);
+  CHECK_FALSE(std::filesystem::exists(dir.file("d")));
+  const Result wrong =
+      run_program("env REACTGAN_CHECK_ARGS=1 " + std::string(REACTGAN_BINARY), "synth --no-such 1");
+  CHECK(wrong.status != 0);
+  const Result training = run_program("env REACTGAN_CHECK_ARGS=1 " + std::string(REACTGAN_BINARY),
+                                      "train --out " + dir.file("m") + " --epochs 3");
+  CHECK(training.status == 0);
+  CHECK_FALSE(std::filesystem::exists(dir.file("m")));
+}
+
+TEST_CASE("train --fold 0 trains on every clip (the model users get); eval then says no test set",
+          "[cli]") {
+  TempDir dir;
+  const Result trained =
+      run("train --out " + dir.file("m") + " --fold 0 --epochs 1 --preset tiny --threads 1");
+  INFO(trained.output);
+  REQUIRE(trained.status == 0);
+  CHECK_THAT(trained.output, Catch::Contains("every clip trains, none held out"));
+  CHECK(std::filesystem::exists(dir.file("m/generator.safetensors")));
+  const Result evaluated = run("eval --model " + dir.file("m") + " --fold 0");
+  CHECK(evaluated.status == 1);
+  CHECK_THAT(evaluated.output, Catch::Contains("held-out sequences"));
+}

@@ -1,5 +1,5 @@
 #include "exporters/bvh.h"
-#include "exporters/bvh_motion.h"
+#include "pipeline/internal/bvh_motion.h"
 
 #include <catch2/catch.hpp>
 #include <cctype>

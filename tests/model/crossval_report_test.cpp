@@ -39,3 +39,33 @@ TEST_CASE("crossval's report: per unit as eval wrote it, mean and sample std ove
   // One unit: no spread to speak of.
   CHECK(crossval_report("loso", {units[0]})["std"]["afd"].get<double>() == 0.0);
 }
+
+TEST_CASE("crossval's report says what B does per class, over the units that have it",
+          "[crossval]") {
+  auto unit = [](double movement_ratio, nlohmann::json alignment, nlohmann::json approach) {
+    nlohmann::json eval = eval_with(0.06, 0.09, 0.4);
+    nlohmann::json& kick = eval["kicking"];
+    kick["reaction"] = {{"movement_ratio", movement_ratio},
+                        {"speed_ratio", 0.5},
+                        {"onset_error_frames", 2.0},
+                        {"attention_alignment", alignment}};
+    kick["generated"] = {{"closest_approach_cm", approach}};
+    kick["recorded"] = {{"closest_approach_cm", 20.0}};
+    return eval;
+  };
+  const std::vector<CrossvalUnit> units = {{1, unit(0.5, 0.2, 40.0)},
+                                           {2, unit(0.7, nullptr, nullptr)}};
+  const nlohmann::json report = crossval_report("loso", units);
+  const nlohmann::json& kick = report.at("classes").at("kicking");
+  CHECK(kick["movement_ratio"].get<double>() == Approx(0.6));
+  CHECK(kick["attention_alignment"].get<double>() == Approx(0.2));  // only unit 1 has one
+  CHECK(kick["closest_approach_cm"].get<double>() == Approx(40.0));
+  CHECK(kick["onset_error_frames"].get<double>() == Approx(2.0));
+  const std::string markdown = crossval_markdown(report);
+  CHECK_THAT(markdown, Catch::Contains("what B does") &&
+                           Catch::Contains("| kicking | 0.0600 | 0.0900 | 0.60 | 0.50 | 2.0 | "
+                                           "40.0 / 20.0 | 0.20 |"));
+  // Reports written before these measures have none.
+  CHECK(crossval_report("folds", {{1, eval_with(0.06, 0.09, 0.4)}})["classes"]["kicking"].count(
+            "movement_ratio") == 0);
+}

@@ -92,6 +92,8 @@ TEST_CASE("a generator training step with the fused decoder equals the reference
       {"decoder sees A, with z",
        [](ModelConfig& c) { c.decoder_sees_a = true, c.noise_dims = 3, c.decode = "residual"; }},
       {"causal, look-ahead 2", [](ModelConfig& c) { c.causal = true, c.lookahead = 2; }},
+      {"a prior on time, residual",
+       [](ModelConfig& c) { c.attention_prior = 1.5f, c.decode = "residual"; }},
   };
   torch::manual_seed(3);
   const torch::Tensor a = torch::randn({5, 7, 45}), b = torch::randn({5, 7, 45});

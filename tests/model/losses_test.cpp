@@ -88,3 +88,41 @@ TEST_CASE("adversarial losses match the formulas", "[model][losses]") {
   CHECK(generator_supervised_loss(fake, labels).item<float>() ==
         Approx(-std::log(0.4 / 0.5)).epsilon(1e-5));
 }
+
+TEST_CASE("motion loss counts how far B moves, not where to", "[model][losses]") {
+  const torch::Tensor mask = torch::ones({1, 4});
+  // Every joint steps 0.1 m a frame along +x; the mirror steps along -x, as far.
+  const torch::Tensor forward = poses(4, [](int t, int j) {
+    return std::tuple{0.1f * t + j, 0.0f, 0.0f};
+  });
+  const torch::Tensor backward = poses(4, [](int t, int j) {
+    return std::tuple{-0.1f * t + j, 0.0f, 0.0f};
+  });
+  const torch::Tensor standing = poses(4, [](int, int j) {
+    return std::tuple{float(j), 0.0f, 0.0f};
+  });
+  CHECK(motion_loss(backward, forward, mask).item<float>() == Approx(0.0).margin(1e-4));
+  // Standing still against the step: 15 joints x (0 + 0.1 + 0.2 + 0.3) / 4 frames.
+  CHECK(motion_loss(standing, forward, mask).item<float>() == Approx(15 * 0.6 / 4).epsilon(1e-3));
+  // Padding does not count: only frames 0-1 are real.
+  const torch::Tensor short_mask = torch::tensor({{1.0f, 1.0f, 0.0f, 0.0f}});
+  CHECK(motion_loss(standing, forward, short_mask).item<float>() ==
+        Approx(15 * 0.1 / 2).epsilon(1e-3));
+  // Its gradient exists at frame 0, where both distances are 0.
+  const torch::Tensor leaf = standing.clone().requires_grad_(true);
+  motion_loss(leaf, forward, mask).backward();
+  CHECK(torch::isfinite(leaf.grad()).all().item<bool>());
+}
+
+TEST_CASE("velocity loss compares frame-to-frame steps, padding ignored", "[model][losses]") {
+  const torch::Tensor walk = poses(4, [](int t, int) { return std::tuple{0.1f * t, 0.0f, 0.0f}; });
+  const torch::Tensor shifted = poses(4, [](int t, int) {
+    return std::tuple{0.1f * t + 5.0f, 0.0f, 0.0f};
+  });
+  const torch::Tensor standing = poses(4, [](int, int) { return std::tuple{0.0f, 0.0f, 0.0f}; });
+  const torch::Tensor mask = torch::ones({1, 4});
+  CHECK(velocity_loss(shifted, walk, mask).item<float>() == Approx(0.0).margin(1e-5));
+  CHECK(velocity_loss(standing, walk, mask).item<float>() == Approx(15 * 0.1).epsilon(1e-4));
+  const torch::Tensor one_pair = torch::tensor({{1.0f, 1.0f, 0.0f, 0.0f}});
+  CHECK(velocity_loss(standing, walk, one_pair).item<float>() == Approx(15 * 0.1).epsilon(1e-4));
+}

@@ -19,11 +19,12 @@ using namespace reactgan;
 using reactgan::testing::max_difference;
 
 namespace {
-ModelConfig config_for(const std::string& generator, bool causal = false) {
+ModelConfig config_for(const std::string& generator, bool causal = false, float prior = 0) {
   ModelConfig config = preset_config("sbu");  // real sizes: 40 per part, 200 decoder
   config.generator = generator;
   config.causal = causal;
   config.lookahead = causal ? 2 : 0;
+  config.attention_prior = prior;
   config.class_ids = {3, 4, 5, 7, 8};
   return config;
 }
@@ -37,14 +38,16 @@ TEST_CASE("the Eigen runtime matches LibTorch to 1e-5 m on random and synthetic 
   Interaction real = synthesise_interaction(options, "s02s03", 8, 0);
   normalise(real);
   for (const char* variant : {"part_attentive", "part", "seq2seq"}) {
-    for (bool causal : {false, true}) {
-      if (causal && std::string(variant) != "part_attentive") continue;
-      INFO(variant << (causal ? " causal" : ""));
+    for (int mode = 0; mode < 3; ++mode) {  // offline, causal, offline with a prior on time
+      const bool causal = mode == 1;
+      const float prior = mode == 2 ? 2.0f : 0.0f;
+      if (mode > 0 && std::string(variant) != "part_attentive") continue;
+      INFO(variant << (causal ? " causal" : "") << (prior > 0 ? " with a prior" : ""));
       torch::manual_seed(5);
-      ReactionGenerator generator(config_for(variant, causal));
+      ReactionGenerator generator(config_for(variant, causal, prior));
       generator->eval();
       const std::string path =
-          dir.file(std::string(variant) + (causal ? "_causal" : "") + ".safetensors");
+          dir.file(std::string(variant) + std::to_string(mode) + ".safetensors");
       save_generator_safetensors(generator, path);
       const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
       torch::NoGradGuard no_grad;
@@ -85,7 +88,8 @@ TEST_CASE("the Eigen runtime matches LibTorch to 1e-5 m on random and synthetic 
 TEST_CASE("streaming gives the causal model's offline output frame by frame", "[runtime]") {
   TempDir dir;
   torch::manual_seed(9);
-  ReactionGenerator generator(config_for("part_attentive", true));
+  // With a prior on time, which the streaming reactor must apply at the step it decodes.
+  ReactionGenerator generator(config_for("part_attentive", true, 3.0f));
   const std::string path = dir.file("streaming.safetensors");
   save_generator_safetensors(generator, path);
   const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);

@@ -2,6 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
 #include "core/metrics.h"
 #include "core/normalisation.h"
 #include "datasets/synthetic.h"
@@ -155,6 +158,88 @@ TEST_CASE("a perfect prediction scores AFD 0; the baseline on its own training d
       for (int j = 0; j < b.joints; ++j) b.at(f, j).x() += 0.5f;
   const EvaluationReport moved = score_reactions(items, aside, items, {3, 4}, classifier);
   CHECK(moved.distribution.fid > 1e-4);
+}
+
+TEST_CASE(
+    "eval measures the reaction: a perfect one moves as much as the recording, a still "
+    "one not at all; attention along time aligns",
+    "[model][eval]") {
+  const auto data = synthetic(1, {3, 4}, {"s01s02", "s02s03", "s03s04"});
+  std::vector<const Interaction*> items;
+  std::vector<Motion> perfect, still;
+  std::vector<std::vector<float>> diagonal;
+  for (const Interaction& interaction : data) {
+    items.push_back(&interaction), perfect.push_back(interaction.b);
+    Motion frozen = interaction.b;
+    for (int f = 0; f < frozen.frames; ++f)
+      for (int j = 0; j < frozen.joints; ++j) frozen.at(f, j) = interaction.b.at(0, j);
+    still.push_back(frozen);
+    const int frames = interaction.b.frames;
+    diagonal.emplace_back(static_cast<size_t>(frames) * frames, 0.0f);
+    for (int t = 0; t < frames; ++t) diagonal.back()[static_cast<size_t>(t) * frames + t] = 1.0f;
+  }
+  ClassifierOptions classifier;
+  classifier.units = 8, classifier.layers = 1, classifier.epochs = 1;
+  const EvaluationReport exact =
+      score_reactions(items, perfect, items, {3, 4}, classifier, {}, {}, diagonal);
+  CHECK(exact.mean.recorded_reaction.movement_cm > 5.0);  // a synthetic B reacts visibly
+  CHECK(exact.mean.generated_reaction.movement_cm == exact.mean.recorded_reaction.movement_cm);
+  CHECK(exact.mean.generated_reaction.peak_speed == exact.mean.recorded_reaction.peak_speed);
+  CHECK(exact.mean.onset_error_frames == 0.0);
+  CHECK(exact.mean.attention_alignment == Approx(1.0));
+  const EvaluationReport frozen = score_reactions(items, still, items, {3, 4}, classifier);
+  CHECK(frozen.mean.generated_reaction.movement_cm == 0.0);
+  CHECK(frozen.mean.generated_reaction.peak_speed == Approx(0.0).margin(1e-5));
+  CHECK(frozen.mean.attention_alignment == -1.0);  // no attention given
+  const nlohmann::json j = nlohmann::json::parse(exact.to_json());
+  CHECK(j["mean"]["reaction"]["movement_ratio"].get<double>() == Approx(1.0));
+  CHECK(j["kicking"]["reaction"]["attention_alignment"].get<double>() == Approx(1.0));
+  CHECK(
+      nlohmann::json::parse(frozen.to_json())["mean"]["reaction"]["attention_alignment"].is_null());
+  CHECK_THAT(exact.reaction_table(), Catch::Contains("movement cm") && Catch::Contains("1.00"));
+}
+
+TEST_CASE("the prototype classifier is trained once per data and options, then read back",
+          "[model][eval]") {
+  TempDir dir;
+  const auto data = synthetic(1, {3, 4}, {"s01s02", "s02s03"});
+  std::vector<const Interaction*> items;
+  std::vector<const Motion*> a, b;
+  for (const Interaction& interaction : data)
+    items.push_back(&interaction), a.push_back(&interaction.a), b.push_back(&interaction.b);
+  ClassifierOptions options;
+  options.units = 8, options.layers = 1, options.epochs = 2;
+  options.cache_dir = dir.file("classifiers");
+  bool cached = true;
+  const InteractionClassifier first =
+      InteractionClassifier::train_or_load(items, {3, 4}, options, &cached);
+  CHECK_FALSE(cached);
+  const InteractionClassifier second =
+      InteractionClassifier::train_or_load(items, {3, 4}, options, &cached);
+  CHECK(cached);
+  CHECK(first.features(a, b) == second.features(a, b));
+  // Other options or other data are another classifier.
+  ClassifierOptions longer = options;
+  longer.epochs = 3;
+  CHECK(classifier_cache_key(items, {3, 4}, longer) !=
+        classifier_cache_key(items, {3, 4}, options));
+  CHECK(classifier_cache_key({items[0]}, {3, 4}, options) !=
+        classifier_cache_key(items, {3, 4}, options));
+  // A cut-short cache file is trained again and replaced.
+  for (const auto& entry : std::filesystem::directory_iterator(options.cache_dir))
+    std::filesystem::resize_file(entry.path(), 10);
+  const InteractionClassifier third =
+      InteractionClassifier::train_or_load(items, {3, 4}, options, &cached);
+  CHECK_FALSE(cached);
+  // The same seed trains the same classifier (to float rounding: thread sums may reorder).
+  const auto again = third.features(a, b), before = first.features(a, b);
+  double worst = 0;
+  for (size_t i = 0; i < before.size(); ++i)
+    for (size_t k = 0; k < before[i].size(); ++k)
+      worst = std::max(worst, double(std::abs(again[i][k] - before[i][k])));
+  CHECK(worst < 1e-3);
+  InteractionClassifier::train_or_load(items, {3, 4}, options, &cached);
+  CHECK(cached);
 }
 
 TEST_CASE("the prototype classifier learns to tell synthetic classes apart", "[model][eval]") {

@@ -10,10 +10,12 @@ namespace reactgan::runtime {
 
 // Attention of one query over the first `visible` of A's frames: alpha = softmax over s of
 // score . tanh(key_s + query). keys: [A, frames], one contiguous column per frame.
-// hidden: scratch of A rows (kept by the caller so that no step allocates).
+// hidden: scratch of A rows (kept by the caller so that no step allocates). step: the
+// decoder step t, for the prior on time (prior_sigma, model/runtime/attention_prior.h).
 void attention_weights(const Eigen::Ref<const Eigen::MatrixXf>& keys, int visible,
                        const Eigen::Ref<const Eigen::VectorXf>& query, const Eigen::VectorXf& score,
-                       Eigen::VectorXf& hidden, Eigen::VectorXf& alpha);
+                       Eigen::VectorXf& hidden, Eigen::VectorXf& alpha, int step = 0,
+                       float prior_sigma = 0);
 
 // One decoder step for every column of step_input, whose [x_prev ; r ; (a_t)] rows the
 // caller has filled: appends h, runs the LSTM cell and the output layer, and writes the

@@ -23,6 +23,7 @@ struct FusedDecoderInputs {
   bool residual = false;
   bool causal = false;
   int64_t lookahead = 0;
+  double attention_prior = 0;  // sigma in frames (model/runtime/attention_prior.h); 0 none
 };
 
 struct FusedDecoderOutputs {

@@ -1,4 +1,4 @@
-#include "exporters/bvh_motion.h"
+#include "pipeline/internal/bvh_motion.h"
 
 #include "core/skeleton.h"
 #include "core/units.h"

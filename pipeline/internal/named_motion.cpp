@@ -1,4 +1,4 @@
-#include "pipeline/named_motion.h"
+#include "pipeline/internal/named_motion.h"
 
 #include <cmath>
 #include <fstream>
