@@ -38,7 +38,7 @@ std::vector<WrittenCharacter> write_per_character(const Interaction& interaction
   std::vector<WrittenCharacter> written;
   for (const auto& [motion, name] : {std::pair{&interaction.a, "A"}, {&interaction.b, "B"}}) {
     if (motion->empty()) continue;
-    const IkResult fit = fit_character(*motion, options);
+    const IkResult fit = fit_character(*motion, options, name);
     const std::string path = stem.string() + "_" + name + base.extension().string();
     write_one(path, fit);
     written.push_back({path, name, fit.mean_error_m, fit.max_error_m});
@@ -58,9 +58,11 @@ void load_export_rig(ExportOptions& options) {
   options.rig = std::make_shared<const UserRig>(load_user_rig(options.rig_path, map));
 }
 
-IkResult fit_character(const Motion& motion, const ExportOptions& options) {
-  return options.rig ? retarget_to_rig(motion, *options.rig, options.ik)
-                     : fit_humanoid(motion, options.ik);
+IkResult fit_character(const Motion& motion, const ExportOptions& options,
+                       const std::string& character) {
+  IkOptions ik = options.ik;
+  ik.body_from_first_frame = options.generated_b && character == "B";
+  return options.rig ? retarget_to_rig(motion, *options.rig, ik) : fit_humanoid(motion, ik);
 }
 
 std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction, const std::string& out,
@@ -88,7 +90,7 @@ std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
        {std::tuple{&interaction.a, "A", kColorA}, std::tuple{&interaction.b, "B", kColorB},
         std::tuple{options.ground_truth, "ground_truth", kColorTruth}}) {
     if (!motion || motion->empty()) continue;
-    const IkResult fit = fit_character(*motion, options);
+    const IkResult fit = fit_character(*motion, options, name);
     characters.push_back({name, fit.rig, fit.animation, color});
     written.push_back({out, name, fit.mean_error_m, fit.max_error_m});
   }

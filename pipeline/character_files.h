@@ -30,11 +30,16 @@ struct ExportOptions {
   float contact_approach_m = 0.6f;  // --contact-approach
   // glTF only: B's recorded motion, drawn green beside the generated B (react --truth).
   const Motion* ground_truth = nullptr;
+  // B is a reaction that starts exactly as B stood and keeps that body: its rig's
+  // proportions come from its first frame (IkOptions::body_from_first_frame), so that the
+  // character starts where it stood. react sets it; export and convert fit recorded motion.
+  bool generated_b = false;
 };
 // Reads rig_path (and map_path) into rig; none: reactgan's humanoid. Throws InputError.
 void load_export_rig(ExportOptions& options);
-// The character fitted onto the chosen rig.
-IkResult fit_character(const Motion& motion, const ExportOptions& options);
+// The character fitted onto the chosen rig; character: "A", "B" or "ground_truth".
+IkResult fit_character(const Motion& motion, const ExportOptions& options,
+                       const std::string& character = "A");
 
 // out: "clip.bvh" writes clip_A.bvh and clip_B.bvh (B only when the interaction has one).
 std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction, const std::string& out,

@@ -20,9 +20,10 @@ std::string default_model_dir() {
                                  binary_dir / ".." / ".." / "models"});
   places.push_back(fs::path(REACTGAN_SOURCE_DIR) / "models");
   for (const fs::path& place : places)
-    if (fs::exists(place / "sbu-fold1" / "generator.safetensors"))
-      return (place / "sbu-fold1").lexically_normal().string();
-  return (places.back() / "sbu-fold1").string();
+    for (const char* name : {"sbu", "sbu-fold1"})
+      if (fs::exists(place / name / "generator.safetensors"))
+        return (place / name).lexically_normal().string();
+  return (places.back() / "sbu").string();
 }
 
 std::string generator_weights(const std::string& model_dir) {

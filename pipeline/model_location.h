@@ -4,7 +4,8 @@
 
 namespace reactgan::pipeline {
 
-// $REACTGAN_MODEL; else models/sbu-fold1 in the working folder, beside an installed binary
+// $REACTGAN_MODEL; else models/sbu (trained on every SBU clip; an older install's
+// models/sbu-fold1 too) in the working folder, beside an installed binary
 // (BIN/../share/reactgan/models), in the repository the binary was built in
 // (BIN/../../models, for build/bin), or where the source tree was at build time.
 std::string default_model_dir();

@@ -140,6 +140,7 @@ std::vector<WrittenCharacter> write_reaction(const ReactedInput& reacted,
                                              const std::vector<std::string>& outs,
                                              const ReactOptions& options) {
   ExportOptions exporting = options.exporting;
+  exporting.generated_b = true;
   if (options.truth && !reacted.recorded_b.empty()) exporting.ground_truth = &reacted.recorded_b;
   return write_interaction_files(reacted.interaction, outs, exporting);
 }

@@ -193,7 +193,8 @@ namespace {
 // rig: the humanoid's T-pose with the motion's median bone lengths; the joints that are not their
 // parent's primary child (torso and hips on the pelvis, shoulders on the neck) sit where
 // the data puts them on average, in the parent's frame.
-void build_humanoid_rig(const Motion& m, Rig& rig) {
+void build_humanoid_rig(const Motion& all, Rig& rig, bool first_frame_only) {
+  const Motion m = first_frame_only ? all.slice(0, 1) : all;
   rig.joint_names = humanoid_joint_names();
   rig.parents.assign(kParents, kParents + kRigJoints);
   auto length = [&](int joint) {
@@ -299,7 +300,7 @@ IkResult fit_humanoid(const Motion& input, const IkOptions& options) {
   fit.rig_to_motion.assign(kToSbu, kToSbu + kRigJoints);
   // The positions the rig follows: the input, optionally smoothed, feet optionally pinned.
   Motion targets = smooth_motion(input, options.smoothing);
-  build_humanoid_rig(targets, fit.rig);
+  build_humanoid_rig(targets, fit.rig, options.body_from_first_frame);
   if (options.foot_contacts) targets = pin_planted_feet(fit.rig, std::move(targets), options, fit);
   fit.animation = solve_rotations(fit.rig, targets, options, fit.limited_turns);
   if (options.refine)

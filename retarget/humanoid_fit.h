@@ -24,6 +24,10 @@ struct IkOptions {
   FootContactOptions contact_options;
   bool refine = false;  // Ceres: robust positions, smoothness, elbow and knee limits
   RefineOptions refine_options;
+  // The rig's proportions from the first frame instead of the whole motion: for a generated
+  // B, which starts exactly as it stood and keeps that body, so that its first frame on the
+  // rig is where the character stood (the whole clip's averages moved it by centimetres).
+  bool body_from_first_frame = false;
 };
 
 struct IkResult {

@@ -21,19 +21,47 @@ ReactionRefiner contact_refiner(bool enabled, float reach, float approach) {
   contact.hand_approach_m = std::max(approach, reach);
   return [contact](const Motion& a, const Motion& b) { return solve_contacts(a, b, contact); };
 }
+
+struct EvalOptions {
+  DataSource source;
+  SplitOptions split;
+  std::string model, report;
+  ClassifierOptions classifier;
+  bool contacts = false;
+  float contact_reach = 0.25f, contact_approach = 0.6f;
+  SampleRequest sampling;
+};
+
+// The model scored on the held-out sets: the tables, and the JSON report when asked.
+void run_eval(EvalOptions& o) {
+  const ReactionModel model = ReactionModel::load(o.model);
+  if (o.split.classes.empty())
+    for (int id : model.config().class_ids) o.split.classes.push_back(std::to_string(id));
+  const ExperimentData data = load_experiment(o.source, o.split);
+  std::printf("data: %s\n", data.description.c_str());
+  o.classifier.seed = o.source.seed;
+  o.classifier.cache_dir = classifier_cache_dir(
+      o.classifier.cache_dir, (std::filesystem::path(o.model) / "classifiers").string());
+  const EvaluationReport report = evaluate_model(
+      model, data.all_training(), data.test, o.classifier,
+      [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); },
+      contact_refiner(o.contacts, o.contact_reach, o.contact_approach), o.sampling);
+  if (o.sampling.samples > 0 && model.config().noise_dims == 0)
+    std::fprintf(stderr,
+                 "--samples: this model has no sampler; it was scored on its one "
+                 "reaction per A\n");
+  std::printf("%s\n%s\n%s", report.to_table().c_str(), report.contacts_table().c_str(),
+              report.reaction_table().c_str());
+  if (!o.report.empty()) {
+    write_file_atomically(o.report, report.to_json());
+    std::printf("report: %s\n", o.report.c_str());
+  }
+}
+
 }  // namespace
 
 void add_eval_command(CLI::App& app) {
-  struct Options {
-    DataSource source;
-    SplitOptions split;
-    std::string model, report;
-    ClassifierOptions classifier;
-    bool contacts = false;
-    float contact_reach = 0.25f, contact_approach = 0.6f;
-    SampleRequest sampling;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<EvalOptions>();
   CLI::App* command = app.add_subcommand("eval", std::string(training_command_description("eval")));
   command->add_option("--model", options->model, "model folder")->required();
   add_data_source_options(*command, options->source);
@@ -57,32 +85,7 @@ void add_eval_command(CLI::App& app) {
       ->add_option("--sample-seed", options->sampling.seed,
                    "which samples: react --samples K --seed S gives the same reactions")
       ->capture_default_str();
-  command->callback([options] {
-    const ReactionModel model = ReactionModel::load(options->model);
-    if (options->split.classes.empty())
-      for (int id : model.config().class_ids) options->split.classes.push_back(std::to_string(id));
-    const ExperimentData data = load_experiment(options->source, options->split);
-    std::printf("data: %s\n", data.description.c_str());
-    options->classifier.seed = options->source.seed;
-    options->classifier.cache_dir =
-        classifier_cache_dir(options->classifier.cache_dir,
-                             (std::filesystem::path(options->model) / "classifiers").string());
-    const EvaluationReport report = evaluate_model(
-        model, data.all_training(), data.test, options->classifier,
-        [](const std::string& stage) { std::fprintf(stderr, "%s...\n", stage.c_str()); },
-        contact_refiner(options->contacts, options->contact_reach, options->contact_approach),
-        options->sampling);
-    if (options->sampling.samples > 0 && model.config().noise_dims == 0)
-      std::fprintf(stderr,
-                   "--samples: this model has no sampler; it was scored on its one "
-                   "reaction per A\n");
-    std::printf("%s\n%s\n%s", report.to_table().c_str(), report.contacts_table().c_str(),
-                report.reaction_table().c_str());
-    if (!options->report.empty()) {
-      write_file_atomically(options->report, report.to_json());
-      std::printf("report: %s\n", options->report.c_str());
-    }
-  });
+  command->callback([options] { run_eval(*options); });
 }
 
 }  // namespace reactgan::cli

@@ -51,7 +51,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->capture_default_str();
   command.add_flag("--paper", o.paper,
                    "the paper's own mode: --condition none --decode absolute --losses "
-                   "adv,dm,skl,con,l1 (no --mirror, --decoder-a, --dropout or --ema)");
+                   "adv,dm,skl,con,l1 (no --mirror, --decoder-a, --dropout, --ema or "
+                   "--attention-prior)");
   command.add_flag("--no-dm", o.no_dm,
                    "train without the multi-class discriminator D_m (Table 4's ablation)");
   command.add_option(
@@ -67,7 +68,7 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command
       .add_option("--attention-prior", o.attention_prior,
                   "a prior on when B attends to A: decoder step t favours A's frames near t, "
-                  "sigma in frames at the model's rate (0: the paper's attention)")
+                  "sigma in frames at the model's rate (0: the paper's attention; --paper: 0)")
       ->check(CLI::Range(0.0f, 1000.0f))
       ->capture_default_str();
   command.add_flag("--decoder-a,!--no-decoder-a", o.decoder_sees_a,

@@ -34,7 +34,10 @@ struct ModelOptions {
   int noise = 0;  // --noise: z's size for a sampler (0: deterministic)
   float diversity_weight = -1, diversity_target = -1;
   float motion_weight = -1, velocity_weight = -1;
-  float attention_prior = 0;  // --attention-prior SIGMA (frames); 0: the paper's attention
+  // --attention-prior SIGMA (frames); 0: the paper's attention. 2 (0.13 s at 15 fps): on SBU's
+  // seven leave-one-subject-out units, the same mean AFD as none, every unit below "still"
+  // (none: one above), attention following A in time (docs/evaluation.md).
+  float attention_prior = 2;
 };
 
 // --preset NAME, checked against model_presets() (the one list of sizes).

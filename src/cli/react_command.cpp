@@ -146,8 +146,8 @@ void add_react_command(CLI::App& app) {
       "under folders (batch: --input DIR... --out DIR --formats txt,glb)");
   command
       ->add_option("--model", options->model,
-                   "model folder (default: the shipped start-conditioned SBU fold-1 model; the "
-                   "paper's is models/sbu-fold1-paper)")
+                   "model folder (default: the shipped models/sbu, trained on every SBU clip; "
+                   "models/sbu-sampler samples, models/sbu-fold1-paper is the paper's model)")
       ->capture_default_str();
   command
       ->add_option("--input", options->inputs,

@@ -234,7 +234,7 @@ def generate_on_reactor(actor, reactor, hands, label, actor_hands=("A_left_hand"
     bpy.context.scene.frame_set(first)
     now = heads(reactor, list(stood))
     drift = max((now[n] - stood[n]).length for n in stood)
-    check(drift < 0.05, f"{label}: the reactor starts within 5 cm of where it stood ({drift * 100:.1f} cm)")
+    check(drift < 0.02, f"{label}: the reactor starts within 2 cm of where it stood ({drift * 100:.1f} cm)")
     at_start = closest_hands(actor, reactor, list(actor_hands), hands, first, first)
     approach = closest_hands(actor, reactor, list(actor_hands), hands, first, last)
     # The shipped model brings the hands within the contact solver's reach (on by default in

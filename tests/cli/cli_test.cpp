@@ -221,7 +221,9 @@ TEST_CASE("train --nproc 2 gives the weights of one process on the same global b
     }
   }
   CHECK(largest > 0.01);  // trained weights, not zeros
-  CHECK(worst < 1e-5);
+  // The same maths in another float order: 2e-6 apart with the paper's attention, 1.1e-5
+  // with the prior on time (its sharper softmax passes rounding on a little more).
+  CHECK(worst < 3e-5);
   // The job resumes like one process: both workers read rank 0's checkpoint.
   const Result resumed = run(settings + dir.file("two") + " --nproc 2 --resume --epochs 3");
   INFO(resumed.output);
@@ -295,7 +297,7 @@ TEST_CASE("an installed or moved binary finds the model installed beside it", "[
   fs::copy_file(REACTGAN_BINARY, prefix / "bin" / "reactgan");
   fs::permissions(prefix / "bin" / "reactgan", fs::perms::owner_all);
   fs::copy(fs::path(REACTGAN_SOURCE_DIR) / "models" / "sbu-fold1-paper",
-           prefix / "share" / "reactgan" / "models" / "sbu-fold1");
+           prefix / "share" / "reactgan" / "models" / "sbu");
   REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes punch").status == 0);
   const std::string input = dir.file("d/s01s02/08/001/skeleton_pos.txt");
   const std::string installed = (prefix / "bin" / "reactgan").string();
@@ -337,8 +339,7 @@ TEST_CASE("the shipped model reacts out of the box, and the runtime example need
       std::vector<float>(recorded.b.positions.begin(), recorded.b.positions.begin() + 45));
   write_csv(dir.file("start.csv"), start);
   // The LibTorch-free example on the same A and start gives the same B.
-  const std::string model =
-      std::string(REACTGAN_SOURCE_DIR) + "/models/sbu-fold1/generator.safetensors";
+  const std::string model = std::string(REACTGAN_SOURCE_DIR) + "/models/sbu/generator.safetensors";
   const Result example = run_program(REACTGAN_RUNTIME_EXAMPLE,
                                      model + " " + dir.file("a.csv") + " " + dir.file("start.csv"));
   REQUIRE(example.status == 0);

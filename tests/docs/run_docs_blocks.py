@@ -56,7 +56,7 @@ def lay_out(repository, build, scratch):
 
 
 def run_block(work, mode, text):
-    env = dict(os.environ, REACTGAN_MODEL=str(work / "models/sbu-fold1"))
+    env = dict(os.environ, REACTGAN_MODEL=str(work / "models/sbu"))
     if mode == "check":
         env["REACTGAN_CHECK_ARGS"] = "1"
     script = "set -euo pipefail\n" + text + "\n"

@@ -69,3 +69,22 @@ TEST_CASE("a model config with a negative look-ahead or huge sizes is refused",
     CHECK_THROWS_WITH(runtime::RuntimeGenerator::load(path), Catch::Contains(path));
   }
 }
+
+TEST_CASE("a causal model whose look-ahead is INT_MAX reacts without overflowing",
+          "[model][hostile]") {
+  TempDir dir;
+  torch::manual_seed(2);
+  ModelConfig config = preset_config("tiny");
+  config.class_ids = {3, 8};
+  config.causal = true;
+  config.lookahead = std::numeric_limits<int>::max();  // t + lookahead + 1 wrapped in int
+  ReactionGenerator generator(config);
+  const std::string path = dir.file("g.safetensors");
+  save_generator_safetensors(generator, path);
+  const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(path);
+  const int frames = 12;
+  std::vector<float> a(static_cast<size_t>(frames) * 45, 0.1f);
+  const std::vector<float> b = model.forward(a.data(), frames);
+  REQUIRE(b.size() == a.size());
+  for (float value : b) CHECK(std::isfinite(value));
+}

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Trains the models reactgan ships for users: the default model and the sampler, each on every
+# clip of the real SBU copy (train --fold 0: nothing held out, so their held-out scores come
+# from crossval; see docs/evaluation.md). The fold-1 models (models/sbu-fold1*) stay for the
+# paper's comparison.
+#
+#   scripts/train_shipped_models.sh [SBU_DIR] [MODELS_DIR]
+#
+# EPOCHS (environment) changes the run; about 2 minutes for the default model and 4 for the
+# sampler on two cores.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+reactgan=${REACTGAN:-$here/build/bin/reactgan}
+data=${1:-$here/../shared/data/sbu}
+models=${2:-$here/models}
+[ -x "$reactgan" ] || { echo "build reactgan first: ./run.sh test (or scripts/setup.sh)" >&2; exit 1; }
+[ -d "$data" ] || { echo "$data: no SBU copy there; pass its folder" >&2; exit 1; }
+train() {
+  local out=$1
+  shift
+  rm -rf "$out.tmp"
+  "$reactgan" train --data "$data" --fold 0 --epochs "${EPOCHS:-100}" --out "$out.tmp" "$@"
+  rm -f "$out.tmp/checkpoint.pt" "$out.tmp/training_log.csv"  # weights and config are what ships
+  rm -rf "$out" && mv "$out.tmp" "$out"
+}
+train "$models/sbu"
+train "$models/sbu-sampler" --noise 16
