@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "core/file_names.h"
+#include "core/regular_file.h"
 #include "datasets/motion_io.h"
 #include "exporters/bvh.h"
 #include "pipeline/internal/bvh_motion.h"
@@ -11,6 +12,7 @@
 namespace reactgan::pipeline {
 
 Interaction read_any_input(const std::string& path, float fps) {
+  require_regular_file(path);
   const std::string ext = lowercase_extension(path);
   Interaction interaction;
   interaction.source_path = path;

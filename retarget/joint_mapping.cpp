@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/regular_file.h"
 #include "core/skeleton.h"
 
 namespace reactgan {
@@ -127,6 +128,7 @@ std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const 
 }
 
 JointMapOverride read_joint_map(const std::string& path) {
+  require_regular_file(path);
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the joint map");
   nlohmann::json json;

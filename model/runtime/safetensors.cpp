@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/regular_file.h"
 
 namespace reactgan {
 
@@ -57,6 +58,7 @@ void write_safetensors(const std::string& path, const SafetensorsFile& file) {
 namespace {
 
 std::string read_whole_file(const std::string& path) {
+  require_regular_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(at_place(path, 0, "cannot open the model weights"));
   std::stringstream buffer;

@@ -1,5 +1,6 @@
 // Drives the reactgan binary as a user would.
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <catch2/catch.hpp>
@@ -1084,4 +1085,27 @@ TEST_CASE("train --fold 0 trains on every clip (the model users get); eval then 
   const Result evaluated = run("eval --model " + dir.file("m") + " --fold 0");
   CHECK(evaluated.status == 1);
   CHECK_THAT(evaluated.output, Catch::Contains("held-out sequences"));
+}
+
+TEST_CASE("a FIFO as a .csv, .json or .bvh input, as --start, the weights or a map is refused",
+          "[cli][hostile]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes kick").status == 0);
+  const std::string input = dir.file("d/s01s02/03/001/skeleton_pos.txt");
+  for (const char* name : {"a.csv", "a.json", "a.bvh", "model/generator.safetensors", "map.json"}) {
+    std::filesystem::create_directories(std::filesystem::path(dir.file(name)).parent_path());
+    REQUIRE(mkfifo(dir.file(name).c_str(), 0600) == 0);
+  }
+  // Nothing ever writes to these FIFOs: a reader that opened one would block forever.
+  for (const std::string& arguments :
+       {"react --input " + dir.file("a.csv"), "react --input " + dir.file("a.json"),
+        "react --input " + dir.file("a.bvh"),
+        "react --input " + input + " --start " + dir.file("a.csv"),
+        "react --input " + input + " --model " + dir.file("model"),
+        "export --input " + input + " --rig " + input + " --map " + dir.file("map.json")}) {
+    INFO(arguments);
+    const Result result = run(arguments + " --out " + dir.file("b.glb"));
+    CHECK(result.status == 1);
+    CHECK_THAT(result.output, Catch::Contains("not a regular file"));
+  }
 }
