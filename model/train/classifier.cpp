@@ -61,17 +61,23 @@ struct InteractionClassifier::Impl {
   std::vector<int> class_ids;
 };
 
+InteractionClassifier InteractionClassifier::untrained(const std::vector<const Interaction*>& data,
+                                                       const std::vector<int>& class_ids,
+                                                       const ClassifierOptions& options) {
+  InteractionClassifier classifier;
+  classifier.impl_ = std::make_shared<Impl>();
+  classifier.impl_->class_ids = class_ids;
+  classifier.impl_->net = ClassifierNet(2 * data.front()->a.joints * 3, options.units,
+                                        options.layers, static_cast<int64_t>(class_ids.size()));
+  return classifier;
+}
+
 InteractionClassifier InteractionClassifier::train(
     const std::vector<const Interaction*>& data, const std::vector<int>& class_ids,
     const ClassifierOptions& options, const std::function<void(int, double)>& on_epoch) {
   const FlushDenormals flush;  // see flush_denormals.h: gradients through saturated gates
   torch::manual_seed(options.seed);
-  InteractionClassifier classifier;
-  classifier.impl_ = std::make_shared<Impl>();
-  classifier.impl_->class_ids = class_ids;
-  const int64_t dims = data.front()->a.joints * 3;
-  classifier.impl_->net = ClassifierNet(2 * dims, options.units, options.layers,
-                                        static_cast<int64_t>(class_ids.size()));
+  InteractionClassifier classifier = untrained(data, class_ids, options);
   ClassifierNet& net = classifier.impl_->net;
   torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(options.learning_rate));
   std::vector<const Interaction*> usable;
@@ -185,11 +191,7 @@ InteractionClassifier InteractionClassifier::train_or_load(
                         ("classifier-" + classifier_cache_key(data, class_ids, options) + ".pt");
   if (fs::is_regular_file(path)) {
     try {
-      InteractionClassifier classifier;
-      classifier.impl_ = std::make_shared<Impl>();
-      classifier.impl_->class_ids = class_ids;
-      classifier.impl_->net = ClassifierNet(2 * data.front()->a.joints * 3, options.units,
-                                            options.layers, static_cast<int64_t>(class_ids.size()));
+      InteractionClassifier classifier = untrained(data, class_ids, options);
       torch::serialize::InputArchive archive;
       archive.load_from(path.string());
       classifier.impl_->net->load(archive);

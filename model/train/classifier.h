@@ -47,6 +47,10 @@ class InteractionClassifier {
                                            const std::vector<const Motion*>& b) const;
 
  private:
+  // The network for data's joints and class_ids, with freshly initialised weights.
+  static InteractionClassifier untrained(const std::vector<const Interaction*>& data,
+                                         const std::vector<int>& class_ids,
+                                         const ClassifierOptions& options);
   struct Impl;
   std::shared_ptr<Impl> impl_;
 };

@@ -313,13 +313,11 @@ ClassifierVerdict classify(const InteractionClassifier& classifier,
 
 void add_reaction(ClassScores& s, const ReactionMeasures& recorded,
                   const ReactionMeasures& generated) {
-  s.recorded_reaction.movement_cm += recorded.movement_cm;
-  s.recorded_reaction.peak_speed += recorded.peak_speed;
-  s.recorded_reaction.onset_frame += recorded.onset_frame;
-  s.generated_reaction.movement_cm += generated.movement_cm;
-  s.generated_reaction.peak_speed += generated.peak_speed;
-  s.generated_reaction.onset_frame += generated.onset_frame;
-  s.onset_error_frames += std::abs(generated.onset_frame - recorded.onset_frame);
+  ClassScores one;
+  one.recorded_reaction = recorded, one.generated_reaction = generated;
+  one.onset_error_frames = std::abs(generated.onset_frame - recorded.onset_frame);
+  const std::vector<double*> to = reaction_fields(s), from = reaction_fields(one);
+  for (size_t i = 0; i < to.size(); ++i) *to[i] += *from[i];
 }
 
 // Sums per class of every score, over its test sequences (attention alignment: its mean).

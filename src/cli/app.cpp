@@ -1,11 +1,9 @@
 #include "src/cli/app.h"
 
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <sstream>
 #include <string>
 
 #include "core/error.h"
@@ -40,17 +38,12 @@ void skip_work_when_checking(CLI::App& app) {
 void require_finite_numbers(CLI::App& app) {
   const CLI::Validator finite(
       [](std::string& value) {
-        std::istringstream in(value);
-        double number = 0;
-        if ((in >> number) && !std::isfinite(number)) return std::string("must be a finite number");
-        const std::string lower = [&] {
-          std::string text = value;
-          for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-          return text;
-        }();
-        if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
-          return std::string("must be a finite number");
-        return std::string();
+        // strtod reads "nan", "inf" and "-inf" as numbers, which stream extraction does not.
+        char* end = nullptr;
+        const double number = std::strtod(value.c_str(), &end);
+        const bool whole = end && end != value.c_str() && *end == '\0';
+        return whole && !std::isfinite(number) ? std::string("must be a finite number")
+                                               : std::string();
       },
       "FINITE");
   std::vector<CLI::App*> commands = app.get_subcommands([](CLI::App*) { return true; });
