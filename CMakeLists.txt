@@ -44,6 +44,7 @@ add_custom_target(check_layers ALL COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOU
 
 add_subdirectory(core)
 add_subdirectory(model/runtime)
+add_subdirectory(bindings/c)  # the C API for engines: runtime only, so it builds below too
 if(REACTGAN_RUNTIME_ONLY)
   return()  # core + runtime: Eigen and nlohmann_json only, no LibTorch
 endif()
@@ -80,6 +81,7 @@ add_subdirectory(model/train)
 add_subdirectory(retarget)
 add_subdirectory(exporters)
 add_subdirectory(pipeline)
+add_subdirectory(bindings/python)  # the Python module
 add_subdirectory(src/cli)
 add_subdirectory(examples)
 add_subdirectory(blender_addon)

@@ -8,7 +8,7 @@ if(NOT ROOT)
 endif()
 
 # Bottom first. Each layer lists the folders its files may include (itself included).
-set(layers core datasets model/runtime model/train retarget exporters pipeline src)
+set(layers core datasets model/runtime model/train retarget exporters pipeline bindings src)
 set(allowed_core core)
 set(allowed_datasets core datasets)
 set(allowed_model/runtime core model/runtime)
@@ -16,6 +16,7 @@ set(allowed_model/train core datasets model/runtime model/train)
 set(allowed_retarget core retarget)
 set(allowed_exporters core retarget exporters)
 set(allowed_pipeline core datasets model/runtime retarget exporters pipeline)
+set(allowed_bindings core datasets model/runtime retarget exporters pipeline bindings)
 set(allowed_src core datasets model/runtime model/train retarget exporters pipeline src)
 set(torch_layers model/train src)
 

@@ -60,14 +60,31 @@ Motion pose_motion(const float* pose, int joints, float fps) {
 }
 
 Motion from_start(const Motion& generated, const Motion& start, int ease_frames) {
-  Motion eased = generated;
-  if (generated.empty() || start.empty()) return eased;
-  for (int f = 0; f < std::min(ease_frames, eased.frames); ++f) {
-    const float weight = 1.0f - static_cast<float>(f) / ease_frames;
-    for (int j = 0; j < eased.joints; ++j)
-      eased.at(f, j) += weight * (start.at(0, j) - generated.at(0, j));
+  Motion kept = generated;
+  if (generated.empty() || start.empty()) return kept;
+  StartKeeper keeper(start, ease_frames);
+  for (int f = 0; f < kept.frames; ++f)
+    keeper.keep(kept.positions.data() + static_cast<size_t>(f) * kept.joints * 3);
+  return kept;
+}
+
+StartKeeper::StartKeeper(const Motion& start, int ease_frames)
+    : start_(start.slice(0, 1)), lengths_(bone_lengths_at(start, 0)), ease_frames_(ease_frames) {}
+
+void StartKeeper::keep(float* pose) {
+  const int values = start_.joints * 3;
+  if (frame_ == 0) {
+    first_offset_.resize(values);
+    for (int i = 0; i < values; ++i) first_offset_[i] = start_.positions[i] - pose[i];
   }
-  return with_bone_lengths(eased, bone_lengths_at(start, 0));
+  Motion frame = pose_motion(pose, start_.joints, start_.fps);
+  if (frame_ < ease_frames_) {
+    const float weight = 1.0f - static_cast<float>(frame_) / ease_frames_;
+    for (int i = 0; i < values; ++i) frame.positions[i] += weight * first_offset_[i];
+  }
+  frame = with_bone_lengths(frame, lengths_);
+  std::copy(frame.positions.begin(), frame.positions.end(), pose);
+  ++frame_;
 }
 
 }  // namespace reactgan

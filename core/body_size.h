@@ -25,4 +25,19 @@ Motion pose_motion(const float* pose, int joints, float fps);
 inline constexpr int kStartEaseFrames = 4;
 Motion from_start(const Motion& generated, const Motion& start, int ease_frames = kStartEaseFrames);
 
+// from_start one frame at a time, for a B that streams: keep(frame 0), keep(frame 1), ...
+// give from_start's frames, each as soon as it is generated.
+class StartKeeper {
+ public:
+  explicit StartKeeper(const Motion& start, int ease_frames = kStartEaseFrames);
+  // The generated pose of the next frame (joints x 3 floats), changed in place.
+  void keep(float* pose);
+  void reset() { frame_ = 0; }
+
+ private:
+  Motion start_;
+  std::vector<float> lengths_, first_offset_;
+  int ease_frames_, frame_ = 0;
+};
+
 }  // namespace reactgan

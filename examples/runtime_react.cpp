@@ -11,12 +11,11 @@
 #include <cstdio>
 #include <exception>
 
-#include "core/body_size.h"
 #include "core/error.h"
 #include "datasets/motion_io.h"
+#include "model/runtime/live_reactor.h"
 #include "model/runtime/reaction_pipeline.h"
 #include "model/runtime/runtime_generator.h"
-#include "model/runtime/streaming_reactor.h"
 
 int main(int argc, char** argv) {
   using namespace reactgan;
@@ -37,16 +36,15 @@ int main(int argc, char** argv) {
     Motion b(a.frames, a.joints, a.fps);
     if (generator.shape().causal) {
       // Live: one frame in, one frame out (after the model's look-ahead).
-      runtime::StreamingReactor reactor(generator);
-      if (!start_world.empty()) reactor.set_start(start_world.positions.data());
+      runtime::LiveReactor reactor(generator,
+                                   start_world.empty() ? nullptr : start_world.positions.data());
       int f = 0;
       for (int t = 0; t < a.frames; ++t)
-        if (auto frame = reactor.push(&a.positions[static_cast<size_t>(t) * 45]))
+        if (auto frame = reactor.step(&a.positions[static_cast<size_t>(t) * 45]))
           std::copy(frame->begin(), frame->end(), &b.positions[static_cast<size_t>(f++) * 45]);
+      // B starts as it stands and keeps its body (what `reactgan react` does too).
       for (const auto& frame : reactor.finish())
         std::copy(frame.begin(), frame.end(), &b.positions[static_cast<size_t>(f++) * 45]);
-      // B starts as it stands and keeps its body (what `reactgan react` does too).
-      if (generator.shape().conditioned && !start_world.empty()) b = from_start(b, start_world);
     } else {
       // Offline: the whole clip, by the pipeline `reactgan react` runs (A's frame, the
       // model's frame rate, windows for long clips, B eased into its start pose).

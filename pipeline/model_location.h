@@ -1,6 +1,7 @@
 #pragma once
 // Where the shipped model is when the user names none.
 #include <string>
+#include <vector>
 
 namespace reactgan::pipeline {
 
@@ -8,7 +9,14 @@ namespace reactgan::pipeline {
 // models/sbu-fold1 too) in the working folder, beside an installed binary
 // (BIN/../share/reactgan/models), in the repository the binary was built in
 // (BIN/../../models, for build/bin), or where the source tree was at build time.
-std::string default_model_dir();
+// extra_places are looked in after the working folder (the Python module's install: beside
+// the module, not beside python).
+std::string default_model_dir(const std::vector<std::string>& extra_places = {});
+
+// The shipped model called name (e.g. "sbu-streaming"), looked for where default_model_dir
+// looks; an InputError when it is in none of those places.
+std::string shipped_model_dir(const std::string& name,
+                              const std::vector<std::string>& extra_places = {});
 
 // MODEL/generator.safetensors, or an InputError saying to train a model into MODEL.
 std::string generator_weights(const std::string& model_dir);

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Trains the models reactgan ships for users: the default model and the sampler, each on every
+# Trains the models reactgan ships for users: the default model, the sampler and the
+# streaming model (live use: the C API, the Python module, Blender's Live), each on every
 # clip of the real SBU copy (train --fold 0: nothing held out, so their held-out scores come
 # from crossval; see docs/evaluation.md). The fold-1 models (models/sbu-fold1*) stay for the
 # paper's comparison.
@@ -25,3 +26,4 @@ train() {
 }
 train "$models/sbu"
 train "$models/sbu-sampler" --noise 16
+train "$models/sbu-streaming" --preset sbu_streaming  # Live: causal, 2 frames of look-ahead

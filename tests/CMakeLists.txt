@@ -85,6 +85,9 @@ add_test(NAME blender_addon COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blen
 # retargeted with no map; Blender reads them back and checks every limb's direction.
 add_test(NAME blender_rigify_rigs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_rigify_test.sh
   $<TARGET_FILE:reactgan> ${PROJECT_SOURCE_DIR})
+# Live: the reactor follows the actor frame by frame through the Python module; Bake = Generate.
+add_test(NAME blender_live COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_live_test.sh
+  $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/python)
 add_test(NAME blender_addon_ui COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender_ui_test.sh
   $<TARGET_FILE:reactgan> ${REACTGAN_BLENDER_ADDON_ZIP} ${PROJECT_SOURCE_DIR})
 
@@ -102,3 +105,12 @@ add_test(NAME layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.sh ${PROJEC
 
 # Every shell block of the README and docs/ runs as written.
 add_test(NAME docs_blocks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# The doors for other programs (bindings/): the C API with its C and C# examples, and the
+# Python module against the command line (the system's Python: Blender's).
+add_test(NAME c_api COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bindings/c_api_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME csharp_signatures COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/csharp_signatures_test.py ${PROJECT_SOURCE_DIR})
+add_test(NAME python_module COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bindings/python_module_test.py
+         ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared/data/sbu)
+set_tests_properties(python_module PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+add_test(NAME c_api_errors COMMAND c_api_errors_test ${PROJECT_SOURCE_DIR}/models)

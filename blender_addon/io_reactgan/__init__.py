@@ -13,10 +13,10 @@ bl_info = {
 if "bpy" in locals():  # Blender's "Reload Scripts": pick up edited submodules
     import importlib
 
-    for module in (compat, importer, stickman, sampling, reactor, mapping, generate, preferences):  # noqa: F821
+    for module in (compat, importer, stickman, sampling, reactor, mapping, live, generate, preferences):  # noqa: F821
         importlib.reload(module)
 else:
-    from . import compat, importer, stickman, sampling, reactor, mapping, generate, preferences
+    from . import compat, importer, stickman, sampling, reactor, mapping, live, generate, preferences
 
 import bpy  # noqa: E402
 
@@ -24,6 +24,7 @@ _classes = (
     preferences.ReactganPreferences,
     importer.REACTGAN_OT_import,
     generate.REACTGAN_OT_generate,
+    live.REACTGAN_OT_bake_live,
     mapping.REACTGAN_OT_show_mapping,
     generate.REACTGAN_PT_generate,
 )

@@ -9,7 +9,7 @@ import tempfile
 import bpy
 from bpy.props import BoolProperty, IntProperty, PointerProperty, StringProperty
 
-from . import importer, mapping, preferences, reactor as reactor_rig, sampling
+from . import importer, live, mapping, preferences, reactor as reactor_rig, sampling
 
 
 def _is_armature(_self, obj):
@@ -43,11 +43,18 @@ def register_properties():
     bpy.types.Scene.reactgan_model = StringProperty(
         name="Model", subtype="DIR_PATH",
         description="Model folder (empty: the add-on preferences' default, else reactgan's own)")
+    bpy.types.Scene.reactgan_live = BoolProperty(
+        name="Live", default=False, update=lambda scene, context: live.on_toggle(scene, context),
+        description="The reactor follows the actor as the timeline plays or is scrubbed, in Blender "
+                    "(reactgan's Python module and a streaming model: the scene's Model when it "
+                    "streams, else models/sbu-streaming). Bake keeps what it shows as an action")
     bpy.types.WindowManager.reactgan_status = StringProperty(name="Status")
 
 
 def unregister_properties():
+    live.stop(bpy.context)
     del bpy.types.WindowManager.reactgan_status
+    del bpy.types.Scene.reactgan_live
     del bpy.types.Scene.reactgan_model
     del bpy.types.Scene.reactgan_seed
     del bpy.types.Scene.reactgan_variations
@@ -248,8 +255,9 @@ class REACTGAN_OT_generate(bpy.types.Operator):
             return self.fail(context, "reactgan failed: " + _last_line(output))
         messages = []
         try:
-            for job in done:
-                messages.append(self._import_reaction(context, job))
+            with live.paused():
+                for job in done:
+                    messages.append(self._import_reaction(context, job))
         except importer.ReactganError as error:
             return self.fail(context, str(error))
         scene = context.scene
@@ -266,39 +274,15 @@ class REACTGAN_OT_generate(bpy.types.Operator):
         return {"FINISHED"}
 
     def _import_reaction(self, context, job):
-        """Imports one reaction: B alone, starting at the job's first frame, as an armature
-        named after the actor (and action), or baked onto the reactor as a new action."""
-        before = set(bpy.data.objects)
-        armatures = importer.import_reaction(context, job.output)
-        # The file holds A again (re-rigged) and B: keep B only, starting at the actor's frame.
-        created = [o for o in bpy.data.objects if o not in before]
-        reaction = next((a for a in armatures if a.name.startswith("B")), None)
-        keep = {reaction} | {o for o in created if o.parent == reaction} if reaction else set()
-        importer.remove_objects([o for o in created if o not in keep])
-        if reaction is None:
-            raise importer.ReactganError("reactgan's file has no character B")
-        shift_action(reaction, job.start)
-        label = job.label(self._actor_name)
-        if self._reactor_name is None:
-            reaction.name = ((f"{self._actor_name}_{job.action}" if job.action else self._actor_name)
-                             + "_reaction" + job.suffix())
-            for child in reaction.children:
-                child.name = reaction.name + "_stickman"
-            self._reaction_names = getattr(self, "_reaction_names", []) + [reaction.name]
-            return f"{reaction.name}: reaction to {label}"
-        reactor = bpy.data.objects.get(self._reactor_name)
-        try:
-            action = reactor_rig.transfer_action(context.scene, reaction, reactor, job.start, job.end)
-        finally:
-            importer.remove_objects(list(keep))
-        if job.action or job.sample:
-            action.name = (f"{reactor.name}_{job.action}" if job.action else reactor.name) + "_reaction" + job.suffix()
-        self._reaction_names = [reactor.name]
-        return f"{reactor.name}: new action {action.name}, reacting to {label}"
+        message, name = import_job(context, job, self._actor_name, self._reactor_name)
+        previous = getattr(self, "_reaction_names", []) if self._reactor_name is None else []
+        self._reaction_names = previous + [name]
+        return message
 
     def execute(self, context):
         try:
-            self._start(context)
+            with live.paused():  # sampling moves the timeline: Live must not follow it
+                self._start(context)
         except (importer.ReactganError, OSError) as error:
             return self.fail(context, str(error))
         if bpy.app.background or context.window is None:
@@ -319,6 +303,37 @@ class REACTGAN_OT_generate(bpy.types.Operator):
             return {"PASS_THROUGH"}
         return self._finish(context)
 
+
+
+def import_job(context, job, actor_name, reactor_name):
+    """Imports one reaction: B alone, starting at the job's first frame, as an armature
+    named after the actor (and action), or baked onto the reactor as a new action.
+    Returns a message and the name of the armature that carries the reaction."""
+    before = set(bpy.data.objects)
+    armatures = importer.import_reaction(context, job.output)
+    # The file holds A again (re-rigged) and B: keep B only, starting at the actor's frame.
+    created = [o for o in bpy.data.objects if o not in before]
+    reaction = next((a for a in armatures if a.name.startswith("B")), None)
+    keep = {reaction} | {o for o in created if o.parent == reaction} if reaction else set()
+    importer.remove_objects([o for o in created if o not in keep])
+    if reaction is None:
+        raise importer.ReactganError("reactgan's file has no character B")
+    shift_action(reaction, job.start)
+    label = job.label(actor_name)
+    if reactor_name is None:
+        reaction.name = ((f"{actor_name}_{job.action}" if job.action else actor_name)
+                         + "_reaction" + job.suffix())
+        for child in reaction.children:
+            child.name = reaction.name + "_stickman"
+        return f"{reaction.name}: reaction to {label}", reaction.name
+    reactor = bpy.data.objects.get(reactor_name)
+    try:
+        action = reactor_rig.transfer_action(context.scene, reaction, reactor, job.start, job.end)
+    finally:
+        importer.remove_objects(list(keep))
+    if job.action or job.sample:
+        action.name = (f"{reactor.name}_{job.action}" if job.action else reactor.name) + "_reaction" + job.suffix()
+    return f"{reactor.name}: new action {action.name}, reacting to {label}", reactor.name
 
 def shift_action(armature, frames):
     """Moves the armature's action so that its first key is at `frames`."""
@@ -353,6 +368,9 @@ class REACTGAN_PT_generate(bpy.types.Panel):
         sub.prop(context.scene, "reactgan_seed")
         layout.prop(context.scene, "reactgan_model")
         layout.operator(REACTGAN_OT_generate.bl_idname, icon="ARMATURE_DATA")
+        row = layout.row(align=True)
+        row.prop(context.scene, "reactgan_live", toggle=True, icon="PLAY")
+        row.operator(live.REACTGAN_OT_bake_live.bl_idname, icon="REC")
         layout.operator(mapping.REACTGAN_OT_show_mapping.bl_idname, icon="BONE_DATA")
         status = context.window_manager.reactgan_status
         if status:

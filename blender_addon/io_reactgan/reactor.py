@@ -34,7 +34,8 @@ def start_sample(scene, reactor, frame):
     return sampling.sample_armature(scene, reactor, frame, frame)
 
 
-def _bones_parents_first(armature):
+def bones_parents_first(armature):
+    """The armature's bones (rest data), each after its parent."""
     order, pending = [], [b for b in armature.data.bones if b.parent is None]
     while pending:
         bone = pending.pop(0)
@@ -61,7 +62,7 @@ def _posed_targets(source, reactor):
 
     to_reactor = reactor.matrix_world.inverted()
     targets = {}
-    for bone in _bones_parents_first(reactor):
+    for bone in bones_parents_first(reactor):
         twin = _source_bone(source, bone.name)
         if twin is not None:
             twin_rest = (source.matrix_world @ twin.bone.matrix_local).to_3x3().normalized()
@@ -78,7 +79,7 @@ def _posed_targets(source, reactor):
     return targets
 
 
-def _basis(bone, targets):
+def basis(bone, targets):
     """The pose bone's matrix_basis that puts it at targets[bone.name]."""
     if bone.parent is None:
         return bone.matrix_local.inverted() @ targets[bone.name]
@@ -107,7 +108,7 @@ def transfer_action(scene, source, reactor, frame_start, frame_end):
             for bone in reactor.data.bones:
                 pose_bone = reactor.pose.bones[bone.name]
                 pose_bone.rotation_mode = "QUATERNION"
-                pose_bone.matrix_basis = _basis(bone, targets)
+                pose_bone.matrix_basis = basis(bone, targets)
                 for path in ("location", "rotation_quaternion", "scale"):
                     pose_bone.keyframe_insert(path, frame=frame, group=bone.name)
     finally:

@@ -29,6 +29,8 @@ class StreamingReactor {
   std::vector<std::vector<float>> finish();
   void reset();
   int frames_pushed() const { return frames_; }
+  // B's frames not returned yet: what finish() would give now.
+  int frames_pending() const { return frames_ - decoded_; }
 
  private:
   std::vector<float> decode_step(int visible);

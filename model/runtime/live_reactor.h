@@ -1,0 +1,41 @@
+#pragma once
+// B's reaction frame by frame, as `react` gives it for a whole clip: the streaming model's
+// frames (streaming_reactor.h), each started at B's start pose and kept on B's body as
+// react_in_world keeps a clip's (core/body_size.h's from_start). What a game, the C API,
+// the Python module and the Blender add-on's Live mode step. A arrives at the model's frame
+// rate (there is no resampling frame by frame).
+#include <optional>
+#include <vector>
+
+#include "core/body_size.h"
+#include "model/runtime/streaming_reactor.h"
+
+namespace reactgan::runtime {
+
+class LiveReactor {
+ public:
+  // start_world: B's start pose (joints x 3 floats, world space), or null for where the
+  // model places B. Throws InputError when the model cannot stream.
+  LiveReactor(const RuntimeGenerator& generator, const float* start_world);
+
+  // A's next frame (joints x 3, world space). B's frame once one is ready (from the
+  // look-ahead-th frame on), in world space.
+  std::optional<std::vector<float>> step(const float* a_world);
+  // B's remaining frames once A has ended.
+  std::vector<std::vector<float>> finish();
+  // A new clip from the same start pose.
+  void reset();
+  int frames_pushed() const { return reactor_.frames_pushed(); }
+  int frames_pending() const { return reactor_.frames_pending(); }
+  const RuntimeGenerator& generator() const { return generator_; }
+
+ private:
+  void keep(std::vector<float>& pose);
+
+  const RuntimeGenerator& generator_;
+  StreamingReactor reactor_;
+  std::vector<float> start_world_;     // empty: none given
+  std::optional<StartKeeper> keeper_;  // a start-conditioned model with a start
+};
+
+}  // namespace reactgan::runtime
