@@ -19,17 +19,40 @@ void attention_weights(const Eigen::Ref<const Eigen::MatrixXf>& keys, int visibl
   alpha /= alpha.sum();
 }
 
-Eigen::MatrixXf decoder_step(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
-                             Eigen::Ref<Eigen::MatrixXf> step_input, Eigen::Ref<Eigen::MatrixXf> h,
-                             Eigen::Ref<Eigen::MatrixXf> c) {
+namespace {
+
+// The cell update from its input z [4D, B], the output layer, and the pose written back as
+// the next x_prev (the first dims rows of step_input).
+Eigen::MatrixXf finish_step(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
+                            const Eigen::MatrixXf& z, Eigen::Ref<Eigen::MatrixXf> step_input,
+                            Eigen::Ref<Eigen::MatrixXf> h, Eigen::Ref<Eigen::MatrixXf> c) {
   const int dims = shape.dims();
-  step_input.bottomRows(shape.decoder_units) = h;
-  const Eigen::MatrixXf z = (w.decoder * step_input).colwise() + w.decoder_bias;
   lstm_cell_update(z, h, c);
   Eigen::MatrixXf pose = (w.output * h).colwise() + w.output_bias;
   if (shape.residual) pose += step_input.topRows(dims);  // a step from the previous pose
   step_input.topRows(dims) = pose;
   return pose;
+}
+
+}  // namespace
+
+Eigen::MatrixXf decoder_step(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
+                             Eigen::Ref<Eigen::MatrixXf> step_input, Eigen::Ref<Eigen::MatrixXf> h,
+                             Eigen::Ref<Eigen::MatrixXf> c) {
+  step_input.bottomRows(shape.decoder_units) = h;
+  const Eigen::MatrixXf z = (w.decoder * step_input).colwise() + w.decoder_bias;
+  return finish_step(w, shape, z, step_input, h, c);
+}
+
+Eigen::MatrixXf decoder_step_folded(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
+                                    Eigen::Ref<Eigen::MatrixXf> step_input,
+                                    const Eigen::MatrixXf& context_term,
+                                    Eigen::Ref<Eigen::MatrixXf> h, Eigen::Ref<Eigen::MatrixXf> c) {
+  step_input.bottomRows(shape.decoder_units) = h;
+  Eigen::MatrixXf z = context_term;
+  z.noalias() += w.decoder_rest * step_input;
+  z.colwise() += w.decoder_bias;
+  return finish_step(w, shape, z, step_input, h, c);
 }
 
 }  // namespace reactgan::runtime

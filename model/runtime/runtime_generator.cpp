@@ -100,6 +100,12 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
   w.decoder.resize(4 * decoder, s.decoder_input());
   w.decoder << cell.input, cell.recurrent;
   w.decoder_bias = cell.bias;
+  if (s.generator == "part_attentive") {
+    const Eigen::Index rest = s.decoder_input() - encoder;
+    w.decoder_context = w.decoder.middleCols(dims, encoder);
+    w.decoder_rest.resize(4 * decoder, rest);
+    w.decoder_rest << w.decoder.leftCols(dims), w.decoder.rightCols(rest - dims);
+  }
   w.output = matrix(tensor(file, path, "output.weight", {dims, decoder}));
   w.output_bias = vector(tensor(file, path, "output.bias", {dims}));
   return g;
@@ -200,23 +206,91 @@ Eigen::MatrixXf RuntimeGenerator::first_step_input(const Eigen::MatrixXf& states
   return step_input;
 }
 
+int RuntimeGenerator::step_attention(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& query,
+                                     int k, int frames, int t, Eigen::VectorXf& hidden,
+                                     Eigen::VectorXf& alpha, std::vector<float>* attention) const {
+  const int visible = shape_.causal ? visible_frames(frames, t, shape_.lookahead) : frames;
+  attention_weights(keys.middleCols(static_cast<Eigen::Index>(k) * frames, frames), visible,
+                    query.col(k), weights_.score, hidden, alpha, t, shape_.attention_prior);
+  if (attention && k == 0)
+    std::copy(alpha.data(), alpha.data() + visible,
+              attention->data() + static_cast<size_t>(t) * frames);
+  return visible;
+}
+
 void RuntimeGenerator::attend(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& states,
                               const Eigen::MatrixXf& h, int frames, int t,
                               Eigen::MatrixXf& step_input, std::vector<float>* attention) const {
-  const Weights& w = weights_;
-  const int batch = static_cast<int>(h.cols()), dims = shape_.dims(),
-            encoder_dim = shape_.encoder_dim();
-  const Eigen::MatrixXf query = w.query_projection * h;  // uses h_dec(t-1)
-  const int visible = shape_.causal ? visible_frames(frames, t, shape_.lookahead) : frames;
+  const Eigen::MatrixXf query = weights_.query_projection * h;  // uses h_dec(t-1)
   Eigen::VectorXf alpha, hidden;
-  for (int k = 0; k < batch; ++k) {
-    attention_weights(keys.middleCols(static_cast<Eigen::Index>(k) * frames, frames), visible,
-                      query.col(k), w.score, hidden, alpha, t, shape_.attention_prior);
-    step_input.col(k).segment(dims, encoder_dim).noalias() =
+  for (int k = 0; k < h.cols(); ++k) {
+    const int visible = step_attention(keys, query, k, frames, t, hidden, alpha, attention);
+    step_input.col(k).segment(shape_.dims(), shape_.encoder_dim()).noalias() =
         states.middleCols(static_cast<Eigen::Index>(k) * frames, visible) * alpha;
-    if (attention && k == 0)
-      std::copy(alpha.data(), alpha.data() + visible,
-                attention->data() + static_cast<size_t>(t) * frames);
+  }
+}
+
+void RuntimeGenerator::attend_folded(const Eigen::MatrixXf& keys,
+                                     const Eigen::MatrixXf& context_states,
+                                     const Eigen::MatrixXf& h, int frames, int t,
+                                     Eigen::MatrixXf& context_term,
+                                     std::vector<float>* attention) const {
+  const Eigen::MatrixXf query = weights_.query_projection * h;
+  Eigen::VectorXf alpha, hidden;
+  for (int k = 0; k < h.cols(); ++k) {
+    const int visible = step_attention(keys, query, k, frames, t, hidden, alpha, attention);
+    // decoder_context * (states * alpha), as (decoder_context * states) * alpha.
+    context_term.col(k).noalias() =
+        context_states.middleCols(static_cast<Eigen::Index>(k) * frames, visible) * alpha;
+  }
+}
+
+namespace {
+
+// Up to this many clips the split decoder is faster (sbu, T = 40, one core: 1.35 -> 0.96 ms
+// at batch 1); at batch 32 one GEMM over the fused weights is.
+constexpr int kFoldedBatch = 4;
+
+void store_poses(const Eigen::MatrixXf& pose, int t, int dims,
+                 std::vector<std::vector<float>>& out) {
+  for (Eigen::Index k = 0; k < pose.cols(); ++k)
+    Eigen::Map<Eigen::VectorXf>(out[k].data() + static_cast<size_t>(t) * dims, dims) = pose.col(k);
+}
+
+}  // namespace
+
+void RuntimeGenerator::decode_fused(const Eigen::MatrixXf& input, const Eigen::MatrixXf& states,
+                                    const Eigen::MatrixXf& keys, Eigen::MatrixXf step_input,
+                                    int frames, std::vector<float>* attention,
+                                    std::vector<std::vector<float>>& out) const {
+  const int batch = static_cast<int>(step_input.cols()), dims = shape_.dims();
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(shape_.decoder_units, batch), c = h;
+  for (int t = 0; t < frames; ++t) {
+    if (keys.size() > 0) attend(keys, states, h, frames, t, step_input, attention);
+    if (shape_.decoder_sees_a)
+      step_input.middleRows(shape_.a_offset(), dims) =
+          input.middleCols(static_cast<Eigen::Index>(t) * batch, batch);
+    store_poses(decoder_step(weights_, shape_, step_input, h, c), t, dims, out);
+  }
+}
+
+void RuntimeGenerator::decode_folded(const Eigen::MatrixXf& input, const Eigen::MatrixXf& states,
+                                     const Eigen::MatrixXf& keys, const Eigen::MatrixXf& step_input,
+                                     int frames, std::vector<float>* attention,
+                                     std::vector<std::vector<float>>& out) const {
+  const int batch = static_cast<int>(step_input.cols()), dims = shape_.dims();
+  const int encoder_dim = shape_.encoder_dim(), rest = shape_.decoder_input() - encoder_dim;
+  const Eigen::MatrixXf context_states = weights_.decoder_context * states;  // one GEMM
+  Eigen::MatrixXf compact(rest, batch);                                      // step_input without r
+  compact << step_input.topRows(dims), step_input.bottomRows(rest - dims);
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(shape_.decoder_units, batch), c = h;
+  Eigen::MatrixXf context_term(4 * shape_.decoder_units, batch);
+  for (int t = 0; t < frames; ++t) {
+    attend_folded(keys, context_states, h, frames, t, context_term, attention);
+    if (shape_.decoder_sees_a)
+      compact.middleRows(shape_.a_offset() - encoder_dim, dims) =
+          input.middleCols(static_cast<Eigen::Index>(t) * batch, batch);
+    store_poses(decoder_step_folded(weights_, shape_, compact, context_term, h, c), t, dims, out);
   }
 }
 
@@ -232,21 +306,14 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
   if (attentive)
     keys = (w.key_projection * states).colwise() + w.key_bias;  // [A, B*T], sequence-major
 
-  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(shape_.decoder_units, batch), c = h;
-  Eigen::MatrixXf step_input = first_step_input(states, frames, starts, noises, attentive);
+  const Eigen::MatrixXf step_input = first_step_input(states, frames, starts, noises, attentive);
   if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);
   std::vector<std::vector<float>> out(batch,
                                       std::vector<float>(static_cast<size_t>(frames) * dims));
-  for (int t = 0; t < frames; ++t) {
-    if (attentive) attend(keys, states, h, frames, t, step_input, attention);
-    if (shape_.decoder_sees_a)
-      step_input.middleRows(shape_.a_offset(), dims) =
-          input.middleCols(static_cast<Eigen::Index>(t) * batch, batch);
-    const Eigen::MatrixXf pose = decoder_step(w, shape_, step_input, h, c);
-    for (int k = 0; k < batch; ++k)
-      Eigen::Map<Eigen::VectorXf>(out[k].data() + static_cast<size_t>(t) * dims, dims) =
-          pose.col(k);
-  }
+  if (attentive && batch <= kFoldedBatch)
+    decode_folded(input, states, keys, step_input, frames, attention, out);
+  else
+    decode_fused(input, states, keys, step_input, frames, attention, out);
   return out;
 }
 

@@ -71,7 +71,13 @@ class RuntimeGenerator {
     Eigen::VectorXf score;       // [A]
     RowMatrix decoder;           // [4D, decoder_input()]: [x_prev ; r ; (a_t) ; (z) ; h] fused
     Eigen::VectorXf decoder_bias;
-    RowMatrix output;  // [dims, D]
+    // The same weights split for a few whole clips at once (forward at small batches): the
+    // context's columns, multiplied into every encoder state once per clip as a GEMM, and
+    // the rest ([x_prev ; (a_t) ; (z) ; h]), what each step still multiplies. Per step, the
+    // weights read drop from 1.4 to 0.8 MB (sbu), which then stay in a 1 MB L2 cache.
+    RowMatrix decoder_context;  // [4D, E]
+    RowMatrix decoder_rest;     // [4D, decoder_input() - E]
+    RowMatrix output;           // [dims, D]
     Eigen::VectorXf output_bias;
   };
   const Weights& weights() const { return weights_; }
@@ -84,6 +90,22 @@ class RuntimeGenerator {
   // Step t's attention over A's encoder states: the context goes into step_input.
   void attend(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& states, const Eigen::MatrixXf& h,
               int frames, int t, Eigen::MatrixXf& step_input, std::vector<float>* attention) const;
+  // The same attention for the split decoder: context_term receives the decoder's context
+  // weights times r, from context_states (decoder_context times each encoder state).
+  void attend_folded(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& context_states,
+                     const Eigen::MatrixXf& h, int frames, int t, Eigen::MatrixXf& context_term,
+                     std::vector<float>* attention) const;
+  // One sequence's attention weights at step t (alpha over its visible frames).
+  int step_attention(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& query, int k, int frames,
+                     int t, Eigen::VectorXf& hidden, Eigen::VectorXf& alpha,
+                     std::vector<float>* attention) const;
+  // The decoding loops: the fused weights (any batch), or split (few clips, attentive).
+  void decode_fused(const Eigen::MatrixXf& input, const Eigen::MatrixXf& states,
+                    const Eigen::MatrixXf& keys, Eigen::MatrixXf step_input, int frames,
+                    std::vector<float>* attention, std::vector<std::vector<float>>& out) const;
+  void decode_folded(const Eigen::MatrixXf& input, const Eigen::MatrixXf& states,
+                     const Eigen::MatrixXf& keys, const Eigen::MatrixXf& step_input, int frames,
+                     std::vector<float>* attention, std::vector<std::vector<float>>& out) const;
 
   GeneratorShape shape_;
   Weights weights_;

@@ -9,4 +9,6 @@ trap 'rm -rf "$scratch"' EXIT
 # numpy.
 python=/usr/bin/python3
 [ -x "$python" ] || python=python3
+# The blocks' own python3 is Debian's too, as on a user's Debian machine (numpy, the module).
+[ -x /usr/bin/python3 ] && export PATH=/usr/bin:$PATH
 "$python" "$1/tests/docs/run_docs_blocks.py" "$1" "$2" "$scratch"

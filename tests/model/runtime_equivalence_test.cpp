@@ -63,6 +63,9 @@ TEST_CASE("the Eigen runtime matches LibTorch to 1e-5 m on random and synthetic 
       std::vector<float> attention;
       const auto out = runtime.forward(inputs, frames, &attention);
       for (int k = 0; k < 3; ++k) CHECK(max_difference(expected.poses[k], out[k]) <= 1e-5f);
+      // Few clips take the split decoder weights, many the fused ones: the same B either way.
+      const auto fused = runtime.forward(std::vector<const float*>(8, inputs[0]), frames);
+      for (const auto& b : fused) CHECK(max_difference(expected.poses[0], b) <= 1e-5f);
       if (expected.attention.defined())
         CHECK(max_difference(expected.attention[0], attention) <= 1e-6f);
 

@@ -24,5 +24,12 @@ void attention_weights(const Eigen::Ref<const Eigen::MatrixXf>& keys, int visibl
 Eigen::MatrixXf decoder_step(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
                              Eigen::Ref<Eigen::MatrixXf> step_input, Eigen::Ref<Eigen::MatrixXf> h,
                              Eigen::Ref<Eigen::MatrixXf> c);
+// decoder_step with the split weights (Weights::decoder_rest): step_input holds
+// [x_prev ; (a_t) ; (z) ; h], without r, and context_term the context's part of the cell's
+// input, decoder_context times r [4D, B].
+Eigen::MatrixXf decoder_step_folded(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
+                                    Eigen::Ref<Eigen::MatrixXf> step_input,
+                                    const Eigen::MatrixXf& context_term,
+                                    Eigen::Ref<Eigen::MatrixXf> h, Eigen::Ref<Eigen::MatrixXf> c);
 
 }  // namespace reactgan::runtime
