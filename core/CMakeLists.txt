@@ -4,6 +4,7 @@ add_library(reactgan_core
   contact_metrics.cpp
   error.cpp
   feature_metrics.cpp
+  json_depth.cpp
   metrics.cpp
   motion.cpp
   normalisation.cpp

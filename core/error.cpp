@@ -13,4 +13,13 @@ std::string printable(const std::string& text, size_t limit) {
   return text.size() > limit ? out + "..." : out;
 }
 
+std::string for_terminal(const std::string& text) {
+  std::string out = text;
+  for (char& c : out) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\n' && c != '\t') || byte == 0x7f) c = '?';
+  }
+  return out;
+}
+
 }  // namespace reactgan

@@ -19,4 +19,8 @@ std::string at_place(const std::string& path, long line, const std::string& mess
 // "..." when cut (binary junk or a megabyte-long name must not flood a terminal).
 std::string printable(const std::string& text, size_t limit = 40);
 
+// Text for a terminal: control characters (an escape sequence in a file name would recolour
+// or rewrite the user's terminal) become '?'; newlines, tabs and UTF-8 stay.
+std::string for_terminal(const std::string& text);
+
 }  // namespace reactgan

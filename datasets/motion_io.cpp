@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/file_names.h"
+#include "core/json_depth.h"
 #include "core/skeleton.h"
 #include "datasets/sbu_reader.h"
 
@@ -133,8 +134,10 @@ Motion read_motion_csv(const std::string& path, float fps) {
 
 Interaction read_interaction_json(const std::string& path, float fps) {
   nlohmann::json j;
+  const std::string text = read_text(path);
+  require_json_depth(text, path);
   try {
-    j = nlohmann::json::parse(read_text(path));
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(at_place(path, 0, std::string("not valid JSON: ") + error.what()));
   }

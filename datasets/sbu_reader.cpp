@@ -81,10 +81,19 @@ bool is_directory(const fs::path& path) {
   return fs::is_directory(path, error);
 }
 
-std::vector<fs::path> sorted_subdirectories(const fs::path& dir) {
+// A folder that cannot be listed (no permission, a link loop) is a bad file naming it: the
+// scan goes on with the rest.
+std::vector<fs::path> sorted_subdirectories(const fs::path& dir, std::vector<BadFile>& bad) {
   std::vector<fs::path> out;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_directory()) out.push_back(entry.path());
+  std::error_code error;
+  for (fs::directory_iterator entry(dir, error); !error && entry != fs::directory_iterator();
+       entry.increment(error)) {
+    std::error_code status;
+    if (entry->is_directory(status)) out.push_back(entry->path());
+  }
+  if (error)
+    bad.push_back({dir.string(), "cannot list this folder (" + error.message() +
+                                     "): its sequences were skipped"});
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -141,18 +150,18 @@ DatasetScan scan_sbu_dataset(const std::string& root, float fps) {
   DatasetScan scan;
   scan.root = root;
   int set_count = 0;
-  for (const fs::path& set_dir : sorted_subdirectories(root)) {
+  for (const fs::path& set_dir : sorted_subdirectories(root, scan.bad_files)) {
     int subject_a = 0, subject_b = 0;
     if (!sbu_format::parse_set_name(set_dir.filename().string(), subject_a, subject_b)) continue;
     ++set_count;
-    for (const fs::path& class_dir : sorted_subdirectories(set_dir)) {
+    for (const fs::path& class_dir : sorted_subdirectories(set_dir, scan.bad_files)) {
       if (sbu_format::class_id_from_name(class_dir.filename().string()) == 0) {
         scan.bad_files.push_back(
             {class_dir.string(),
              at_place(class_dir.string(), 0, "not a class folder (expected 01..08)")});
         continue;
       }
-      for (const fs::path& sequence_dir : sorted_subdirectories(class_dir)) {
+      for (const fs::path& sequence_dir : sorted_subdirectories(class_dir, scan.bad_files)) {
         const fs::path file = sequence_dir / sbu_format::kSkeletonFile;
         try {
           scan.interactions.push_back(read_sbu_file(file.string(), fps));

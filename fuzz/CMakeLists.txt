@@ -11,6 +11,7 @@ add_library(fuzz_parsers STATIC
   ${root}/core/atomic_file.cpp
   ${root}/core/body_size.cpp
   ${root}/core/error.cpp
+  ${root}/core/json_depth.cpp
   ${root}/core/motion.cpp
   ${root}/core/normalisation.cpp
   ${root}/core/skeleton.cpp
@@ -23,6 +24,7 @@ add_library(fuzz_parsers STATIC
   ${root}/model/runtime/model_config.cpp
   ${root}/model/runtime/runtime_generator.cpp
   ${root}/model/runtime/safetensors.cpp
+  ${root}/model/train/crossval_report.cpp
   ${root}/retarget/joint_mapping.cpp
   ${root}/retarget/rig.cpp
   ${root}/retarget/skeleton_structure.cpp
@@ -31,7 +33,16 @@ target_include_directories(fuzz_parsers PUBLIC ${root})
 target_compile_options(fuzz_parsers PUBLIC -g -O1 -fsanitize=fuzzer-no-link ${sanitizers})
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-foreach(name sbu_text motion_csv_json named_json bvh safetensors rig_map)
+foreach(name sbu_text motion_csv_json named_json bvh safetensors rig_map model_config
+             crossval_json)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE fuzz_parsers -fsanitize=fuzzer ${sanitizers})
 endforeach()
+
+# Rig files go on into Assimp (Debian's, not instrumented: what the sanitizers watch is the
+# project's checks before it and the mapping after it).
+find_package(assimp 5 CONFIG REQUIRED)
+add_library(fuzz_rigs STATIC ${root}/retarget/rig_import.cpp ${root}/retarget/rig_file_checks.cpp)
+target_link_libraries(fuzz_rigs PUBLIC fuzz_parsers assimp::assimp)
+add_executable(fuzz_rig_file fuzz_rig_file.cpp)
+target_link_libraries(fuzz_rig_file PRIVATE fuzz_rigs -fsanitize=fuzzer ${sanitizers})

@@ -3,6 +3,7 @@
 # core from its seed corpus in fuzz/corpus/<target>/ (copied: the tree stays as it is).
 #   fuzz/run.sh 600          ten minutes each
 #   FUZZ_BUILD=dir fuzz/run.sh 20
+#   FUZZ_TARGETS="rig_file model_config" fuzz/run.sh 600   some of them
 # Exits non-zero on the first crash, leak, sanitizer report or uncaught exception; the
 # reproducer is left in the work folder it names.
 set -euo pipefail
@@ -14,12 +15,15 @@ CXX=clang++ cmake -S "$here/.." -B "$build" -DREACTGAN_FUZZ=ON -DCMAKE_BUILD_TYP
 cmake --build "$build" -j"$(nproc 2>/dev/null || echo 2)" >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for target in sbu_text motion_csv_json named_json bvh safetensors rig_map; do
+for target in ${FUZZ_TARGETS:-sbu_text motion_csv_json named_json bvh safetensors rig_map model_config crossval_json rig_file}; do
   mkdir -p "$work/$target/corpus" "$work/$target/tmp"
   cp "$here/corpus/$target/"* "$work/$target/corpus/" 2>/dev/null || true
+  # Assimp (Debian's, not ours) leaks on some malformed files: leaks are not checked behind it.
+  leaks=1
+  [ "$target" = rig_file ] && leaks=0
   # -rss_limit_mb: a parser that allocates what a file claims fails here, at 2 GB.
   if ! TMPDIR="$work/$target/tmp" "$build/bin/fuzz_$target" -max_total_time="$seconds" \
-      -rss_limit_mb=2048 -timeout=60 -artifact_prefix="$work/$target/" \
+      -rss_limit_mb=2048 -timeout=60 -detect_leaks="$leaks" -artifact_prefix="$work/$target/" \
       "$work/$target/corpus" >"$work/$target.log" 2>&1; then
     tail -40 "$work/$target.log" >&2
     trap - EXIT

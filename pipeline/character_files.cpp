@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.h"
@@ -35,11 +36,15 @@ std::vector<WrittenCharacter> write_per_character(const Interaction& interaction
   namespace fs = std::filesystem;
   const fs::path base(out);
   const fs::path stem = base.parent_path() / base.stem();
+  auto path_of = [&](const char* name) {
+    return stem.string() + "_" + name + base.extension().string();
+  };
+  for (const char* name : {"A", "B"}) require_not_source(interaction, path_of(name));
   std::vector<WrittenCharacter> written;
   for (const auto& [motion, name] : {std::pair{&interaction.a, "A"}, {&interaction.b, "B"}}) {
     if (motion->empty()) continue;
     const IkResult fit = fit_character(*motion, options, name);
-    const std::string path = stem.string() + "_" + name + base.extension().string();
+    const std::string path = path_of(name);
     write_one(path, fit);
     written.push_back({path, name, fit.mean_error_m, fit.max_error_m});
   }
@@ -47,6 +52,15 @@ std::vector<WrittenCharacter> write_per_character(const Interaction& interaction
 }
 
 }  // namespace
+
+void require_not_source(const Interaction& interaction, const std::string& path) {
+  std::error_code error;
+  if (!interaction.source_path.empty() &&
+      std::filesystem::equivalent(interaction.source_path, path, error))
+    throw InputError(path +
+                     ": is the file the motion was read from, which writing would "
+                     "destroy; choose another output name");
+}
 
 void load_export_rig(ExportOptions& options) {
   if (options.rig_path.empty()) {
@@ -58,11 +72,32 @@ void load_export_rig(ExportOptions& options) {
   options.rig = std::make_shared<const UserRig>(load_user_rig(options.rig_path, map));
 }
 
+void require_finite_motion(const Motion& motion, const std::string& what) {
+  for (size_t i = 0; i < motion.positions.size(); ++i)
+    if (!std::isfinite(motion.positions[i]))
+      throw InputError(what + ": frame " + std::to_string(i / (3 * std::max(motion.joints, 1))) +
+                       " is not finite; nothing was written");
+}
+
 IkResult fit_character(const Motion& motion, const ExportOptions& options,
                        const std::string& character) {
+  require_finite_motion(motion, character);
   IkOptions ik = options.ik;
   ik.body_from_first_frame = options.generated_b && character == "B";
-  return options.rig ? retarget_to_rig(motion, *options.rig, ik) : fit_humanoid(motion, ik);
+  IkResult fit = options.rig ? retarget_to_rig(motion, *options.rig, ik) : fit_humanoid(motion, ik);
+  // Every number written comes from here: none may be NaN or infinite (a broken rig or
+  // model would otherwise reach the files as "OFFSET nan nan nan").
+  bool finite = std::isfinite(fit.mean_error_m);
+  for (const Eigen::Vector3f& offset : fit.rig.offsets) finite = finite && offset.allFinite();
+  for (const Eigen::Vector3f& root : fit.animation.root_translation)
+    finite = finite && root.allFinite();
+  for (const auto& frame : fit.animation.rotations)
+    for (const Eigen::Quaternionf& q : frame) finite = finite && q.coeffs().allFinite();
+  if (!finite)
+    throw InputError(character + ": the IK fit onto " +
+                     (options.rig ? options.rig->source : std::string("reactgan's humanoid")) +
+                     " is not finite (the rig's transforms are broken); nothing was written");
+  return fit;
 }
 
 std::vector<WrittenCharacter> write_bvh_pair(const Interaction& interaction, const std::string& out,
@@ -84,6 +119,7 @@ std::vector<WrittenCharacter> write_exr_pair(const Interaction& interaction, con
 std::vector<WrittenCharacter> write_gltf_file(const Interaction& interaction,
                                               const std::string& out,
                                               const ExportOptions& options) {
+  require_not_source(interaction, out);
   std::vector<GltfCharacter> characters;
   std::vector<WrittenCharacter> written;
   for (const auto& [motion, name, color] :

@@ -35,9 +35,15 @@ struct ExportOptions {
   // character starts where it stood. react sets it; export and convert fit recorded motion.
   bool generated_b = false;
 };
+// Throws InputError when path is the file interaction was read from (its source_path):
+// `react --input x.json --out x.json` must not destroy the input.
+void require_not_source(const Interaction& interaction, const std::string& path);
 // Reads rig_path (and map_path) into rig; none: reactgan's humanoid. Throws InputError.
 void load_export_rig(ExportOptions& options);
-// The character fitted onto the chosen rig; character: "A", "B" or "ground_truth".
+// Throws InputError naming what when a position is NaN or infinite.
+void require_finite_motion(const Motion& motion, const std::string& what);
+// The character fitted onto the chosen rig; character: "A", "B" or "ground_truth". Throws
+// InputError when the motion or the fit holds a NaN or an infinity.
 IkResult fit_character(const Motion& motion, const ExportOptions& options,
                        const std::string& character = "A");
 

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <map>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "core/error.h"
@@ -21,10 +22,14 @@ constexpr const char* kSbuFileName = "skeleton_pos.txt";
 
 bool is_sbu_layout(const fs::path& root) {
   int subject_a, subject_b;
-  for (const auto& entry : fs::directory_iterator(root))
-    if (entry.is_directory() &&
-        sbu_format::parse_set_name(entry.path().filename().string(), subject_a, subject_b))
+  std::error_code error;
+  for (fs::directory_iterator entry(root, error); !error && entry != fs::directory_iterator();
+       entry.increment(error)) {
+    std::error_code status;
+    if (entry->is_directory(status) &&
+        sbu_format::parse_set_name(entry->path().filename().string(), subject_a, subject_b))
       return true;
+  }
   return false;
 }
 
@@ -88,40 +93,57 @@ void list_sbu_layout(const fs::path& root, const fs::path& out, float fps, Input
   list.inputs += found;
 }
 
-void list_loose_files(const fs::path& root, const fs::path& out, InputList& list) {
-  std::vector<InputJob> found;
-  // Directory links are not followed by the iterator; file links are refused below.
-  for (auto entry = fs::recursive_directory_iterator(root);
-       entry != fs::recursive_directory_iterator(); ++entry) {
-    if (entry->is_directory() && is_inside(entry->path(), out)) {
-      entry.disable_recursion_pending();  // our own output folder inside the input
-      continue;
+// The motion files under folder, depth first. A folder that cannot be opened (no
+// permission, a link loop) is a failure naming it, and the walk goes on; links are never
+// followed (a file link is listed as a failure). skip_sets: leave folder's sNNsNN set
+// folders out (an SBU layout's sets, read by list_sbu_layout).
+void walk_motion_files(const fs::path& folder, const fs::path& out, std::vector<fs::path>& files,
+                       InputList& list, bool skip_sets = false) {
+  int subject_a, subject_b;
+  std::error_code error;
+  fs::directory_iterator entry(folder, error);
+  for (; !error && entry != fs::directory_iterator(); entry.increment(error)) {
+    std::error_code status;
+    const fs::path& path = entry->path();
+    if (entry->is_symlink(status)) {
+      if (is_motion_file(path)) {
+        ++list.inputs;
+        list.failures.push_back({path.string(), "a symbolic link: not followed"});
+      }
+    } else if (entry->is_directory(status)) {
+      const bool set =
+          skip_sets && sbu_format::parse_set_name(path.filename().string(), subject_a, subject_b);
+      if (!set && !is_inside(path, out)) walk_motion_files(path, out, files, list);
+    } else if (is_motion_file(path) && entry->is_regular_file(status)) {  // no FIFOs, devices
+      ++list.inputs;
+      files.push_back(path);
     }
-    if (!is_motion_file(entry->path())) continue;
-    ++list.inputs;
-    if (entry->is_symlink()) {
-      list.failures.push_back({entry->path().string(), "a symbolic link: not followed"});
-      continue;
-    }
-    if (!entry->is_regular_file()) {  // FIFOs, devices: never opened
-      --list.inputs;
-      continue;
-    }
-    found.push_back({entry->path().string(),
-                     output_stem(out, entry->path().lexically_relative(root)), nullptr});
   }
-  std::sort(found.begin(), found.end(),
-            [](const InputJob& x, const InputJob& y) { return x.input < y.input; });
-  list.jobs.insert(list.jobs.end(), found.begin(), found.end());
+  if (error)
+    list.failures.push_back({folder.string(), "cannot list this folder (" + error.message() +
+                                                  "): its motions were skipped"});
+}
+
+// Every motion under root (beside_sets: only those outside its SBU sets, which are inputs
+// too, not ignored without a word).
+void list_loose_files(const fs::path& root, const fs::path& out, InputList& list,
+                      bool beside_sets = false) {
+  std::vector<fs::path> files;
+  walk_motion_files(root, out, files, list, beside_sets);
+  std::sort(files.begin(), files.end());
+  for (const fs::path& file : files)
+    list.jobs.push_back({file.string(), output_stem(out, file.lexically_relative(root)), nullptr});
 }
 
 void add_folder(const fs::path& root, const fs::path& out, float fps, InputList& list) {
   if (!fs::is_directory(root)) throw InputError(root.string() + ": no such folder");
   const int before = list.inputs;
-  if (is_sbu_layout(root))
+  if (is_sbu_layout(root)) {
     list_sbu_layout(root, out, fps, list);
-  else
+    list_loose_files(root, out, list, true);
+  } else {
     list_loose_files(root, out, list);
+  }
   if (list.inputs == before)
     throw InputError(root.string() +
                      ": no sequences found (expected the SBU layout sAAsBB/CC/NNN/ or .bvh, "
@@ -179,10 +201,50 @@ void finish(InputList& list) {
   sort_failures(list.failures);
 }
 
+// The same folder, as both resolve (links, "..", a trailing slash).
+bool same_folder(const fs::path& a, const fs::path& b) {
+  std::error_code error;
+  return fs::weakly_canonical(a, error) == fs::weakly_canonical(b, error);
+}
+
+// --out must not be an input folder, or the folder of an input file: the outputs would land
+// among the inputs (a convert of clip.bvh replaces the clip_A.bvh beside it, a .txt its own
+// input) and the next run would read them as inputs. (--out inside an input folder is
+// fine: listing skips it.)
+void require_out_apart(const std::vector<std::string>& inputs, const std::string& out_dir) {
+  for (const std::string& input : inputs) {
+    std::error_code error;
+    const bool folder = fs::is_directory(input, error);
+    const fs::path input_folder = folder ? fs::path(input) : fs::path(input).parent_path();
+    if (same_folder(input_folder.empty() ? fs::path(".") : input_folder, out_dir))
+      throw InputError("--out " + out_dir + ": is " +
+                       (folder ? "the input folder " : "the folder of the input ") + input +
+                       "; the outputs would replace or mix with the inputs, so write them to "
+                       "a folder of their own (a subfolder is fine)");
+  }
+}
+
+// The output folder of stem, from out_dir down, holds no symbolic link.
+void require_no_links(const fs::path& out_dir, const fs::path& stem) {
+  fs::path folder = out_dir;
+  const fs::path relative = stem.parent_path().lexically_relative(out_dir);
+  for (const fs::path& part : relative) {
+    if (part == "." || part.empty()) continue;
+    folder /= part;
+    std::error_code error;
+    if (fs::is_symlink(folder, error))
+      throw InputError(folder.string() +
+                       ": is a symbolic link inside --out; reactgan writes "
+                       "only into real folders there (remove the link or choose another --out)");
+  }
+}
+
 }  // namespace
 
 InputList list_folder_inputs(const std::string& folder, const std::string& out_dir, float fps) {
+  require_out_apart({folder}, out_dir);
   InputList list;
+  list.out_dir = out_dir;
   add_folder(folder, out_dir, fps, list);
   finish(list);
   return list;
@@ -190,7 +252,9 @@ InputList list_folder_inputs(const std::string& folder, const std::string& out_d
 
 InputList list_inputs(const std::vector<std::string>& paths, const std::string& out_dir,
                       float fps) {
+  require_out_apart(paths, out_dir);
   InputList list;
+  list.out_dir = out_dir;
   for (const std::string& path : paths) {
     std::error_code error;
     if (fs::is_directory(path, error))
@@ -210,8 +274,15 @@ void for_each_job(size_t count, int jobs, const std::function<void(size_t)>& wor
   const int workers =
       std::max(1, jobs > 0 ? jobs : static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<std::thread> threads;
-  for (int w = 1; w < std::min<int>(workers, static_cast<int>(count)); ++w)
-    threads.emplace_back(worker);
+  for (int w = 1; w < std::min<int>(workers, static_cast<int>(count)); ++w) {
+    // Under an address-space or thread limit (--jobs 600 in 4 GB) creation fails: the
+    // workers started so far (at least this thread) do all the work instead.
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
   worker();
   for (std::thread& thread : threads) thread.join();
 }
@@ -228,6 +299,7 @@ BatchTally run_jobs(const InputList& list, int jobs,
     int files = 0;
     std::string failure;
     try {
+      require_no_links(list.out_dir, list.jobs[i].output_stem);
       files = work(list.jobs[i]);
     } catch (const std::exception& error) {
       failure = error.what();

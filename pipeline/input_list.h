@@ -27,7 +27,11 @@ struct InputList {
   std::vector<InputJob> jobs;
   std::vector<InputFailure> failures;  // found but unusable: bad files, links, collisions
   int inputs = 0;                      // sequences found, good and bad
+  std::filesystem::path out_dir;       // where the jobs write (run_jobs checks each path)
 };
+
+// Both throw InputError, before anything is read or written, when --out is an input folder
+// or the folder of an input file: the outputs would replace the inputs or mix with them.
 
 // One folder: an SBU-layout dataset (sAAsBB/CC/NNN/skeleton_pos.txt, read and checked
 // ahead), or any folder of .bvh / .json / .csv motions and skeleton_pos.txt files.
@@ -50,7 +54,9 @@ struct BatchTally {
   std::vector<InputFailure> failures;  // sorted by input path
 };
 // Runs work on every job of list on `jobs` threads; work returns the files it wrote and
-// throws for an input it cannot do. on_progress(done, total) is called serialised.
+// throws for an input it cannot do. A job whose output folder under list.out_dir is (or
+// passes through) a symbolic link fails without running: nothing is written through a link
+// inside --out. on_progress(done, total) is called serialised.
 BatchTally run_jobs(const InputList& list, int jobs,
                     const std::function<int(const InputJob&)>& work,
                     const std::function<void(int done, int total)>& on_progress);

@@ -119,6 +119,9 @@ std::vector<WrittenCharacter> write_interaction_files(const Interaction& origina
   const Interaction interaction = with_contacts(original, options);
   ExportOptions exporting = options;
   exporting.contacts = false;  // solved above, once for every format
+  for (const std::string& out : outs) require_not_source(original, out);
+  require_finite_motion(original.a, "A");
+  require_finite_motion(original.b, "B");
   std::vector<WrittenCharacter> written;
   for (const std::string& out : outs) {
     const std::string ext = lowercase_extension(out);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/json_depth.h"
 #include "core/regular_file.h"
 #include "core/skeleton.h"
 
@@ -131,9 +132,11 @@ JointMapOverride read_joint_map(const std::string& path) {
   require_regular_file(path);
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the joint map");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  require_json_depth(text, path);
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(in);
+    json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(path + ": not valid JSON (" + error.what() + ")");
   }

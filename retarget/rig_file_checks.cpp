@@ -1,5 +1,6 @@
 #include "retarget/rig_file_checks.h"
 
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -78,26 +79,80 @@ void check_glb(const std::string& path, const std::string& bytes) {
   check_gltf_nodes(path, bytes.substr(20, u32(bytes, 12)));
 }
 
-// Element nesting of an XML file (Collada), by its tags: comments, declarations and
-// self-closing tags do not nest.
+// Where the tag that starts at from ends ('>'), quotes and [brackets] respected (an
+// attribute may hold '>', a DOCTYPE an internal subset); npos when it never does.
+size_t tag_end(const std::string& text, size_t from) {
+  char quote = 0;
+  int brackets = 0;
+  for (size_t at = from; at < text.size(); ++at) {
+    const char c = text[at];
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[') {
+      ++brackets;
+    } else if (c == ']') {
+      --brackets;
+    } else if (c == '>' && brackets <= 0) {
+      return at;
+    }
+  }
+  return std::string::npos;
+}
+
+// XML is text: UTF-8 (or ASCII) without control characters but tab and line ends. Assimp's
+// Collada reader took 14 stray bytes inside a <p> list as an index and allocated 23 GB.
+void check_xml_characters(const std::string& path, const std::string& text) {
+  long line = 1;
+  for (size_t at = 0; at < text.size(); ++at) {
+    const auto byte = static_cast<unsigned char>(text[at]);
+    if (byte == '\n') ++line;
+    int continuation = byte < 0x80           ? 0
+                       : (byte >> 5) == 0x6  ? 1
+                       : (byte >> 4) == 0xE  ? 2
+                       : (byte >> 3) == 0x1E ? 3
+                                             : -1;
+    bool bad = continuation < 0 || (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r');
+    for (int k = 1; !bad && k <= continuation; ++k)
+      bad = at + k >= text.size() || (static_cast<unsigned char>(text[at + k]) >> 6) != 0x2;
+    if (bad)
+      throw InputError(at_place(path, line,
+                                "not XML text (a byte that is neither UTF-8 nor an "
+                                "XML character)"));
+    at += static_cast<size_t>(continuation > 0 ? continuation : 0);
+  }
+}
+
+// Element nesting of an XML file (Collada), by XML's own lexical structure: comments,
+// CDATA, processing instructions and declarations are skipped whole (markup inside them
+// does not nest or close anything), quotes are respected, and a closing tag with nothing
+// open is malformed.
 void check_xml_depth(const std::string& path, const std::string& text) {
+  check_xml_characters(path, text);
+  auto past = [&](size_t from, const std::string& close) {
+    const size_t end = text.find(close, from);
+    return end == std::string::npos ? end : end + close.size();
+  };
   int depth = 0;
-  for (size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1)) {
+  for (size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at)) {
     if (text.compare(at, 4, "<!--") == 0) {
-      at = text.find("-->", at);
-      if (at == std::string::npos) return;
-      continue;
+      at = past(at + 4, "-->");
+    } else if (text.compare(at, 9, "<![CDATA[") == 0) {
+      at = past(at + 9, "]]>");
+    } else if (text.compare(at, 2, "<?") == 0) {
+      at = past(at + 2, "?>");
+    } else {
+      const size_t end = tag_end(text, at + 1);
+      if (end == std::string::npos) return;  // truncated: Assimp says so
+      const bool declaration = text[at + 1] == '!', closing = text[at + 1] == '/';
+      if (closing && --depth < 0)
+        throw InputError(path + ": malformed XML (a closing tag with no element open)");
+      if (!declaration && !closing && text[end - 1] != '/' && ++depth > kMaxRigDepth)
+        too_deep(path, "the XML");
+      at = end + 1;
     }
-    const char next = at + 1 < text.size() ? text[at + 1] : 0;
-    if (next == '?' || next == '!') continue;
-    if (next == '/') {
-      --depth;
-      continue;
-    }
-    const size_t end = text.find('>', at);
-    if (end == std::string::npos) return;
-    if (text[end - 1] == '/') continue;
-    if (++depth > kMaxRigDepth) too_deep(path, "the XML");
+    if (at == std::string::npos) return;
   }
 }
 
@@ -109,24 +164,88 @@ void check_brace_depth(const std::string& path, const std::string& text, const c
   }
 }
 
-// FBX keeps its node tree in its connections: a chain of models may be as deep as there are
-// models, so their number is bounded (binary records are named "Model", length-prefixed;
-// ASCII ones start a line "Model:").
-void check_fbx_models(const std::string& path, const std::string& bytes) {
-  const bool binary = bytes.compare(0, 18, "Kaydara FBX Binary") == 0;
-  const std::string marker = binary ? std::string("\x05Model", 6) : std::string("Model:");
+// ASCII FBX by its tokens: strings ("...") and comments (; to the end of the line) are
+// skipped; "Model:" anywhere else opens a model record (one per line or all on one line),
+// and braces nest.
+void check_fbx_ascii(const std::string& path, const std::string& text) {
   long models = 0;
-  for (size_t at = bytes.find(marker); at != std::string::npos; at = bytes.find(marker, at + 1)) {
-    if (!binary) {  // ASCII: only "Model:" starting a line counts, not "Model::name"
-      size_t before = at;
-      while (before > 0 && (bytes[before - 1] == ' ' || bytes[before - 1] == '\t')) --before;
-      if (before > 0 && bytes[before - 1] != '\n') continue;
-    }
-    if (++models > kMaxFbxModels)
+  int depth = 0;
+  for (size_t at = 0; at < text.size(); ++at) {
+    const char c = text[at];
+    if (c == '"') {
+      at = text.find('"', at + 1);
+      if (at == std::string::npos) return;
+    } else if (c == ';') {
+      at = text.find('\n', at);
+      if (at == std::string::npos) return;
+    } else if (c == '{' && ++depth > kMaxRigDepth) {
+      too_deep(path, "the FBX");
+    } else if (c == '}') {
+      --depth;
+    } else if (c == 'M' && text.compare(at, 6, "Model:") == 0 &&
+               (at == 0 || !std::isalnum(static_cast<unsigned char>(text[at - 1]))) &&
+               (at + 6 >= text.size() || text[at + 6] != ':') && ++models > kMaxFbxModels) {
       throw InputError(path + ": more than " + std::to_string(kMaxFbxModels) +
                        " models (nodes); no rig has that many");
+    }
   }
-  if (!binary) check_brace_depth(path, bytes, "the FBX");
+}
+
+uint64_t u64(const std::string& bytes, size_t at) {
+  uint64_t value = 0;
+  for (int i = 7; i >= 0; --i) value = value << 8 | static_cast<unsigned char>(bytes[at + i]);
+  return value;
+}
+
+// Binary FBX by its records: each is bounded by its end offset and nests its children
+// before it; their nesting depth and the "Model" records are counted, walking iteratively.
+void check_fbx_binary(const std::string& path, const std::string& bytes) {
+  if (bytes.size() < 27) throw InputError(path + ": truncated FBX header");
+  const bool wide = u32(bytes, 23) >= 7500;  // 64-bit record headers from FBX 7.5
+  const size_t header = wide ? 25 : 13;
+  auto field = [&](size_t at) { return wide ? u64(bytes, at) : u32(bytes, at); };
+  std::vector<uint64_t> ends;  // end offsets of the records whose children are being walked
+  long models = 0;
+  for (size_t at = 27; at + header <= bytes.size();) {
+    if (!ends.empty() && at >= ends.back()) {  // the parent's children are done
+      at = ends.back();
+      ends.pop_back();
+      continue;
+    }
+    const uint64_t end = field(at);
+    if (end == 0) {  // a null record closes a list of children (or the top level)
+      if (ends.empty()) return;
+      at = ends.back();
+      ends.pop_back();
+      continue;
+    }
+    const uint64_t names_at = at + header,
+                   name_length = static_cast<unsigned char>(bytes[at + header - 1]);
+    const uint64_t children = names_at + name_length + field(at + (wide ? 16 : 8));
+    if (end <= at || end > bytes.size() || children > end || (!ends.empty() && end > ends.back()))
+      throw InputError(path + ": malformed FBX (a record at byte " + std::to_string(at) +
+                       " runs past its parent or the file)");
+    if (bytes.compare(names_at, name_length, "Model") == 0 && name_length == 5 &&
+        ++models > kMaxFbxModels)
+      throw InputError(path + ": more than " + std::to_string(kMaxFbxModels) +
+                       " models (nodes); no rig has that many");
+    if (children < end) {
+      ends.push_back(end);
+      if (ends.size() > static_cast<size_t>(kMaxRigDepth)) too_deep(path, "the FBX");
+      at = children;
+    } else {
+      at = end;
+    }
+  }
+}
+
+// FBX keeps its node tree in its connections: a chain of models may be as deep as there are
+// models, so their number is bounded, and so is the records' own nesting.
+void check_fbx_models(const std::string& path, const std::string& bytes) {
+  if (bytes.compare(0, 18, "Kaydara FBX Binary") == 0)
+    check_fbx_binary(path, bytes);
+  else
+    check_fbx_ascii(path, bytes);
 }
 
 }  // namespace

@@ -185,12 +185,51 @@ void add_rig_joint(const std::vector<SceneNode>& nodes, const FileSkeleton& file
 
 }  // namespace
 
+namespace {
+
+// No character rig has this many bones (Mixamo's have 65, a film rig a few thousand): past
+// it, the files written would run to gigabytes.
+constexpr int kMaxRigJoints = 10000;
+
+// Every node placed where a character can be, in the file's units (centimetre files put a
+// person at ~180): a matrix of 1e38 would turn the rig's sizes, and everything written from
+// them, into inf and NaN.
+void require_plausible_nodes(const SkeletonGraph& graph, const std::string& path) {
+  if (graph.size() > kMaxRigJoints)
+    throw InputError(path + ": " + std::to_string(graph.size()) +
+                     " nodes; reactgan takes rigs of "
+                     "up to " +
+                     std::to_string(kMaxRigJoints) + " bones");
+  for (int i = 0; i < graph.size(); ++i)
+    if (!graph.positions[i].allFinite() || graph.positions[i].cwiseAbs().maxCoeff() > 1e7f)
+      throw InputError(path + ": node '" + printable(graph.names[i]) +
+                       "' lies at NaN, infinity or beyond 10,000 km; its transform is broken");
+}
+
+// The rig as built, in metres: finite offsets within 1 km and unit rest rotations.
+void require_finite_rig(const UserRig& user, const std::string& path) {
+  for (int j = 0; j < user.rig.joint_count(); ++j) {
+    const bool offset_ok = user.rig.offsets[j].allFinite() &&
+                           user.rig.offsets[j].cwiseAbs().maxCoeff() <= 1e3f &&
+                           user.rig.end_sites[j].allFinite();
+    const Eigen::Quaternionf q = user.rig.rest_rotation(j);
+    if (!offset_ok || !q.coeffs().allFinite() || !(q.norm() > 0.5f && q.norm() < 2.0f))
+      throw InputError(path + ": bone '" + printable(user.rig.joint_names[j]) +
+                       "' has a broken transform (NaN, infinite, a scale of zero or beyond 1 km)");
+  }
+  if (!std::isfinite(user.height_m) || !std::isfinite(user.unit_scale))
+    throw InputError(path + ": the rig's size is not finite");
+}
+
+}  // namespace
+
 UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such rig file");
   check_rig_file(path);
   const std::vector<SceneNode> nodes = read_scene(path);
   const FileSkeleton file = skeleton_of(nodes);
   const SkeletonGraph& graph = file.graph;
+  require_plausible_nodes(graph, path);
   const HumanoidLayout mapping = map_rig(graph, path, overrides);
   const std::vector<int>& mapped = mapping.sbu_joints;
   std::vector<int> to_rig;
@@ -213,6 +252,7 @@ UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides
   for (size_t r = 0; r < rig_joints.size(); ++r)
     user.loose_bones += user.motion_parents[r] != user.rig.parents[r];
   for (int j = 0; j < sbu::kJointCount; ++j) user.sbu_to_rig.push_back(to_rig[mapped[j]]);
+  require_finite_rig(user, path);
   return user;
 }
 

@@ -2,7 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+
 #include "core/error.h"
+#include "core/json_depth.h"
 #include "core/motion.h"
 
 namespace reactgan {
@@ -70,22 +75,87 @@ std::string ModelConfig::to_json() const {
   return j.dump(2);
 }
 
+namespace {
+
+// Each field as its type demands, exactly: 2.7 is not an integer (get_to would truncate it),
+// "1" is not a number, and a number must be finite.
+template <typename T>
+void read_field(const nlohmann::json& value, T& out) {
+  if constexpr (std::is_same_v<T, bool>) {
+    if (!value.is_boolean()) throw std::invalid_argument("expected true or false");
+  } else if constexpr (std::is_integral_v<T>) {
+    if (!value.is_number_integer()) throw std::invalid_argument("expected a whole number");
+  } else if constexpr (std::is_floating_point_v<T>) {
+    if (!value.is_number() || !std::isfinite(value.get<double>()))
+      throw std::invalid_argument("expected a finite number");
+  }
+  value.get_to(out);
+  if constexpr (std::is_same_v<T, std::vector<float>>)
+    for (float x : out)
+      if (!std::isfinite(x)) throw std::invalid_argument("expected finite numbers");
+}
+
+// The generator's weights, roughly, in floats: what loading or training it would allocate.
+double parameter_count(const ModelConfig& c) {
+  const double dims = 3.0 * c.joints, parts = 5.0 * c.part_units, d = c.decoder_units;
+  const double encoder = 4.0 * parts * (dims + c.part_units);
+  const double decoder = 4.0 * d * (2 * dims + parts + c.noise_dims + d);
+  const double attention = d * parts + d * d;
+  const double discriminator = 8.0 * c.discriminator_units * (2 * dims + c.discriminator_units);
+  return encoder + decoder + attention + discriminator;
+}
+
+// Ranges of the numbers that train and react use: past them, training diverges or a model
+// allocates gigabytes (decoder_units 100000 asked for 40 GB).
+void check_ranges(const ModelConfig& c, const std::string& source) {
+  auto require = [&](bool ok, const std::string& message) {
+    if (!ok) throw InputError(at_place(source, 0, message));
+  };
+  require(parameter_count(c) <= 1e8,
+          "the sizes ('part_units', 'decoder_units', 'discriminator_units', 'joints', "
+          "'noise_dims') make a model of over 100 million weights (400 MB)");
+  require(c.dropout >= 0 && c.dropout < 1, "field 'dropout' must be from 0 to below 1");
+  require(c.ema_decay >= 0 && c.ema_decay < 1, "field 'ema_decay' must be from 0 to below 1");
+  require(c.learning_rate > 0 && c.learning_rate <= 1, "field 'learning_rate' must be in (0, 1]");
+  require(c.real_label > 0 && c.real_label <= 1, "field 'real_label' must be in (0, 1]");
+  for (float weight : {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight,
+                       c.interaction_weight, c.interaction_reach, c.ground_weight, c.motion_weight,
+                       c.velocity_weight, c.diversity_weight, c.diversity_target})
+    require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
+  require(c.continuity_k >= 1 && c.continuity_dt >= 1 && c.window >= 0 && c.window_stride >= 1,
+          "fields 'continuity_k', 'continuity_dt', 'window_stride' must be at least 1 and "
+          "'window' at least 0");
+  for (float x : c.default_start)
+    require(std::abs(x) <= 100, "field 'default_start' holds a coordinate beyond 100 m");
+  for (float bone : c.reference_bones)
+    require(bone >= 0 && bone <= 10, "field 'reference_bones' holds a bone beyond 10 m");
+  for (int id : c.class_ids) require(id >= 0 && id <= 1000, "field 'class_ids' holds a bad id");
+}
+
+}  // namespace
+
 ModelConfig ModelConfig::from_json(const std::string& text, const std::string& source) {
+  require_json_depth(text, source);
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(at_place(source, 0, std::string("not valid JSON: ") + error.what()));
   }
+  // [], 42 or {} is no model's config: without these checks each read as every default.
+  if (!j.is_object() || !j.contains("generator"))
+    throw InputError(at_place(source, 0,
+                              "not a reactgan model config (expected a JSON object with "
+                              "\"generator\" and the model's sizes)"));
   ModelConfig config;
   std::string field;
   try {
 #define READ_FIELD(name) \
   field = #name;         \
-  if (j.contains(#name)) j.at(#name).get_to(config.name);
+  if (j.contains(#name)) read_field(j.at(#name), config.name);
     REACTGAN_CONFIG_FIELDS(READ_FIELD)
 #undef READ_FIELD
-  } catch (const nlohmann::json::exception& error) {
+  } catch (const std::exception& error) {
     throw InputError(at_place(source, 0, "field '" + field + "': " + error.what()));
   }
   if (config.generator != "seq2seq" && config.generator != "part" &&
@@ -115,6 +185,7 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
   if (!config.default_start.empty() &&
       config.default_start.size() != static_cast<size_t>(config.joints) * 3)
     throw InputError(at_place(source, 0, "field 'default_start' needs joints x 3 values"));
+  check_ranges(config, source);
   return config;
 }
 

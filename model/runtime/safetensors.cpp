@@ -113,9 +113,11 @@ NamedTensor read_tensor(const std::string& bytes, size_t data_start, const std::
         path, 0, "tensor '" + name + "': byte range does not match its shape or the file size"));
   tensor.values.resize(expected / sizeof(float));
   std::memcpy(tensor.values.data(), bytes.data() + data_start + offsets[0], expected);
+  // Trained weights stay far below 1e6; a finite 3e38 would still make B infinite.
   for (float value : tensor.values)
-    if (!std::isfinite(value))
-      throw InputError(at_place(path, 0, "tensor '" + name + "' holds NaN or infinite weights"));
+    if (!std::isfinite(value) || std::abs(value) > 1e6f)
+      throw InputError(at_place(
+          path, 0, "tensor '" + name + "' holds NaN, infinite or absurd (beyond 1e6) weights"));
   return tensor;
 }
 

@@ -2,10 +2,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <initializer_list>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
+
+#include "core/error.h"
+#include "core/json_depth.h"
+#include "core/regular_file.h"
 
 namespace reactgan {
 
@@ -34,7 +40,7 @@ double sample_std(const std::vector<double>& values) {
 // A number at a path of keys in an eval report's class entry, or nothing (an older report,
 // a class without an approach, a model without attention).
 std::optional<double> number_at(const nlohmann::json& scores,
-                                std::initializer_list<const char*> keys) {
+                                const std::vector<const char*>& keys) {
   const nlohmann::json* at = &scores;
   for (const char* key : keys) {
     if (!at->is_object() || !at->contains(key)) return std::nullopt;
@@ -47,7 +53,9 @@ std::optional<double> number_at(const nlohmann::json& scores,
 // What B does per class, averaged over the units that have the class: the reaction's size,
 // speed and timing against the recording, the network's own closest approach, attention.
 nlohmann::json reaction_per_class(const std::vector<CrossvalUnit>& units) {
-  using Path = std::initializer_list<const char*>;
+  // A vector, not an initializer_list: a list's array would die with the braces that made
+  // it, leaving the table pointing at a stack that is gone (ASan, fuzz_crossval_json).
+  using Path = std::vector<const char*>;
   const std::vector<std::pair<std::string, Path>> fields = {
       {"afd", {"afd"}},
       {"afd_still", {"afd_still"}},
@@ -181,6 +189,32 @@ std::string crossval_markdown(const nlohmann::json& report) {
   }
   out += reaction_markdown(report);
   return out;
+}
+
+}  // namespace reactgan
+
+namespace reactgan {
+
+nlohmann::json read_unit_report(const std::string& path) {
+  const std::string redo = "; delete it to redo that unit";
+  require_regular_file(path);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    require_json_depth(text, path, 16);
+  } catch (const InputError& error) {
+    throw InputError(error.what() + redo);
+  }
+  const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+  if (json.is_discarded() || !json.is_object() || !json.contains("mean"))
+    throw InputError(path + ": not an evaluation report" + redo);
+  try {
+    crossval_markdown(crossval_report("folds", {CrossvalUnit{1, json}}));
+  } catch (const nlohmann::json::exception& error) {
+    throw InputError(path + ": not an evaluation report reactgan wrote (" +
+                     printable(error.what(), 120) + ")" + redo);
+  }
+  return json;
 }
 
 }  // namespace reactgan

@@ -23,4 +23,10 @@ nlohmann::json crossval_report(const std::string& split, const std::vector<Cross
 // The report as markdown: one row per unit, then mean and std; then AFD per class and unit.
 std::string crossval_markdown(const nlohmann::json& report);
 
+// An earlier run's eval.json, checked by building the report from it alone: what the report
+// reads is there, with the types it reads. A string for afd, a million nested arrays or a
+// truncated file is an InputError naming the file (and saying to delete it to redo the
+// unit), never an internal error.
+nlohmann::json read_unit_report(const std::string& path);
+
 }  // namespace reactgan

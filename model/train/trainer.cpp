@@ -454,6 +454,26 @@ void finish_epoch(TrainingState& state, const ModelConfig& config, const TrainRe
     save_checkpoint(state, (dir / kCheckpointFile).string());
 }
 
+// What a model folder holds (and what train may replace there): a new run into a folder
+// holding anything else would overwrite a user's config.json beside their own files.
+bool model_folder_file(const std::string& name) {
+  return name == kConfigFile || name == kCheckpointFile || name == kGeneratorFile ||
+         name == kTrainingLogFile || name == "classifiers" || name.rfind("eval", 0) == 0 ||
+         name.find(".reactgan-tmp") != std::string::npos;
+}
+
+void require_model_folder(const fs::path& dir) {
+  std::error_code error;
+  if (!fs::exists(dir, error)) return;
+  if (!fs::is_directory(dir, error))
+    throw InputError("--out " + dir.string() + ": is a file, not a folder to train into");
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, error))
+    if (!model_folder_file(entry.path().filename().string()))
+      throw InputError("--out " + dir.string() + ": holds " + entry.path().filename().string() +
+                       ", which is not part of a reactgan model; train into a new or empty "
+                       "folder, or a model folder (--resume continues one)");
+}
+
 // A new run writes its config; a resumed one continues from its checkpoint. Every worker
 // of a data-parallel job then starts from rank 0's weights.
 void start_or_resume(TrainingState& state, const ModelConfig& config, const TrainRequest& request,
@@ -465,6 +485,7 @@ void start_or_resume(TrainingState& state, const ModelConfig& config, const Trai
       throw InputError(at_place(checkpoint_path, 0, "no checkpoint to resume from"));
     load_checkpoint(state, checkpoint_path);
   } else if (request.parallel.writes_files()) {
+    if (!request.force) require_model_folder(dir);
     write_file_atomically((dir / kConfigFile).string(), config.to_json());
   }
   if (group)

@@ -33,6 +33,8 @@ struct TrainRequest {
   int epochs = 200;       // total, counting epochs done before a resume
   int checkpoint_every = 10;
   bool resume = false;  // continue from model_dir/checkpoint.pt
+  // Train into model_dir even when it holds files that are not part of a model (--force).
+  bool force = false;
   std::function<void(const EpochReport&)> on_epoch;
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by Ctrl-C): checkpoint and return
   // One worker of a data-parallel job: each step runs on this worker's share of the batch

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/json_depth.h"
 #include "core/skeleton.h"
 #include "retarget/joint_mapping.h"
 #include "retarget/skeleton_structure.h"
@@ -14,6 +15,15 @@
 namespace reactgan::pipeline {
 
 namespace {
+
+// As the 15-joint readers (datasets/motion_io.cpp): past 100 km is no capture, and would
+// overflow to inf in the maths after.
+bool plausible_point(const std::vector<float>& xyz) {
+  if (xyz.size() != 3) return false;
+  for (float v : xyz)
+    if (!std::isfinite(v) || std::abs(v) > 1e5f) return false;
+  return true;
+}
 
 std::vector<Eigen::Vector3f> points(const nlohmann::json& list, size_t count,
                                     const std::string& path, const char* what) {
@@ -23,9 +33,9 @@ std::vector<Eigen::Vector3f> points(const nlohmann::json& list, size_t count,
   std::vector<Eigen::Vector3f> out;
   for (const nlohmann::json& p : list) {
     const auto xyz = p.get<std::vector<float>>();
-    if (xyz.size() != 3 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) ||
-        !std::isfinite(xyz[2]))
-      throw InputError(path + ": '" + what + "': expected [x, y, z] of finite numbers");
+    if (!plausible_point(xyz))
+      throw InputError(path + ": '" + what +
+                       "': expected [x, y, z] of finite metres within 100 km");
     out.emplace_back(xyz[0], xyz[1], xyz[2]);
   }
   return out;
@@ -60,7 +70,9 @@ std::vector<int> map_joints(const nlohmann::json& json, const std::vector<std::s
 std::optional<Motion> read_named_motion(const std::string& path, float fps) {
   std::ifstream in(path);
   if (!in) return std::nullopt;
-  const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  require_json_depth(text, path);
+  const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
   if (!json.is_object() || !json.contains("joint_names") || !json.contains("frames"))
     return std::nullopt;  // another format (or not JSON): read_interaction_input says which
   try {
@@ -80,10 +92,9 @@ std::optional<Motion> read_named_motion(const std::string& path, float fps) {
                          std::to_string(names.size()));
       for (int j = 0; j < sbu::kJointCount; ++j) {
         const auto xyz = frame[mapping[j]].get<std::vector<float>>();
-        if (xyz.size() != 3 || !std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) ||
-            !std::isfinite(xyz[2]))
+        if (!plausible_point(xyz))
           throw InputError(path + ": frame " + std::to_string(f) + ", joint " + names[mapping[j]] +
-                           ": expected [x, y, z] of finite numbers");
+                           ": expected [x, y, z] of finite metres within 100 km");
         motion.at(f, j) = Eigen::Vector3f(xyz[0], xyz[1], xyz[2]);
       }
     }

@@ -63,13 +63,13 @@ int run_app(CLI::App& app, int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     return app.exit(error);
   } catch (const InputError& error) {  // what the user can fix: names the file and place
-    std::fprintf(stderr, "reactgan: error: %s\n", error.what());
+    std::fprintf(stderr, "reactgan: error: %s\n", for_terminal(error.what()).c_str());
     return 1;
   } catch (const std::exception& error) {  // a bug in reactgan, not the user's doing
     std::fprintf(stderr,
                  "reactgan: error: %s (an internal error: please report it with the command "
                  "that caused it)\n",
-                 error.what());
+                 for_terminal(error.what()).c_str());
     return 1;
   }
   return 0;

@@ -52,7 +52,8 @@ void add_convert_command(CLI::App& app) {
     if (report.failures.empty()) return;
     std::printf("%zu failed (skipped; the rest were converted):\n", report.failures.size());
     for (const pipeline::ConvertFailure& failure : report.failures)
-      std::printf("  %s: %s\n", failure.input.c_str(), failure.reason.c_str());
+      std::printf("  %s: %s\n", for_terminal(failure.input).c_str(),
+                  for_terminal(failure.reason).c_str());
     throw InputError(std::to_string(report.failures.size()) + " of " +
                      std::to_string(report.inputs) +
                      " sequences could not be converted (listed above)");

@@ -81,14 +81,6 @@ bool run_unit(const CrossvalOptions& o, int unit, const fs::path& dir, nlohmann:
   return true;
 }
 
-nlohmann::json read_unit_report(const fs::path& path) {
-  std::ifstream in(path);
-  const nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
-  if (json.is_discarded() || !json.is_object() || !json.contains("mean"))
-    throw InputError(path.string() + ": not an evaluation report; delete it to redo that unit");
-  return json;
-}
-
 // Trains and evaluates every unit not finished in an earlier run, then writes the report
 // and its charts.
 void run_crossval(const CrossvalOptions& o) {
@@ -109,7 +101,7 @@ void run_crossval(const CrossvalOptions& o) {
                 dir.c_str());
     CrossvalUnit done{unit, {}};
     if (fs::exists(dir / kUnitReport)) {
-      done.eval = read_unit_report(dir / kUnitReport);
+      done.eval = read_unit_report((dir / kUnitReport).string());
       std::printf("finished in an earlier run\n");
     } else if (!run_unit(o, unit, dir, done.eval)) {
       catch_interrupts(false);

@@ -44,8 +44,9 @@ void add_export_command(CLI::App& app) {
     const Interaction interaction = pipeline::read_any_input(options->input, options->fps);
     for (const pipeline::WrittenCharacter& file :
          pipeline::write_character_files(interaction, options->out, options->exporting))
-      std::printf("wrote %s: %s (IK error: mean %.1f mm, max %.1f mm)\n", file.path.c_str(),
-                  file.character.c_str(), 1000 * file.mean_error_m, 1000 * file.max_error_m);
+      std::printf("wrote %s: %s (IK error: mean %.1f mm, max %.1f mm)\n",
+                  for_terminal(file.path).c_str(), file.character.c_str(), 1000 * file.mean_error_m,
+                  1000 * file.max_error_m);
   });
 }
 

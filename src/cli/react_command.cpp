@@ -72,10 +72,10 @@ void react_one(const runtime::RuntimeGenerator& model, const ReactCommandOptions
     for (const pipeline::WrittenCharacter& file :
          pipeline::write_reaction(reacted, run.outs, run.options))
       if (pipeline::is_character_format(file.path))
-        std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", file.path.c_str(),
+        std::printf("wrote %s: %s (IK error: mean %.1f mm)\n", for_terminal(file.path).c_str(),
                     file.character.c_str(), 1000 * file.mean_error_m);
     std::printf("reacted to %d frames of %s; wrote %s\n", reacted.interaction.a.frames,
-                input.c_str(), run.outs[0].c_str());
+                for_terminal(input).c_str(), for_terminal(run.outs[0]).c_str());
     if (!options.attention.empty()) {
       const std::string attention_base =
           run.sample > 0 ? pipeline::sample_path(options.attention, run.sample) : options.attention;
@@ -115,7 +115,8 @@ void react_many(const runtime::RuntimeGenerator& model, const ReactCommandOption
   if (report.failures.empty()) return;
   std::printf("%zu failed (skipped; the rest were reacted to):\n", report.failures.size());
   for (const pipeline::InputFailure& failure : report.failures)
-    std::printf("  %s: %s\n", failure.input.c_str(), failure.reason.c_str());
+    std::printf("  %s: %s\n", for_terminal(failure.input).c_str(),
+                for_terminal(failure.reason).c_str());
   throw InputError(std::to_string(report.failures.size()) + " of " + std::to_string(report.inputs) +
                    " inputs could not be reacted to (listed above)");
 }

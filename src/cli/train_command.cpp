@@ -25,7 +25,7 @@ struct TrainOptions {
   std::string out;
   int epochs = 200;
   int checkpoint_every = 10;
-  bool resume = false;
+  bool resume = false, force = false;
   int nproc = 1;
   DataParallelOptions parallel;
 };
@@ -41,6 +41,7 @@ void run_train(const TrainOptions& o, const CLI::App& command) {
   request.epochs = o.epochs;
   request.checkpoint_every = o.checkpoint_every;
   request.resume = o.resume;
+  request.force = o.force;
   request.stop = interrupt_flag();
   request.parallel = o.parallel;
   std::unique_ptr<LocalWorkers> workers;
@@ -100,6 +101,9 @@ void add_train_command(CLI::App& app) {
                    "write checkpoint.pt every N epochs")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command->add_flag("--force", options->force,
+                    "train into --out even when it holds files that are not part of a model "
+                    "(their config.json, if any, is replaced)");
   command->add_flag("--resume", options->resume,
                     "continue the run in --out exactly where it stopped");
   auto* nproc =

@@ -80,6 +80,17 @@ libdir=$(PKG_CONFIG_PATH=$pc pkg-config --variable=libdir reactgan_runtime)
 compare c_installed env LD_LIBRARY_PATH="$libdir" "$work/react_csv_installed" \
   "$work/prefix/share/reactgan/models/sbu-streaming" "$work/a.csv" "$work/start.csv"
 
+echo "-- the installed Python module imports and finds the installed models"
+(cd "$work" && PYTHONPATH="$work/prefix/lib/python3/dist-packages" /usr/bin/python3 - "$work/prefix" <<'PY'
+import sys, reactgan
+prefix = sys.argv[1]
+assert reactgan.__file__.startswith(prefix), reactgan.__file__
+model = reactgan.Model()
+assert model.path.startswith(prefix + "/share/reactgan/models/sbu"), model.path
+assert reactgan.shipped_model("sbu-streaming").startswith(prefix), reactgan.shipped_model("sbu-streaming")
+PY
+) || fail "the installed module does not find its models"
+
 echo "-- errors come back as a status and a message naming what is wrong"
 if "$bin/react_csv" "$work/no-such-model" "$work/a.csv" 2>"$work/error.txt"; then
   fail "a missing model was accepted"

@@ -44,6 +44,11 @@ Result run_program(const std::string& program, const std::string& arguments) {
 }
 
 Result run(const std::string& arguments) { return run_program(REACTGAN_BINARY, arguments); }
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
 }  // namespace
 
 TEST_CASE("every subcommand has --help", "[cli]") {
@@ -285,6 +290,22 @@ TEST_CASE("crossval trains and evaluates each fold, keeps the models and resumes
   CHECK(fs::exists(fs::path(out) / "fold-2" / "eval.json"));
   const Result bad = run("crossval --split folds --only 6 --out " + out);
   CHECK(bad.status != 0);
+  // A tampered eval.json is named, not an internal error: a million nested arrays, a score
+  // that is a string, a truncated file.
+  const std::string fold1 = out + "/fold-1/eval.json";
+  const std::string good = file_bytes(fold1);
+  std::string afd_as_text = good;
+  afd_as_text.replace(afd_as_text.find("\"afd\": ") + 7, 1, "\"0.1\", \"was\": ");
+  for (const std::string& hostile : {std::string(1000000, '[') + std::string(1000000, ']'),
+                                     afd_as_text, good.substr(0, good.size() / 2)}) {
+    std::ofstream(fold1, std::ios::trunc) << hostile;
+    const Result tampered = run("crossval" + common);
+    INFO(tampered.output.substr(0, 2000));
+    CHECK(tampered.status == 1);
+    CHECK_THAT(tampered.output, Catch::Contains("fold-1/eval.json") &&
+                                    Catch::Contains("delete it to redo that unit"));
+    CHECK(tampered.output.find("internal error") == std::string::npos);
+  }
 }
 
 TEST_CASE("an installed or moved binary finds the model installed beside it", "[cli]") {
@@ -857,11 +878,6 @@ pid_t spawn(const std::vector<std::string>& arguments) {
   return pid;
 }
 
-std::string file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
 // Waits (on the file, not on a clock) until path exists and differs from `before`, or the
 // process has ended; then kills it with SIGKILL. Returns false when it had already ended.
 bool kill_after_checkpoint(pid_t pid, const std::string& path, const std::string& before) {
@@ -910,7 +926,7 @@ TEST_CASE("training killed with SIGKILL at several points resumes to the uninter
         file_bytes(reference + "/generator.safetensors"));
   // The temporaries a kill leaves mid-write are cleared by the next write of the file.
   for (const auto& entry : std::filesystem::directory_iterator(killed))
-    CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
+    CHECK(entry.path().filename().string().find(".reactgan-tmp") == std::string::npos);
 }
 
 TEST_CASE("a long clip reacts in windows that join without a jump, B keeping its body",
@@ -1108,4 +1124,122 @@ TEST_CASE("a FIFO as a .csv, .json or .bvh input, as --start, the weights or a m
     CHECK(result.status == 1);
     CHECK_THAT(result.output, Catch::Contains("not a regular file"));
   }
+}
+
+TEST_CASE(
+    "outputs never replace the inputs, never pass through a link inside --out, and "
+    "never replace a device",
+    "[cli][hostile]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes kick").status == 0);
+  const std::string clip = dir.file("d/s01s02/03/001/skeleton_pos.txt");
+  const std::string original = file_bytes(clip);
+  // --out onto the input folder (however spelled): refused before anything is written.
+  for (const std::string& arguments :
+       {"react --input " + dir.file("d") + " --out " + dir.file("d"),
+        "react --input " + dir.file("d") + " --out " + dir.file("d/s01s02/.."),
+        "convert --data " + dir.file("d") + " --out " + dir.file("d") + "/"}) {
+    INFO(arguments);
+    const Result result = run(arguments);
+    CHECK(result.status == 1);
+    CHECK_THAT(result.output, Catch::Contains("is the input folder"));
+  }
+  CHECK(file_bytes(clip) == original);
+  // One file onto itself (react and export), or its own BVH pair: refused, the input intact.
+  REQUIRE(run("export --input " + clip + " --out " + dir.file("take.bvh")).status == 0);
+  const std::string take = dir.file("take_A.bvh"), take_bytes = file_bytes(take);
+  std::filesystem::copy_file(clip, dir.file("clip.txt"));
+  for (const std::string& arguments :
+       {"react --input " + dir.file("clip.txt") + " --out " + dir.file("clip.txt"),
+        "export --input " + take + " --out " + dir.file("take.bvh")}) {  // take_A.bvh again
+    INFO(arguments);
+    const Result result = run(arguments);
+    CHECK(result.status == 1);
+    CHECK_THAT(result.output, Catch::Contains("is the file the motion was read from"));
+  }
+  CHECK(file_bytes(dir.file("clip.txt")) == original);
+  CHECK(file_bytes(take) == take_bytes);
+  // A link inside --out is not written through: that job fails, the others are written.
+  std::filesystem::create_directories(dir.file("out"));
+  std::filesystem::create_directories(dir.file("elsewhere"));
+  std::filesystem::create_directory_symlink(dir.file("elsewhere"), dir.file("out/s01s02"));
+  const Result linked = run("react --input " + dir.file("d") + " --out " + dir.file("out"));
+  INFO(linked.output);
+  CHECK(linked.status == 1);
+  CHECK_THAT(linked.output, Catch::Contains("is a symbolic link inside --out"));
+  CHECK(std::filesystem::is_empty(dir.file("elsewhere")));
+  CHECK(std::filesystem::exists(dir.file("out/s02s03/03/001.txt")));
+  // A map written onto a FIFO (as onto a device node): refused, the FIFO left as it was.
+  REQUIRE(mkfifo(dir.file("map.json").c_str(), 0600) == 0);
+  const Result map = run("rig " + dir.file("take_B.bvh") + " --write-map " + dir.file("map.json"));
+  CHECK(map.status == 1);
+  CHECK_THAT(map.output, Catch::Contains("not a regular file"));
+  CHECK(std::filesystem::is_fifo(dir.file("map.json")));
+  // train --out into a folder of the user's own files: refused, the files untouched.
+  std::filesystem::create_directories(dir.file("mine"));
+  std::ofstream(dir.file("mine/config.json")) << "my own settings";
+  std::ofstream(dir.file("mine/notes.txt")) << "my notes";
+  const Result train =
+      run("train --preset tiny --epochs 1 --per-class 1 --classes kick --out " + dir.file("mine"));
+  CHECK(train.status == 1);
+  CHECK_THAT(train.output,
+             Catch::Contains("holds notes.txt") && Catch::Contains("not part of a reactgan model"));
+  CHECK(file_bytes(dir.file("mine/config.json")) == "my own settings");
+  CHECK(run("train --preset tiny --epochs 1 --per-class 1 --classes kick --force --out " +
+            dir.file("mine"))
+            .status == 0);
+  CHECK(file_bytes(dir.file("mine/notes.txt")) == "my notes");
+  // Named joints 1e30 m away: refused like the 15-joint readers' 100 km.
+  const reactgan::Interaction standing =
+      reactgan::read_sbu_file(dir.file("d/s01s02/03/001/skeleton_pos.txt"), 15.0f);
+  nlohmann::json frame = nlohmann::json::array();
+  for (int j = 0; j < 15; ++j)
+    frame.push_back({standing.a.at(0, j).x(), standing.a.at(0, j).y(), standing.a.at(0, j).z()});
+  nlohmann::json far_frame = frame;
+  far_frame[5][1] = 1e30;  // the left hand
+  std::ofstream(dir.file("far.json")) << nlohmann::json{
+      {"fps", 15},
+      {"joint_names", reactgan::sbu_skeleton().joint_names},
+      {"frames", {frame, far_frame}}}.dump();
+  const Result far = run("react --input " + dir.file("far.json") + " --out " + dir.file("f.txt"));
+  CHECK(far.status == 1);
+  CHECK_THAT(far.output, Catch::Contains("far.json") && Catch::Contains("within 100 km"));
+  // A file name holding an escape sequence reaches the terminal defused.
+  const Result escaped =
+      run("react --input '" + dir.file("bad\x1b[31mname.csv") + "' --out " + dir.file("e.txt"));
+  CHECK(escaped.status == 1);
+  CHECK(escaped.output.find('\x1b') == std::string::npos);
+  CHECK_THAT(escaped.output, Catch::Contains("bad?[31mname.csv"));
+}
+
+TEST_CASE("a folder with SBU sets and loose motions beside them reacts to both", "[cli]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes kick").status == 0);
+  REQUIRE(run("export --input " + dir.file("d/s01s02/03/001/skeleton_pos.txt") + " --out " +
+              dir.file("take.bvh"))
+              .status == 0);
+  std::filesystem::create_directories(dir.file("d/mocap"));
+  std::filesystem::copy_file(dir.file("take_A.bvh"), dir.file("d/walk.bvh"));
+  std::filesystem::copy_file(dir.file("take_A.bvh"), dir.file("d/mocap/run.bvh"));
+  const Result reacted = run("react --input " + dir.file("d") + " --out " + dir.file("out"));
+  INFO(reacted.output);
+  CHECK(reacted.status == 0);
+  CHECK_THAT(reacted.output, Catch::Contains("reacted to 23 of 23 sequences"));
+  CHECK(std::filesystem::exists(dir.file("out/walk.txt")));
+  CHECK(std::filesystem::exists(dir.file("out/mocap/run.txt")));
+  CHECK(std::filesystem::exists(dir.file("out/s01s02/03/001.txt")));
+}
+
+TEST_CASE("a batch asking for more threads than the machine can start still does every input",
+          "[cli][hostile]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 30 --classes kick").status == 0);
+  // 630 sequences on --jobs 600 in 4 GB of address space: 600 thread stacks of 8 MB do not
+  // fit, so creating them fails part way; that was an abort with 616 of 5,000 written.
+  const Result converted = run_program(std::string("ulimit -v 4000000; ") + REACTGAN_BINARY,
+                                       "convert --data " + dir.file("d") + " --out " +
+                                           dir.file("out") + " --formats bvh --jobs 600");
+  INFO(converted.output.substr(0, 2000));
+  CHECK(converted.status == 0);
+  CHECK_THAT(converted.output, Catch::Contains("converted 630 of 630 sequences"));
 }

@@ -203,10 +203,12 @@ TEST_CASE("config: condition and decode round-trip, bad values name the field",
   CHECK(back.interaction_loss);
   CHECK(back.default_start == config.default_start);
   // A config from before these fields is the paper's mode.
-  CHECK(ModelConfig::from_json("{}", "old.json").condition == "none");
-  CHECK(ModelConfig::from_json("{}", "old.json").decode == "absolute");
-  CHECK_THROWS_WITH(ModelConfig::from_json(R"({"condition": "end"})", "c.json"),
-                    Catch::Contains("c.json") && Catch::Contains("condition"));
-  CHECK_THROWS_WITH(ModelConfig::from_json(R"({"lookahead": -1})", "c.json"),
+  const std::string old = R"({"generator": "part_attentive"})";
+  CHECK(ModelConfig::from_json(old, "old.json").condition == "none");
+  CHECK(ModelConfig::from_json(old, "old.json").decode == "absolute");
+  CHECK_THROWS_WITH(
+      ModelConfig::from_json(R"({"generator": "part_attentive", "condition": "end"})", "c.json"),
+      Catch::Contains("c.json") && Catch::Contains("condition"));
+  CHECK_THROWS_WITH(ModelConfig::from_json(R"({"generator": "part", "lookahead": -1})", "c.json"),
                     Catch::Contains("lookahead"));
 }

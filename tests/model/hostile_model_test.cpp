@@ -43,7 +43,11 @@ TEST_CASE("safetensors: wrapping offsets, overflowing shapes, NaN weights, bad m
   SafetensorsFile file;
   file.tensors["w"] = {{2}, {1.0f, std::numeric_limits<float>::quiet_NaN()}};
   write_safetensors(path, file);
-  CHECK_THROWS_WITH(read_safetensors(path), Catch::Contains("NaN or infinite"));
+  CHECK_THROWS_WITH(read_safetensors(path), Catch::Contains("NaN, infinite"));
+  // Finite but absurd (an output bias of 3e38 made B infinite, and AFD NaN).
+  file.tensors["w"] = {{2}, {1.0f, 3e38f}};
+  write_safetensors(path, file);
+  CHECK_THROWS_WITH(read_safetensors(path), Catch::Contains("beyond 1e6"));
 }
 
 TEST_CASE("a model config with a negative look-ahead or huge sizes is refused",

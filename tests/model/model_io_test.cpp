@@ -63,8 +63,29 @@ TEST_CASE("model config presets and JSON round trip", "[model][io]") {
   CHECK(config.alpha == 0.01f);
   CHECK(config.beta == 0.01f);
   CHECK(config.gamma == 1.0f);
-  CHECK_THROWS_WITH(ModelConfig::from_json("{\"part_units\": \"many\"}", "m/config.json"),
-                    Catch::Contains("m/config.json") && Catch::Contains("part_units"));
+  CHECK_THROWS_WITH(
+      ModelConfig::from_json(R"({"generator": "part", "part_units": "many"})", "m/config.json"),
+      Catch::Contains("m/config.json") && Catch::Contains("part_units"));
+  // What is no model's config, and numbers a model cannot be built from, each named.
+  std::string far_start = R"({"generator": "part", "default_start": [1e38)";
+  for (int i = 1; i < 45; ++i) far_start += ", 0";
+  far_start += "]}";
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"[]", "not a reactgan model config"},
+           {"42", "not a reactgan model config"},
+           {"{}", "not a reactgan model config"},
+           {R"({"generator": "part", "decoder_units": 100000})", "over 100 million weights"},
+           {R"({"generator": "part", "decoder_units": 200.7})", "expected a whole number"},
+           {R"({"generator": "part", "causal": 1})", "expected true or false"},
+           {R"({"generator": "part", "ema_decay": 2})", "ema_decay"},
+           {R"({"generator": "part", "dropout": 2})", "dropout"},
+           {R"({"generator": "part", "learning_rate": -0.001})", "learning_rate"},
+           {far_start, "beyond 100 m"},
+           {R"({"generator": "part", "gamma": 1e30})", "loss weights"}}) {
+    INFO(text);
+    CHECK_THROWS_WITH(ModelConfig::from_json(text, "m/config.json"),
+                      Catch::Contains("m/config.json") && Catch::Contains(expected));
+  }
   CHECK_THROWS_WITH(ModelConfig::from_json("{\"generator\": \"gru\"}", "c.json"),
                     Catch::Contains("seq2seq"));
 }
