@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <type_traits>
 
@@ -77,22 +79,42 @@ std::string ModelConfig::to_json() const {
 
 namespace {
 
-// Each field as its type demands, exactly: 2.7 is not an integer (get_to would truncate it),
-// "1" is not a number, and a number must be finite.
+// Each value as its type demands, exactly: 2.7 is not an integer (get_to would truncate it),
+// 2^33 + 200 is no int (it was read as 200), "1" is not a number, and a number must be
+// finite and fit the type (1e77 as an int or 1e39 as a float is undefined behaviour).
 template <typename T>
-void read_field(const nlohmann::json& value, T& out) {
+void check_value(const nlohmann::json& value) {
   if constexpr (std::is_same_v<T, bool>) {
     if (!value.is_boolean()) throw std::invalid_argument("expected true or false");
   } else if constexpr (std::is_integral_v<T>) {
     if (!value.is_number_integer()) throw std::invalid_argument("expected a whole number");
+    const bool fits =
+        value.is_number_unsigned()
+            ? value.get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<T>::max())
+            : value.get<int64_t>() >= static_cast<int64_t>(std::numeric_limits<T>::min()) &&
+                  (std::is_unsigned_v<T> ||
+                   value.get<int64_t>() <= static_cast<int64_t>(std::numeric_limits<T>::max()));
+    if (!fits || (std::is_unsigned_v<T> && !value.is_number_unsigned() && value.get<int64_t>() < 0))
+      throw std::invalid_argument("a whole number out of range");
   } else if constexpr (std::is_floating_point_v<T>) {
-    if (!value.is_number() || !std::isfinite(value.get<double>()))
+    if (!value.is_number() || !std::isfinite(value.get<double>()) ||
+        std::abs(value.get<double>()) > std::numeric_limits<T>::max())
       throw std::invalid_argument("expected a finite number");
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (!value.is_string()) throw std::invalid_argument("expected a string");
+  }
+}
+
+template <typename T>
+void read_field(const nlohmann::json& value, T& out) {
+  if constexpr (std::is_same_v<T, std::vector<int>> || std::is_same_v<T, std::vector<float>>) {
+    if (!value.is_array()) throw std::invalid_argument("expected a list");
+    if (value.size() > 100000) throw std::invalid_argument("a list of over 100000 values");
+    for (const nlohmann::json& element : value) check_value<typename T::value_type>(element);
+  } else {
+    check_value<T>(value);
   }
   value.get_to(out);
-  if constexpr (std::is_same_v<T, std::vector<float>>)
-    for (float x : out)
-      if (!std::isfinite(x)) throw std::invalid_argument("expected finite numbers");
 }
 
 // The generator's weights, roughly, in floats: what loading or training it would allocate.
