@@ -42,7 +42,8 @@ endforeach()
 # Rig files go on into Assimp (Debian's, not instrumented: what the sanitizers watch is the
 # project's checks before it and the mapping after it).
 find_package(assimp 5 CONFIG REQUIRED)
-add_library(fuzz_rigs STATIC ${root}/retarget/rig_import.cpp ${root}/retarget/rig_file_checks.cpp)
+add_library(fuzz_rigs STATIC ${root}/retarget/rig_import.cpp ${root}/retarget/rig_file_checks.cpp
+                             ${root}/retarget/isolated_call.cpp)
 target_link_libraries(fuzz_rigs PUBLIC fuzz_parsers assimp::assimp)
 add_executable(fuzz_rig_file fuzz_rig_file.cpp)
 target_link_libraries(fuzz_rig_file PRIVATE fuzz_rigs -fsanitize=fuzzer ${sanitizers})

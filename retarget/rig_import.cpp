@@ -7,12 +7,16 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/skeleton.h"
 #include "core/units.h"
+#include "retarget/internal/isolated_call.h"
 #include "retarget/rig_file_checks.h"
 #include "retarget/skeleton_structure.h"
 
@@ -64,7 +68,7 @@ std::vector<SceneNode> flatten(const aiNode* root) {
 // Assimp reads on a thread with a 1 GB stack: its importers build node trees recursively,
 // and an FBX's tree (in its connections) cannot be bounded before it is read as a glTF's
 // can (rig_file_checks.h). The stack is address space; only what is used is memory.
-std::vector<SceneNode> read_scene(const std::string& path) {
+std::vector<SceneNode> read_scene_here(const std::string& path) {
   struct Job {
     const std::string* path;
     std::vector<SceneNode> nodes;
@@ -96,6 +100,67 @@ std::vector<SceneNode> read_scene(const std::string& path) {
     pthread_join(thread, nullptr);
   if (!job.error.empty()) throw InputError(path + ": " + job.error);
   return std::move(job.nodes);
+}
+
+// The nodes as bytes, to come back from the child that read them.
+std::string serialise(const std::vector<SceneNode>& nodes) {
+  std::string bytes;
+  auto put = [&bytes](const void* data, size_t size) {
+    bytes.append(static_cast<const char*>(data), size);
+  };
+  for (const SceneNode& node : nodes) {
+    const uint32_t length = static_cast<uint32_t>(node.name.size());
+    const int32_t parent = node.parent;
+    const uint8_t flags = (node.has_mesh ? 1 : 0) | (node.has_children ? 2 : 0);
+    const float numbers[7] = {node.position.x(), node.position.y(), node.position.z(),
+                              node.rotation.w(), node.rotation.x(), node.rotation.y(),
+                              node.rotation.z()};
+    put(&length, 4), put(node.name.data(), length), put(&parent, 4), put(&flags, 1);
+    put(numbers, sizeof numbers);
+  }
+  return bytes;
+}
+
+std::vector<SceneNode> deserialise(const std::string& bytes) {
+  std::vector<SceneNode> nodes;
+  size_t at = 0;
+  auto take = [&](void* data, size_t size) {
+    if (at + size > bytes.size()) throw std::runtime_error("truncated scene from the reader");
+    std::memcpy(data, bytes.data() + at, size);
+    at += size;
+  };
+  while (at < bytes.size()) {
+    SceneNode node;
+    uint32_t length = 0;
+    int32_t parent = 0;
+    uint8_t flags = 0;
+    float numbers[7];
+    take(&length, 4);
+    node.name.resize(length);
+    take(node.name.data(), length);
+    take(&parent, 4), take(&flags, 1), take(numbers, sizeof numbers);
+    node.parent = parent, node.has_mesh = flags & 1, node.has_children = flags & 2;
+    node.position = Eigen::Vector3f(numbers[0], numbers[1], numbers[2]);
+    node.rotation = Eigen::Quaternionf(numbers[3], numbers[4], numbers[5], numbers[6]);
+    nodes.push_back(std::move(node));
+  }
+  return nodes;
+}
+
+// What a rig file may cost to read: address space for the 1 GB reading stack, Assimp and
+// the scene.
+constexpr size_t kRigReadAddressSpace = size_t{6} << 30;
+
+// Assimp reads in a child process (internal/isolated_call.h): a file that crashes it or
+// makes it allocate without bound is an error about the file, not the end of reactgan.
+std::vector<SceneNode> read_scene(const std::string& path) {
+  const IsolatedResult result =
+      run_isolated([&path] { return serialise(read_scene_here(path)); }, kRigReadAddressSpace);
+  if (result.threw) throw InputError(result.failure);
+  if (!result.completed)
+    throw InputError(path + ": cannot read the rig: Assimp's importer " + result.failure +
+                     " on it (the file is malformed, or needs more than 6 GB)");
+  return deserialise(result.output);
 }
 
 // The skeleton Assimp's scene holds: every node but the mesh leaves.

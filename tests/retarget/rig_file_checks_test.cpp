@@ -2,6 +2,7 @@
 // with an error naming the file; deep but bounded ones are read on a large stack.
 #include <catch2/catch.hpp>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -172,4 +173,25 @@ TEST_CASE("the depth and count checks parse the formats' structure, not count te
   std::ofstream(dir.file("nested.fbx"), std::ios::binary) << binary;
   CHECK_THROWS_WITH(load_user_rig(dir.file("nested.fbx")),
                     Catch::Contains("nested.fbx") && Catch::Contains("deeper than 10000"));
+}
+
+TEST_CASE("a rig file that crashes Assimp's importer is an error about the file, not a crash",
+          "[retarget][hostile]") {
+  TempDir dir;
+  // fuzz_rig_file's find: one index of an ASCII FBX's skin changed (238 -> 382) and
+  // Debian's Assimp aborts in an ai_assert. It now aborts in the child that reads rigs.
+  std::ifstream seed(std::string(REACTGAN_SOURCE_DIR) + "/fuzz/corpus/rig_file/three_frames_fbx",
+                     std::ios::binary);
+  std::string fbx((std::istreambuf_iterator<char>(seed)), std::istreambuf_iterator<char>());
+  REQUIRE(fbx.size() > 1000);
+  fbx.erase(0, 1);  // the fuzz input's format byte
+  const size_t at = fbx.find("237,238,239\n");
+  REQUIRE(at != std::string::npos);
+  std::ofstream(dir.file("good.fbx"), std::ios::binary) << fbx;
+  CHECK_NOTHROW(load_user_rig(dir.file("good.fbx")));
+  fbx.replace(at, 11, "237,382,239");
+  std::ofstream(dir.file("abort.fbx"), std::ios::binary) << fbx;
+  CHECK_THROWS_WITH(load_user_rig(dir.file("abort.fbx")),
+                    Catch::Contains("abort.fbx") && Catch::Contains("Assimp's importer"));
+  CHECK_NOTHROW(load_user_rig(dir.file("good.fbx")));  // this process is fine
 }
