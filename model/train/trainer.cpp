@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <set>
@@ -12,6 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/metrics.h"
+#include "core/regular_file.h"
 #include "core/skeleton.h"
 #include "datasets/random.h"
 #include "model/train/batch.h"
@@ -177,6 +179,7 @@ void save_checkpoint(TrainingState& state, const std::string& path) {
 }
 
 void load_checkpoint(TrainingState& state, const std::string& path) {
+  require_regular_file(path);  // a FIFO named checkpoint.pt would block the read forever
   torch::serialize::InputArchive archive, generator, discriminator, g_optimizer, d_optimizer;
   try {
     archive.load_from(path, state.device);
@@ -203,7 +206,14 @@ void load_checkpoint(TrainingState& state, const std::string& path) {
     throw InputError(at_place(
         path, 0,
         std::string("cannot resume from this checkpoint: ") + error.what_without_backtrace()));
+  } catch (const std::exception& error) {  // a flipped byte can fail inside the zip reader
+    throw InputError(at_place(
+        path, 0,
+        std::string("cannot resume from this checkpoint (") + printable(error.what(), 200) + ")"));
   }
+  if (state.epoch < 0 || state.epoch > 10'000'000 || state.best_epoch < 0 ||
+      state.best_epoch > state.epoch || std::isnan(state.best_validation_afd))
+    throw InputError(at_place(path, 0, "cannot resume: its epoch counters are out of range"));
 }
 
 std::vector<const Interaction*> usable(const std::vector<Interaction>& interactions,

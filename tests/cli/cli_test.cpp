@@ -1189,6 +1189,21 @@ TEST_CASE(
             dir.file("mine"))
             .status == 0);
   CHECK(file_bytes(dir.file("mine/notes.txt")) == "my notes");
+  // A checkpoint with a flipped byte, or a FIFO in its place: named, never an internal error.
+  std::string checkpoint = file_bytes(dir.file("mine/checkpoint.pt"));
+  REQUIRE(checkpoint.size() > 100);
+  checkpoint[0] ^= 0x5a;
+  std::ofstream(dir.file("mine/checkpoint.pt"), std::ios::binary | std::ios::trunc) << checkpoint;
+  const Result flipped = run("train --resume --epochs 2 --out " + dir.file("mine"));
+  CHECK(flipped.status == 1);
+  CHECK_THAT(flipped.output, Catch::Contains("checkpoint.pt") && Catch::Contains("cannot resume"));
+  CHECK(flipped.output.find("internal error") == std::string::npos);
+  std::filesystem::remove(dir.file("mine/checkpoint.pt"));
+  REQUIRE(mkfifo(dir.file("mine/checkpoint.pt").c_str(), 0600) == 0);
+  const Result fifo = run("train --resume --epochs 2 --out " + dir.file("mine"));
+  CHECK(fifo.status == 1);
+  CHECK_THAT(fifo.output,
+             Catch::Contains("checkpoint.pt") && Catch::Contains("not a regular file"));
   // Named joints 1e30 m away: refused like the 15-joint readers' 100 km.
   const reactgan::Interaction standing =
       reactgan::read_sbu_file(dir.file("d/s01s02/03/001/skeleton_pos.txt"), 15.0f);
