@@ -3,6 +3,7 @@
 #include <tiny_gltf.h>
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <cstring>
 #include <sstream>
 
@@ -262,7 +263,18 @@ void write_gltf(const std::string& path, const std::vector<GltfCharacter>& chara
   std::ostringstream bytes;
   if (!writer.WriteGltfSceneToStream(&model, bytes, !binary, binary))
     throw InputError(at_place(path, 0, "glTF serialisation failed"));
-  write_file_atomically(path, bytes.str());
+  const std::string file = bytes.str();
+  // A GLB states its own length (bytes 8-11); a file that came out otherwise (past 4 GB, or
+  // cut short by the serialiser) is an error, never "wrote".
+  if (binary) {
+    uint32_t declared = 0;
+    if (file.size() >= 12) std::memcpy(&declared, file.data() + 8, 4);
+    if (file.size() < 12 || file.size() > UINT32_MAX || declared != file.size())
+      throw InputError(at_place(path, 0, "the GLB came out " + std::to_string(file.size()) +
+                                             " bytes but says " + std::to_string(declared) +
+                                             "; nothing was written"));
+  }
+  write_file_atomically(path, file);
 }
 
 }  // namespace reactgan
