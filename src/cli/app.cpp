@@ -61,7 +61,9 @@ int run_app(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    // --help and --version exit 0; every mistake on the command line exits 1, as bad input
+    // does (CLI11's own codes, 105 for a failed check, say nothing a script can use).
+    return app.exit(error) == 0 ? 0 : 1;
   } catch (const InputError& error) {  // what the user can fix: names the file and place
     std::fprintf(stderr, "reactgan: error: %s\n", for_terminal(error.what()).c_str());
     return 1;

@@ -1063,7 +1063,7 @@ TEST_CASE("a NaN or infinite number in any option is refused, naming the option"
     INFO(option);
     const Result result =
         run("react --input " + input + " --out " + dir.file("b.glb") + " --contacts " + option);
-    CHECK(result.status != 0);
+    CHECK(result.status == 1);  // as every user mistake: not CLI11's 105
     CHECK_THAT(result.output,
                Catch::Contains(option.substr(0, option.find(' '))) && Catch::Contains("finite"));
   }
@@ -1169,6 +1169,11 @@ TEST_CASE(
   CHECK_THAT(linked.output, Catch::Contains("is a symbolic link inside --out"));
   CHECK(std::filesystem::is_empty(dir.file("elsewhere")));
   CHECK(std::filesystem::exists(dir.file("out/s02s03/03/001.txt")));
+  // A link loop inside an input folder is passed over, not an internal error.
+  std::filesystem::create_directory_symlink("loop", dir.file("d/s01s02/loop"));
+  const Result loop = run("react --input " + dir.file("d") + " --out " + dir.file("out2"));
+  CHECK(loop.status == 0);
+  CHECK(loop.output.find("internal error") == std::string::npos);
   // A map written onto a FIFO (as onto a device node): refused, the FIFO left as it was.
   REQUIRE(mkfifo(dir.file("map.json").c_str(), 0600) == 0);
   const Result map = run("rig " + dir.file("take_B.bvh") + " --write-map " + dir.file("map.json"));
