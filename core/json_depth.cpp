@@ -1,5 +1,8 @@
 #include "core/json_depth.h"
 
+#include <fstream>
+#include <iterator>
+
 #include "core/error.h"
 
 namespace reactgan {
@@ -30,6 +33,14 @@ void require_json_depth(std::string_view text, const std::string& source, int ma
       --depth;
     }
   }
+}
+
+std::optional<std::string> read_json_text(const std::string& path, int max_depth) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  require_json_depth(text, path, max_depth);
+  return text;
 }
 
 }  // namespace reactgan

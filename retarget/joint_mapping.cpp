@@ -130,13 +130,11 @@ std::vector<int> map_to_sbu_joints(const std::vector<std::string>& names, const 
 
 JointMapOverride read_joint_map(const std::string& path) {
   require_regular_file(path);
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the joint map");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  require_json_depth(text, path);
+  const std::optional<std::string> text = read_json_text(path);
+  if (!text) throw InputError(path + ": cannot open the joint map");
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(text);
+    json = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(path + ": not valid JSON (" + error.what() + ")");
   }

@@ -310,12 +310,8 @@ def import_job(context, job, actor_name, reactor_name):
     named after the actor (and action), or baked onto the reactor as a new action.
     Returns a message and the name of the armature that carries the reaction."""
     before = set(bpy.data.objects)
-    armatures = importer.import_reaction(context, job.output)
-    # The file holds A again (re-rigged) and B: keep B only, starting at the actor's frame.
-    created = [o for o in bpy.data.objects if o not in before]
-    reaction = next((a for a in armatures if a.name.startswith("B")), None)
-    keep = {reaction} | {o for o in created if o.parent == reaction} if reaction else set()
-    importer.remove_objects([o for o in created if o not in keep])
+    # B only (the file holds A again, re-rigged), starting at the actor's frame.
+    reaction, keep = importer.keep_character_b(before, importer.import_reaction(context, job.output))
     if reaction is None:
         raise importer.ReactganError("reactgan's file has no character B")
     shift_action(reaction, job.start)

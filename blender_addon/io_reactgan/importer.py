@@ -126,6 +126,17 @@ def import_bvh(context, path, name=None):
     return armature, created
 
 
+def keep_character_b(before, armatures):
+    """Of what an import made (the objects not in `before`), keeps B's armature and what
+    hangs from it, and removes the rest (reactgan's files hold A again). Returns B's
+    armature (None when the file has no B) and the objects kept."""
+    created = [o for o in bpy.data.objects if o not in before]
+    reaction = next((a for a in armatures if a.name.startswith("B")), None)
+    keep = {reaction} | {o for o in created if o.parent == reaction} if reaction else set()
+    remove_objects([o for o in created if o not in keep])
+    return reaction, keep
+
+
 def import_reaction(context, path):
     """Imports a reactgan file; returns the new armatures. Leaves nothing on failure."""
     if not os.path.isfile(path):

@@ -140,10 +140,7 @@ class Session:
         scene_fps, fps_base = context.scene.render.fps, context.scene.render.fps_base
         armatures = importer.import_gltf(context, path)
         context.scene.render.fps, context.scene.render.fps_base = scene_fps, fps_base
-        created = [o for o in bpy.data.objects if o not in before]
-        reaction = next((a for a in armatures if a.name.startswith("B")), None)
-        keep = {reaction} | {o for o in created if o.parent == reaction}
-        importer.remove_objects([o for o in created if o not in keep])
+        reaction, keep = importer.keep_character_b(before, armatures)
         if reaction.animation_data:
             reaction.animation_data.action = None
         reaction.name = actor.name + "_live"

@@ -2,9 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <initializer_list>
-#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -198,10 +196,9 @@ namespace reactgan {
 nlohmann::json read_unit_report(const std::string& path) {
   const std::string redo = "; delete it to redo that unit";
   require_regular_file(path);
-  std::ifstream in(path);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
   try {
-    require_json_depth(text, path, 16);
+    text = read_json_text(path, 16).value_or("");
   } catch (const InputError& error) {
     throw InputError(error.what() + redo);
   }

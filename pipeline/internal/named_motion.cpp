@@ -68,11 +68,9 @@ std::vector<int> map_joints(const nlohmann::json& json, const std::vector<std::s
 }  // namespace
 
 std::optional<Motion> read_named_motion(const std::string& path, float fps) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  require_json_depth(text, path);
-  const nlohmann::json json = nlohmann::json::parse(text, nullptr, false);
+  const std::optional<std::string> text = read_json_text(path);
+  if (!text) return std::nullopt;
+  const nlohmann::json json = nlohmann::json::parse(*text, nullptr, false);
   if (!json.is_object() || !json.contains("joint_names") || !json.contains("frames"))
     return std::nullopt;  // another format (or not JSON): read_interaction_input says which
   try {
