@@ -1,5 +1,6 @@
 #include "retarget/rig_import.h"
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <pthread.h>
@@ -10,12 +11,16 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/file_names.h"
 #include "core/skeleton.h"
 #include "core/units.h"
+#include "retarget/declared_humanoid.h"
 #include "retarget/internal/isolated_call.h"
 #include "retarget/rig_file_checks.h"
 #include "retarget/skeleton_structure.h"
@@ -65,6 +70,17 @@ std::vector<SceneNode> flatten(const aiNode* root) {
   return nodes;
 }
 
+// A VRM is a binary glTF under its own extension, which Assimp does not know: it reads the
+// bytes as a .glb.
+const aiScene* read_with(Assimp::Importer& importer, const std::string& path) {
+  if (lowercase_extension(path) != ".vrm")
+    return importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return importer.ReadFileFromMemory(bytes.data(), bytes.size(), aiProcess_ValidateDataStructure,
+                                     "glb");
+}
+
 // Assimp reads on a thread with a 1 GB stack: its importers build node trees recursively,
 // and an FBX's tree (in its connections) cannot be bounded before it is read as a glTF's
 // can (rig_file_checks.h). The stack is address space; only what is used is memory.
@@ -78,7 +94,10 @@ std::vector<SceneNode> read_scene_here(const std::string& path) {
     Job& work = *static_cast<Job*>(argument);
     try {
       Assimp::Importer importer;
-      const aiScene* scene = importer.ReadFile(*work.path, aiProcess_ValidateDataStructure);
+      // FBX's pivots (Maya's and 3ds Max's pre-rotations, Mixamo's downloads) folded into the
+      // bones, not inserted as $AssimpFbx$ helper nodes between them.
+      importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+      const aiScene* scene = read_with(importer, *work.path);
       if (!scene || !scene->mRootNode)
         work.error = "cannot read the rig (" + std::string(importer.GetErrorString()) + ")";
       else
@@ -163,7 +182,14 @@ std::vector<SceneNode> read_scene(const std::string& path) {
   return deserialise(result.output);
 }
 
-// The skeleton Assimp's scene holds: every node but the mesh leaves.
+// Assimp's FBX helpers (LeftLeg_$AssimpFbx$_PreRotation, ..._Translation) where the pivots
+// could not be folded: not bones, though they sit between them.
+bool is_fbx_helper(const std::string& name) {
+  return name.find("_$AssimpFbx$_") != std::string::npos;
+}
+
+// The skeleton Assimp's scene holds: every node but the mesh leaves and FBX helpers, whose
+// children hang from the helper's own parent.
 struct FileSkeleton {
   SkeletonGraph graph;
   std::vector<int> node_of;  // per graph joint, the scene node
@@ -173,6 +199,10 @@ FileSkeleton skeleton_of(const std::vector<SceneNode>& nodes) {
   std::vector<int> joint_of(nodes.size(), -1);
   for (size_t n = 0; n < nodes.size(); ++n) {
     if (nodes[n].has_mesh && !nodes[n].has_children) continue;
+    if (is_fbx_helper(nodes[n].name)) {
+      joint_of[n] = nodes[n].parent < 0 ? -1 : joint_of[nodes[n].parent];
+      continue;
+    }
     joint_of[n] = out.graph.size();
     out.node_of.push_back(static_cast<int>(n));
     out.graph.names.push_back(nodes[n].name);
@@ -186,7 +216,7 @@ FileSkeleton skeleton_of(const std::vector<SceneNode>& nodes) {
 HumanoidLayout map_rig(const SkeletonGraph& graph, const std::string& path,
                        const JointMapOverride& overrides) {
   try {
-    return map_humanoid(graph, path, overrides);
+    return map_humanoid(graph, path, overrides, declared_joints(read_declared_humanoid(path)));
   } catch (const InputError& error) {
     throw InputError(std::string(error.what()) + ". `reactgan rig " + path +
                      " --write-map map.json` writes a map to edit; pass it with --map map.json");
@@ -200,6 +230,9 @@ int find_rig_root(const SkeletonGraph& graph, const HumanoidLayout& mapping,
   const std::vector<int>& mapped = mapping.sbu_joints;
   int root = mapping.pelvis;
   for (int j : mapped) root = common_ancestor(graph.parents, root, j);
+  for (const HumanoidLayout::IkTarget& target : mapping.ik_targets)
+    if (const int above = common_ancestor(graph.parents, root, target.node); above >= 0)
+      root = above;
   for (int j = 0; j < sbu::kJointCount; ++j)
     if (root < 0 || common_ancestor(graph.parents, root, mapped[j]) != root)
       throw InputError(path + ": " + graph.names[mapped[j]] + " (" + sbu_skeleton().joint_names[j] +
@@ -311,12 +344,18 @@ UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides
     add_rig_joint(nodes, file, mapping, rig_joints, to_rig, r, user);
   user.pelvis = to_rig[mapping.pelvis];
   user.mapped_by = mapping.mapped_by;
+  user.joint_sources = mapping.joint_sources;
   for (int j : mapping.spine) user.spine.push_back(to_rig[j]);
   for (int j : mapping.neck) user.neck.push_back(to_rig[j]);
   user.height_m = mapping.height * user.unit_scale;
   for (size_t r = 0; r < rig_joints.size(); ++r)
     user.loose_bones += user.motion_parents[r] != user.rig.parents[r];
   for (int j = 0; j < sbu::kJointCount; ++j) user.sbu_to_rig.push_back(to_rig[mapped[j]]);
+  for (const HumanoidLayout::IkTarget& target : mapping.ik_targets) {
+    if (to_rig[target.node] < 0) continue;
+    user.ik_targets.push_back({to_rig[target.node], target.moves_with_sbu_joint});
+    --user.loose_bones;  // counted above as moving apart from its parent
+  }
   require_finite_rig(user, path);
   return user;
 }

@@ -1,7 +1,8 @@
 #pragma once
-// A user's character rig, read through Assimp from glTF/GLB, FBX, BVH or Collada (DAE),
-// with its joints mapped onto SBU's 15: found from the hierarchy and rest pose
-// (skeleton_structure.h), else by common names; a JSON map overrides either.
+// A user's character rig, read through Assimp from glTF/GLB, VRM, FBX, BVH or Collada (DAE),
+// with its joints mapped onto SBU's 15: as the file declares them (a VRM's humanoid,
+// declared_humanoid.h), else found from the hierarchy and rest pose (skeleton_structure.h),
+// else by common names; a JSON map overrides any.
 #include <string>
 #include <vector>
 
@@ -26,8 +27,15 @@ struct UserRig {
   // rest pose's height in metres: what `reactgan rig` shows.
   std::string mapped_by;
   std::vector<int> spine, neck;
+  std::vector<std::string> joint_sources;  // per SBU joint: declared, structure, names, your map
   float height_m = 0;
-  int loose_bones = 0;      // bones a deform-only export hung from the armature, now attached
+  int loose_bones = 0;  // bones a deform-only export hung from the armature, now attached
+  // A game rig's IK feet, hands and poles hung from the root (rig joint, the SBU joint whose
+  // bone it moves with): animated to where the foot, hand or knee goes.
+  struct IkTarget {
+    int joint, moves_with_sbu_joint;
+  };
+  std::vector<IkTarget> ik_targets;
   std::string source;       // the file, for messages
   float unit_scale = 1.0f;  // applied to the file's units to get metres
 };

@@ -258,6 +258,67 @@ Rig motion_rig(const UserRig& target, std::vector<int>& file_joint) {
   return out;
 }
 
+// A pole target (UserRig::ik_targets) stands off the knee or elbow in the direction the joint
+// bends, as far as it does at rest, so that an IK chain bends where the fit does; while the
+// limb is nearly straight it keeps the place it has riding with the upper bone.
+struct Pole {
+  int joint = -1;                         // in the moving rig
+  int upper = -1, middle = -1, end = -1;  // hip, knee, ankle (or shoulder, elbow, wrist)
+  float distance = 0;                     // from the middle joint, at rest
+};
+
+std::vector<Pole> poles_of(const UserRig& target, const std::vector<int>& file_joint) {
+  auto moving = [&](int rig_joint) {
+    return static_cast<int>(std::find(file_joint.begin(), file_joint.end(), rig_joint) -
+                            file_joint.begin());
+  };
+  const RestPose rest = rest_pose(target.rig);
+  std::vector<Pole> poles;
+  for (const UserRig::IkTarget& ik : target.ik_targets) {
+    const int upper = ik.moves_with_sbu_joint;
+    const bool is_pole = upper == sbu::kLeftHip || upper == sbu::kRightHip ||
+                         upper == sbu::kLeftShoulder || upper == sbu::kRightShoulder;
+    if (!is_pole || moving(ik.joint) >= static_cast<int>(file_joint.size())) continue;
+    Pole pole;
+    pole.joint = moving(ik.joint);
+    pole.upper = moving(target.sbu_to_rig[upper]);
+    pole.middle = moving(target.sbu_to_rig[upper + 1]);
+    pole.end = moving(target.sbu_to_rig[upper + 2]);
+    pole.distance =
+        (rest.positions[ik.joint] - rest.positions[target.sbu_to_rig[upper + 1]]).norm();
+    poles.push_back(pole);
+  }
+  return poles;
+}
+
+// Moves each pole (and what hangs from it) to where the limb bends, in the moving rig's
+// world positions of one frame.
+void place_poles(const std::vector<Pole>& poles, const Rig& moving, std::vector<Vec>& positions) {
+  std::vector<Vec> shift(positions.size(), Vec::Zero());
+  std::vector<char> shifted(positions.size(), 0);
+  for (const Pole& pole : poles) {
+    const Vec upper = positions[pole.upper], middle = positions[pole.middle];
+    const Vec line = positions[pole.end] - upper;
+    const float length = line.norm() + (middle - upper).norm();
+    const Vec along = line.norm() > 1e-6f ? Vec(line.normalized()) : Vec::UnitY();
+    const Vec bend = (middle - upper) - along.dot(middle - upper) * along;
+    const Vec riding = positions[pole.joint] - middle;
+    if (riding.norm() < 1e-6f) continue;
+    // Straight (bend under 1% of the limb): the place riding with the upper bone.
+    const float weight = std::clamp(bend.norm() / (0.01f * length + 1e-6f), 0.0f, 1.0f);
+    const Vec direction =
+        (weight * bend.normalized() + (1 - weight) * riding.normalized()).normalized();
+    if (!direction.allFinite()) continue;
+    shift[pole.joint] = middle + pole.distance * direction - positions[pole.joint];
+    shifted[pole.joint] = 1;
+  }
+  for (size_t j = 0; j < positions.size(); ++j) {  // parents come before children
+    const int parent = moving.parents[j];
+    if (!shifted[j] && parent >= 0 && shifted[parent]) shift[j] = shift[parent], shifted[j] = 1;
+    positions[j] += shift[j];
+  }
+}
+
 // The motion rig's animation as the file's hierarchy holds it: local rotations, and
 // translations for the bones that move apart from their file parent. Joints outside the
 // motion rig (the armature above the pelvis) keep their rest pose, the root at the origin.
@@ -268,13 +329,15 @@ RigAnimation to_file_hierarchy(const UserRig& target, const Rig& moving,
   const int joints = rig.joint_count();
   std::vector<int> moving_index(joints, -1);
   for (size_t k = 0; k < file_joint.size(); ++k) moving_index[file_joint[k]] = static_cast<int>(k);
+  const std::vector<Pole> poles = poles_of(target, file_joint);
   RigAnimation out;
   out.fps = animation.fps;
   out.frames = animation.frames;
   for (int f = 0; f < animation.frames; ++f) {
     std::vector<Quat> moving_world;
-    const std::vector<Vec> moving_positions =
+    std::vector<Vec> moving_positions =
         forward_kinematics(moving, animation, f, nullptr, &moving_world);
+    place_poles(poles, moving, moving_positions);
     std::vector<Vec> position(joints);
     std::vector<Quat> world(joints);
     std::vector<Quat> local(joints);

@@ -602,23 +602,75 @@ int common_ancestor(const std::vector<int>& parents, int a, int b) {
   return -1;
 }
 
-HumanoidLayout map_humanoid(const SkeletonGraph& skeleton, const std::string& source,
-                            const JointMapOverride& overrides) {
-  const std::string yours = overrides.empty() ? "" : " and your map";
+namespace {
+
+int index_of(const SkeletonGraph& skeleton, const std::string& name) {
+  if (name.empty()) return -1;
+  const auto at = std::find(skeleton.names.begin(), skeleton.names.end(), name);
+  return at == skeleton.names.end() ? -1 : static_cast<int>(at - skeleton.names.begin());
+}
+
+// Whether the file declares the bones a humanoid cannot do without (VRM's required ones):
+// the hips, the head and every limb joint, each a node of the skeleton.
+bool declares_whole_body(const SkeletonGraph& skeleton, const DeclaredJoints& declared) {
+  if (declared.empty() || index_of(skeleton, declared.pelvis) < 0) return false;
+  for (int j = 0; j < sbu::kJointCount; ++j)
+    if (j != sbu::kNeck && j != sbu::kTorso && index_of(skeleton, declared.sbu_joints[j]) < 0)
+      return false;
+  return true;
+}
+
+// The layout exactly as the file declares it. The neck, when not declared, is the head's
+// parent; the torso is the declared spine bone halfway up from the hips to the neck.
+HumanoidLayout declared_layout(const SkeletonGraph& skeleton, const DeclaredJoints& declared,
+                               const std::string& source) {
   HumanoidLayout layout;
-  try {
-    layout = find_humanoid(skeleton, source);
-    layout.mapped_by = "hierarchy and rest pose" + yours;
-    apply_joint_map(skeleton.names, source, overrides, layout.sbu_joints);
-    return layout;
-  } catch (const InputError& structural) {
-    try {
-      layout.sbu_joints = map_to_sbu_joints(skeleton.names, source, overrides);
-    } catch (const InputError& by_name) {
-      throw InputError(std::string(by_name.what()) + "; " + structural.what());
-    }
+  layout.sbu_joints.assign(sbu::kJointCount, -1);
+  for (int j = 0; j < sbu::kJointCount; ++j)
+    layout.sbu_joints[j] = index_of(skeleton, declared.sbu_joints[j]);
+  layout.joint_sources.assign(sbu::kJointCount, "declared");
+  layout.pelvis = index_of(skeleton, declared.pelvis);
+  const int head = layout.sbu_joints[sbu::kHead];
+  int& neck = layout.sbu_joints[sbu::kNeck];
+  if (neck < 0) neck = skeleton.parents[head], layout.joint_sources[sbu::kNeck] = "structure";
+  const int chest = common_ancestor(skeleton.parents, layout.sbu_joints[sbu::kLeftShoulder],
+                                    layout.sbu_joints[sbu::kRightShoulder]);
+  if (neck < 0 || chest < 0 ||
+      common_ancestor(skeleton.parents, layout.pelvis, chest) != layout.pelvis)
+    throw InputError(source +
+                     ": the file declares a humanoid whose arms do not hang from a chest "
+                     "above its hips");
+  for (int node = chest; node >= 0 && node != skeleton.parents[layout.pelvis];
+       node = skeleton.parents[node])
+    layout.spine.insert(layout.spine.begin(), node);
+  for (int node = head; node >= 0 && node != chest; node = skeleton.parents[node])
+    layout.neck.insert(layout.neck.begin(), node);
+  const float middle =
+      0.5f * (skeleton.positions[layout.pelvis].y() + skeleton.positions[neck].y());
+  int& torso = layout.sbu_joints[sbu::kTorso];
+  for (const std::string& name : declared.spine) {
+    const int bone = index_of(skeleton, name);
+    if (bone >= 0 && (torso < 0 || std::abs(skeleton.positions[bone].y() - middle) <
+                                       std::abs(skeleton.positions[torso].y() - middle)))
+      torso = bone;
   }
-  layout.mapped_by = "names" + yours;
+  if (torso < 0)
+    torso = layout.spine[layout.spine.size() / 2], layout.joint_sources[sbu::kTorso] = "structure";
+  layout.motion_parents = skeleton.parents;
+  float low = std::numeric_limits<float>::infinity(), high = -low;
+  for (const Vec& p : skeleton.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
+  layout.height = high - low;  // glTF, the only format that declares, is +Y up
+  layout.mapped_by = "declared by the file (" + declared.format + ")";
+  return layout;
+}
+
+// The layout by the name tables, the pelvis being the deepest joint both hips hang from.
+HumanoidLayout named_layout(const SkeletonGraph& skeleton, const std::string& source,
+                            std::vector<int> joints) {
+  HumanoidLayout layout;
+  layout.sbu_joints = std::move(joints);
+  layout.joint_sources.assign(sbu::kJointCount, "names");
+  layout.mapped_by = "names";
   layout.motion_parents = skeleton.parents;
   float low = std::numeric_limits<float>::infinity(), high = -low;
   for (const Vec& p : skeleton.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
@@ -628,6 +680,117 @@ HumanoidLayout map_humanoid(const SkeletonGraph& skeleton, const std::string& so
   if (layout.pelvis < 0 || layout.pelvis == left || layout.pelvis == right)
     throw InputError(source + ": the hips (" + skeleton.names[left] + ", " + skeleton.names[right] +
                      ") do not hang from a common pelvis joint");
+  return layout;
+}
+
+// From the hierarchy and rest pose, else by names; joints the file declares replace either's.
+// The user's map fills in what the names alone cannot find.
+HumanoidLayout found_layout(const SkeletonGraph& skeleton, const std::string& source,
+                            const DeclaredJoints& declared, const JointMapOverride& overrides) {
+  HumanoidLayout layout;
+  try {
+    layout = find_humanoid(skeleton, source);
+    layout.mapped_by = "hierarchy and rest pose";
+    layout.joint_sources.assign(sbu::kJointCount, "structure");
+  } catch (const InputError& structural) {
+    try {
+      layout = named_layout(skeleton, source, map_to_sbu_joints(skeleton.names, source, overrides));
+    } catch (const InputError& by_name) {
+      throw InputError(std::string(by_name.what()) + "; " + structural.what());
+    }
+  }
+  if (declared.empty()) return layout;
+  for (int j = 0; j < sbu::kJointCount; ++j) {
+    const int node = index_of(skeleton, declared.sbu_joints[j]);
+    if (node >= 0) layout.sbu_joints[j] = node, layout.joint_sources[j] = "declared";
+  }
+  layout.mapped_by += ", with joints declared by the file (" + declared.format + ")";
+  return layout;
+}
+
+}  // namespace
+
+namespace {
+
+// What an IK bone at `at` drives: the limb end it sits on (within 3% of the height), else the
+// knee or elbow it stands off at that joint's height (a pole, within 60% of the height and
+// nearer that joint than any other). -1: neither.
+struct LimbEnds {
+  int end, middle, upper;  // SBU joints: ankle, knee, hip (or wrist, elbow, shoulder)
+  bool is_arm;
+};
+constexpr LimbEnds kLimbs[] = {{sbu::kLeftFoot, sbu::kLeftKnee, sbu::kLeftHip, false},
+                               {sbu::kRightFoot, sbu::kRightKnee, sbu::kRightHip, false},
+                               {sbu::kLeftHand, sbu::kLeftElbow, sbu::kLeftShoulder, true},
+                               {sbu::kRightHand, sbu::kRightElbow, sbu::kRightShoulder, true}};
+
+int driven_joint(const SkeletonGraph& skeleton, const HumanoidLayout& layout, const Vec& at) {
+  auto position = [&](int sbu_joint) { return skeleton.positions[layout.sbu_joints[sbu_joint]]; };
+  const float height = layout.height;
+  for (const LimbEnds& limb : kLimbs)
+    if ((at - position(limb.end)).norm() < 0.03f * height) return limb.middle;
+  int nearest = -1;
+  for (int j = 0; j < sbu::kJointCount; ++j)
+    if (nearest < 0 || (at - position(j)).norm() < (at - position(nearest)).norm()) nearest = j;
+  for (const LimbEnds& limb : kLimbs) {
+    if (nearest != limb.middle) continue;
+    const Vec off = at - position(limb.middle);
+    const float along_up = std::abs(layout.up.dot(off));
+    if (off.norm() > 0.05f * height && off.norm() < 0.6f * height && along_up < 0.15f * height)
+      return limb.upper;
+  }
+  return -1;
+}
+
+}  // namespace
+
+void attach_ik_targets(const SkeletonGraph& skeleton, HumanoidLayout& layout) {
+  const int n = skeleton.size();
+  // The body: the pelvis's subtree as the bones move (a deform-only export's loose bones
+  // attached where they sit), and the pelvis's ancestors (the armature, a root bone).
+  std::vector<char> body(n, 0), attached(n, 0);
+  std::vector<signed char> known(n, -1);  // per node: 1 below the pelvis, 0 not, -1 unknown
+  known[layout.pelvis] = 1;
+  for (int i = 0; i < n; ++i) {
+    std::vector<int> path;  // walked up until a node whose answer is known (or a root)
+    int node = i;
+    while (node >= 0 && known[node] < 0 && path.size() <= static_cast<size_t>(n))
+      path.push_back(node), node = layout.motion_parents[node];
+    const signed char answer = node >= 0 && known[node] == 1 ? 1 : 0;
+    for (int walked : path) known[walked] = answer;
+    body[i] = known[i] == 1;
+  }
+  for (int node = layout.pelvis; node >= 0; node = skeleton.parents[node]) body[node] = 1;
+  for (int i = 0; i < n; ++i) {
+    const int parent = skeleton.parents[i];
+    // Outside the body and not below a bone already attached (it moves with that one).
+    if (body[i] || parent < 0 || attached[parent]) {
+      if (parent >= 0 && attached[parent]) attached[i] = 1;
+      continue;
+    }
+    const int drives = driven_joint(skeleton, layout, skeleton.positions[i]);
+    if (drives < 0) continue;
+    layout.motion_parents[i] = layout.sbu_joints[drives];
+    layout.ik_targets.push_back({i, drives});
+    attached[i] = 1;
+  }
+}
+
+HumanoidLayout map_humanoid(const SkeletonGraph& skeleton, const std::string& source,
+                            const JointMapOverride& overrides, const DeclaredJoints& declared) {
+  HumanoidLayout layout = declares_whole_body(skeleton, declared)
+                              ? declared_layout(skeleton, declared, source)
+                              : found_layout(skeleton, source, declared, overrides);
+  if (!overrides.empty()) {
+    apply_joint_map(skeleton.names, source, overrides, layout.sbu_joints);
+    const std::vector<std::string>& names = sbu_skeleton().joint_names;
+    for (const auto& [joint, _] : overrides) {
+      const auto at = std::find(names.begin(), names.end(), joint);
+      if (at != names.end()) layout.joint_sources[at - names.begin()] = "your map";
+    }
+    layout.mapped_by += " and your map";
+  }
+  attach_ik_targets(skeleton, layout);
   return layout;
 }
 

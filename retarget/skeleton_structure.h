@@ -34,17 +34,45 @@ struct HumanoidLayout {
   Eigen::Vector3f up = Eigen::Vector3f::UnitY();
   float height = 0;       // floor to the top of the head, in the file's units
   std::string mapped_by;  // "hierarchy and rest pose" or "names" (+ " and your map")
+  // Per SBU joint, what decided it: "declared" (the file's own humanoid), "structure"
+  // (hierarchy and rest pose), "names" or "your map".
+  std::vector<std::string> joint_sources;
+  // Bones outside the body that drive it (a game rig's IK feet and knee poles hung from the
+  // root), each with the SBU joint whose bone it now moves with: a foot or hand target with
+  // the shin or forearm (so it stays at the ankle or wrist), a pole with the thigh or upper
+  // arm (so it stays in front of the knee, behind the elbow). Their motion_parents say so.
+  struct IkTarget {
+    int node, moves_with_sbu_joint;
+  };
+  std::vector<IkTarget> ik_targets;
+};
+
+// The joints a file declares (declared_humanoid.h), by node name: per SBU joint (empty where
+// it declares none), the pelvis, and the spine's bones from the hips up.
+struct DeclaredJoints {
+  std::string format;  // "VRM 1.0", ...; empty: the file declares nothing
+  std::vector<std::string> sbu_joints;
+  std::string pelvis;
+  std::vector<std::string> spine;
+  bool empty() const { return format.empty(); }
 };
 
 // Throws InputError naming `source` and what it could not find (no two legs, no arms,
 // cannot tell left from right).
 HumanoidLayout find_humanoid(const SkeletonGraph& skeleton, const std::string& source);
 
-// The humanoid found from the hierarchy and rest pose, else by the name tables
-// (joint_mapping.h; the pelvis is then the deepest joint both hips hang from); the user's
-// map overrides joints of either. Throws InputError saying why neither worked.
+// The humanoid the file declares when it declares the hips, head and limbs; else found from
+// the hierarchy and rest pose, else by the name tables (joint_mapping.h; the pelvis is then
+// the deepest joint both hips hang from), with any joints the file does declare taken from
+// its declaration. The user's map overrides joints of any. Throws InputError saying why
+// none worked.
 HumanoidLayout map_humanoid(const SkeletonGraph& skeleton, const std::string& source,
-                            const JointMapOverride& overrides = {});
+                            const JointMapOverride& overrides = {},
+                            const DeclaredJoints& declared = {});
+
+// Finds the IK targets and poles of layout's body (see HumanoidLayout::ik_targets) among the
+// bones that hang neither below the pelvis nor above it, and attaches them.
+void attach_ik_targets(const SkeletonGraph& skeleton, HumanoidLayout& layout);
 
 // The deepest node both a and b hang from (or are), -1 when none.
 int common_ancestor(const std::vector<int>& parents, int a, int b);

@@ -16,6 +16,7 @@ add_executable(reactgan_tests
   datasets/sbu_reader_test.cpp
   datasets/hostile_input_test.cpp
   datasets/synthetic_test.cpp
+  retarget/declared_humanoid_test.cpp
   retarget/humanoid_fit_test.cpp
   retarget/rig_file_checks_test.cpp
   retarget/rig_retarget_test.cpp
@@ -84,6 +85,10 @@ add_test(NAME blender_addon COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blen
 # Blender's own Rigify rigs (meta-rig, Basic Human, generated deform-only), glb and fbx,
 # retargeted with no map; Blender reads them back and checks every limb's direction.
 add_test(NAME blender_rigify_rigs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_rigify_test.sh
+  $<TARGET_FILE:reactgan> ${PROJECT_SOURCE_DIR})
+# Characters as other tools make them (FBX pre-rotations, IK feet hung from the root, VRM
+# 1.0 and 0.x declarations, a Rigify character's deform hierarchy), with no map.
+add_test(NAME blender_production_rigs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_production_rigs_test.sh
   $<TARGET_FILE:reactgan> ${PROJECT_SOURCE_DIR})
 # Live: the reactor follows the actor frame by frame through the Python module; Bake = Generate.
 add_test(NAME blender_live COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_live_test.sh

@@ -109,7 +109,7 @@ InputError naming the file and the line for anything wrong with it.)");
              R"(Writes A (and B) by path's extension, as `reactgan react` does: .txt (SBU layout),
 .json, .glb/.gltf (both characters rigged by IK), .bvh (PATH_A.bvh and PATH_B.bvh) or .exr
 (joint textures). a, b: (frames, 15, 3) in metres at fps. rig (and map): the character to
-retarget onto (.glb, .fbx, .dae, .bvh), as --rig and --map. contacts: as --contacts.
+retarget onto (.glb, .vrm, .fbx, .dae, .bvh), as --rig and --map. contacts: as --contacts.
 reaction: B is a reaction from Model.react (its rig takes its proportions from its first
 frame, as react writes it); False fits B as recorded motion, as `export` does.
 Returns the files written. Every file is written whole or not at all.)");

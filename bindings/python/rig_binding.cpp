@@ -124,8 +124,8 @@ void bind_rig(py::module_& module) {
   py::class_<Rig>(module, "Rig",
                   R"(A character's rig to fit B onto, as `react --rig FILE [--map MAP]`.
 
-Rig() is reactgan's humanoid; Rig(path) a .glb, .gltf, .fbx, .dae or .bvh rig, mapped onto the
-15 joints from its structure (or map: a JSON map file). Raises InputError naming the file.)")
+Rig() is reactgan's humanoid; Rig(path) a .glb, .gltf, .vrm, .fbx, .dae or .bvh rig, mapped onto
+the 15 joints as the file declares them (VRM), else from its structure (or map: a JSON map file). Raises InputError naming the file.)")
       .def(py::init<const std::optional<std::string>&, const std::optional<std::string>&>(),
            py::arg("path") = py::none(), py::arg("map") = py::none())
       .def("fit", &Rig::fit, py::arg("b"), py::arg("fps") = 15.0f, py::arg("start") = py::none(),

@@ -65,6 +65,8 @@ namespace reactgan {
   X(seed) \
   X(fps) \
   X(mirror) \
+  X(time_warps) \
+  X(body_scales) \
   X(window) \
   X(window_stride)
 // clang-format on
@@ -152,6 +154,10 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   for (float bone : c.reference_bones)
     require(bone >= 0 && bone <= 10, "field 'reference_bones' holds a bone beyond 10 m");
   for (int id : c.class_ids) require(id >= 0 && id <= 1000, "field 'class_ids' holds a bad id");
+  for (float warp : c.time_warps)
+    require(warp >= 0.25f && warp <= 4, "field 'time_warps' holds a factor outside 0.25-4");
+  for (float scale : c.body_scales)
+    require(scale >= 0.5f && scale <= 2, "field 'body_scales' holds a scale outside 0.5-2");
 }
 
 }  // namespace

@@ -98,6 +98,12 @@ struct ModelConfig {
   // Also train on every sequence mirrored left-right (x -> -x, left and right joints
   // swapped, in A's normalised frame): a push with the left hand is a push all the same.
   bool mirror = false;
+  // Also train on copies played faster or slower (each factor a copy; 1.25: the whole
+  // interaction in 80% of the time, both people), and on copies of both people scaled about
+  // A's normalised origin (taller people standing further apart). What SBU's 21 people at one
+  // frame rate do not show: other tempos and other bodies.
+  std::vector<float> time_warps;
+  std::vector<float> body_scales;
   int window = 0;  // sliding windows of this many frames (0: whole sequences)
   int window_stride = 5;
 

@@ -90,6 +90,42 @@ std::vector<Interaction> with_mirrored(const std::vector<Interaction>& interacti
   return out;
 }
 
+namespace {
+
+// Both people played `warp` times faster (fewer frames at the same rate).
+Interaction time_warped(const Interaction& interaction, float warp) {
+  Interaction out = interaction;
+  for (Motion* motion : {&out.a, &out.b}) {
+    Motion faster = *motion;
+    faster.fps = motion->fps * warp;
+    *motion = resample_motion(faster, motion->fps);
+  }
+  return out;
+}
+
+Interaction scaled(const Interaction& interaction, float scale) {
+  Interaction out = interaction;
+  for (Motion* motion : {&out.a, &out.b})
+    for (float& x : motion->positions) x *= scale;
+  return out;
+}
+
+}  // namespace
+
+std::vector<Interaction> with_augmented(const std::vector<Interaction>& interactions,
+                                        const ModelConfig& config) {
+  std::vector<Interaction> out = config.mirror ? with_mirrored(interactions) : interactions;
+  const size_t originals = out.size();
+  for (float warp : config.time_warps)
+    for (size_t i = 0; i < originals; ++i)
+      if (warp != 1.0f) out.push_back(time_warped(out[i], warp));
+  const size_t warped = out.size();
+  for (float scale : config.body_scales)
+    for (size_t i = 0; i < warped; ++i)
+      if (scale != 1.0f) out.push_back(scaled(out[i], scale));
+  return out;
+}
+
 std::vector<Interaction> sliding_windows(const std::vector<Interaction>& interactions, int window,
                                          int stride) {
   if (window <= 0) return interactions;
@@ -546,8 +582,8 @@ TrainResult train_reaction_gan(const TrainRequest& request,
   // recurrences set it on their own threads.
   const FlushDenormals flush;
   const ModelConfig config = run_config(request, train_data);
-  const std::vector<Interaction> windows = sliding_windows(
-      config.mirror ? with_mirrored(train_data) : train_data, config.window, config.window_stride);
+  const std::vector<Interaction> windows =
+      sliding_windows(with_augmented(train_data, config), config.window, config.window_stride);
   const std::vector<const Interaction*> train = usable(windows, config);
   const std::vector<const Interaction*> validation = usable(validation_data, config);
   if (train.empty()) throw InputError("no training sequences of the model's classes");

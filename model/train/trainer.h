@@ -81,6 +81,10 @@ std::vector<float> reference_bone_lengths(const std::vector<Interaction>& intera
 std::vector<float> mean_start_pose(const std::vector<Interaction>& interactions);
 // The interactions and their left-right mirror images (in A's normalised frame).
 std::vector<Interaction> with_mirrored(const std::vector<Interaction>& interactions);
+// The training sequences with the config's augmentation: mirrored (config.mirror), then
+// each of those time-warped by each factor, then each of all those scaled by each scale.
+std::vector<Interaction> with_augmented(const std::vector<Interaction>& interactions,
+                                        const ModelConfig& config);
 // Windows of `window` frames every `stride` frames; shorter sequences are kept whole.
 std::vector<Interaction> sliding_windows(const std::vector<Interaction>& interactions, int window,
                                          int stride);

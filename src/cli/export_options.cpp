@@ -6,7 +6,7 @@ namespace reactgan::cli {
 
 void add_export_options(CLI::App& command, pipeline::ExportOptions& exporting) {
   command.add_option("--rig", exporting.rig_path,
-                     "retarget onto this rig (.glb/.gltf, .fbx, .bvh, .dae: joints mapped by "
+                     "retarget onto this rig (.glb/.gltf, .vrm, .fbx, .bvh, .dae: joints mapped by "
                      "Mixamo, Rigify, CMU, Unreal-style names) instead of reactgan's humanoid");
   command.add_option("--map", exporting.map_path,
                      "JSON joint map overriding the automatic one: {\"left_shoulder\": "

@@ -76,6 +76,17 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                    "sees A only through attention)");
   command.add_flag("--mirror,!--no-mirror", o.mirror,
                    "also train on left-right mirrored copies of the training sequences");
+  command
+      .add_option("--time-warp", o.time_warps,
+                  "also train on copies played this many times faster, per factor (e.g. "
+                  "0.8,1.25: both people slower and faster)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.25f, 4.0f));
+  command
+      .add_option("--body-scale", o.body_scales,
+                  "also train on copies of both people scaled by each factor (e.g. 0.9,1.1)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.5f, 2.0f));
   command.add_flag("--windows", o.windows,
                    "train on sliding windows (the paper's 40 frames every 5)");
   command.add_option("--window", o.window, "window length with --windows")
@@ -151,6 +162,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.learning_rate > 0) config.learning_rate = o.learning_rate;
   config.batch_size = o.batch_size;
   config.mirror = o.mirror && !o.paper;
+  if (!o.paper) config.time_warps = o.time_warps, config.body_scales = o.body_scales;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   if (o.paper) config.dropout = 0;
   if (o.windows) config.window = o.window, config.window_stride = o.stride;

@@ -23,8 +23,9 @@ struct ModelOptions {
   float learning_rate = -1;  // < 0: the config's default
   int batch_size = 32;
   bool windows = false;
-  bool mirror = false;          // --mirror (measured: no gain on SBU fold 1)
-  bool decoder_sees_a = false;  // --decoder-a (measured: no gain on SBU fold 1)
+  bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)
+  bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)
+  std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   int window = 40, stride = 5;
   int continuity_k = -1, continuity_dt = -1;
   float continuity_lambda = -1, alpha = -1, beta = -1, gamma = -1;

@@ -62,6 +62,13 @@ nlohmann::json report(const UserRig& user) {
   out["pelvis"] = user.rig.joint_names[user.pelvis];
   out["loose_bones"] = user.loose_bones;
   out["map"] = joint_map(user);
+  out["ik_targets"] = nlohmann::json::object();
+  for (const UserRig::IkTarget& target : user.ik_targets)
+    out["ik_targets"][user.rig.joint_names[target.joint]] =
+        sbu_skeleton().joint_names[target.moves_with_sbu_joint];
+  const Skeleton& skeleton = sbu_skeleton();
+  for (int j = 0; j < skeleton.joint_count(); ++j)
+    out["sources"][skeleton.joint_names[j]] = user.joint_sources[j];
   for (const Chain& chain : chains_of(user)) {
     nlohmann::json names = nlohmann::json::array();
     for (int j : chain.joints) names.push_back(user.rig.joint_names[j]);
@@ -79,9 +86,13 @@ void print_report(const UserRig& user) {
     std::printf("%d loose bones (a deform-only export) move with the body part they sit on\n",
                 user.loose_bones);
   const Skeleton& skeleton = sbu_skeleton();
-  std::printf("\n%-16s %s\n", "reactgan joint", "rig joint");
+  for (const UserRig::IkTarget& target : user.ik_targets)
+    std::printf("%s (an IK bone outside the body) moves with %s\n",
+                user.rig.joint_names[target.joint].c_str(),
+                skeleton.joint_names[target.moves_with_sbu_joint].c_str());
+  std::printf("\n%-16s %-10s %s\n", "reactgan joint", "from", "rig joint");
   for (int j = 0; j < skeleton.joint_count(); ++j)
-    std::printf("%-16s %s\n", skeleton.joint_names[j].c_str(),
+    std::printf("%-16s %-10s %s\n", skeleton.joint_names[j].c_str(), user.joint_sources[j].c_str(),
                 user.rig.joint_names[user.sbu_to_rig[j]].c_str());
   std::printf("\n%-10s %8s  %s\n", "chain", "length", "joints");
   for (const Chain& chain : chains_of(user)) {
@@ -97,8 +108,9 @@ void add_rig_command(CLI::App& app) {
   auto options = std::make_shared<RigOptions>();
   CLI::App* command = app.add_subcommand(
       "rig",
-      "Show how a rig (.glb, .gltf, .fbx, .bvh, .dae) maps onto reactgan's joints: what plays "
-      "what, its chains, height and units; --write-map writes the map for --map to edit");
+      "Show how a rig (.glb, .gltf, .vrm, .fbx, .bvh, .dae) maps onto reactgan's joints: what "
+      "plays what and what decided it (declared by the file, its structure, names or your "
+      "map), its chains, height and units; --write-map writes the map for --map to edit");
   command->add_option("rig", options->rig_path, "the rig file")->required();
   command->add_option("--map", options->map_path,
                       "a JSON map {\"head\": \"spine.006\", ...} that overrides joints");

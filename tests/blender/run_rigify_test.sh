@@ -6,19 +6,9 @@
 set -euo pipefail
 reactgan=$1
 source_dir=$2
-command -v blender >/dev/null || { echo "blender is not installed: run scripts/setup.sh" >&2; exit 1; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export BLENDER_USER_SCRIPTS="$work/user-scripts" BLENDER_USER_CONFIG="$work/user-config"
-blender -b --factory-startup -noaudio --python "$source_dir/scripts/make_rigify_rigs.py" -- \
-  "$work/rigs" >"$work/make.log" 2>&1 || { tail -20 "$work/make.log"; exit 1; }
-sbu=${REACTGAN_SBU_DIR:-$source_dir/../shared/data/sbu}
-shake="$sbu/s01s02/05/001/skeleton_pos.txt"
-if [ ! -f "$shake" ]; then
-  "$reactgan" synth --out "$work/synthetic" --per-class 1 --classes shake >/dev/null
-  shake="$work/synthetic/s01s02/05/001/skeleton_pos.txt"
-fi
-"$reactgan" export --input "$shake" --out "$work/humanoid.glb" >/dev/null
+MAKE_SCRIPT="$source_dir/scripts/make_rigify_rigs.py"
+# shellcheck source=rig_test_setup.sh
+source "$source_dir/tests/blender/rig_test_setup.sh"
 cases=()
 for rig in "$work"/rigs/*.glb "$work"/rigs/*.fbx; do
   name=$(basename "$rig" | tr . _)

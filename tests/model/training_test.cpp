@@ -274,3 +274,30 @@ TEST_CASE("sliding windows of 40 frames every 5", "[model][training]") {
   CHECK(windows[2].a.frames == 40);
   CHECK(windows[3].a.frames == 20);
 }
+
+TEST_CASE("augmentation: mirrored, time-warped and scaled copies of both people",
+          "[model][training]") {
+  const std::vector<Interaction> data = synthetic(2, {8}, {"s01s02"});
+  ModelConfig config = preset_config("tiny");
+  config.mirror = true;
+  config.time_warps = {0.8f, 1.0f, 1.25f};  // 1: no copy
+  config.body_scales = {1.1f};
+  const std::vector<Interaction> out = with_augmented(data, config);
+  // 2 clips, mirrored: 4; warped twice: 4 + 8 = 12; all scaled once: 24.
+  REQUIRE(out.size() == 24);
+  const Interaction& original = out[0];
+  const Interaction& faster = out[4 + 4];  // the first clip, 1.25x faster
+  const Interaction& slower = out[4];      // the first clip, 0.8x (slower)
+  CHECK(faster.a.fps == original.a.fps);
+  CHECK(faster.a.frames == Approx(original.a.frames / 1.25).margin(1));
+  CHECK(slower.b.frames == Approx(original.b.frames / 0.8).margin(1));
+  CHECK(faster.a.frames == faster.b.frames);
+  // Frame 4 of the 1.25x copy is the original's frame 5, for both people.
+  CHECK((faster.a.at(4, 0) - original.a.at(5, 0)).norm() < 1e-5f);
+  CHECK((faster.b.at(4, 3) - original.b.at(5, 3)).norm() < 1e-5f);
+  // The scaled copy of the first clip: every coordinate 1.1x, the frames unchanged.
+  const Interaction& bigger = out[12];
+  REQUIRE(bigger.a.frames == original.a.frames);
+  CHECK((bigger.b.at(3, 7) - 1.1f * original.b.at(3, 7)).norm() < 1e-5f);
+  CHECK(bigger.label == original.label);
+}
