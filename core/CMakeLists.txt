@@ -1,6 +1,7 @@
 add_library(reactgan_core
   atomic_file.cpp
   body_size.cpp
+  rest_pose_start.cpp
   contact_metrics.cpp
   error.cpp
   feature_metrics.cpp

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/file_names.h"
 #include "core/normalisation.h"
+#include "core/rest_pose_start.h"
 #include "datasets/motion_io.h"
 #include "datasets/sbu_writer.h"
 #include "exporters/attention_map.h"
@@ -50,16 +51,25 @@ ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Intera
   if (input.a.joints != shape.joints)
     throw InputError(input.source_path + ": the model expects " + std::to_string(shape.joints) +
                      " joints");
-  const Motion start = start_state(options, input);
+  Motion start = start_state(options, input);
   if (!start.empty() && start.joints != shape.joints)
     throw InputError((options.start_file.empty() ? input.source_path : options.start_file) +
                      ": B's start state needs " + std::to_string(shape.joints) + " joints");
   ReactedInput reacted;
   reacted.placed_by_model = shape.conditioned && start.empty();
+  Motion rest_pose;  // the start as given, when it is a rest pose to ease out of
+  if (shape.conditioned && !options.start_as_posed && looks_like_rest_pose(start)) {
+    rest_pose = start;
+    start = natural_standing_pose(start, shape.default_start);
+    reacted.started_from_rest_pose = true;
+  }
   naming_input(input.source_path, [&] {
     reacted.reaction = runtime::react_in_world(model, input.a, start.empty() ? nullptr : &start,
                                                with_attention, &options.noise);
   });
+  if (!rest_pose.empty())
+    ease_out_of_rest_pose(reacted.reaction.b, rest_pose,
+                          rest_pose_ease_frames(reacted.reaction.b.fps));
   reacted.recorded_b = std::move(input.b);
   input.b = reacted.reaction.b;
   reacted.interaction = std::move(input);

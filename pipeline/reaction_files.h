@@ -24,6 +24,9 @@ struct ReactOptions {
   std::string start_file;
   Motion start_pose;  // start_file's first frame once load_start_pose has read it
   bool no_start = false;
+  // A start in a rest pose (arms out and straight, core/rest_pose_start.h) is kept exactly as
+  // posed, instead of starting from a natural standing pose and easing out of it.
+  bool start_as_posed = false;
   bool truth = false;  // glTF: also show the input's recorded B in green
   float fps = 15.0f;   // of inputs that do not state one
   ExportOptions exporting;
@@ -56,6 +59,9 @@ struct ReactedInput {
   // A start-conditioned model had no start for B (the input has no B, no --start): it
   // placed B where it learned B usually stands.
   bool placed_by_model = false;
+  // B's start was a rest pose: the reaction started from a natural standing pose of its
+  // proportions and eased out of the rest pose over its first frames.
+  bool started_from_rest_pose = false;
 };
 
 // Reads start_file's start pose into start_pose, so that many inputs share one read.

@@ -1,17 +1,28 @@
 #include "model/runtime/live_reactor.h"
 
+#include "core/rest_pose_start.h"
+
 namespace reactgan::runtime {
 
-LiveReactor::LiveReactor(const RuntimeGenerator& generator, const float* start_world)
+LiveReactor::LiveReactor(const RuntimeGenerator& generator, const float* start_world,
+                         bool start_as_posed)
     : generator_(generator), reactor_(generator) {
   const GeneratorShape& shape = generator.shape();
   if (start_world) start_world_.assign(start_world, start_world + shape.dims());
+  if (start_world && shape.conditioned && !start_as_posed) {
+    const Motion given = pose_motion(start_world, shape.joints, shape.fps);
+    if (looks_like_rest_pose(given)) {
+      rest_pose_ = given;
+      start_world_ = natural_standing_pose(given, shape.default_start).positions;
+    }
+  }
   reset();
 }
 
 void LiveReactor::reset() {
   reactor_.reset();
   keeper_.reset();
+  frames_kept_ = 0;
   if (start_world_.empty()) return;
   reactor_.set_start(start_world_.data());
   // As react_in_world: only a start-conditioned model starts from B's pose and keeps its
@@ -35,6 +46,10 @@ std::vector<std::vector<float>> LiveReactor::finish() {
 
 void LiveReactor::keep(std::vector<float>& pose) {
   if (keeper_) keeper_->keep(pose.data());
+  if (!rest_pose_.empty())
+    ease_frame_out_of_rest_pose(pose.data(), rest_pose_, frames_kept_,
+                                rest_pose_ease_frames(generator_.shape().fps));
+  ++frames_kept_;
 }
 
 }  // namespace reactgan::runtime

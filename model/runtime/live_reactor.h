@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/body_size.h"
+#include "core/motion.h"
 #include "model/runtime/streaming_reactor.h"
 
 namespace reactgan::runtime {
@@ -15,8 +16,11 @@ namespace reactgan::runtime {
 class LiveReactor {
  public:
   // start_world: B's start pose (joints x 3 floats, world space), or null for where the
-  // model places B. Throws InputError when the model cannot stream.
-  LiveReactor(const RuntimeGenerator& generator, const float* start_world);
+  // model places B. A start in a rest pose (arms out) starts B from a natural standing pose
+  // and eases out of it, as react does (core/rest_pose_start.h), unless start_as_posed.
+  // Throws InputError when the model cannot stream.
+  LiveReactor(const RuntimeGenerator& generator, const float* start_world,
+              bool start_as_posed = false);
 
   // A's next frame (joints x 3, world space). B's frame once one is ready (from the
   // look-ahead-th frame on), in world space.
@@ -36,6 +40,8 @@ class LiveReactor {
   StreamingReactor reactor_;
   std::vector<float> start_world_;     // empty: none given
   std::optional<StartKeeper> keeper_;  // a start-conditioned model with a start
+  Motion rest_pose_;                   // the start as given, when a rest pose to ease out of
+  int frames_kept_ = 0;
 };
 
 }  // namespace reactgan::runtime

@@ -65,6 +65,11 @@ void react_one(const runtime::RuntimeGenerator& model, const ReactCommandOptions
         pipeline::react_to_interaction(model, interaction, run.options, !options.attention.empty());
     if (run.sample <= 1) {
       warn_about_start(model.shape(), options, reacted.placed_by_model ? 1 : 0);
+      if (reacted.started_from_rest_pose)
+        std::fprintf(stderr,
+                     "B's start is a rest pose (arms out): B starts from a natural standing "
+                     "pose of its proportions, easing out of the rest pose over 0.6 s "
+                     "(--start-as-posed keeps the pose)\n");
       if (reacted.reaction.resampled)
         std::printf("resampled A from %g to the model's %g fps and B back\n",
                     reacted.interaction.a.fps, model.shape().fps);
@@ -178,6 +183,10 @@ void add_react_command(CLI::App& app) {
                       "file --input takes; default: the input's own B, when it has one");
   command->add_flag("--no-start", options->reacting.no_start,
                     "ignore the input's recorded B: the model places B by itself");
+  command->add_flag("--start-as-posed", options->reacting.start_as_posed,
+                    "start exactly from a start in a rest pose (T- or A-pose, arms out); by "
+                    "default B then starts from a natural standing pose of its proportions, "
+                    "easing out of the rest pose over 0.6 s");
   command
       ->add_option("--samples", options->reacting.samples,
                    "K different reactions from a model trained with --noise, written as "

@@ -4,6 +4,7 @@
 #   --zip io_reactgan.zip --binary reactgan --work DIR --glb X.glb --bvh X_A.bvh --reference R.json
 import argparse
 import json
+import math
 import os
 import sys
 
@@ -299,6 +300,45 @@ reset()
 bpy.ops.import_scene.reactgan(filepath=args.shake_rigify_glb)
 generate_on_reactor(bpy.data.objects["A"], bpy.data.objects["B"], ["B_hand.L", "B_hand.R"],
                     "a Rigify meta-rig", actor_hands=("A_hand.L", "A_hand.R"))
+
+# The Human meta-rig left in its rest pose (arms out, as characters arrive), stood where the
+# recorded B stood and facing A: B starts exactly as posed, eases into a natural standing
+# pose of its own proportions (no arm still out to the side 0.6 s in), and its hand meets A's.
+reset()
+import addon_utils  # noqa: E402
+
+bpy.ops.import_scene.reactgan(filepath=args.shake_glb)
+recorded_b = bpy.data.objects["B"]
+first = int(recorded_b.animation_data.action.frame_range[0])
+bpy.context.scene.frame_set(first)
+stood = {n: recorded_b.matrix_world @ recorded_b.pose.bones["B_" + n].head
+         for n in ("neck", "head", "left_hip", "right_hip", "left_foot", "right_foot",
+                   "left_shoulder", "right_shoulder")}
+for obj in [recorded_b, *recorded_b.children]:
+    bpy.data.objects.remove(obj, do_unlink=True)
+facing = (stood["head"] - stood["neck"]).normalized().cross(
+    stood["left_shoulder"] - stood["right_shoulder"]).normalized()
+addon_utils.enable("rigify", default_set=True)
+bpy.ops.object.armature_human_metarig_add()
+rest_rig = bpy.context.active_object
+ankle_height = rest_rig.data.bones["foot.L"].head_local.z
+hips = (stood["left_hip"] + stood["right_hip"]) / 2
+floor = min(stood["left_foot"].z, stood["right_foot"].z) - ankle_height
+rest_rig.location = (hips.x, hips.y, floor)
+rest_rig.rotation_euler = (0, 0, math.atan2(facing.x, -facing.y))
+bpy.context.view_layer.update()
+generate_on_reactor(bpy.data.objects["A"], rest_rig, ["hand.L", "hand.R"],
+                    "the Human meta-rig in its rest pose")
+side = (rest_rig.matrix_world @ rest_rig.pose.bones["upper_arm.L"].head -
+        rest_rig.matrix_world @ rest_rig.pose.bones["upper_arm.R"].head).normalized()
+bpy.context.scene.frame_set(first + 10)
+sideways = []
+for bone, sign in (("upper_arm.L", 1), ("upper_arm.R", -1)):
+    pose_bone = rest_rig.pose.bones[bone]
+    arm = (rest_rig.matrix_world @ pose_bone.tail - rest_rig.matrix_world @ pose_bone.head).normalized()
+    sideways.append(math.degrees(arm.angle(side * sign)))
+check(min(sideways) > 35, f"the rest-posed meta-rig's arms come down from the T-pose "
+      f"(upper arms {sideways[0]:.0f} and {sideways[1]:.0f} degrees from pointing sideways)")
 
 # Show Mapping on a Rigify Human meta-rig made here: the panel's list says which bone
 # plays each joint, found from the hierarchy (Rigify has no bone called head or neck).

@@ -17,6 +17,7 @@
 #include "core/skeleton.h"
 #include "datasets/motion_io.h"
 #include "datasets/sbu_reader.h"
+#include "datasets/sbu_writer.h"
 #include "datasets/synthetic.h"
 #include "exporters/bvh.h"
 #include "exporters/exr.h"
@@ -746,6 +747,66 @@ TEST_CASE("react starts B where the input's B stands, or where --start says, and
                                dir.file("missing.txt") + " --out " + dir.file("x.txt"));
   CHECK(bad_start.status == 1);
   CHECK_THAT(bad_start.output, Catch::Contains("missing.txt"));
+}
+
+TEST_CASE("a start in a rest pose (arms out) starts from a natural standing pose and eases out",
+          "[cli][condition]") {
+  using namespace reactgan;
+  TempDir dir;
+  const std::string model = dir.file("model");
+  REQUIRE(
+      run("train --preset tiny --epochs 2 --per-class 1 --classes shake --out " + model).status ==
+      0);
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes shake").status == 0);
+  const std::string input = dir.file("d/s01s02/05/001/skeleton_pos.txt");
+  const Interaction recorded = read_sbu_file(input, 15.0f);
+  // The recorded B's first frame in a T-pose: each arm straight out to its side.
+  Interaction t_pose;
+  t_pose.a = recorded.b.slice(0, 1);
+  Motion& pose = t_pose.a;
+  const Eigen::Vector3f side =
+      (pose.at(0, sbu::kLeftShoulder) - pose.at(0, sbu::kRightShoulder)).normalized();
+  for (const auto& [shoulder, sign] :
+       {std::pair<int, float>{sbu::kLeftShoulder, 1.0f}, {sbu::kRightShoulder, -1.0f}}) {
+    const Eigen::Vector3f at = pose.at(0, shoulder);
+    const float upper = (pose.at(0, shoulder + 1) - at).norm();
+    const float lower = (pose.at(0, shoulder + 2) - pose.at(0, shoulder + 1)).norm();
+    pose.at(0, shoulder + 1) = at + sign * upper * side;
+    pose.at(0, shoulder + 2) = at + sign * (upper + lower) * side;
+  }
+  t_pose.b = t_pose.a;  // the start is the first frame of B (here B = A)
+  write_sbu_file(dir.file("t_pose.txt"), t_pose);
+  // The upper arm's angle from hanging down (the body's down: neck to hips), in degrees.
+  auto arm_raised = [](const Motion& b, int f) {
+    const Eigen::Vector3f down = 0.5f * (b.at(f, sbu::kLeftHip) + b.at(f, sbu::kRightHip)) -
+                                 Eigen::Vector3f(b.at(f, sbu::kNeck));
+    const Eigen::Vector3f arm = b.at(f, sbu::kLeftElbow) - b.at(f, sbu::kLeftShoulder);
+    return std::acos(std::clamp(arm.normalized().dot(down.normalized()), -1.0f, 1.0f)) * 57.3f;
+  };
+  CHECK(arm_raised(pose, 0) > 80);
+  auto react = [&](const std::string& extra, const std::string& out) {
+    const Result result = run("react --model " + model + " --input " + input + " --start " +
+                              dir.file("t_pose.txt") + " --out " + out + " " + extra);
+    INFO(result.output);
+    REQUIRE(result.status == 0);
+    return std::make_pair(result.output, read_sbu_file(out, 15.0f).b);
+  };
+  const auto [log, eased] = react("", dir.file("eased.txt"));
+  CHECK_THAT(log, Catch::Contains("rest pose"));
+  // It starts exactly as posed, then its arms come down over 0.6 s (9 frames at 15 fps).
+  CHECK((Eigen::Vector3f(eased.at(0, sbu::kLeftHand)) - pose.at(0, sbu::kLeftHand)).norm() < 0.01f);
+  CHECK(arm_raised(eased, 0) > 80);
+  CHECK(arm_raised(eased, 12) < 45);
+  CHECK(arm_raised(eased, 5) < arm_raised(eased, 0));
+  // Its body stays its own: every bone at the start pose's length, every frame.
+  const std::vector<float> bones = bone_lengths_at(pose, 0);
+  for (int f = 0; f < eased.frames; ++f)
+    for (size_t i = 0; i < bones.size(); ++i)
+      CHECK(std::abs(bone_lengths_at(eased, f)[i] - bones[i]) < 2e-3f);
+
+  const auto [kept_log, kept] = react("--start-as-posed", dir.file("kept.txt"));
+  CHECK(kept_log.find("rest pose") == std::string::npos);
+  CHECK(arm_raised(kept, 12) > 60);
 }
 
 TEST_CASE("eval reports the still baseline and what animators see", "[cli][condition]") {

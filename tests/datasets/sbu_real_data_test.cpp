@@ -4,6 +4,7 @@
 #include <set>
 
 #include "core/normalisation.h"
+#include "core/rest_pose_start.h"
 #include "datasets/dataset_summary.h"
 #include "datasets/folds.h"
 #include "datasets/sbu_reader.h"
@@ -65,4 +66,15 @@ TEST_CASE("normalised SBU: A faces +Z at the origin, B mostly in front, round tr
   INFO("B in front of A in " << in_front << " of 261");
   CHECK(in_front > 0.9 * 261);
   CHECK(worst < 1e-6);
+}
+
+TEST_CASE("no recorded person starts in what reads as a rest pose (arms out to the sides)",
+          "[sbu]") {
+  // core/rest_pose_start.h replaces a T- or A-posed start with a natural standing pose: no
+  // real start may be taken for one, not even a B that stands with its arms raised.
+  int rest_poses = 0;
+  for (const Interaction& interaction : sbu().interactions)
+    for (const Motion* person : {&interaction.a, &interaction.b})
+      rest_poses += looks_like_rest_pose(person->slice(0, 1));
+  CHECK(rest_poses == 0);
 }
