@@ -87,9 +87,53 @@ def basis(bone, targets):
     return rest_relative.inverted() @ targets[bone.parent.name].inverted() @ targets[bone.name]
 
 
+# The rig Rigify generates: its DEF- bones (which reactgan maps) are driven by constraints
+# from the controls, so keys on DEF- bones do nothing. The reaction is baked onto the FK
+# controls (arms and legs switched to FK), each control posed so that the DEF- bone it
+# drives lands where the reaction puts it; parents first.
+RIGIFY_FK_CONTROLS = [("torso", "DEF-spine"), ("hips", "DEF-spine"), ("chest", "DEF-spine.003"),
+                      ("neck", "DEF-spine.004"), ("head", "DEF-spine.006")]
+for _side in ("L", "R"):
+    RIGIFY_FK_CONTROLS += [(control % _side, deform % _side) for control, deform in (
+        ("shoulder.%s", "DEF-shoulder.%s"), ("upper_arm_fk.%s", "DEF-upper_arm.%s"),
+        ("forearm_fk.%s", "DEF-forearm.%s"), ("hand_fk.%s", "DEF-hand.%s"),
+        ("thigh_fk.%s", "DEF-thigh.%s"), ("shin_fk.%s", "DEF-shin.%s"),
+        ("foot_fk.%s", "DEF-foot.%s"))]
+RIGIFY_IK_FK_SWITCHES = ["upper_arm_parent.L", "upper_arm_parent.R", "thigh_parent.L", "thigh_parent.R"]
+
+
+def is_rigify_control_rig(armature):
+    """Whether the armature is a rig Rigify generated (with its FK controls)."""
+    bones = armature.pose.bones
+    return armature.data.get("rig_id") is not None and all(
+        c in bones and d in bones for c, d in RIGIFY_FK_CONTROLS)
+
+
+def _key(pose_bone, frame):
+    rotation = {"QUATERNION": "rotation_quaternion", "AXIS_ANGLE": "rotation_axis_angle"}.get(
+        pose_bone.rotation_mode, "rotation_euler")
+    for path in ("location", rotation, "scale"):
+        pose_bone.keyframe_insert(path, frame=frame, group=pose_bone.name)
+
+
+def _pose_rigify_controls(context, reactor, targets, frame):
+    """Poses and keys the FK controls (IK switched to FK) so that their DEF- bones reach
+    targets (armature-space matrices per bone name)."""
+    for switch in RIGIFY_IK_FK_SWITCHES:
+        reactor.pose.bones[switch]["IK_FK"] = 1.0  # Rigify: 1 is FK
+        reactor.pose.bones[switch].keyframe_insert('["IK_FK"]', frame=frame, group=switch)
+    for control, deform in RIGIFY_FK_CONTROLS:
+        pose_bone = reactor.pose.bones[control]
+        rest = reactor.data.bones[deform].matrix_local.inverted() @ reactor.data.bones[control].matrix_local
+        pose_bone.matrix = targets[deform] @ rest
+        context.view_layer.update()  # the next control is posed under this one's new pose
+        _key(pose_bone, frame)
+
+
 def transfer_action(scene, source, reactor, frame_start, frame_end):
     """Bakes the imported reaction `source` onto `reactor` as a new action named after it;
-    the reactor's previous action stays in the file (fake user). Returns the action."""
+    the reactor's previous action stays in the file (fake user). Returns the action. A rig
+    Rigify generated gets the reaction on its FK controls (RIGIFY_FK_CONTROLS)."""
     if reactor.animation_data is None:
         reactor.animation_data_create()
     previous = reactor.animation_data.action
@@ -101,10 +145,14 @@ def transfer_action(scene, source, reactor, frame_start, frame_end):
     if not matched:
         raise importer.ReactganError(f"no bone of {reactor.name} came back from reactgan")
     current = scene.frame_current
+    rigify = is_rigify_control_rig(reactor)
     try:
         for frame in range(frame_start, frame_end + 1):
             scene.frame_set(frame)
             targets = _posed_targets(source, reactor)
+            if rigify:
+                _pose_rigify_controls(bpy.context, reactor, targets, frame)
+                continue
             for bone in reactor.data.bones:
                 pose_bone = reactor.pose.bones[bone.name]
                 pose_bone.rotation_mode = "QUATERNION"

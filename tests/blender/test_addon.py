@@ -340,6 +340,79 @@ for bone, sign in (("upper_arm.L", 1), ("upper_arm.R", -1)):
 check(min(sideways) > 35, f"the rest-posed meta-rig's arms come down from the T-pose "
       f"(upper arms {sideways[0]:.0f} and {sideways[1]:.0f} degrees from pointing sideways)")
 
+# The rig Rigify generates from the Human meta-rig, as the reactor: its DEF- bones follow
+# constraints from the controls, so Generate bakes onto the FK controls (IK switched to FK).
+# With the constraints live, its limbs' DEF- bones must point as the reaction reactgan
+# retargets onto this rig (the CLI run here on the same actor, start and rig).
+reset()
+scene = bpy.context.scene
+bpy.ops.import_scene.reactgan(filepath=args.shake_glb)
+recorded_b = bpy.data.objects["B"]
+for obj in [recorded_b, *recorded_b.children]:
+    bpy.data.objects.remove(obj, do_unlink=True)
+addon_utils.enable("rigify", default_set=True)
+bpy.ops.object.armature_human_metarig_add()
+control_meta = bpy.context.active_object
+bpy.ops.pose.rigify_generate()
+control_rig = next(o for o in bpy.data.objects if o.type == "ARMATURE" and o.data.get("rig_id"))
+bpy.data.objects.remove(control_meta, do_unlink=True)
+control_rig.location = (hips.x, hips.y, floor)  # where the recorded B stood, facing A
+control_rig.rotation_euler = (0, 0, math.atan2(facing.x, -facing.y))
+bpy.context.view_layer.update()
+actor = bpy.data.objects["A"]
+first, last = (int(x) for x in actor.animation_data.action.frame_range)
+from io_reactgan import preferences as addon_preferences, reactor as addon_reactor, sampling as addon_sampling  # noqa: E402
+reference_dir = os.path.join(args.work, "rigify_reference")
+os.makedirs(reference_dir, exist_ok=True)
+addon_sampling.write_sample(os.path.join(reference_dir, "actor.json"),
+                            addon_sampling.sample_armature(scene, actor, first, last))
+addon_sampling.write_sample(os.path.join(reference_dir, "start.json"),
+                            addon_reactor.start_sample(scene, control_rig, first))
+addon_reactor.export_rig(bpy.context, control_rig, os.path.join(reference_dir, "rig.fbx"))
+reference_command = [args.binary, "react", "--input", os.path.join(reference_dir, "actor.json"),
+                     "--start", os.path.join(reference_dir, "start.json"),
+                     "--rig", os.path.join(reference_dir, "rig.fbx"),
+                     "--out", os.path.join(reference_dir, "reaction.glb")]
+if scene.reactgan_contacts:
+    reference_command.append("--contacts")
+reference_model = bpy.path.abspath(scene.reactgan_model or addon_preferences.get(bpy.context).default_model)
+if reference_model:
+    reference_command += ["--model", reference_model]
+import subprocess  # noqa: E402
+
+subprocess.run(reference_command, check=True, capture_output=True)
+generate_on_reactor(actor, control_rig, ["DEF-hand.L", "DEF-hand.R"], "Rigify's generated control rig")
+fk_keyed = control_rig.animation_data.action.fcurves.find('pose.bones["upper_arm_fk.L"].rotation_quaternion', index=0)
+check(fk_keyed is not None, "the reaction is keyed on the FK controls (upper_arm_fk.L)")
+check(abs(control_rig.pose.bones["upper_arm_parent.L"]["IK_FK"] - 1.0) < 1e-6, "the arms are switched to FK")
+before = set(bpy.data.objects)
+import numpy  # noqa: E402
+
+if "bool" not in numpy.__dict__:  # Blender 3.4's glTF importer uses np.bool (NumPy 1.24)
+    numpy.bool = bool
+bpy.ops.import_scene.gltf(filepath=os.path.join(reference_dir, "reaction.glb"))
+reference_rig = next(o for o in bpy.data.objects if o not in before and o.type == "ARMATURE" and
+                     any(b.name == "B_DEF-upper_arm.L" for b in o.pose.bones))
+limbs = [("DEF-upper_arm.%s", "DEF-forearm.%s"), ("DEF-forearm.%s", "DEF-hand.%s"),
+         ("DEF-thigh.%s", "DEF-shin.%s"), ("DEF-shin.%s", "DEF-foot.%s")]
+angles = {}
+for frame in range(first, last + 1, max(1, (last - first) // 20)):
+    scene.frame_set(frame)
+    for side in ("L", "R"):
+        for a, b in limbs:
+            a, b = a % side, b % side
+            ours = (control_rig.matrix_world @ control_rig.pose.bones[b].head -
+                    control_rig.matrix_world @ control_rig.pose.bones[a].head)
+            theirs = (reference_rig.matrix_world @ reference_rig.pose.bones["B_" + b].head -
+                      reference_rig.matrix_world @ reference_rig.pose.bones["B_" + a].head)
+            angles.setdefault(a, []).append(math.degrees(ours.angle(theirs, 0.0)))
+means = {bone: sum(v) / len(v) for bone, v in angles.items()}
+worst_bone = max(means, key=means.get)
+mean_angle = sum(means.values()) / len(means)
+check(mean_angle <= 5 and means[worst_bone] <= 10,
+      f"the control rig's DEF- limbs follow the reaction with its constraints live (mean "
+      f"{mean_angle:.2f} degrees, worst {worst_bone} {means[worst_bone]:.2f})")
+
 # Show Mapping on a Rigify Human meta-rig made here: the panel's list says which bone
 # plays each joint, found from the hierarchy (Rigify has no bone called head or neck).
 reset()
