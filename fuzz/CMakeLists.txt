@@ -25,6 +25,7 @@ add_library(fuzz_parsers STATIC
   ${root}/model/runtime/runtime_generator.cpp
   ${root}/model/runtime/safetensors.cpp
   ${root}/model/train/crossval_report.cpp
+  ${root}/retarget/declared_humanoid.cpp
   ${root}/retarget/joint_mapping.cpp
   ${root}/retarget/rig.cpp
   ${root}/retarget/skeleton_structure.cpp
@@ -34,7 +35,7 @@ target_compile_options(fuzz_parsers PUBLIC -g -O1 -fsanitize=fuzzer-no-link ${sa
 target_link_libraries(fuzz_parsers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 foreach(name sbu_text motion_csv_json named_json bvh safetensors rig_map model_config
-             crossval_json)
+             crossval_json declared_humanoid)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE fuzz_parsers -fsanitize=fuzzer ${sanitizers})
 endforeach()

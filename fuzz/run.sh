@@ -15,15 +15,17 @@ CXX=clang++ cmake -S "$here/.." -B "$build" -DREACTGAN_FUZZ=ON -DCMAKE_BUILD_TYP
 cmake --build "$build" -j"$(nproc 2>/dev/null || echo 2)" >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-for target in ${FUZZ_TARGETS:-sbu_text motion_csv_json named_json bvh safetensors rig_map model_config crossval_json rig_file}; do
+for target in ${FUZZ_TARGETS:-sbu_text motion_csv_json named_json bvh safetensors rig_map model_config crossval_json declared_humanoid rig_file}; do
   mkdir -p "$work/$target/corpus" "$work/$target/tmp"
   cp "$here/corpus/$target/"* "$work/$target/corpus/" 2>/dev/null || true
   # Assimp (Debian's, not ours) leaks on some malformed files: leaks are not checked behind it.
-  leaks=1
-  [ "$target" = rig_file ] && leaks=0
+  # Nor is it fast on them: a mutated Collada file can make it allocate up to the reader's
+  # 6 GB limit before it gives up, 30-90 s on a busy two-core machine; past 300 s it hangs.
+  leaks=1 timeout=60
+  [ "$target" = rig_file ] && leaks=0 timeout=300
   # -rss_limit_mb: a parser that allocates what a file claims fails here, at 2 GB.
   if ! TMPDIR="$work/$target/tmp" "$build/bin/fuzz_$target" -max_total_time="$seconds" \
-      -rss_limit_mb=2048 -timeout=60 -detect_leaks="$leaks" -artifact_prefix="$work/$target/" \
+      -rss_limit_mb=2048 -timeout="$timeout" -detect_leaks="$leaks" -artifact_prefix="$work/$target/" \
       "$work/$target/corpus" >"$work/$target.log" 2>&1; then
     tail -40 "$work/$target.log" >&2
     trap - EXIT

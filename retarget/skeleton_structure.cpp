@@ -636,10 +636,11 @@ HumanoidLayout declared_layout(const SkeletonGraph& skeleton, const DeclaredJoin
   const int chest = common_ancestor(skeleton.parents, layout.sbu_joints[sbu::kLeftShoulder],
                                     layout.sbu_joints[sbu::kRightShoulder]);
   if (neck < 0 || chest < 0 ||
-      common_ancestor(skeleton.parents, layout.pelvis, chest) != layout.pelvis)
+      common_ancestor(skeleton.parents, layout.pelvis, chest) != layout.pelvis ||
+      common_ancestor(skeleton.parents, chest, head) != chest)
     throw InputError(source +
                      ": the file declares a humanoid whose arms do not hang from a chest "
-                     "above its hips");
+                     "between its hips and its head");
   for (int node = chest; node >= 0 && node != skeleton.parents[layout.pelvis];
        node = skeleton.parents[node])
     layout.spine.insert(layout.spine.begin(), node);
