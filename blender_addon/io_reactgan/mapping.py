@@ -76,7 +76,12 @@ def draw_mapping(layout, context):
     report = json.loads(text)
     box = layout.box()
     box.label(text=f"{report['armature']}: pelvis {report['pelvis']}", icon="ARMATURE_DATA")
+    sources = report.get("sources", {})
     for joint, bone in report["map"].items():
         row = box.row()
         row.label(text=joint)
         row.label(text=bone)
+        # What decided it: the file's own declaration, its structure, names or your map.
+        row.label(text=sources.get(joint, ""))
+    for bone, follows in report.get("ik_targets", {}).items():
+        box.label(text=f"IK bone {bone} moves with {follows}", icon="CON_KINEMATIC")

@@ -430,6 +430,8 @@ expected_map = {"head": "spine.006", "neck": "spine.004", "torso": "spine.002",
                 "right_hip": "thigh.R", "right_knee": "shin.R", "right_foot": "foot.R"}
 got_map = {joint: shown.get("map", {}).get(joint) for joint in expected_map}
 check(got_map == expected_map, f"the meta-rig's bones play the right joints ({got_map})")
+check(set(shown.get("sources", {}).values()) == {"structure"},
+      f"the panel says the structure decided every joint ({shown.get('sources')})")
 
 # --- A binary FBX written by Blender is a rig reactgan retargets onto (through Assimp).
 reset()
