@@ -206,6 +206,23 @@ TEST_CASE("Unreal's Mannequin: Z up, five spine bones, two neck bones, twist and
     CHECK(mean < 5.0f);
     CHECK(worst < 10.0f);
   }
+  // Its IK bones hang from the root: the feet move with the calves (so they stay at the
+  // ankles), the gun hand with the right forearm (ik_hand_l/r below it, with it); the IK
+  // roots at the floor's origin drive nothing.
+  const HumanoidLayout mapped_layout = map_humanoid(b.graph, "mannequin.fbx");
+  std::map<std::string, std::string> ik;
+  for (const HumanoidLayout::IkTarget& target : mapped_layout.ik_targets)
+    ik[b.graph.names[target.node]] = sbu_skeleton().joint_names[target.moves_with_sbu_joint];
+  CHECK(ik == std::map<std::string, std::string>{{"ik_foot_l", "left_knee"},
+                                                 {"ik_foot_r", "right_knee"},
+                                                 {"ik_hand_gun", "right_elbow"}});
+  auto node = [&](const std::string& name) {
+    return static_cast<int>(std::find(b.graph.names.begin(), b.graph.names.end(), name) -
+                            b.graph.names.begin());
+  };
+  CHECK(mapped_layout.motion_parents[node("ik_foot_l")] == node("calf_l"));
+  CHECK(mapped_layout.motion_parents[node("ik_foot_root")] == node("root"));
+  CHECK(mapped_layout.motion_parents[node("ik_hand_l")] == node("ik_hand_gun"));
 }
 
 TEST_CASE(
