@@ -14,8 +14,12 @@ source "$source_dir/tests/blender/rig_test_setup.sh"
 
 # The files are what they claim: Assimp, left to itself, puts $AssimpFbx$ helpers between
 # the FBX's bones; the IK rig's feet hang from its root.
-assimp info "$work/rigs/mixamo_pivots.fbx" | grep -q 'mixamorig:LeftLeg_\$AssimpFbx\$_PreRotation'
-assimp info "$work/rigs/ik_feet.fbx" | grep -q '^    ├╴foot.L'
+# (Into files first: grep -q stops reading at the match, and with pipefail assimp's SIGPIPE
+# would fail the test whenever it had more to write.)
+assimp info "$work/rigs/mixamo_pivots.fbx" >"$work/pivots.txt"
+assimp info "$work/rigs/ik_feet.fbx" >"$work/ik_feet.txt"
+grep -q 'mixamorig:LeftLeg_\$AssimpFbx\$_PreRotation' "$work/pivots.txt"
+grep -q '^    ├╴foot.L' "$work/ik_feet.txt"
 
 cases=()
 for rig in mixamo_pivots.fbx ik_feet.fbx avatar_vrm1.vrm avatar_vrm0.vrm rigify_game.fbx rigify_game.glb; do
