@@ -83,6 +83,13 @@ Motion natural_standing_pose(const Motion& pose, const std::vector<float>& typic
   return out;
 }
 
+Motion replace_rest_pose(Motion& start, const std::vector<float>& typical) {
+  if (!looks_like_rest_pose(start)) return Motion();
+  Motion given = start;
+  start = natural_standing_pose(given, typical);
+  return given;
+}
+
 void ease_frame_out_of_rest_pose(float* pose, const Motion& rest, int frame, int frames) {
   if (rest.joints != sbu::kJointCount || rest.empty() || frame >= frames) return;
   // Smoothstep from the rest pose (weight 0) to the reaction (1) at frame `frames`.

@@ -22,6 +22,11 @@ bool looks_like_rest_pose(const Motion& pose);
 // every bone keeping its length; the torso, head and legs are untouched.
 Motion natural_standing_pose(const Motion& pose, const std::vector<float>& typical);
 
+// A start in a rest pose made natural: when `start` looks like a rest pose, it becomes
+// natural_standing_pose(start, typical) and the pose as given is returned, for the reaction
+// to ease out of; otherwise `start` stays and the motion returned is empty.
+Motion replace_rest_pose(Motion& start, const std::vector<float>& typical);
+
 // B's first `frames` frames eased out of the rest pose: frame 0 is `rest`'s arms, each
 // arm's bones turning to the reaction's over the frames (directions blended, lengths kept).
 void ease_out_of_rest_pose(Motion& b, const Motion& rest, int frames);

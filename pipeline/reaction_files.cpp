@@ -57,12 +57,11 @@ ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Intera
                      ": B's start state needs " + std::to_string(shape.joints) + " joints");
   ReactedInput reacted;
   reacted.placed_by_model = shape.conditioned && start.empty();
-  Motion rest_pose;  // the start as given, when it is a rest pose to ease out of
-  if (shape.conditioned && !options.start_as_posed && looks_like_rest_pose(start)) {
-    rest_pose = start;
-    start = natural_standing_pose(start, shape.default_start);
-    reacted.started_from_rest_pose = true;
-  }
+  // The start as given, when it is a rest pose to ease out of.
+  const Motion rest_pose = shape.conditioned && !options.start_as_posed
+                               ? replace_rest_pose(start, shape.default_start)
+                               : Motion();
+  reacted.started_from_rest_pose = !rest_pose.empty();
   naming_input(input.source_path, [&] {
     reacted.reaction = runtime::react_in_world(model, input.a, start.empty() ? nullptr : &start,
                                                with_attention, &options.noise);

@@ -1,13 +1,8 @@
 #include "retarget/declared_humanoid.h"
 
-#include <cstdint>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "core/file_names.h"
 #include "core/json_depth.h"
 #include "core/skeleton.h"
 
@@ -83,22 +78,11 @@ void read_extras(const Json& gltf, const std::vector<std::string>& names, Declar
       declare(out, *bone, i < names.size() ? names[i] : "");
 }
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-// A GLB's JSON chunk (its length checked by rig_file_checks before this is read).
-std::string glb_json(const std::string& bytes) {
-  if (bytes.size() < 20) return "";
-  uint32_t length = 0;
-  std::memcpy(&length, bytes.data() + 12, 4);
-  return length <= bytes.size() - 20 ? bytes.substr(20, length) : "";
-}
-
 }  // namespace
 
-DeclaredHumanoid declared_humanoid_in_gltf(const std::string& json_text) {
+DeclaredHumanoid declared_humanoid_in_gltf(const std::string& json_text,
+                                           const std::string& source) {
+  require_json_depth(json_text, source);
   DeclaredHumanoid out;
   const Json gltf = Json::parse(json_text, nullptr, false);
   if (gltf.is_discarded() || !gltf.is_object()) return out;
@@ -145,15 +129,6 @@ DeclaredJoints declared_joints(const DeclaredHumanoid& declared) {
   for (const char* name : {"spine", "chest", "upperChest"})
     if (!bone(name).empty()) out.spine.push_back(bone(name));
   return out;
-}
-
-DeclaredHumanoid read_declared_humanoid(const std::string& path) {
-  const std::string extension = lowercase_extension(path);
-  if (extension != ".glb" && extension != ".gltf" && extension != ".vrm") return {};
-  const std::string bytes = read_bytes(path);
-  const std::string json = bytes.compare(0, 4, "glTF") == 0 ? glb_json(bytes) : bytes;
-  require_json_depth(json, path);
-  return declared_humanoid_in_gltf(json);
 }
 
 }  // namespace reactgan

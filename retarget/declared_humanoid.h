@@ -17,16 +17,16 @@ struct DeclaredHumanoid {
   bool empty() const { return bones.empty(); }
 };
 
-// The declaration in a glTF, GLB or VRM file; empty for other formats and for files that
-// declare nothing. Declarations that point at no node, or at a node whose name another node
-// shares (the name would not say which), are left out.
-DeclaredHumanoid read_declared_humanoid(const std::string& path);
-
 // VRM's bones as reactgan's joints: upper arm -> shoulder, lower arm -> elbow, hand, upper
 // leg -> hip, lower leg -> knee, foot; head, neck; spine, chest and upper chest for the torso.
 DeclaredJoints declared_joints(const DeclaredHumanoid& declared);
 
-// The same from a glTF's JSON text (for tests and fuzzing).
-DeclaredHumanoid declared_humanoid_in_gltf(const std::string& json_text);
+// The declaration in a glTF's JSON text (a .gltf, or the JSON chunk of a .glb or .vrm:
+// rig_file_checks.h's check_rig_file returns it); empty when it declares nothing.
+// Declarations that point at no node, or at a node whose name another node shares (the name
+// would not say which), are left out. Throws InputError naming `source` when the JSON nests
+// deeper than any glTF does.
+DeclaredHumanoid declared_humanoid_in_gltf(const std::string& json_text,
+                                           const std::string& source = "glTF");
 
 }  // namespace reactgan

@@ -72,11 +72,12 @@ void check_gltf_nodes(const std::string& path, const std::string& json_text) {
   if (queue.size() != n) throw InputError(path + ": the nodes' children form a cycle");
 }
 
-void check_glb(const std::string& path, const std::string& bytes) {
+// A binary glTF's JSON chunk, its lengths checked.
+std::string glb_json(const std::string& path, const std::string& bytes) {
   if (bytes.size() < 20 || u32(bytes, 8) != bytes.size() || u32(bytes, 12) > bytes.size() - 20)
     throw InputError(path + ": a binary glTF whose declared length does not match the file (" +
                      std::to_string(bytes.size()) + " bytes)");
-  check_gltf_nodes(path, bytes.substr(20, u32(bytes, 12)));
+  return bytes.substr(20, u32(bytes, 12));
 }
 
 // Where the tag that starts at from ends ('>'), quotes and [brackets] respected (an
@@ -250,16 +251,20 @@ void check_fbx_models(const std::string& path, const std::string& bytes) {
 
 }  // namespace
 
-void check_rig_file(const std::string& path) {
+std::string check_rig_file(const std::string& path) {
   const uintmax_t size = std::filesystem::file_size(path);
   if (size > (uintmax_t{512} << 20)) throw InputError(path + ": a rig file over 512 MB");
-  const std::string bytes = read_all(path);
+  std::string bytes = read_all(path);
   const std::string extension = lowercase_extension(path);
-  if (bytes.compare(0, 4, "glTF") == 0) return check_glb(path, bytes);
-  if (extension == ".gltf") return check_gltf_nodes(path, bytes);
-  if (extension == ".dae" || extension == ".xml") return check_xml_depth(path, bytes);
-  if (extension == ".bvh") return check_brace_depth(path, bytes, "the BVH hierarchy");
-  if (extension == ".fbx") return check_fbx_models(path, bytes);
+  if (bytes.compare(0, 4, "glTF") == 0 || extension == ".gltf") {
+    std::string json = bytes.compare(0, 4, "glTF") == 0 ? glb_json(path, bytes) : std::move(bytes);
+    check_gltf_nodes(path, json);
+    return json;
+  }
+  if (extension == ".dae" || extension == ".xml") check_xml_depth(path, bytes);
+  if (extension == ".bvh") check_brace_depth(path, bytes, "the BVH hierarchy");
+  if (extension == ".fbx") check_fbx_models(path, bytes);
+  return "";
 }
 
 }  // namespace reactgan

@@ -14,8 +14,9 @@ inline constexpr int kMaxRigDepth = 10'000;
 inline constexpr long kMaxFbxModels = 200'000;
 
 // Size (at most 512 MB), a binary glTF's declared lengths, and per format the hierarchy's
-// depth (glTF/GLB: nodes' children, no cycles; Collada: element nesting; BVH: braces; FBX:
-// the number of Model records).
-void check_rig_file(const std::string& path);
+// depth (glTF/GLB/VRM: nodes' children, no cycles; Collada: element nesting; BVH: braces;
+// FBX: the number of Model records). Returns the JSON text of a glTF, GLB or VRM (what the
+// file may declare of its humanoid is read from it), empty for other formats.
+std::string check_rig_file(const std::string& path);
 
 }  // namespace reactgan

@@ -214,9 +214,9 @@ FileSkeleton skeleton_of(const std::vector<SceneNode>& nodes) {
 
 // The mapping of the file's joints onto reactgan's; a failure says how to write a map.
 HumanoidLayout map_rig(const SkeletonGraph& graph, const std::string& path,
-                       const JointMapOverride& overrides) {
+                       const JointMapOverride& overrides, const DeclaredJoints& declared) {
   try {
-    return map_humanoid(graph, path, overrides, declared_joints(read_declared_humanoid(path)));
+    return map_humanoid(graph, path, overrides, declared);
   } catch (const InputError& error) {
     throw InputError(std::string(error.what()) + ". `reactgan rig " + path +
                      " --write-map map.json` writes a map to edit; pass it with --map map.json");
@@ -323,12 +323,13 @@ void require_finite_rig(const UserRig& user, const std::string& path) {
 
 UserRig load_user_rig(const std::string& path, const JointMapOverride& overrides) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such rig file");
-  check_rig_file(path);
+  const std::string gltf_json = check_rig_file(path);
   const std::vector<SceneNode> nodes = read_scene(path);
   const FileSkeleton file = skeleton_of(nodes);
   const SkeletonGraph& graph = file.graph;
   require_plausible_nodes(graph, path);
-  const HumanoidLayout mapping = map_rig(graph, path, overrides);
+  const HumanoidLayout mapping =
+      map_rig(graph, path, overrides, declared_joints(declared_humanoid_in_gltf(gltf_json, path)));
   const std::vector<int>& mapped = mapping.sbu_joints;
   std::vector<int> to_rig;
   const std::vector<int> rig_joints =

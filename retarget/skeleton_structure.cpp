@@ -604,6 +604,14 @@ int common_ancestor(const std::vector<int>& parents, int a, int b) {
 
 namespace {
 
+// The skeleton's extent along +Y (0 for none): the height of a layout not found by the
+// structure, which knows its up axis.
+float height_along_y(const SkeletonGraph& skeleton) {
+  float low = std::numeric_limits<float>::infinity(), high = -low;
+  for (const Vec& p : skeleton.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
+  return skeleton.size() > 0 ? high - low : 0;
+}
+
 int index_of(const SkeletonGraph& skeleton, const std::string& name) {
   if (name.empty()) return -1;
   const auto at = std::find(skeleton.names.begin(), skeleton.names.end(), name);
@@ -658,9 +666,7 @@ HumanoidLayout declared_layout(const SkeletonGraph& skeleton, const DeclaredJoin
   if (torso < 0)
     torso = layout.spine[layout.spine.size() / 2], layout.joint_sources[sbu::kTorso] = "structure";
   layout.motion_parents = skeleton.parents;
-  float low = std::numeric_limits<float>::infinity(), high = -low;
-  for (const Vec& p : skeleton.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
-  layout.height = high - low;  // glTF, the only format that declares, is +Y up
+  layout.height = height_along_y(skeleton);  // glTF, the only format that declares, is +Y up
   layout.mapped_by = "declared by the file (" + declared.format + ")";
   return layout;
 }
@@ -673,9 +679,7 @@ HumanoidLayout named_layout(const SkeletonGraph& skeleton, const std::string& so
   layout.joint_sources.assign(sbu::kJointCount, "names");
   layout.mapped_by = "names";
   layout.motion_parents = skeleton.parents;
-  float low = std::numeric_limits<float>::infinity(), high = -low;
-  for (const Vec& p : skeleton.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
-  layout.height = skeleton.size() > 0 ? high - low : 0;
+  layout.height = height_along_y(skeleton);
   const int left = layout.sbu_joints[sbu::kLeftHip], right = layout.sbu_joints[sbu::kRightHip];
   layout.pelvis = common_ancestor(skeleton.parents, left, right);
   if (layout.pelvis < 0 || layout.pelvis == left || layout.pelvis == right)
@@ -718,12 +722,11 @@ namespace {
 // nearer that joint than any other). -1: neither.
 struct LimbEnds {
   int end, middle, upper;  // SBU joints: ankle, knee, hip (or wrist, elbow, shoulder)
-  bool is_arm;
 };
-constexpr LimbEnds kLimbs[] = {{sbu::kLeftFoot, sbu::kLeftKnee, sbu::kLeftHip, false},
-                               {sbu::kRightFoot, sbu::kRightKnee, sbu::kRightHip, false},
-                               {sbu::kLeftHand, sbu::kLeftElbow, sbu::kLeftShoulder, true},
-                               {sbu::kRightHand, sbu::kRightElbow, sbu::kRightShoulder, true}};
+constexpr LimbEnds kLimbs[] = {{sbu::kLeftFoot, sbu::kLeftKnee, sbu::kLeftHip},
+                               {sbu::kRightFoot, sbu::kRightKnee, sbu::kRightHip},
+                               {sbu::kLeftHand, sbu::kLeftElbow, sbu::kLeftShoulder},
+                               {sbu::kRightHand, sbu::kRightElbow, sbu::kRightShoulder}};
 
 int driven_joint(const SkeletonGraph& skeleton, const HumanoidLayout& layout, const Vec& at) {
   auto position = [&](int sbu_joint) { return skeleton.positions[layout.sbu_joints[sbu_joint]]; };

@@ -10,11 +10,9 @@ LiveReactor::LiveReactor(const RuntimeGenerator& generator, const float* start_w
   const GeneratorShape& shape = generator.shape();
   if (start_world) start_world_.assign(start_world, start_world + shape.dims());
   if (start_world && shape.conditioned && !start_as_posed) {
-    const Motion given = pose_motion(start_world, shape.joints, shape.fps);
-    if (looks_like_rest_pose(given)) {
-      rest_pose_ = given;
-      start_world_ = natural_standing_pose(given, shape.default_start).positions;
-    }
+    Motion start = pose_motion(start_world, shape.joints, shape.fps);
+    rest_pose_ = replace_rest_pose(start, shape.default_start);
+    start_world_ = start.positions;
   }
   reset();
 }
