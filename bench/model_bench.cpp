@@ -13,12 +13,12 @@
 #include "datasets/sbu_reader.h"
 #include "datasets/synthetic.h"
 #include "model/runtime/runtime_generator.h"
+#include "model/runtime/small_gemm.h"
 #include "model/runtime/streaming_reactor.h"
 #include "model/train/batch.h"
 #include "model/train/flops.h"
 #include "model/train/generator.h"
 #include "model/train/generator_io.h"
-#include "model/train/internal/small_gemm.h"
 #include "model/train/losses.h"
 #include "model/train/trainer.h"
 

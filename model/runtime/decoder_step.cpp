@@ -28,7 +28,8 @@ Eigen::MatrixXf finish_step(const RuntimeGenerator::Weights& w, const GeneratorS
                             Eigen::Ref<Eigen::MatrixXf> h, Eigen::Ref<Eigen::MatrixXf> c) {
   const int dims = shape.dims();
   lstm_cell_update(z, h, c);
-  Eigen::MatrixXf pose = (w.output * h).colwise() + w.output_bias;
+  Eigen::MatrixXf pose(dims, h.cols());
+  packed_product(w.output_t, h, pose, fused::Start::bias, w.output_bias.data());
   if (shape.residual) pose += step_input.topRows(dims);  // a step from the previous pose
   step_input.topRows(dims) = pose;
   return pose;
@@ -40,7 +41,8 @@ Eigen::MatrixXf decoder_step(const RuntimeGenerator::Weights& w, const Generator
                              Eigen::Ref<Eigen::MatrixXf> step_input, Eigen::Ref<Eigen::MatrixXf> h,
                              Eigen::Ref<Eigen::MatrixXf> c) {
   step_input.bottomRows(shape.decoder_units) = h;
-  const Eigen::MatrixXf z = (w.decoder * step_input).colwise() + w.decoder_bias;
+  Eigen::MatrixXf z(w.decoder.rows(), step_input.cols());
+  packed_product(w.decoder_t, step_input, z, fused::Start::bias, w.decoder_bias.data());
   return finish_step(w, shape, z, step_input, h, c);
 }
 
@@ -49,9 +51,8 @@ Eigen::MatrixXf decoder_step_folded(const RuntimeGenerator::Weights& w, const Ge
                                     const Eigen::MatrixXf& context_term,
                                     Eigen::Ref<Eigen::MatrixXf> h, Eigen::Ref<Eigen::MatrixXf> c) {
   step_input.bottomRows(shape.decoder_units) = h;
-  Eigen::MatrixXf z = context_term;
-  z.noalias() += w.decoder_rest * step_input;
-  z.colwise() += w.decoder_bias;
+  Eigen::MatrixXf z = context_term.colwise() + w.decoder_bias;
+  packed_product(w.decoder_rest_t, step_input, z, fused::Start::accumulate);
   return finish_step(w, shape, z, step_input, h, c);
 }
 

@@ -3,14 +3,17 @@
 // input and recurrent matrices fused side by side so a step is one matrix product.
 #include <Eigen/Core>
 
+#include "model/runtime/small_gemm.h"
+
 namespace reactgan::runtime {
 
 using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 struct LstmWeights {
-  RowMatrix input;       // [4H, in]
-  RowMatrix recurrent;   // [4H, H]
-  Eigen::VectorXf bias;  // bias_ih + bias_hh, [4H]
+  RowMatrix input;                  // [4H, in]
+  RowMatrix recurrent;              // [4H, H]
+  Eigen::VectorXf bias;             // bias_ih + bias_hh, [4H]
+  fused::PackedMatrix recurrent_t;  // recurrent's transpose, packed for small_gemm
   int units() const { return static_cast<int>(recurrent.cols()); }
 };
 

@@ -42,6 +42,20 @@ LstmWeights lstm(const SafetensorsFile& file, const std::string& path, const std
   return w;
 }
 
+fused::PackedMatrix packed_transpose(const RowMatrix& w) {
+  return fused::PackedMatrix(w.data(), w.cols(), w.rows(), 1, w.cols());
+}
+
+void pack_transposes(RuntimeGenerator::Weights& w) {
+  for (LstmWeights& encoder : w.encoders) encoder.recurrent_t = packed_transpose(encoder.recurrent);
+  w.key_t = packed_transpose(w.key_projection);
+  w.query_t = packed_transpose(w.query_projection);
+  w.decoder_t = packed_transpose(w.decoder);
+  w.decoder_context_t = packed_transpose(w.decoder_context);
+  w.decoder_rest_t = packed_transpose(w.decoder_rest);
+  w.output_t = packed_transpose(w.output);
+}
+
 // The shape from the model's config (the one reader of it: runtime/model_config.h), which
 // also bounds every size before anything is allocated from it.
 GeneratorShape read_shape(const std::string& json, const std::string& path) {
@@ -108,6 +122,7 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
   }
   w.output = matrix(tensor(file, path, "output.weight", {dims, decoder}));
   w.output_bias = vector(tensor(file, path, "output.bias", {dims}));
+  pack_transposes(w);
   return g;
 }
 
@@ -148,9 +163,10 @@ void encode_part(const LstmWeights& lstm, const Eigen::MatrixXf& part_input, int
   const Eigen::MatrixXf projected = (lstm.input * part_input).colwise() + lstm.bias;
   const int units = lstm.units();
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(units, batch), c = h;
+  Eigen::MatrixXf z(4 * units, batch);
   for (int t = 0; t < frames; ++t) {
-    const Eigen::MatrixXf z =
-        projected.middleCols(static_cast<Eigen::Index>(t) * batch, batch) + lstm.recurrent * h;
+    z = projected.middleCols(static_cast<Eigen::Index>(t) * batch, batch);
+    packed_product(lstm.recurrent_t, h, z, fused::Start::accumulate);
     lstm_cell_update(z, h, c);
     step_states.block(row, static_cast<Eigen::Index>(t) * batch, units, batch) = h;
   }
@@ -221,7 +237,8 @@ int RuntimeGenerator::step_attention(const Eigen::MatrixXf& keys, const Eigen::M
 void RuntimeGenerator::attend(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& states,
                               const Eigen::MatrixXf& h, int frames, int t,
                               Eigen::MatrixXf& step_input, std::vector<float>* attention) const {
-  const Eigen::MatrixXf query = weights_.query_projection * h;  // uses h_dec(t-1)
+  Eigen::MatrixXf query(weights_.query_projection.rows(), h.cols());  // uses h_dec(t-1)
+  packed_product(weights_.query_t, h, query, fused::Start::zero);
   Eigen::VectorXf alpha, hidden;
   for (int k = 0; k < h.cols(); ++k) {
     const int visible = step_attention(keys, query, k, frames, t, hidden, alpha, attention);
@@ -235,7 +252,8 @@ void RuntimeGenerator::attend_folded(const Eigen::MatrixXf& keys,
                                      const Eigen::MatrixXf& h, int frames, int t,
                                      Eigen::MatrixXf& context_term,
                                      std::vector<float>* attention) const {
-  const Eigen::MatrixXf query = weights_.query_projection * h;
+  Eigen::MatrixXf query(weights_.query_projection.rows(), h.cols());
+  packed_product(weights_.query_t, h, query, fused::Start::zero);
   Eigen::VectorXf alpha, hidden;
   for (int k = 0; k < h.cols(); ++k) {
     const int visible = step_attention(keys, query, k, frames, t, hidden, alpha, attention);
@@ -280,8 +298,9 @@ void RuntimeGenerator::decode_folded(const Eigen::MatrixXf& input, const Eigen::
                                      std::vector<std::vector<float>>& out) const {
   const int batch = static_cast<int>(step_input.cols()), dims = shape_.dims();
   const int encoder_dim = shape_.encoder_dim(), rest = shape_.decoder_input() - encoder_dim;
-  const Eigen::MatrixXf context_states = weights_.decoder_context * states;  // one GEMM
-  Eigen::MatrixXf compact(rest, batch);                                      // step_input without r
+  Eigen::MatrixXf context_states(weights_.decoder_context.rows(), states.cols());  // one GEMM
+  packed_product(weights_.decoder_context_t, states, context_states, fused::Start::zero);
+  Eigen::MatrixXf compact(rest, batch);  // step_input without r
   compact << step_input.topRows(dims), step_input.bottomRows(rest - dims);
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(shape_.decoder_units, batch), c = h;
   Eigen::MatrixXf context_term(4 * shape_.decoder_units, batch);
@@ -303,8 +322,10 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
   const Eigen::MatrixXf states = encode(w, input, frames, batch, shape_.encoder_dim());
   const bool attentive = w.key_projection.size() > 0;
   Eigen::MatrixXf keys;
-  if (attentive)
-    keys = (w.key_projection * states).colwise() + w.key_bias;  // [A, B*T], sequence-major
+  if (attentive) {  // [A, B*T], sequence-major
+    keys.resize(w.key_projection.rows(), states.cols());
+    packed_product(w.key_t, states, keys, fused::Start::bias, w.key_bias.data());
+  }
 
   const Eigen::MatrixXf step_input = first_step_input(states, frames, starts, noises, attentive);
   if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);

@@ -79,6 +79,11 @@ class RuntimeGenerator {
     RowMatrix decoder_rest;     // [4D, decoder_input() - E]
     RowMatrix output;           // [dims, D]
     Eigen::VectorXf output_bias;
+    // The transposes of the matrices above, packed once at load for small_gemm
+    // (model/runtime/small_gemm.h): a product with a few columns then reads the weights in
+    // the order the AVX-512 kernel uses them, where Eigen's GEMV reduces across every row
+    // (sbu, T = 40, one core: batch 1 0.97 -> 0.77 ms, batch 32 20.5 -> 12.7 ms).
+    fused::PackedMatrix key_t, query_t, decoder_t, decoder_context_t, decoder_rest_t, output_t;
   };
   const Weights& weights() const { return weights_; }
 

@@ -71,12 +71,14 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
     const LstmWeights& lstm = w.encoders[p];
     Eigen::VectorXf x(static_cast<Eigen::Index>(w.part_coordinates[p].size()));
     for (size_t i = 0; i < w.part_coordinates[p].size(); ++i) x[i] = a[w.part_coordinates[p][i]];
-    const Eigen::VectorXf z = lstm.input * x + lstm.recurrent * part_h_[p] + lstm.bias;
+    Eigen::VectorXf z = lstm.input * x + lstm.bias;
+    packed_product(lstm.recurrent_t, part_h_[p], z, fused::Start::accumulate);
     lstm_cell_update(z, part_h_[p], part_c_[p]);
     states_.col(frames_).segment(row, lstm.units()) = part_h_[p];
     row += lstm.units();
   }
-  keys_.col(frames_) = w.key_projection * states_.col(frames_) + w.key_bias;
+  packed_product(w.key_t, states_.col(frames_), keys_.col(frames_), fused::Start::bias,
+                 w.key_bias.data());
   a_.col(frames_) = a;
   ++frames_;
   if (frames_ - 1 - s.lookahead < decoded_) return std::nullopt;
@@ -93,7 +95,8 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   const GeneratorShape& s = generator_.shape();
   const auto& w = generator_.weights();
   visible = static_cast<int>(std::min<int64_t>(visible, int64_t{decoded_} + s.lookahead + 1));
-  const Eigen::VectorXf query = w.query_projection * h_;
+  Eigen::VectorXf query(w.query_projection.rows());
+  packed_product(w.query_t, h_, query, fused::Start::zero);
   attention_weights(keys_, visible, query, w.score, hidden_, alpha_, decoded_, s.attention_prior);
   step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha_;
   if (s.decoder_sees_a) step_input_.segment(s.a_offset(), s.dims()) = a_.col(decoded_);

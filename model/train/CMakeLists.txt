@@ -18,7 +18,6 @@ add_library(reactgan_train
   generator_io.cpp
   losses.cpp
   lstm_cell.cpp
-  small_gemm.cpp
   nearest_neighbour.cpp
   reaction_model.cpp
   trainer.cpp

@@ -1,9 +1,9 @@
 #include "model/train/internal/fused_encoder.h"
 
+#include "model/runtime/small_gemm.h"
 #include "model/train/internal/flush_denormals.h"
 #include "model/train/internal/fused_op.h"
 #include "model/train/internal/lstm_cell.h"
-#include "model/train/internal/small_gemm.h"
 
 namespace reactgan {
 

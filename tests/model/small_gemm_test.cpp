@@ -1,7 +1,7 @@
 // The fused recurrences' small products equal a double-precision reference at the shapes
 // they run (a few rows against packed weights), with panel tails, strided rows, each way
 // C may start, and both the AVX-512 kernel and the portable fallback.
-#include "model/train/internal/small_gemm.h"
+#include "model/runtime/small_gemm.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

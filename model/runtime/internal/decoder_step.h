@@ -5,8 +5,19 @@
 #include <Eigen/Core>
 
 #include "model/runtime/runtime_generator.h"
+#include "model/runtime/small_gemm.h"
 
 namespace reactgan::runtime {
+
+// out = start + W x for every column of x, with W's transpose packed (Weights::*_t): out is
+// [W's rows, x's columns], sized by the caller; bias (W's rows) is read with Start::bias.
+template <typename In, typename Out>
+void packed_product(const fused::PackedMatrix& w_t, const In& x, Out&& out, fused::Start start,
+                    const float* bias = nullptr) {
+  eigen_assert(x.rows() == w_t.rows() && out.rows() == w_t.columns() && out.cols() == x.cols());
+  fused::small_gemm(x.data(), x.outerStride(), x.cols(), w_t, out.data(), out.outerStride(), start,
+                    bias);
+}
 
 // Attention of one query over the first `visible` of A's frames: alpha = softmax over s of
 // score . tanh(key_s + query). keys: [A, frames], one contiguous column per frame.

@@ -4,7 +4,8 @@
 // both operands on every call, which at M = 32 costs as much as the product (OpenBLAS ran
 // these at ~70 GFLOP/s here, 40% of one core). The weights are the same for all frames of
 // a step, so they are packed once (PackedMatrix) and every frame's product reads them as
-// they are: ~140 GFLOP/s with AVX-512. Torch-free, so that it compiles quickly.
+// they are: ~140 GFLOP/s with AVX-512. Torch-free: training's fused recurrences and the
+// runtime's forward (a batch of one clip: M = 1, a GEMV) share it.
 #include <cstdint>
 #include <vector>
 

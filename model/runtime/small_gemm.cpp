@@ -1,4 +1,4 @@
-#include "model/train/internal/small_gemm.h"
+#include "model/runtime/small_gemm.h"
 
 #include <Eigen/Core>
 #include <algorithm>
