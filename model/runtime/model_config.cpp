@@ -67,6 +67,7 @@ namespace reactgan {
   X(mirror) \
   X(time_warps) \
   X(body_scales) \
+  X(sensor_noise) \
   X(window) \
   X(window_stride)
 // clang-format on
@@ -156,6 +157,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   for (int id : c.class_ids) require(id >= 0 && id <= 1000, "field 'class_ids' holds a bad id");
   for (float warp : c.time_warps)
     require(warp >= 0.25f && warp <= 4, "field 'time_warps' holds a factor outside 0.25-4");
+  require(c.sensor_noise >= 0 && c.sensor_noise <= 0.5f,
+          "field 'sensor_noise' must be from 0 to 0.5 (metres)");
   for (float scale : c.body_scales)
     require(scale >= 0.5f && scale <= 2, "field 'body_scales' holds a scale outside 0.5-2");
 }

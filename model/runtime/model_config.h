@@ -104,6 +104,9 @@ struct ModelConfig {
   // frame rate do not show: other tempos and other bodies.
   std::vector<float> time_warps;
   std::vector<float> body_scales;
+  // Gaussian noise of this sd (metres) on every coordinate of A in each training batch,
+  // drawn afresh at every step: another sensor's jitter, which SBU's one Kinect does not show.
+  float sensor_noise = 0.0f;
   int window = 0;  // sliding windows of this many frames (0: whole sequences)
   int window_stride = 5;
 

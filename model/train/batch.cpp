@@ -76,6 +76,11 @@ Batch repeated(const Batch& batch, int times) {
   });
 }
 
+Batch with_sensor_noise(Batch batch, float sd) {
+  batch.a = batch.a + sd * torch::randn_like(batch.a) * batch.mask.unsqueeze(-1);
+  return batch;
+}
+
 torch::Device preferred_device() {
   return torch::cuda::is_available() ? torch::kCUDA : torch::kCPU;
 }

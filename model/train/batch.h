@@ -25,6 +25,9 @@ Batch to_device(const Batch& batch, const torch::Device& device);
 // The batch `times` over, one copy after another along the batch (a sampler's training
 // step reacts to every clip with several z at once).
 Batch repeated(const Batch& batch, int times);
+// The batch with Gaussian noise of sd metres on every coordinate of A's real frames (the
+// padding stays zero); B, its start and the rest unchanged (train --sensor-noise).
+Batch with_sensor_noise(Batch batch, float sd);
 // CUDA when this LibTorch build has a GPU, else the CPU.
 torch::Device preferred_device();
 // A single motion of A (for reacting), batch of one.

@@ -413,6 +413,7 @@ StepInput step_input(const std::vector<const Interaction*>& items, const ModelCo
   StepInput in;
   in.batch = to_device(make_batch(items, config), device);
   in.clips = in.batch.a.size(0);
+  if (config.sensor_noise > 0) in.batch = with_sensor_noise(in.batch, config.sensor_noise);
   if (config.noise_dims > 0) {
     in.batch = repeated(in.batch, 2);
     in.noise = torch::randn({2 * in.clips, config.noise_dims}, in.batch.a.options());

@@ -87,6 +87,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "also train on copies of both people scaled by each factor (e.g. 0.9,1.1)")
       ->delimiter(',')
       ->check(CLI::Range(0.5f, 2.0f));
+  command
+      .add_option("--sensor-noise", o.sensor_noise,
+                  "Gaussian noise of this sd (metres) on A's joints in every training batch, "
+                  "fresh at each step (e.g. 0.02: another sensor's jitter)")
+      ->check(CLI::Range(0.0f, 0.5f));
   command.add_flag("--windows", o.windows,
                    "train on sliding windows (the paper's 40 frames every 5)");
   command.add_option("--window", o.window, "window length with --windows")
@@ -163,6 +168,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.batch_size = o.batch_size;
   config.mirror = o.mirror && !o.paper;
   if (!o.paper) config.time_warps = o.time_warps, config.body_scales = o.body_scales;
+  if (!o.paper) config.sensor_noise = o.sensor_noise;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   if (o.paper) config.dropout = 0;
   if (o.windows) config.window = o.window, config.window_stride = o.stride;

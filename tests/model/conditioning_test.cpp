@@ -212,3 +212,33 @@ TEST_CASE("config: condition and decode round-trip, bad values name the field",
   CHECK_THROWS_WITH(ModelConfig::from_json(R"({"generator": "part", "lookahead": -1})", "c.json"),
                     Catch::Contains("lookahead"));
 }
+
+TEST_CASE(
+    "sensor noise: A's real frames jitter by the sd asked for, padding, B and its start do not",
+    "[model][training]") {
+  SynthOptions options;
+  options.sequences_per_class = 2;
+  options.classes = {8};
+  options.sets = {"s01s02"};
+  std::vector<Interaction> data = synthesise_dataset(options);
+  data[1].a = data[1].a.slice(0, data[1].a.frames - 10);  // a shorter clip: padded frames
+  data[1].b = data[1].b.slice(0, data[1].b.frames - 10);
+  ModelConfig config = preset_config("tiny");
+  config.condition = "start";
+  const Batch batch = make_batch({&data[0], &data[1]}, config);
+  torch::manual_seed(3);
+  const Batch noisy = with_sensor_noise(batch, 0.02f);
+  const torch::Tensor change = noisy.a - batch.a;
+  const torch::Tensor real = batch.mask.unsqueeze(-1).expand_as(change) > 0;
+  const float sd = change.masked_select(real).std().item<float>();
+  CHECK(sd == Approx(0.02f).epsilon(0.1));
+  CHECK(change.masked_select(~real).abs().max().item<float>() == 0.0f);
+  CHECK(torch::equal(noisy.b, batch.b));
+  CHECK(torch::equal(noisy.start, batch.start));
+  // The option is model config, kept in config.json and range-checked when read.
+  config.sensor_noise = 0.02f;
+  CHECK(ModelConfig::from_json(config.to_json(), "config.json").sensor_noise == 0.02f);
+  config.sensor_noise = 0.7f;
+  CHECK_THROWS_WITH(ModelConfig::from_json(config.to_json(), "config.json"),
+                    Catch::Contains("sensor_noise"));
+}
