@@ -60,6 +60,8 @@ namespace reactgan {
   X(motion_weight) \
   X(velocity_loss) \
   X(velocity_weight) \
+  X(articulation_loss) \
+  X(articulation_weight) \
   X(learning_rate) \
   X(batch_size) \
   X(seed) \
@@ -143,9 +145,10 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   require(c.ema_decay >= 0 && c.ema_decay < 1, "field 'ema_decay' must be from 0 to below 1");
   require(c.learning_rate > 0 && c.learning_rate <= 1, "field 'learning_rate' must be in (0, 1]");
   require(c.real_label > 0 && c.real_label <= 1, "field 'real_label' must be in (0, 1]");
-  for (float weight : {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight,
-                       c.interaction_weight, c.interaction_reach, c.ground_weight, c.motion_weight,
-                       c.velocity_weight, c.diversity_weight, c.diversity_target})
+  for (float weight :
+       {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight, c.interaction_weight,
+        c.interaction_reach, c.ground_weight, c.motion_weight, c.velocity_weight,
+        c.articulation_weight, c.diversity_weight, c.diversity_target})
     require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
   require(c.continuity_k >= 1 && c.continuity_dt >= 1 && c.window >= 0 && c.window_stride >= 1,
           "fields 'continuity_k', 'continuity_dt', 'window_stride' must be at least 1 and "

@@ -87,6 +87,9 @@ struct ModelConfig {
   float motion_weight = 1.0f;
   bool velocity_loss = false;
   float velocity_weight = 1.0f;
+  // The pose about B's torso against the recording's, apart from B's path (train/losses.h).
+  bool articulation_loss = false;
+  float articulation_weight = 1.0f;
 
   // Optimisation.
   // RMSprop. The paper's 0.01 diverges here (SBU fold 1, sbu preset: validation AFD

@@ -38,6 +38,15 @@ torch::Tensor motion_loss(const torch::Tensor& predicted, const torch::Tensor& t
   return frame_mean((moved(predicted) - moved(truth)).abs().sum(2), mask);
 }
 
+torch::Tensor articulation_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                                const torch::Tensor& mask) {
+  auto about_torso = [](const torch::Tensor& poses) {
+    const torch::Tensor joints = joints_of(poses);
+    return joints - joints.narrow(2, sbu::kTorso, 1);  // [B, T, J, 3]
+  };
+  return frame_mean((about_torso(predicted) - about_torso(truth)).abs().sum({2, 3}), mask);
+}
+
 torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                             const torch::Tensor& mask) {
   const int64_t steps = predicted.size(1) - 1;

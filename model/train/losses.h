@@ -32,6 +32,13 @@ torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth
 torch::Tensor motion_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                           const torch::Tensor& mask);
 
+// L_art = sum_t sum_j |(x_hat_tj - x_hat_t,torso) - (x_tj - x_t,torso)|, per real frame: the
+// pose about B's torso, apart from where B stands. L1 on the joints alone takes the sign of
+// each joint's whole error, which the torso's path dominates (on SBU's held-out people the
+// network's pose about the torso was no closer to the recording than B's start pose).
+torch::Tensor articulation_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                                const torch::Tensor& mask);
+
 // L_vel = sum_t |(x_hat_t - x_hat_t-1) - (x_t - x_t-1)| (all coordinates), per real pair of
 // frames: B's speed and timing against the recording's.
 torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& truth,

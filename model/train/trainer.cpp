@@ -397,6 +397,8 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
     g_loss = g_loss + config.motion_weight * motion_loss(fake, batch.b, batch.mask);
   if (config.velocity_loss)
     g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, batch.mask);
+  if (config.articulation_loss)
+    g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, batch.mask);
   losses.total = g_loss;
   return losses;
 }

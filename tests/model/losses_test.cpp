@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "core/skeleton.h"
+
 using namespace reactgan;
 
 namespace {
@@ -125,4 +127,32 @@ TEST_CASE("velocity loss compares frame-to-frame steps, padding ignored", "[mode
   CHECK(velocity_loss(standing, walk, mask).item<float>() == Approx(15 * 0.1).epsilon(1e-4));
   const torch::Tensor one_pair = torch::tensor({{1.0f, 1.0f, 0.0f, 0.0f}});
   CHECK(velocity_loss(standing, walk, one_pair).item<float>() == Approx(15 * 0.1).epsilon(1e-4));
+}
+
+TEST_CASE("articulation loss compares the pose about the torso, not where B stands",
+          "[model][losses]") {
+  const torch::Tensor mask = torch::ones({1, 4});
+  // B walks 0.1 m a frame along +x, its pose unchanged; the same pose standing still.
+  const torch::Tensor walking = poses(4, [](int t, int j) {
+    return std::tuple{0.1f * t + 0.05f * j, 0.02f * j, 0.0f};
+  });
+  const torch::Tensor standing = poses(4, [](int, int j) {
+    return std::tuple{0.05f * j, 0.02f * j, 0.0f};
+  });
+  CHECK(articulation_loss(standing, walking, mask).item<float>() == Approx(0.0).margin(1e-6));
+  CHECK(l1_loss(standing, walking, mask).item<float>() > 0.5f);  // L1 counts the path
+  // The right hand raised 0.3 m from frame 2 on: 0.3 in two of four frames.
+  const torch::Tensor raising = poses(4, [](int t, int j) {
+    return std::tuple{0.05f * j, 0.02f * j + (j == sbu::kRightHand && t >= 2 ? 0.3f : 0.0f), 0.0f};
+  });
+  CHECK(articulation_loss(standing, raising, mask).item<float>() ==
+        Approx(0.3 * 2 / 4).epsilon(1e-4));
+  // Moving the torso alone moves every other joint about it: 14 joints x 0.3.
+  const torch::Tensor torso_up = poses(4, [](int, int j) {
+    return std::tuple{0.05f * j, 0.02f * j + (j == sbu::kTorso ? 0.3f : 0.0f), 0.0f};
+  });
+  CHECK(articulation_loss(torso_up, standing, mask).item<float>() ==
+        Approx(14 * 0.3).epsilon(1e-4));
+  const torch::Tensor short_mask = torch::tensor({{1.0f, 1.0f, 0.0f, 0.0f}});
+  CHECK(articulation_loss(standing, raising, short_mask).item<float>() == Approx(0.0).margin(1e-6));
 }
