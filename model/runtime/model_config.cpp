@@ -69,6 +69,7 @@ namespace reactgan {
   X(mirror) \
   X(time_warps) \
   X(body_scales) \
+  X(b_turns) \
   X(sensor_noise) \
   X(window) \
   X(window_stride)
@@ -162,6 +163,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
     require(warp >= 0.25f && warp <= 4, "field 'time_warps' holds a factor outside 0.25-4");
   require(c.sensor_noise >= 0 && c.sensor_noise <= 0.5f,
           "field 'sensor_noise' must be from 0 to 0.5 (metres)");
+  for (float turn : c.b_turns)
+    require(turn >= -90 && turn <= 90, "field 'b_turns' holds an angle outside -90 to 90 degrees");
   for (float scale : c.body_scales)
     require(scale >= 0.5f && scale <= 2, "field 'body_scales' holds a scale outside 0.5-2");
 }

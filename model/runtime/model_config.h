@@ -107,6 +107,10 @@ struct ModelConfig {
   // frame rate do not show: other tempos and other bodies.
   std::vector<float> time_warps;
   std::vector<float> body_scales;
+  // Also train on copies with B turned about the vertical through its first pelvis by each
+  // angle (degrees), A unchanged: SBU's B faces A within +-45 degrees (sd), so its reaction
+  // comes at many headings, and a network learns the same flinch at each only from copies.
+  std::vector<float> b_turns;
   // Gaussian noise of this sd (metres) on every coordinate of A in each training batch,
   // drawn afresh at every step: another sensor's jitter, which SBU's one Kinect does not show.
   float sensor_noise = 0.0f;

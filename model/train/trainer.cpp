@@ -13,6 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/metrics.h"
+#include "core/normalisation.h"
 #include "core/regular_file.h"
 #include "core/skeleton.h"
 #include "datasets/random.h"
@@ -103,6 +104,19 @@ Interaction time_warped(const Interaction& interaction, float warp) {
   return out;
 }
 
+// B turned about the vertical through its pelvis at frame 0; A as it was.
+Interaction b_turned(const Interaction& interaction, float degrees) {
+  Interaction out = interaction;
+  const Eigen::Vector3f centre = pelvis(interaction.b, 0);
+  const Eigen::Matrix3f turn =
+      Eigen::AngleAxisf(degrees * float(M_PI) / 180.0f, Eigen::Vector3f::UnitY())
+          .toRotationMatrix();
+  for (int f = 0; f < out.b.frames; ++f)
+    for (int j = 0; j < out.b.joints; ++j)
+      out.b.at(f, j) = centre + turn * (interaction.b.at(f, j) - centre);
+  return out;
+}
+
 Interaction scaled(const Interaction& interaction, float scale) {
   Interaction out = interaction;
   for (Motion* motion : {&out.a, &out.b})
@@ -120,8 +134,12 @@ std::vector<Interaction> with_augmented(const std::vector<Interaction>& interact
     for (size_t i = 0; i < originals; ++i)
       if (warp != 1.0f) out.push_back(time_warped(out[i], warp));
   const size_t warped = out.size();
-  for (float scale : config.body_scales)
+  for (float turn : config.b_turns)
     for (size_t i = 0; i < warped; ++i)
+      if (turn != 0.0f) out.push_back(b_turned(out[i], turn));
+  const size_t turned = out.size();
+  for (float scale : config.body_scales)
+    for (size_t i = 0; i < turned; ++i)
       if (scale != 1.0f) out.push_back(scaled(out[i], scale));
   return out;
 }

@@ -93,6 +93,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->delimiter(',')
       ->check(CLI::Range(0.5f, 2.0f));
   command
+      .add_option("--b-turn", o.b_turns,
+                  "also train on copies with B turned about the vertical through its first "
+                  "pelvis by each angle in degrees, A unchanged (e.g. -20,20)")
+      ->delimiter(',')
+      ->check(CLI::Range(-90.0f, 90.0f));
+  command
       .add_option("--sensor-noise", o.sensor_noise,
                   "Gaussian noise of this sd (metres) on A's joints in every training batch, "
                   "fresh at each step (e.g. 0.02: another sensor's jitter)")
@@ -174,7 +180,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.batch_size = o.batch_size;
   config.mirror = o.mirror && !o.paper;
   if (!o.paper) config.time_warps = o.time_warps, config.body_scales = o.body_scales;
-  if (!o.paper) config.sensor_noise = o.sensor_noise;
+  if (!o.paper) config.sensor_noise = o.sensor_noise, config.b_turns = o.b_turns;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   if (o.paper) config.dropout = 0;
   if (o.windows) config.window = o.window, config.window_stride = o.stride;

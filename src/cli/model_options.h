@@ -26,6 +26,7 @@ struct ModelOptions {
   bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)
   bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
+  std::vector<float> b_turns;                  // --b-turn: augmentation, degrees
   float sensor_noise = 0;                      // --sensor-noise: sd in metres on A
   int window = 40, stride = 5;
   int continuity_k = -1, continuity_dt = -1;

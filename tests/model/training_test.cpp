@@ -301,3 +301,31 @@ TEST_CASE("augmentation: mirrored, time-warped and scaled copies of both people"
   CHECK((bigger.b.at(3, 7) - 1.1f * original.b.at(3, 7)).norm() < 1e-5f);
   CHECK(bigger.label == original.label);
 }
+
+TEST_CASE("augmentation: B turned about its own first pelvis, A as it was", "[model][training]") {
+  const std::vector<Interaction> data = synthetic(2, {8}, {"s01s02"});
+  ModelConfig config = preset_config("tiny");
+  config.b_turns = {-20.0f, 0.0f, 20.0f};  // 0: no copy
+  const std::vector<Interaction> out = with_augmented(data, config);
+  REQUIRE(out.size() == 6);
+  const Interaction& original = out[0];
+  const Interaction& turned = out[4];  // the first clip, B turned by +20 degrees
+  CHECK(turned.a.positions == original.a.positions);
+  const Eigen::Vector3f centre = pelvis(original.b, 0);
+  CHECK((pelvis(turned.b, 0) - centre).norm() < 1e-5f);
+  for (int f : {0, original.b.frames - 1})
+    for (int j : {0, 5, 14}) {
+      const Eigen::Vector3f before = original.b.at(f, j) - centre,
+                            after = turned.b.at(f, j) - centre;
+      CHECK(after.y() == Approx(before.y()).margin(1e-5));  // about the vertical
+      CHECK(after.norm() == Approx(before.norm()).margin(1e-5));
+      const float degrees =
+          (std::atan2(after.x(), after.z()) - std::atan2(before.x(), before.z())) * 180.0f /
+          float(M_PI);
+      if (Eigen::Vector2f(before.x(), before.z()).norm() > 0.05f)
+        CHECK(std::remainder(degrees, 360.0f) == Approx(20.0f).margin(0.01));
+    }
+  // B keeps its body: every bone as long as before.
+  CHECK((turned.b.at(3, 5) - turned.b.at(3, 4)).norm() ==
+        Approx((original.b.at(3, 5) - original.b.at(3, 4)).norm()).margin(1e-5));
+}

@@ -1,0 +1,81 @@
+#!/usr/bin/env python3
+"""Where a model's AFD comes from: B's path (the torso's way through the room) or B's pose
+about the torso, per class, over the held-out clips of a leave-one-subject-out crossval.
+
+For every held-out clip, B is generated as `reactgan react` would (the Python module, each
+clip's recorded B as the start), and four mixtures are scored against the recording (AFD:
+the mean squared joint distance, m^2):
+
+  pose error   the generated pose about the torso moved along the recorded path, against
+               B's start pose moved along the recorded path (what "still" does for the pose);
+  path error   the recorded pose moved along the generated path, against the recorded pose
+               kept where B started (what "still" does for the path).
+
+Usage (from the repository, after a build and `reactgan crossval --split loso --out DIR`):
+
+  PYTHONPATH=build/python /usr/bin/python3 scripts/afd_path_and_pose.py ../shared/data/sbu DIR
+"""
+import argparse
+import glob
+import json
+import os
+import sys
+
+import numpy as np
+
+import reactgan
+
+TORSO = reactgan.joint_names.index("torso")
+
+
+def afd(x, truth):
+    return float(np.mean(np.sum((x - truth) ** 2, -1)))
+
+
+def scores(b, g):
+    """(generated, still, pose: generated / still, path: generated / still) for one clip."""
+    still = np.repeat(b[:1], len(b), 0)
+    path = lambda m: m[:, TORSO:TORSO + 1]
+    return [afd(g, b), afd(still, b),
+            afd(g - path(g) + path(b), b), afd(still - path(still) + path(b), b),
+            afd(b - path(b) + path(g), b), afd(b - path(b) + path(still), b)]
+
+
+def held_out_clips(data, subject):
+    for folder in sorted(glob.glob(os.path.join(data, "s[0-9][0-9]s[0-9][0-9]"))):
+        name = os.path.basename(folder)
+        if subject in (int(name[1:3]), int(name[4:6])):
+            yield from sorted(glob.glob(os.path.join(folder, "*", "*", "skeleton_pos.txt")))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("data", help="the SBU copy crossval ran on")
+    parser.add_argument("crossval", help="crossval's --out folder (--split loso)")
+    args = parser.parse_args()
+    per_class = {}
+    for subject in range(1, 8):
+        unit = os.path.join(args.crossval, f"subject-{subject}")
+        if not os.path.isdir(unit):
+            sys.exit(f"{unit}: no such unit; run crossval --split loso --out {args.crossval}")
+        model = reactgan.Model(unit)
+        with open(os.path.join(unit, "config.json")) as config:
+            classes = set(json.load(config)["class_ids"])  # the classes the model learnt
+        for path in held_out_clips(args.data, subject):
+            clip = reactgan.read_motion(path)
+            label = path.split(os.sep)[-3]
+            if int(label) not in classes:
+                continue
+            a, b = np.asarray(clip.a), np.asarray(clip.b)
+            per_class.setdefault(label, []).append(scores(b, np.asarray(model.react(a, start=b))))
+    print("SBU class folders: 03 kicking, 04 pushing, 05 shaking hands, 07 exchanging, 08 punching")
+    print("class  clips   AFD   still   pose error (generated / still)   path error (generated / still)")
+    for label, rows in sorted(per_class.items()):
+        m = np.mean(rows, 0)
+        print(f"{label:5s} {len(rows):6d} {m[0]:.4f} {m[1]:.4f}   {m[2]:.4f} / {m[3]:.4f}"
+              f"                  {m[4]:.4f} / {m[5]:.4f}")
+
+
+if __name__ == "__main__":
+    main()
