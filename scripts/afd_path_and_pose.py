@@ -54,6 +54,10 @@ def main():
     parser.add_argument("data", help="the SBU copy crossval ran on")
     parser.add_argument("crossval", help="crossval's --out folder (--split loso)")
     args = parser.parse_args()
+    if not os.path.isdir(args.data):
+        sys.exit(f"{args.data}: no such folder (the SBU copy crossval ran on)")
+    if os.environ.get("REACTGAN_CHECK_ARGS") == "1":  # the docs test: arguments only
+        return
     per_class = {}
     for subject in range(1, 8):
         unit = os.path.join(args.crossval, f"subject-{subject}")
