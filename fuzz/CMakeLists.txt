@@ -24,6 +24,7 @@ add_library(fuzz_parsers STATIC
   ${root}/model/runtime/model_config.cpp
   ${root}/model/runtime/runtime_generator.cpp
   ${root}/model/runtime/safetensors.cpp
+  ${root}/model/runtime/small_gemm.cpp
   ${root}/model/train/crossval_report.cpp
   ${root}/retarget/declared_humanoid.cpp
   ${root}/retarget/joint_mapping.cpp
