@@ -19,6 +19,7 @@ add_library(fuzz_parsers STATIC
   ${root}/datasets/sbu_format.cpp
   ${root}/datasets/sbu_reader.cpp
   ${root}/pipeline/internal/named_motion.cpp
+  ${root}/model/runtime/decoder_frame.cpp
   ${root}/model/runtime/decoder_step.cpp
   ${root}/model/runtime/lstm_weights.cpp
   ${root}/model/runtime/model_config.cpp

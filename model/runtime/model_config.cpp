@@ -32,6 +32,7 @@ namespace reactgan {
   X(decode) \
   X(default_start) \
   X(decoder_sees_a) \
+  X(decoder_frame) \
   X(dropout) \
   X(ema_decay) \
   X(noise_dims) \
@@ -127,7 +128,7 @@ void read_field(const nlohmann::json& value, T& out) {
 double parameter_count(const ModelConfig& c) {
   const double dims = 3.0 * c.joints, parts = 5.0 * c.part_units, d = c.decoder_units;
   const double encoder = 4.0 * parts * (dims + c.part_units);
-  const double decoder = 4.0 * d * (2 * dims + parts + c.noise_dims + d);
+  const double decoder = 4.0 * d * (2 * dims + parts + c.noise_dims + c.placement_dims() + d);
   const double attention = d * parts + d * d;
   const double discriminator = 8.0 * c.discriminator_units * (2 * dims + c.discriminator_units);
   return encoder + decoder + attention + discriminator;
@@ -219,6 +220,11 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
   if (config.decode != "absolute" && config.decode != "residual")
     throw InputError(at_place(
         source, 0, "field 'decode' is '" + config.decode + "'; expected absolute or residual"));
+  if (config.decoder_frame != "a" && config.decoder_frame != "b" &&
+      config.decoder_frame != "b-pose")
+    throw InputError(at_place(
+        source, 0,
+        "field 'decoder_frame' is '" + config.decoder_frame + "'; expected a, b or b-pose"));
   if (!config.default_start.empty() &&
       config.default_start.size() != static_cast<size_t>(config.joints) * 3)
     throw InputError(at_place(source, 0, "field 'default_start' needs joints x 3 values"));

@@ -35,6 +35,11 @@ struct ModelConfig {
   // The decoder also sees A's pose at the frame it decodes ([x_hat(t-1); r_t; a_t]), so a
   // hand can reach for where A's hand is rather than for a summary of A (not in the paper).
   bool decoder_sees_a = false;
+  // "a" (the paper): the decoder works in A's normalised frame, as the encoder does. "b":
+  // in B's own frame (model/runtime/decoder_frame.h), from B's start pose, so that B's
+  // flinch is the same at every heading; its input also holds where A stands as B sees it.
+  // "b-pose": B's pose about its torso in B's frame, B's path over the floor in A's.
+  std::string decoder_frame = "a";
   // Dropout on the decoder's input (context and A's frame) while training; 0 in the paper.
   // Inference never drops, so the runtime needs nothing for it.
   float dropout = 0.0f;
@@ -123,6 +128,9 @@ struct ModelConfig {
   int class_count() const { return static_cast<int>(class_ids.size()); }
   int class_index(int class_id) const;  // -1 when not a class of the model
   bool conditioned() const { return condition == "start"; }
+  bool b_frame() const { return decoder_frame == "b" || decoder_frame == "b-pose"; }
+  // The decoder input's placement values (DecoderFrame::placement) of a "b" model.
+  int placement_dims() const { return b_frame() ? 4 : 0; }
   bool residual() const { return decode == "residual"; }
 };
 

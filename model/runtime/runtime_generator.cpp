@@ -72,6 +72,8 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.residual = config.residual();
   shape.decoder_sees_a = config.decoder_sees_a;
   shape.noise_dims = config.noise_dims;
+  shape.b_frame = config.b_frame();
+  shape.b_path_in_a = config.decoder_frame == "b-pose";
   shape.default_start = config.default_start;
   shape.fps = config.fps;
   return shape;
@@ -202,7 +204,8 @@ Eigen::MatrixXf encode(const Weights& w, const Eigen::MatrixXf& input, int frame
 Eigen::MatrixXf RuntimeGenerator::first_step_input(const Eigen::MatrixXf& states, int frames,
                                                    const std::vector<const float*>& starts,
                                                    const std::vector<const float*>& noises,
-                                                   bool attentive) const {
+                                                   bool attentive,
+                                                   std::vector<DecoderFrame>& b_frames) const {
   const int batch = static_cast<int>(states.cols() / frames), dims = shape_.dims(),
             encoder_dim = shape_.encoder_dim();
   Eigen::MatrixXf step_input =
@@ -214,12 +217,20 @@ Eigen::MatrixXf RuntimeGenerator::first_step_input(const Eigen::MatrixXf& states
   for (int k = 0; k < batch; ++k) {
     step_input.col(k).head(dims) =
         initial_pose(k < static_cast<int>(starts.size()) ? starts[k] : nullptr);
-    // z is the same at every frame; the steps never overwrite its rows.
+    // z and the placement are the same at every frame; the steps never overwrite their rows.
     if (shape_.noise_dims > 0 && k < static_cast<int>(noises.size()) && noises[k])
       step_input.col(k).segment(shape_.noise_offset(), shape_.noise_dims) =
           Eigen::Map<const Eigen::VectorXf>(noises[k], shape_.noise_dims);
+    if (shape_.b_frame) enter_decoder_frame(shape_, step_input.col(k).data(), b_frames[k]);
   }
   return step_input;
+}
+
+void enter_decoder_frame(const GeneratorShape& shape, float* step_input, DecoderFrame& frame) {
+  frame = DecoderFrame::of_start(step_input, shape.joints, shape.b_path_in_a);
+  frame.to_frame(step_input, shape.joints);
+  const auto placement = frame.placement();
+  std::copy(placement.begin(), placement.end(), step_input + shape.placement_offset());
 }
 
 int RuntimeGenerator::step_attention(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& query,
@@ -327,7 +338,9 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
     packed_product(w.key_t, states, keys, fused::Start::bias, w.key_bias.data());
   }
 
-  const Eigen::MatrixXf step_input = first_step_input(states, frames, starts, noises, attentive);
+  std::vector<DecoderFrame> b_frames(batch);  // the identity unless shape_.b_frame
+  const Eigen::MatrixXf step_input =
+      first_step_input(states, frames, starts, noises, attentive, b_frames);
   if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);
   std::vector<std::vector<float>> out(batch,
                                       std::vector<float>(static_cast<size_t>(frames) * dims));
@@ -335,6 +348,10 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
     decode_folded(input, states, keys, step_input, frames, attention, out);
   else
     decode_fused(input, states, keys, step_input, frames, attention, out);
+  if (shape_.b_frame)
+    for (int k = 0; k < batch; ++k)
+      for (int t = 0; t < frames; ++t)
+        b_frames[k].from_frame(out[k].data() + static_cast<size_t>(t) * dims, shape_.joints);
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/runtime/decoder_frame.h"
 #include "model/runtime/lstm_weights.h"
 
 namespace reactgan::runtime {
@@ -22,16 +23,25 @@ struct GeneratorShape {
   bool residual = false;             // decode "residual": each frame adds to the previous
   bool decoder_sees_a = false;       // the decoder's input also holds A's current frame
   int noise_dims = 0;                // z's size for a model with a sampler (0: none)
+  bool b_frame = false;              // the decoder works in B's frame (runtime/decoder_frame.h)
+  bool b_path_in_a = false;          // ... but for B's path ("b-pose")
   std::vector<float> default_start;  // the start without one given (conditioned models)
   float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
-  // The decoder's fused input [x_prev ; r ; (a_t) ; (z) ; h] and where its pieces start.
+  // The decoder's fused input [x_prev ; r ; (a_t) ; (z) ; (placement) ; h] and where its
+  // pieces start. x_prev is in B's frame for a b_frame model.
   int a_offset() const { return dims() + encoder_dim(); }
   int noise_offset() const { return a_offset() + (decoder_sees_a ? dims() : 0); }
-  int hidden_offset() const { return noise_offset() + noise_dims; }
+  int placement_offset() const { return noise_offset() + noise_dims; }
+  int placement_dims() const { return b_frame ? 4 : 0; }
+  int hidden_offset() const { return placement_offset() + placement_dims(); }
   int decoder_input() const { return hidden_offset() + decoder_units; }
 };
+
+// For a b_frame model: B's frame from the x_hat(-1) at the head of one column of the
+// decoder's input (A's frame), which it turns into B's frame, and the placement's rows.
+void enter_decoder_frame(const GeneratorShape& shape, float* step_input, DecoderFrame& frame);
 
 class RuntimeGenerator {
  public:
@@ -88,10 +98,12 @@ class RuntimeGenerator {
   const Weights& weights() const { return weights_; }
 
  private:
-  // The decoder's input before step 0: [x_hat(-1) ; context ; (a_t) ; (z)] per sequence.
+  // The decoder's input before step 0: [x_hat(-1) ; context ; (a_t) ; (z) ; (placement)]
+  // per sequence; b_frames[k] receives sequence k's frame for a b_frame model.
   Eigen::MatrixXf first_step_input(const Eigen::MatrixXf& states, int frames,
                                    const std::vector<const float*>& starts,
-                                   const std::vector<const float*>& noises, bool attentive) const;
+                                   const std::vector<const float*>& noises, bool attentive,
+                                   std::vector<DecoderFrame>& b_frames) const;
   // Step t's attention over A's encoder states: the context goes into step_input.
   void attend(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& states, const Eigen::MatrixXf& h,
               int frames, int t, Eigen::MatrixXf& step_input, std::vector<float>* attention) const;

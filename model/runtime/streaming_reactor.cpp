@@ -29,6 +29,7 @@ void StreamingReactor::reset() {
   step_input_ = Eigen::VectorXf::Zero(s.decoder_input());
   frames_ = decoded_ = 0;
   start_world_.clear();
+  b_frame_ = {};
 }
 
 void StreamingReactor::set_start(const float* b_world) {
@@ -57,6 +58,7 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
           transform_.apply(Eigen::Map<const Eigen::Vector3f>(start_world_.data() + 3 * j));
     step_input_.head(s.dims()) =
         generator_.initial_pose(start_world_.empty() ? nullptr : start.data());
+    if (s.b_frame) enter_decoder_frame(s, step_input_.data(), b_frame_);
   }
   Eigen::VectorXf a(s.dims());
   for (int j = 0; j < s.joints; ++j) a.segment<3>(3 * j) = transform_.apply(frame.at(0, j));
@@ -100,7 +102,8 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   attention_weights(keys_, visible, query, w.score, hidden_, alpha_, decoded_, s.attention_prior);
   step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha_;
   if (s.decoder_sees_a) step_input_.segment(s.a_offset(), s.dims()) = a_.col(decoded_);
-  const Eigen::VectorXf pose = decoder_step(w, s, step_input_, h_, c_);
+  Eigen::VectorXf pose = decoder_step(w, s, step_input_, h_, c_);
+  if (s.b_frame) b_frame_.from_frame(pose.data(), s.joints);
   ++decoded_;
   std::vector<float> world(s.dims());
   for (int j = 0; j < s.joints; ++j) {

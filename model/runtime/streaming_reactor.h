@@ -37,6 +37,7 @@ class StreamingReactor {
 
   const RuntimeGenerator& generator_;
   NormalisingTransform transform_;
+  DecoderFrame b_frame_;  // B's frame, for a b_frame model (runtime/decoder_frame.h)
   std::vector<Eigen::VectorXf> part_h_, part_c_;
   Eigen::MatrixXf states_, keys_, a_;  // columns: A's frames so far (capacity grows)
   Eigen::VectorXf h_, c_, step_input_;

@@ -14,6 +14,7 @@ add_library(reactgan_train
   fused_attention.cpp
   fused_decoder.cpp
   fused_encoder.cpp
+  decoder_frames.cpp
   generator.cpp
   generator_io.cpp
   losses.cpp

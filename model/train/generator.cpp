@@ -1,6 +1,7 @@
 #include "model/train/generator.h"
 
 #include "core/skeleton.h"
+#include "model/train/internal/decoder_frames.h"
 #include "model/train/internal/fused_decoder.h"
 #include "model/train/internal/fused_encoder.h"
 
@@ -36,8 +37,8 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.generator == "part_attentive")
     attention = register_module(
         "attention", BahdanauAttention(encoder_dim, config.decoder_units, config.decoder_units));
-  const int64_t decoder_input =
-      dims + encoder_dim + (config.decoder_sees_a ? dims : 0) + config.noise_dims;
+  const int64_t decoder_input = dims + encoder_dim + (config.decoder_sees_a ? dims : 0) +
+                                config.noise_dims + config.placement_dims();
   decoder = register_module("decoder", torch::nn::LSTMCell(decoder_input, config.decoder_units));
   output = register_module("output", torch::nn::Linear(config.decoder_units, dims));
   if (config.residual()) {
@@ -120,6 +121,24 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
     fixed_context = last_valid(states, lengths);
 
   torch::Tensor previous = initial_pose(a, start);  // x_hat(-1)
+  if (!config.b_frame()) return decode(a, mask, keys, states, fixed_context, z, previous);
+  // The decoder works in B's frame, its constant input also holding where A stands, and
+  // its poses come back to A's frame for the losses.
+  const DecoderFrames frames =
+      decoder_frames_of(previous, config.joints, config.decoder_frame == "b-pose");
+  const torch::Tensor constant =
+      z.defined() ? torch::cat({z, frames.placement}, 1) : frames.placement;
+  GeneratorOutput out = decode(a, mask, keys, states, fixed_context, constant, frames.start);
+  out.poses = from_decoder_frames(out.poses, frames);
+  return out;
+}
+
+GeneratorOutput ReactionGeneratorImpl::decode(const torch::Tensor& a, const torch::Tensor& mask,
+                                              const torch::Tensor& keys,
+                                              const torch::Tensor& states,
+                                              const torch::Tensor& fixed_context,
+                                              const torch::Tensor& z,
+                                              const torch::Tensor& previous) {
   if (fused && attention && !(config.dropout > 0 && is_training())) {
     // The whole decoder loop as one operation (train/internal/fused_decoder.h).
     const FusedDecoderInputs in =
@@ -129,7 +148,6 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
       return {out.poses, out.attention};
     }
   }
-
   return decode_stepwise(a, mask, keys, states, fixed_context, z, previous);
 }
 

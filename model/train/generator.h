@@ -32,6 +32,13 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   torch::Tensor initial_pose(const torch::Tensor& a, const torch::Tensor& start) const;
   // Per-frame encoder states h_s [B, T, E].
   torch::Tensor encode(const torch::Tensor& a);
+  // The decoder from x_hat(-1) = previous: the fused loop where it applies, else
+  // decode_stepwise. z: the decoder's constant input (the sampler's z, then a b_frame
+  // model's placement), or undefined.
+  GeneratorOutput decode(const torch::Tensor& a, const torch::Tensor& mask,
+                         const torch::Tensor& keys, const torch::Tensor& states,
+                         const torch::Tensor& fixed_context, const torch::Tensor& z,
+                         const torch::Tensor& previous);
   // The decoder's loop frame by frame in LibTorch's expressions (the unfused path; dropout).
   // context: the seq2seq's fixed context, or undefined with attention; z: undefined or
   // [B, noise_dims]; previous: x_hat(-1).

@@ -79,6 +79,15 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_flag("--decoder-a,!--no-decoder-a", o.decoder_sees_a,
                    "the decoder also sees A's pose at the frame it decodes (the paper's decoder "
                    "sees A only through attention)");
+  command
+      .add_option("--decoder-frame", o.decoder_frame,
+                  "a: the decoder works in A's normalised frame, as the encoder (the paper); b: in "
+                  "B's own frame from B's first pose (B at the origin facing +Z), so a flinch is "
+                  "the same at every heading, and it also sees where A stands as B sees it; "
+                  "b-pose: B's pose about its torso in B's frame, B's path over the floor in A's "
+                  "(--paper: a)")
+      ->check(CLI::IsMember({"a", "b", "b-pose"}))
+      ->capture_default_str();
   command.add_flag("--mirror,!--no-mirror", o.mirror,
                    "also train on left-right mirrored copies of the training sequences");
   command
@@ -182,6 +191,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (!o.paper) config.time_warps = o.time_warps, config.body_scales = o.body_scales;
   if (!o.paper) config.sensor_noise = o.sensor_noise, config.b_turns = o.b_turns;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
+  config.decoder_frame = o.paper ? "a" : o.decoder_frame;
   if (o.paper) config.dropout = 0;
   if (o.windows) config.window = o.window, config.window_stride = o.stride;
   if (o.continuity_k > 0) config.continuity_k = o.continuity_k;

@@ -27,6 +27,7 @@ struct ModelOptions {
   bool windows = false;
   bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)
   bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)
+  std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   std::vector<float> b_turns;                  // --b-turn: augmentation, degrees
   float sensor_noise = 0;                      // --sensor-noise: sd in metres on A

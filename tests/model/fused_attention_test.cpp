@@ -91,6 +91,14 @@ TEST_CASE("a generator training step with the fused decoder equals the reference
       {"start and residual", [](ModelConfig& c) { c.condition = "start", c.decode = "residual"; }},
       {"decoder sees A, with z",
        [](ModelConfig& c) { c.decoder_sees_a = true, c.noise_dims = 3, c.decode = "residual"; }},
+      {"B's frame, with z",
+       [](ModelConfig& c) {
+         c.condition = "start", c.decode = "residual", c.noise_dims = 3, c.decoder_frame = "b";
+       }},
+      {"B's pose in B's frame, B's path in A's",
+       [](ModelConfig& c) {
+         c.condition = "start", c.decode = "residual", c.decoder_frame = "b-pose";
+       }},
       {"causal, look-ahead 2", [](ModelConfig& c) { c.causal = true, c.lookahead = 2; }},
       {"a prior on time, residual",
        [](ModelConfig& c) { c.attention_prior = 1.5f, c.decode = "residual"; }},
