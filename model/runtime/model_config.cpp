@@ -63,6 +63,8 @@ namespace reactgan {
   X(velocity_weight) \
   X(articulation_loss) \
   X(articulation_weight) \
+  X(reach_loss) \
+  X(reach_weight) \
   X(learning_rate) \
   X(batch_size) \
   X(seed) \
@@ -150,7 +152,7 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   for (float weight :
        {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight, c.interaction_weight,
         c.interaction_reach, c.ground_weight, c.motion_weight, c.velocity_weight,
-        c.articulation_weight, c.diversity_weight, c.diversity_target})
+        c.articulation_weight, c.reach_weight, c.diversity_weight, c.diversity_target})
     require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
   require(c.continuity_k >= 1 && c.continuity_dt >= 1 && c.window >= 0 && c.window_stride >= 1,
           "fields 'continuity_k', 'continuity_dt', 'window_stride' must be at least 1 and "

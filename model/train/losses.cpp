@@ -109,6 +109,23 @@ torch::Tensor interaction_loss(const torch::Tensor& a, const torch::Tensor& pred
   return frame_mean((near * (generated - real).abs()).sum({2, 3}), mask);
 }
 
+torch::Tensor reach_loss(const torch::Tensor& a, const torch::Tensor& predicted,
+                         const torch::Tensor& truth, const torch::Tensor& mask, float reach) {
+  const torch::Tensor hands =
+      torch::tensor({sbu::kLeftHand, sbu::kRightHand}, torch::kLong).to(a.device());
+  const torch::Tensor a_hands = joints_of(a).index_select(2, hands).unsqueeze(3);  // [B,T,2,1,3]
+  const torch::Tensor padding = (1.0f - mask) * 1e3f;  // padded frames are never the closest
+  auto closest = [&](const torch::Tensor& poses) {     // [B]
+    const torch::Tensor b_hands = joints_of(poses).index_select(2, hands).unsqueeze(2);
+    // The root's gradient is undefined at 0: a small epsilon inside it.
+    const torch::Tensor distance = ((a_hands - b_hands).pow(2).sum(4) + 1e-8).sqrt();
+    return std::get<0>((std::get<0>(distance.flatten(2).min(2)) + padding).min(1));
+  };
+  const torch::Tensor real = closest(truth);
+  const torch::Tensor meets = (real < reach).to(real.dtype());
+  return (meets * (closest(predicted) - real).abs()).sum() / meets.sum().clamp_min(1.0f);
+}
+
 torch::Tensor ground_loss(const torch::Tensor& a, const torch::Tensor& predicted,
                           const torch::Tensor& truth, const torch::Tensor& mask) {
   const torch::Tensor feet =

@@ -54,6 +54,14 @@ torch::Tensor bone_lengths(const torch::Tensor& poses,
 torch::Tensor interaction_loss(const torch::Tensor& a, const torch::Tensor& predicted,
                                const torch::Tensor& truth, const torch::Tensor& mask, float reach);
 
+// Reach: for clips whose recorded hands come within reach of A's (a handshake, an object
+// handed over), |closest generated - closest recorded|, the closest approach of B's hands
+// to A's hands over the clip's real frames (metres), averaged over those clips; 0 when a
+// batch has none. Timing-free: L1 frame by frame pulls a hand whose timing is uncertain back
+// to the middle, so that it never meets A's; this term asks only that it does, once.
+torch::Tensor reach_loss(const torch::Tensor& a, const torch::Tensor& predicted,
+                         const torch::Tensor& truth, const torch::Tensor& mask, float reach);
+
 // Ground: how far the generated feet go below the clip's floor (the lowest real foot of A
 // and B over the clip's real frames), summed over both feet, per real frame. Y is up.
 torch::Tensor ground_loss(const torch::Tensor& a, const torch::Tensor& predicted,

@@ -417,6 +417,9 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
     g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, batch.mask);
   if (config.articulation_loss)
     g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, batch.mask);
+  if (config.reach_loss)
+    g_loss = g_loss + config.reach_weight *
+                          reach_loss(batch.a, fake, batch.b, batch.mask, config.interaction_reach);
   losses.total = g_loss;
   return losses;
 }

@@ -32,11 +32,13 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "and l2 (squared error, what AFD measures), contact (A-B joint distances where "
                   "they are close), ground (feet below the floor), motion (each joint's distance "
                   "from B's first frame against the recording's), velocity (frame-to-frame "
-                  "steps against the recording's) and articulation (the pose about B's torso "
-                  "against the recording's, apart from B's path); e.g. --losses l1")
+                  "steps against the recording's), articulation (the pose about B's torso "
+                  "against the recording's, apart from B's path) and reach (B's closest hand "
+                  "approach to A's hands against the recording's, where those meet); e.g. "
+                  "--losses l1")
       ->delimiter(',')
       ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground", "motion",
-                             "velocity", "articulation"}))
+                             "velocity", "articulation", "reach"}))
       ->capture_default_str();
   command
       .add_option("--condition", o.condition,
@@ -69,6 +71,10 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command
       .add_option("--articulation-weight", o.articulation_weight,
                   "weight of --losses ...,articulation (1)")
+      ->check(CLI::Range(0.0f, 1000.0f));
+  command
+      .add_option("--reach-weight", o.reach_weight,
+                  "weight of --losses ...,reach (3; metres of closest hand approach)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--attention-prior", o.attention_prior,
@@ -175,12 +181,14 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.motion_loss = has("motion");
   config.velocity_loss = has("velocity");
   config.articulation_loss = has("articulation");
+  config.reach_loss = has("reach");
   config.condition = o.condition;
   config.decode = o.decode;
   if (o.paper) {
     config.condition = "none", config.decode = "absolute";
     config.interaction_loss = config.ground_loss = config.l2_loss = false;
     config.motion_loss = config.velocity_loss = config.articulation_loss = false;
+    config.reach_loss = false;
   }
   if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
       !config.l1_loss && !has("l2"))
@@ -209,6 +217,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.motion_weight >= 0) config.motion_weight = o.motion_weight;
   if (o.velocity_weight >= 0) config.velocity_weight = o.velocity_weight;
   if (o.articulation_weight >= 0) config.articulation_weight = o.articulation_weight;
+  if (o.reach_weight >= 0) config.reach_weight = o.reach_weight;
   config.attention_prior = o.paper ? 0.0f : o.attention_prior;
   config.noise_dims = o.paper ? 0 : o.noise;
   if (o.diversity_weight >= 0) config.diversity_weight = o.diversity_weight;

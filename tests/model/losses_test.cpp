@@ -156,3 +156,34 @@ TEST_CASE("articulation loss compares the pose about the torso, not where B stan
   const torch::Tensor short_mask = torch::tensor({{1.0f, 1.0f, 0.0f, 0.0f}});
   CHECK(articulation_loss(standing, raising, short_mask).item<float>() == Approx(0.0).margin(1e-6));
 }
+
+TEST_CASE("reach loss asks B's hand to meet A's once, whenever the recording's does",
+          "[model][losses]") {
+  const torch::Tensor mask = torch::ones({1, 4});
+  const torch::Tensor a = poses(4, [](int, int) { return std::tuple{0.0f, 1.0f, 0.0f}; });
+  // B stands 1 m from A; its right hand comes to 5 cm of A's hands at frame `frame`, or to
+  // `closest` metres at every frame.
+  auto b_reaching = [](int frame, float closest) {
+    return poses(4, [=](int t, int j) {
+      if (j != sbu::kRightHand) return std::tuple{0.0f, 1.0f, 1.0f};
+      return std::tuple{0.0f, 1.0f, frame < 0 ? closest : t == frame ? 0.05f : 1.0f};
+    });
+  };
+  const torch::Tensor recorded = b_reaching(2, 0);
+  CHECK(reach_loss(a, b_reaching(3, 0), recorded, mask, 0.3f).item<float>() ==
+        Approx(0.0).margin(1e-5));  // a frame late still meets
+  CHECK(reach_loss(a, b_reaching(-1, 0.35f), recorded, mask, 0.3f).item<float>() ==
+        Approx(0.30).epsilon(1e-4));
+  // A recording whose hands never meet asks nothing.
+  CHECK(reach_loss(a, b_reaching(-1, 0.35f), b_reaching(-1, 0.8f), mask, 0.3f).item<float>() ==
+        Approx(0.0).margin(1e-6));
+  // Only real frames count: meeting in the padding is not meeting.
+  const torch::Tensor three_real = torch::tensor({{1.0f, 1.0f, 1.0f, 0.0f}});
+  CHECK(reach_loss(a, b_reaching(3, 0), recorded, three_real, 0.3f).item<float>() ==
+        Approx(0.95).epsilon(1e-4));
+  // Averaged over the clips that meet: one that meets (error 0.30), one that does not.
+  const torch::Tensor both = torch::cat({recorded, b_reaching(-1, 0.8f)});
+  const torch::Tensor generated = torch::cat({b_reaching(-1, 0.35f), b_reaching(-1, 0.35f)});
+  CHECK(reach_loss(torch::cat({a, a}), generated, both, torch::ones({2, 4}), 0.3f).item<float>() ==
+        Approx(0.30).epsilon(1e-4));
+}
