@@ -54,8 +54,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->capture_default_str();
   command.add_flag("--paper", o.paper,
                    "the paper's own mode: --condition none --decode absolute --losses "
-                   "adv,dm,skl,con,l1 (no --mirror, --decoder-a, --dropout, --ema or "
-                   "--attention-prior)");
+                   "adv,dm,skl,con,l1 --decoder-frame a (no --mirror, --decoder-a, --dropout, "
+                   "--ema or --attention-prior)");
   command.add_flag("--no-dm", o.no_dm,
                    "train without the multi-class discriminator D_m (Table 4's ablation)");
   command.add_option(

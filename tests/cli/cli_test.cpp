@@ -196,6 +196,39 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   CHECK(std::filesystem::exists(dir.file("r.json")));
 }
 
+TEST_CASE("train --decoder-frame b with the reach loss trains a model that reacts", "[cli]") {
+  TempDir dir;
+  const std::string model = dir.file("model");
+  const Result train =
+      run("train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
+          "--losses adv,dm,skl,con,l1,articulation,reach --reach-weight 5 --out " +
+          model);
+  INFO(train.output);
+  REQUIRE(train.status == 0);
+  const nlohmann::json config = nlohmann::json::parse(std::ifstream(model + "/config.json"));
+  CHECK(config["decoder_frame"] == "b");
+  CHECK(config["reach_loss"] == true);
+  CHECK(config["reach_weight"] == 5.0);
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes shake").status == 0);
+  const Result react =
+      run("react --model " + model + " --input " + dir.file("d/s01s02/05/001/skeleton_pos.txt") +
+          " --out " + dir.file("b.txt"));
+  INFO(react.output);
+  CHECK(react.status == 0);
+  CHECK(std::filesystem::file_size(dir.file("b.txt")) > 1000);
+
+  // The paper's mode keeps the paper's frame; an unknown frame is refused by name.
+  REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --paper "
+              "--decoder-frame b --out " +
+              dir.file("paper"))
+              .status == 0);
+  CHECK(nlohmann::json::parse(std::ifstream(dir.file("paper/config.json")))["decoder_frame"] ==
+        "a");
+  const Result bad = run("train --preset tiny --epochs 1 --decoder-frame c --out " + dir.file("x"));
+  CHECK(bad.status != 0);
+  CHECK_THAT(bad.output, Catch::Contains("--decoder-frame"));
+}
+
 TEST_CASE("train --nproc 2 gives the weights of one process on the same global batch",
           "[cli][parallel]") {
   TempDir dir;
