@@ -26,7 +26,7 @@ namespace {
 Eigen::MatrixXf finish_step(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
                             const Eigen::MatrixXf& z, Eigen::Ref<Eigen::MatrixXf> step_input,
                             Eigen::Ref<Eigen::MatrixXf> h, Eigen::Ref<Eigen::MatrixXf> c) {
-  const int dims = shape.dims();
+  const int dims = shape.state_dims();
   lstm_cell_update(z, h, c);
   Eigen::MatrixXf pose(dims, h.cols());
   packed_product(w.output_t, h, pose, fused::Start::bias, w.output_bias.data());

@@ -130,7 +130,8 @@ void read_field(const nlohmann::json& value, T& out) {
 double parameter_count(const ModelConfig& c) {
   const double dims = 3.0 * c.joints, parts = 5.0 * c.part_units, d = c.decoder_units;
   const double encoder = 4.0 * parts * (dims + c.part_units);
-  const double decoder = 4.0 * d * (2 * dims + parts + c.noise_dims + c.placement_dims() + d);
+  const double decoder =
+      4.0 * d * (dims + c.decoder_state_dims() + parts + c.noise_dims + c.placement_dims() + d);
   const double attention = d * parts + d * d;
   const double discriminator = 8.0 * c.discriminator_units * (2 * dims + c.discriminator_units);
   return encoder + decoder + attention + discriminator;
@@ -223,10 +224,13 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
     throw InputError(at_place(
         source, 0, "field 'decode' is '" + config.decode + "'; expected absolute or residual"));
   if (config.decoder_frame != "a" && config.decoder_frame != "b" &&
-      config.decoder_frame != "b-pose")
+      config.decoder_frame != "b-pose" && config.decoder_frame != "a+b")
     throw InputError(at_place(
         source, 0,
-        "field 'decoder_frame' is '" + config.decoder_frame + "'; expected a, b or b-pose"));
+        "field 'decoder_frame' is '" + config.decoder_frame + "'; expected a, b, b-pose or a+b"));
+  if (config.decoder_frame == "a+b" && config.decoder_sees_a)
+    throw InputError(
+        at_place(source, 0, "field 'decoder_frame' a+b does not go with 'decoder_sees_a'"));
   if (!config.default_start.empty() &&
       config.default_start.size() != static_cast<size_t>(config.joints) * 3)
     throw InputError(at_place(source, 0, "field 'default_start' needs joints x 3 values"));

@@ -39,6 +39,8 @@ struct ModelConfig {
   // in B's own frame (model/runtime/decoder_frame.h), from B's start pose, so that B's
   // flinch is the same at every heading; its input also holds where A stands as B sees it.
   // "b-pose": B's pose about its torso in B's frame, B's path over the floor in A's.
+  // "a+b": both at once; the decoder moves B in A's frame and in B's, and the pose is the
+  // sum, so that each motion takes the frame it is simplest in.
   std::string decoder_frame = "a";
   // Dropout on the decoder's input (context and A's frame) while training; 0 in the paper.
   // Inference never drops, so the runtime needs nothing for it.
@@ -132,7 +134,12 @@ struct ModelConfig {
   int class_count() const { return static_cast<int>(class_ids.size()); }
   int class_index(int class_id) const;  // -1 when not a class of the model
   bool conditioned() const { return condition == "start"; }
-  bool b_frame() const { return decoder_frame == "b" || decoder_frame == "b-pose"; }
+  bool b_frame() const {
+    return decoder_frame == "b" || decoder_frame == "b-pose" || decoder_frame == "a+b";
+  }
+  // The decoder's own state (x_prev, the output layer's rows): B's pose, or for "a+b" B's
+  // motion in A's frame and B's pose in B's frame, summed into the pose.
+  int decoder_state_dims() const { return (decoder_frame == "a+b" ? 2 : 1) * joints * 3; }
   // The decoder input's placement values (DecoderFrame::placement) of a "b" model.
   int placement_dims() const { return b_frame() ? 4 : 0; }
   bool residual() const { return decode == "residual"; }

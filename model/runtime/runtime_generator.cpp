@@ -74,6 +74,7 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.noise_dims = config.noise_dims;
   shape.b_frame = config.b_frame();
   shape.b_path_in_a = config.decoder_frame == "b-pose";
+  shape.both_frames = config.decoder_frame == "a+b";
   shape.default_start = config.default_start;
   shape.fps = config.fps;
   return shape;
@@ -91,6 +92,7 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
   g.shape_ = read_shape(config->second, path);
   const GeneratorShape& s = g.shape_;
   const int64_t dims = s.dims(), encoder = s.encoder_dim(), decoder = s.decoder_units;
+  const int64_t state = s.state_dims();
   Weights& w = g.weights_;
   if (s.generator == "seq2seq") {
     w.encoders.push_back(lstm(file, path, "encoders.0.", "_l0", dims, encoder));
@@ -118,12 +120,12 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
   w.decoder_bias = cell.bias;
   if (s.generator == "part_attentive") {
     const Eigen::Index rest = s.decoder_input() - encoder;
-    w.decoder_context = w.decoder.middleCols(dims, encoder);
+    w.decoder_context = w.decoder.middleCols(state, encoder);
     w.decoder_rest.resize(4 * decoder, rest);
-    w.decoder_rest << w.decoder.leftCols(dims), w.decoder.rightCols(rest - dims);
+    w.decoder_rest << w.decoder.leftCols(state), w.decoder.rightCols(rest - state);
   }
-  w.output = matrix(tensor(file, path, "output.weight", {dims, decoder}));
-  w.output_bias = vector(tensor(file, path, "output.bias", {dims}));
+  w.output = matrix(tensor(file, path, "output.weight", {state, decoder}));
+  w.output_bias = vector(tensor(file, path, "output.bias", {state}));
   pack_transposes(w);
   return g;
 }
@@ -207,12 +209,12 @@ Eigen::MatrixXf RuntimeGenerator::first_step_input(const Eigen::MatrixXf& states
                                                    bool attentive,
                                                    std::vector<DecoderFrame>& b_frames) const {
   const int batch = static_cast<int>(states.cols() / frames), dims = shape_.dims(),
-            encoder_dim = shape_.encoder_dim();
+            state_dims = shape_.state_dims(), encoder_dim = shape_.encoder_dim();
   Eigen::MatrixXf step_input =
       Eigen::MatrixXf::Zero(shape_.decoder_input(), batch);  // [x_prev ; r ; (a_t) ; (z) ; h]
   if (!attentive)  // seq2seq: the context is the encoder's last state throughout
     for (int k = 0; k < batch; ++k)
-      step_input.col(k).segment(dims, encoder_dim) =
+      step_input.col(k).segment(state_dims, encoder_dim) =
           states.col(static_cast<Eigen::Index>(k) * frames + frames - 1);
   for (int k = 0; k < batch; ++k) {
     step_input.col(k).head(dims) =
@@ -228,9 +230,28 @@ Eigen::MatrixXf RuntimeGenerator::first_step_input(const Eigen::MatrixXf& states
 
 void enter_decoder_frame(const GeneratorShape& shape, float* step_input, DecoderFrame& frame) {
   frame = DecoderFrame::of_start(step_input, shape.joints, shape.b_path_in_a);
+  if (shape.both_frames) {  // [0 ; start in B's frame]: the sum starts where B stands
+    std::copy_n(step_input, shape.dims(), step_input + shape.dims());
+    std::fill_n(step_input, shape.dims(), 0.0f);
+    step_input += shape.dims();
+  }
   frame.to_frame(step_input, shape.joints);
   const auto placement = frame.placement();
-  std::copy(placement.begin(), placement.end(), step_input + shape.placement_offset());
+  std::copy(placement.begin(), placement.end(),
+            step_input - (shape.both_frames ? shape.dims() : 0) + shape.placement_offset());
+}
+
+void pose_of_state(const GeneratorShape& shape, const DecoderFrame& frame, const float* state,
+                   float* pose) {
+  const int dims = shape.dims();
+  if (!shape.b_frame) {
+    std::copy_n(state, dims, pose);
+    return;
+  }
+  std::copy_n(state + (shape.both_frames ? dims : 0), dims, pose);
+  frame.from_frame(pose, shape.joints);
+  if (shape.both_frames)
+    for (int i = 0; i < dims; ++i) pose[i] += state[i];  // plus B's motion in A's frame
 }
 
 int RuntimeGenerator::step_attention(const Eigen::MatrixXf& keys, const Eigen::MatrixXf& query,
@@ -253,7 +274,7 @@ void RuntimeGenerator::attend(const Eigen::MatrixXf& keys, const Eigen::MatrixXf
   Eigen::VectorXf alpha, hidden;
   for (int k = 0; k < h.cols(); ++k) {
     const int visible = step_attention(keys, query, k, frames, t, hidden, alpha, attention);
-    step_input.col(k).segment(shape_.dims(), shape_.encoder_dim()).noalias() =
+    step_input.col(k).segment(shape_.state_dims(), shape_.encoder_dim()).noalias() =
         states.middleCols(static_cast<Eigen::Index>(k) * frames, visible) * alpha;
   }
 }
@@ -292,14 +313,15 @@ void RuntimeGenerator::decode_fused(const Eigen::MatrixXf& input, const Eigen::M
                                     const Eigen::MatrixXf& keys, Eigen::MatrixXf step_input,
                                     int frames, std::vector<float>* attention,
                                     std::vector<std::vector<float>>& out) const {
-  const int batch = static_cast<int>(step_input.cols()), dims = shape_.dims();
+  const int batch = static_cast<int>(step_input.cols()), dims = shape_.dims(),
+            state_dims = shape_.state_dims();
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(shape_.decoder_units, batch), c = h;
   for (int t = 0; t < frames; ++t) {
     if (keys.size() > 0) attend(keys, states, h, frames, t, step_input, attention);
     if (shape_.decoder_sees_a)
       step_input.middleRows(shape_.a_offset(), dims) =
           input.middleCols(static_cast<Eigen::Index>(t) * batch, batch);
-    store_poses(decoder_step(weights_, shape_, step_input, h, c), t, dims, out);
+    store_poses(decoder_step(weights_, shape_, step_input, h, c), t, state_dims, out);
   }
 }
 
@@ -307,12 +329,13 @@ void RuntimeGenerator::decode_folded(const Eigen::MatrixXf& input, const Eigen::
                                      const Eigen::MatrixXf& keys, const Eigen::MatrixXf& step_input,
                                      int frames, std::vector<float>* attention,
                                      std::vector<std::vector<float>>& out) const {
-  const int batch = static_cast<int>(step_input.cols()), dims = shape_.dims();
+  const int batch = static_cast<int>(step_input.cols()), dims = shape_.dims(),
+            state_dims = shape_.state_dims();
   const int encoder_dim = shape_.encoder_dim(), rest = shape_.decoder_input() - encoder_dim;
   Eigen::MatrixXf context_states(weights_.decoder_context.rows(), states.cols());  // one GEMM
   packed_product(weights_.decoder_context_t, states, context_states, fused::Start::zero);
   Eigen::MatrixXf compact(rest, batch);  // step_input without r
-  compact << step_input.topRows(dims), step_input.bottomRows(rest - dims);
+  compact << step_input.topRows(state_dims), step_input.bottomRows(rest - state_dims);
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(shape_.decoder_units, batch), c = h;
   Eigen::MatrixXf context_term(4 * shape_.decoder_units, batch);
   for (int t = 0; t < frames; ++t) {
@@ -320,7 +343,8 @@ void RuntimeGenerator::decode_folded(const Eigen::MatrixXf& input, const Eigen::
     if (shape_.decoder_sees_a)
       compact.middleRows(shape_.a_offset() - encoder_dim, dims) =
           input.middleCols(static_cast<Eigen::Index>(t) * batch, batch);
-    store_poses(decoder_step_folded(weights_, shape_, compact, context_term, h, c), t, dims, out);
+    store_poses(decoder_step_folded(weights_, shape_, compact, context_term, h, c), t, state_dims,
+                out);
   }
 }
 
@@ -342,16 +366,19 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
   const Eigen::MatrixXf step_input =
       first_step_input(states, frames, starts, noises, attentive, b_frames);
   if (attention) attention->assign(static_cast<size_t>(frames) * frames, 0.0f);
-  std::vector<std::vector<float>> out(batch,
-                                      std::vector<float>(static_cast<size_t>(frames) * dims));
+  const size_t state_dims = shape_.state_dims();
+  std::vector<std::vector<float>> out(batch, std::vector<float>(frames * state_dims));
   if (attentive && batch <= kFoldedBatch)
     decode_folded(input, states, keys, step_input, frames, attention, out);
   else
     decode_fused(input, states, keys, step_input, frames, attention, out);
-  if (shape_.b_frame)
-    for (int k = 0; k < batch; ++k)
-      for (int t = 0; t < frames; ++t)
-        b_frames[k].from_frame(out[k].data() + static_cast<size_t>(t) * dims, shape_.joints);
+  if (!shape_.b_frame) return out;
+  for (int k = 0; k < batch; ++k) {  // the decoder's states, one frame after another -> poses
+    std::vector<float> poses(static_cast<size_t>(frames) * dims);
+    for (int t = 0; t < frames; ++t)
+      pose_of_state(shape_, b_frames[k], out[k].data() + t * state_dims, poses.data() + t * dims);
+    out[k] = std::move(poses);
+  }
   return out;
 }
 

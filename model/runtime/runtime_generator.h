@@ -25,13 +25,17 @@ struct GeneratorShape {
   int noise_dims = 0;                // z's size for a model with a sampler (0: none)
   bool b_frame = false;              // the decoder works in B's frame (runtime/decoder_frame.h)
   bool b_path_in_a = false;          // ... but for B's path ("b-pose")
+  bool both_frames = false;          // "a+b": the decoder's state holds B in both frames
   std::vector<float> default_start;  // the start without one given (conditioned models)
   float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
   // The decoder's fused input [x_prev ; r ; (a_t) ; (z) ; (placement) ; h] and where its
   // pieces start. x_prev is in B's frame for a b_frame model.
-  int a_offset() const { return dims() + encoder_dim(); }
+  // The decoder's own state x_prev: B's pose, or for both_frames B's motion in A's frame
+  // and B's pose in B's frame one after the other (runtime/decoder_frame.h).
+  int state_dims() const { return both_frames ? 2 * dims() : dims(); }
+  int a_offset() const { return state_dims() + encoder_dim(); }
   int noise_offset() const { return a_offset() + (decoder_sees_a ? dims() : 0); }
   int placement_offset() const { return noise_offset() + noise_dims; }
   int placement_dims() const { return b_frame ? 4 : 0; }
@@ -42,6 +46,9 @@ struct GeneratorShape {
 // For a b_frame model: B's frame from the x_hat(-1) at the head of one column of the
 // decoder's input (A's frame), which it turns into B's frame, and the placement's rows.
 void enter_decoder_frame(const GeneratorShape& shape, float* step_input, DecoderFrame& frame);
+// The pose (dims values, A's frame) of a decoder state (state_dims values).
+void pose_of_state(const GeneratorShape& shape, const DecoderFrame& frame, const float* state,
+                   float* pose);
 
 class RuntimeGenerator {
  public:

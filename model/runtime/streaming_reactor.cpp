@@ -57,7 +57,7 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
       start.segment<3>(3 * j) =
           transform_.apply(Eigen::Map<const Eigen::Vector3f>(start_world_.data() + 3 * j));
     step_input_.head(s.dims()) =
-        generator_.initial_pose(start_world_.empty() ? nullptr : start.data());
+        generator_.initial_pose(start_world_.empty() ? nullptr : start.data());  // A's frame
     if (s.b_frame) enter_decoder_frame(s, step_input_.data(), b_frame_);
   }
   Eigen::VectorXf a(s.dims());
@@ -100,10 +100,11 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   Eigen::VectorXf query(w.query_projection.rows());
   packed_product(w.query_t, h_, query, fused::Start::zero);
   attention_weights(keys_, visible, query, w.score, hidden_, alpha_, decoded_, s.attention_prior);
-  step_input_.segment(s.dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha_;
+  step_input_.segment(s.state_dims(), s.encoder_dim()) = states_.leftCols(visible) * alpha_;
   if (s.decoder_sees_a) step_input_.segment(s.a_offset(), s.dims()) = a_.col(decoded_);
-  Eigen::VectorXf pose = decoder_step(w, s, step_input_, h_, c_);
-  if (s.b_frame) b_frame_.from_frame(pose.data(), s.joints);
+  const Eigen::VectorXf state = decoder_step(w, s, step_input_, h_, c_);
+  Eigen::VectorXf pose(s.dims());
+  pose_of_state(s, b_frame_, state.data(), pose.data());
   ++decoded_;
   std::vector<float> world(s.dims());
   for (int j = 0; j < s.joints; ++j) {

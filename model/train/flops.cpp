@@ -17,10 +17,10 @@ double generator_forward_flops(const ModelConfig& c, int frames) {
     per_frame += lstm_step(dims, encoder);
   else
     per_frame += 5.0 * lstm_step(dims / 5.0, c.part_units);  // 3 joints x 3 coordinates per part
-  per_frame +=
-      lstm_step(dims + encoder + (c.decoder_sees_a ? dims : 0) + c.noise_dims + c.placement_dims(),
-                decoder);             // decoder
-  per_frame += 2.0 * decoder * dims;  // output layer
+  per_frame += lstm_step(c.decoder_state_dims() + encoder + (c.decoder_sees_a ? dims : 0) +
+                             c.noise_dims + c.placement_dims(),
+                         decoder);                      // decoder
+  per_frame += 2.0 * decoder * c.decoder_state_dims();  // output layer
   double total = per_frame * T;
   if (c.generator == "part_attentive") {
     total += T * 2.0 * encoder * decoder;  // keys: W's encoder half, once per sequence

@@ -37,10 +37,11 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.generator == "part_attentive")
     attention = register_module(
         "attention", BahdanauAttention(encoder_dim, config.decoder_units, config.decoder_units));
-  const int64_t decoder_input = dims + encoder_dim + (config.decoder_sees_a ? dims : 0) +
+  const int64_t state_dims = config.decoder_state_dims();
+  const int64_t decoder_input = state_dims + encoder_dim + (config.decoder_sees_a ? dims : 0) +
                                 config.noise_dims + config.placement_dims();
   decoder = register_module("decoder", torch::nn::LSTMCell(decoder_input, config.decoder_units));
-  output = register_module("output", torch::nn::Linear(config.decoder_units, dims));
+  output = register_module("output", torch::nn::Linear(config.decoder_units, state_dims));
   if (config.residual()) {
     // A residual decoder starts close to "B stays where it stands": small initial steps,
     // so that an untrained model does not drift metres away over 40 frames.
@@ -128,8 +129,17 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
       decoder_frames_of(previous, config.joints, config.decoder_frame == "b-pose");
   const torch::Tensor constant =
       z.defined() ? torch::cat({z, frames.placement}, 1) : frames.placement;
-  GeneratorOutput out = decode(a, mask, keys, states, fixed_context, constant, frames.start);
-  out.poses = from_decoder_frames(out.poses, frames);
+  if (config.decoder_frame != "a+b") {
+    GeneratorOutput out = decode(a, mask, keys, states, fixed_context, constant, frames.start);
+    out.poses = from_decoder_frames(out.poses, frames);
+    return out;
+  }
+  // "a+b": [B's motion in A's frame ; B's pose in B's frame], from [0 ; start in B's frame].
+  const int64_t dims = previous.size(1);
+  GeneratorOutput out = decode(a, mask, keys, states, fixed_context, constant,
+                               torch::cat({torch::zeros_like(frames.start), frames.start}, 1));
+  out.poses =
+      out.poses.narrow(2, 0, dims) + from_decoder_frames(out.poses.narrow(2, dims, dims), frames);
   return out;
 }
 

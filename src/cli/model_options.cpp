@@ -90,9 +90,9 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "a: the decoder works in A's normalised frame, as the encoder (the paper); b: in "
                   "B's own frame from B's first pose (B at the origin facing +Z), so a flinch is "
                   "the same at every heading, and it also sees where A stands as B sees it; "
-                  "b-pose: B's pose about its torso in B's frame, B's path over the floor in A's "
-                  "(--paper: a)")
-      ->check(CLI::IsMember({"a", "b", "b-pose"}))
+                  "b-pose: B's pose about its torso in B's frame, B's path over the floor in A's; "
+                  "a+b: the decoder moves B in both frames and the pose is the sum (--paper: a)")
+      ->check(CLI::IsMember({"a", "b", "b-pose", "a+b"}))
       ->capture_default_str();
   command.add_flag("--mirror,!--no-mirror", o.mirror,
                    "also train on left-right mirrored copies of the training sequences");

@@ -112,9 +112,9 @@ TEST_CASE("a decoder in B's frame gives the same B in LibTorch, the runtime and 
   normalise(pair);
   const Motion b = b_facing_a();
   const int frames = pair.a.frames;
-  for (int mode = 0; mode < 3; ++mode) {
-    const bool causal = mode == 1;
-    const char* frame = mode == 2 ? "b-pose" : "b";
+  for (int mode = 0; mode < 5; ++mode) {  // b offline and causal, b-pose, a+b offline and causal
+    const bool causal = mode == 1 || mode == 4;
+    const char* frame = mode == 2 ? "b-pose" : mode >= 3 ? "a+b" : "b";
     INFO((causal ? "causal " : "offline ") << frame);
     torch::manual_seed(4);
     ReactionGenerator generator(b_frame_config(causal, frame));
@@ -176,6 +176,10 @@ TEST_CASE("a model's decoder frame is read back and checked", "[model][decoder_f
   ModelConfig config = b_frame_config(false);
   CHECK(ModelConfig::from_json(config.to_json(), "config.json").decoder_frame == "b");
   config.decoder_frame = "c";
+  CHECK_THROWS_WITH(
+      ModelConfig::from_json(config.to_json(), "config.json"),
+      Catch::Contains("decoder_frame") && Catch::Contains("expected a, b, b-pose or a+b"));
+  config.decoder_frame = "a+b", config.decoder_sees_a = true;
   CHECK_THROWS_WITH(ModelConfig::from_json(config.to_json(), "config.json"),
-                    Catch::Contains("decoder_frame") && Catch::Contains("expected a, b or b-pose"));
+                    Catch::Contains("decoder_sees_a"));
 }

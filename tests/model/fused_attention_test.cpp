@@ -99,6 +99,10 @@ TEST_CASE("a generator training step with the fused decoder equals the reference
        [](ModelConfig& c) {
          c.condition = "start", c.decode = "residual", c.decoder_frame = "b-pose";
        }},
+      {"B moved in both frames, with z",
+       [](ModelConfig& c) {
+         c.condition = "start", c.decode = "residual", c.noise_dims = 3, c.decoder_frame = "a+b";
+       }},
       {"causal, look-ahead 2", [](ModelConfig& c) { c.causal = true, c.lookahead = 2; }},
       {"a prior on time, residual",
        [](ModelConfig& c) { c.attention_prior = 1.5f, c.decode = "residual"; }},

@@ -31,7 +31,8 @@ void attention_weights(const Eigen::Ref<const Eigen::MatrixXf>& keys, int visibl
 // One decoder step for every column of step_input, whose [x_prev ; r ; (a_t)] rows the
 // caller has filled: appends h, runs the LSTM cell and the output layer, and writes the
 // pose (a step from x_prev for residual models) back as the next x_prev. h and c: the
-// decoder state [D, B], updated. Returns the poses [dims, B].
+// decoder state [D, B], updated. Returns the new x_prev [state_dims, B]: the poses, or the decoder
+// frames' states.
 Eigen::MatrixXf decoder_step(const RuntimeGenerator::Weights& w, const GeneratorShape& shape,
                              Eigen::Ref<Eigen::MatrixXf> step_input, Eigen::Ref<Eigen::MatrixXf> h,
                              Eigen::Ref<Eigen::MatrixXf> c);
