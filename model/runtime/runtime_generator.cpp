@@ -230,15 +230,15 @@ Eigen::MatrixXf RuntimeGenerator::first_step_input(const Eigen::MatrixXf& states
 
 void enter_decoder_frame(const GeneratorShape& shape, float* step_input, DecoderFrame& frame) {
   frame = DecoderFrame::of_start(step_input, shape.joints, shape.b_path_in_a);
+  float* pose_in_b = step_input;
   if (shape.both_frames) {  // [0 ; start in B's frame]: the sum starts where B stands
-    std::copy_n(step_input, shape.dims(), step_input + shape.dims());
+    pose_in_b = step_input + shape.dims();
+    std::copy_n(step_input, shape.dims(), pose_in_b);
     std::fill_n(step_input, shape.dims(), 0.0f);
-    step_input += shape.dims();
   }
-  frame.to_frame(step_input, shape.joints);
+  frame.to_frame(pose_in_b, shape.joints);
   const auto placement = frame.placement();
-  std::copy(placement.begin(), placement.end(),
-            step_input - (shape.both_frames ? shape.dims() : 0) + shape.placement_offset());
+  std::copy(placement.begin(), placement.end(), step_input + shape.placement_offset());
 }
 
 void pose_of_state(const GeneratorShape& shape, const DecoderFrame& frame, const float* state,
