@@ -112,12 +112,15 @@ TEST_CASE("a decoder in B's frame gives the same B in LibTorch, the runtime and 
   normalise(pair);
   const Motion b = b_facing_a();
   const int frames = pair.a.frames;
-  for (int mode = 0; mode < 5; ++mode) {  // b offline and causal, b-pose, a+b offline and causal
+  // b offline and causal, b-pose, a+b offline with a sampler's z, a+b causal.
+  for (int mode = 0; mode < 5; ++mode) {
     const bool causal = mode == 1 || mode == 4;
     const char* frame = mode == 2 ? "b-pose" : mode >= 3 ? "a+b" : "b";
     INFO((causal ? "causal " : "offline ") << frame);
     torch::manual_seed(4);
-    ReactionGenerator generator(b_frame_config(causal, frame));
+    ModelConfig config = b_frame_config(causal, frame);
+    config.noise_dims = mode == 3 ? 3 : 0;  // z and the placement side by side
+    ReactionGenerator generator(config);
     generator->eval();
     {  // trained weights move B; the residual start's small output layer would hardly
       torch::NoGradGuard no_grad;
@@ -136,19 +139,25 @@ TEST_CASE("a decoder in B's frame gives the same B in LibTorch, the runtime and 
     torch::Tensor starts = torch::randn({3, 45}) * 0.3;
     starts[0] = torch::from_blob(pair.b.positions.data(), {45}).clone();
     starts[1] = torch::from_blob(const_cast<float*>(b.positions.data()), {45}).clone();
+    const torch::Tensor noise = torch::randn({3, 3});
     const GeneratorOutput expected = generator->forward(
-        a.contiguous(), torch::ones({3, frames}), torch::full({3}, frames, torch::kLong), starts);
+        a.contiguous(), torch::ones({3, frames}), torch::full({3}, frames, torch::kLong), starts,
+        config.noise_dims > 0 ? noise : torch::Tensor());
     const torch::Tensor start_rows = starts.contiguous();
-    std::vector<const float*> inputs(3, pair.a.positions.data()), start_pointers;
-    for (int k = 0; k < 3; ++k) start_pointers.push_back(start_rows[k].data_ptr<float>());
-    const auto folded = runtime.forward(inputs, frames, nullptr, start_pointers);
+    std::vector<const float*> inputs(3, pair.a.positions.data()), start_pointers, noises;
+    for (int k = 0; k < 3; ++k) {
+      start_pointers.push_back(start_rows[k].data_ptr<float>());
+      noises.push_back(config.noise_dims > 0 ? noise[k].data_ptr<float>() : nullptr);
+    }
+    const auto folded = runtime.forward(inputs, frames, nullptr, start_pointers, noises);
     for (int k = 0; k < 3; ++k) {
       INFO("clip " << k << ", largest coordinate " << expected.poses[k].abs().max().item<float>());
       CHECK(max_difference(expected.poses[k], folded[k]) <= 1e-5f);
     }
     // Many clips take the fused weights.
     const auto fused = runtime.forward(std::vector<const float*>(8, inputs[1]), frames, nullptr,
-                                       std::vector<const float*>(8, start_pointers[1]));
+                                       std::vector<const float*>(8, start_pointers[1]),
+                                       std::vector<const float*>(8, noises[1]));
     for (const auto& out : fused) CHECK(max_difference(expected.poses[1], out) <= 1e-5f);
     // B moves: the output is not its start pose held still.
     CHECK((expected.poses[1][frames - 1] - starts[1]).abs().max().item<float>() > 0.05f);
