@@ -100,7 +100,7 @@ struct ModelConfig {
   // B's closest hand approach to A's against the recording's, where the recording's hands
   // come within interaction_reach (train/losses.h's reach_loss).
   bool reach_loss = false;
-  float reach_weight = 3.0f;
+  float reach_weight = 1.0f;
 
   // Optimisation.
   // RMSprop. The paper's 0.01 diverges here (SBU fold 1, sbu preset: validation AFD

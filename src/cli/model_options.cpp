@@ -74,7 +74,7 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--reach-weight", o.reach_weight,
-                  "weight of --losses ...,reach (3; metres of closest hand approach)")
+                  "weight of --losses ...,reach (1; metres of closest hand approach)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--attention-prior", o.attention_prior,
