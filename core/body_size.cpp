@@ -68,11 +68,31 @@ Motion from_start(const Motion& generated, const Motion& start, int ease_frames)
   return kept;
 }
 
+Motion on_own_first_body(const Motion& generated) {
+  return generated.empty() ? generated : from_start(generated, generated.slice(0, 1));
+}
+
 StartKeeper::StartKeeper(const Motion& start, int ease_frames)
-    : start_(start.slice(0, 1)), lengths_(bone_lengths_at(start, 0)), ease_frames_(ease_frames) {}
+    : start_(start.slice(0, 1)),
+      lengths_(bone_lengths_at(start, 0)),
+      joints_(start.joints),
+      fps_(start.fps),
+      ease_frames_(ease_frames) {}
+
+StartKeeper::StartKeeper(int joints, float fps)
+    : joints_(joints), fps_(fps), starts_at_first_pose_(true), ease_frames_(kStartEaseFrames) {}
+
+void StartKeeper::reset() {
+  frame_ = 0;
+  if (starts_at_first_pose_) start_ = Motion();
+}
 
 void StartKeeper::keep(float* pose) {
-  const int values = start_.joints * 3;
+  if (start_.empty()) {  // B's own first frame is its start: no offset to ease out
+    start_ = pose_motion(pose, joints_, fps_);
+    lengths_ = bone_lengths_at(start_, 0);
+  }
+  const int values = joints_ * 3;
   if (frame_ == 0) {
     first_offset_.resize(values);
     for (int i = 0; i < values; ++i) first_offset_[i] = start_.positions[i] - pose[i];

@@ -25,18 +25,28 @@ Motion pose_motion(const float* pose, int joints, float fps);
 inline constexpr int kStartEaseFrames = 4;
 Motion from_start(const Motion& generated, const Motion& start, int ease_frames = kStartEaseFrames);
 
+// A B generated without a start pose (where the model places it) kept on the body of its
+// own first frame, as from_start keeps a start's: without it the bones drift by a few cm
+// over a clip, and a rig fitted to the first frame cannot follow a stretched arm.
+Motion on_own_first_body(const Motion& generated);
+
 // from_start one frame at a time, for a B that streams: keep(frame 0), keep(frame 1), ...
 // give from_start's frames, each as soon as it is generated.
 class StartKeeper {
  public:
   explicit StartKeeper(const Motion& start, int ease_frames = kStartEaseFrames);
+  // on_own_first_body one frame at a time: the first pose kept is the start.
+  StartKeeper(int joints, float fps);
   // The generated pose of the next frame (joints x 3 floats), changed in place.
   void keep(float* pose);
-  void reset() { frame_ = 0; }
+  void reset();
 
  private:
-  Motion start_;
+  Motion start_;  // empty until the first pose, for a keeper of B's own first frame
   std::vector<float> lengths_, first_offset_;
+  int joints_;
+  float fps_;
+  bool starts_at_first_pose_ = false;
   int ease_frames_, frame_ = 0;
 };
 

@@ -21,13 +21,15 @@ void LiveReactor::reset() {
   reactor_.reset();
   keeper_.reset();
   frames_kept_ = 0;
-  if (start_world_.empty()) return;
-  reactor_.set_start(start_world_.data());
+  const GeneratorShape& shape = generator_.shape();
   // As react_in_world: only a start-conditioned model starts from B's pose and keeps its
-  // body; another places B itself.
-  if (generator_.shape().conditioned)
-    keeper_.emplace(
-        pose_motion(start_world_.data(), generator_.shape().joints, generator_.shape().fps));
+  // body (without a start, its first frame's); another places B itself.
+  if (start_world_.empty()) {
+    if (shape.conditioned) keeper_.emplace(shape.joints, shape.fps);
+    return;
+  }
+  reactor_.set_start(start_world_.data());
+  if (shape.conditioned) keeper_.emplace(pose_motion(start_world_.data(), shape.joints, shape.fps));
 }
 
 std::optional<std::vector<float>> LiveReactor::step(const float* a_world) {

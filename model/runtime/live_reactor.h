@@ -39,7 +39,7 @@ class LiveReactor {
   const RuntimeGenerator& generator_;
   StreamingReactor reactor_;
   std::vector<float> start_world_;     // empty: none given
-  std::optional<StartKeeper> keeper_;  // a start-conditioned model with a start
+  std::optional<StartKeeper> keeper_;  // a start-conditioned model
   Motion rest_pose_;                   // the start as given, when a rest pose to ease out of
   int frames_kept_ = 0;
 };

@@ -60,8 +60,9 @@ WorldReaction react_in_world(const ForwardPass& forward, const ReactionModelInfo
                  : react_whole(forward, a_model, start, attention ? &reaction.attention : nullptr);
   if (attention) reaction.attention_frames = a_model.frames;
   if (reaction.resampled) b = resample_motion(b, a.fps, a.frames);
-  // B starts as it stands and keeps its body: the start pose's bone lengths throughout.
-  if (model.conditioned && !start.empty()) b = from_start(b, start);
+  // B starts as it stands and keeps its body: the start pose's bone lengths throughout
+  // (without a start, those of its first frame, where the model places it).
+  if (model.conditioned) b = start.empty() ? on_own_first_body(b) : from_start(b, start);
   reaction.b = invert_transform(transform, b);
   reaction.b_normalised = std::move(b);
   return reaction;

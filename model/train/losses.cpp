@@ -1,5 +1,6 @@
 #include "model/train/losses.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/skeleton.h"
@@ -109,8 +110,8 @@ torch::Tensor interaction_loss(const torch::Tensor& a, const torch::Tensor& pred
   return frame_mean((near * (generated - real).abs()).sum({2, 3}), mask);
 }
 
-torch::Tensor reach_loss(const torch::Tensor& a, const torch::Tensor& predicted,
-                         const torch::Tensor& truth, const torch::Tensor& mask, float reach) {
+ReachTerm reach_term(const torch::Tensor& a, const torch::Tensor& predicted,
+                     const torch::Tensor& truth, const torch::Tensor& mask, float reach) {
   const torch::Tensor hands =
       torch::tensor({sbu::kLeftHand, sbu::kRightHand}, torch::kLong).to(a.device());
   const torch::Tensor a_hands = joints_of(a).index_select(2, hands).unsqueeze(3);  // [B,T,2,1,3]
@@ -123,7 +124,13 @@ torch::Tensor reach_loss(const torch::Tensor& a, const torch::Tensor& predicted,
   };
   const torch::Tensor real = closest(truth);
   const torch::Tensor meets = (real < reach).to(real.dtype());
-  return (meets * (closest(predicted) - real).abs()).sum() / meets.sum().clamp_min(1.0f);
+  return {(meets * (closest(predicted) - real).abs()).sum(), meets.sum().item<double>()};
+}
+
+torch::Tensor reach_loss(const torch::Tensor& a, const torch::Tensor& predicted,
+                         const torch::Tensor& truth, const torch::Tensor& mask, float reach) {
+  const ReachTerm term = reach_term(a, predicted, truth, mask, reach);
+  return term.error_sum / std::max(term.meeting_clips, 1.0);
 }
 
 torch::Tensor ground_loss(const torch::Tensor& a, const torch::Tensor& predicted,

@@ -62,6 +62,16 @@ torch::Tensor interaction_loss(const torch::Tensor& a, const torch::Tensor& pred
 torch::Tensor reach_loss(const torch::Tensor& a, const torch::Tensor& predicted,
                          const torch::Tensor& truth, const torch::Tensor& mask, float reach);
 
+// The reach term's parts: the summed error over the meeting clips, and how many clips
+// meet. Data-parallel training divides the sum by the whole batch's count, not a shard's,
+// so that the shards' gradients add up to the batch's.
+struct ReachTerm {
+  torch::Tensor error_sum;
+  double meeting_clips = 0;
+};
+ReachTerm reach_term(const torch::Tensor& a, const torch::Tensor& predicted,
+                     const torch::Tensor& truth, const torch::Tensor& mask, float reach);
+
 // Ground: how far the generated feet go below the clip's floor (the lowest real foot of A
 // and B over the clip's real frames), summed over both feet, per real frame. Y is up.
 torch::Tensor ground_loss(const torch::Tensor& a, const torch::Tensor& predicted,

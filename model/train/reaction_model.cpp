@@ -73,7 +73,7 @@ std::vector<Motion> ReactionModel::react_normalised(
     const std::vector<float>& noise, std::vector<std::vector<float>>* attention) const {
   torch::NoGradGuard no_grad;
   if (attention) attention->clear();
-  const bool keep_bodies = !starts.empty() && config().conditioned();
+  const bool keep_bodies = config().conditioned();  // as react_in_world
   std::vector<Motion> out;
   for (size_t begin = 0; begin < a.size(); begin += 64) {
     const size_t end = std::min(a.size(), begin + 64);
@@ -97,7 +97,10 @@ std::vector<Motion> ReactionModel::react_normalised(
     for (size_t i = 0; i < chunk.size(); ++i) {
       Motion b = tensor_to_motion(poses, static_cast<int>(i), chunk[i]->frames, config().joints,
                                   chunk[i]->fps);
-      if (keep_bodies) b = from_start(b, pose_motion(chunk_starts[i], config().joints, b.fps));
+      if (keep_bodies)
+        b = chunk_starts.empty()
+                ? on_own_first_body(b)
+                : from_start(b, pose_motion(chunk_starts[i], config().joints, b.fps));
       out.push_back(std::move(b));
     }
   }

@@ -377,11 +377,12 @@ double discriminator_step(TrainingState& state, const ModelConfig& config, const
 
 struct GeneratorLosses {
   torch::Tensor total, l1, bone, continuity;
+  ReachTerm reach;  // not in total: its mean is over the whole batch (reach_of_batch)
 };
 
 // The generator's loss on the batch: the adversarial terms from the discriminators'
 // verdict on fake, and the config's reconstruction, bone, continuity, contact and ground
-// terms.
+// terms; the reach term's parts beside them.
 GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config,
                                  const Batch& batch, const torch::Tensor& fake,
                                  const torch::Tensor& reference_bones, bool adversarial) {
@@ -418,8 +419,7 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   if (config.articulation_loss)
     g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, batch.mask);
   if (config.reach_loss)
-    g_loss = g_loss + config.reach_weight *
-                          reach_loss(batch.a, fake, batch.b, batch.mask, config.interaction_reach);
+    losses.reach = reach_term(batch.a, fake, batch.b, batch.mask, config.interaction_reach);
   losses.total = g_loss;
   return losses;
 }
@@ -453,6 +453,17 @@ torch::Tensor diversity_term(const ModelConfig& config, const StepInput& in,
                         config.diversity_target);
 }
 
+// The weighted reach term of this worker's share: its error sum over the meeting clips of
+// the whole batch (all workers'), divided by the share's weight, which averaging the
+// gradients multiplies back. Every worker joins the count's sum, an empty share too.
+torch::Tensor reach_of_batch(const ModelConfig& config, const GeneratorLosses* losses,
+                             GradientGroup* group, double weight) {
+  std::vector<double> meeting = {losses ? losses->reach.meeting_clips : 0.0};
+  if (group) group->sum(meeting);
+  if (!losses) return {};
+  return losses->reach.error_sum * (config.reach_weight / (std::max(meeting[0], 1.0) * weight));
+}
+
 // One training step on a batch: the discriminators, then the generator (and its moving
 // average). With a group, this worker runs its share and the gradients are averaged.
 // Adds the step's (whole-batch) losses to report.
@@ -475,16 +486,20 @@ void train_step(TrainingState& state, const ModelConfig& config,
     losses[1] =
         discriminator_step(state, config, in ? &in->batch : nullptr, fake, group, shard.weight);
   state.generator_optimizer.zero_grad();
+  std::optional<GeneratorLosses> g;
+  if (in) g = generator_losses(state, config, in->batch, fake, reference_bones, adversarial);
+  const torch::Tensor reach = config.reach_loss
+                                  ? reach_of_batch(config, g ? &*g : nullptr, group, shard.weight)
+                                  : torch::Tensor();
   if (in) {
-    const GeneratorLosses g =
-        generator_losses(state, config, in->batch, fake, reference_bones, adversarial);
     const torch::Tensor diversity = diversity_term(config, *in, fake);
-    const torch::Tensor total = g.total + config.diversity_weight * diversity;
+    torch::Tensor total = g->total + config.diversity_weight * diversity;
+    if (reach.defined()) total = total + reach;
     total.backward();
     losses[0] = total.item<double>();
-    losses[2] = g.l1.item<double>();
-    losses[3] = g.bone.item<double>();
-    losses[4] = g.continuity.item<double>();
+    losses[2] = g->l1.item<double>();
+    losses[3] = g->bone.item<double>();
+    losses[4] = g->continuity.item<double>();
     losses[5] = diversity.item<double>();
   }
   step(state.generator_optimizer, state.generator->parameters(), group, shard.weight);

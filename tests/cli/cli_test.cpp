@@ -234,6 +234,7 @@ TEST_CASE("train --nproc 2 gives the weights of one process on the same global b
   TempDir dir;
   // Windows of equal length: every loss is then a mean over equally many frames, so the
   // mean of the two workers' gradients (weighted by their share) is the batch's gradient.
+  // The default reach term is a mean over the clips whose hands meet: the whole batch's.
   const std::string settings =
       "train --preset tiny --per-class 1 --classes kick,punch --windows --window 10 "
       "--batch-size 8 --checkpoint-every 1 --out ";

@@ -30,3 +30,40 @@ TEST_CASE("from_start begins exactly at the start pose and fades the offset out"
     for (size_t k = 0; k < bones.size(); ++k) CHECK(now[k] == Approx(bones[k]).margin(1e-4));
   }
 }
+
+TEST_CASE("without a start B keeps the body of its own first frame, whole or streamed",
+          "[core][condition]") {
+  SynthOptions options;
+  const Interaction shake = synthesise_interaction(options, "s01s02", 5, 0);
+  // A generated B whose right forearm stretches by up to 6 cm over the clip, as a model's
+  // arm does reaching for A's hand.
+  Motion generated = shake.b;
+  for (int f = 0; f < generated.frames; ++f) {
+    const Eigen::Vector3f forearm =
+        generated.at(f, sbu::kRightHand) - generated.at(f, sbu::kRightElbow);
+    generated.at(f, sbu::kRightHand) += forearm.normalized() * (0.06f * f / generated.frames);
+  }
+  const Motion kept = on_own_first_body(generated);
+  const std::vector<float> first = bone_lengths_at(generated, 0);
+  for (int j = 0; j < kept.joints; ++j)
+    CHECK((kept.at(0, j) - generated.at(0, j)).norm() < 1e-6f);  // no offset to ease out
+  for (int f = 0; f < kept.frames; ++f) {
+    const std::vector<float> now = bone_lengths_at(kept, f);
+    for (size_t k = 0; k < first.size(); ++k) CHECK(now[k] == Approx(first[k]).margin(1e-4));
+  }
+  // Streamed, frame by frame, the same; after a reset the next clip's first frame is B's.
+  StartKeeper keeper(generated.joints, generated.fps);
+  for (int pass = 0; pass < 2; ++pass) {
+    const Motion clip = pass == 0 ? generated : generated.slice(5, generated.frames - 5);
+    const Motion whole = on_own_first_body(clip);
+    float worst = 0;
+    for (int f = 0; f < clip.frames; ++f) {
+      Motion frame = clip.slice(f, 1);
+      keeper.keep(frame.positions.data());
+      for (int j = 0; j < clip.joints; ++j)
+        worst = std::max(worst, (frame.at(0, j) - whole.at(f, j)).norm());
+    }
+    CHECK(worst < 1e-6f);
+    keeper.reset();
+  }
+}

@@ -191,6 +191,13 @@ TEST_CASE("a start-conditioned tiny model trains, saves its default start, and k
     const std::vector<float> lengths = bone_lengths_at(reaction.b, f);
     for (size_t i = 0; i < own.size(); ++i) CHECK(std::abs(lengths[i] - own[i]) < 1e-4f);
   }
+  // Without one, where the model places B, those of B's own first frame.
+  const Reaction placed = model.react(data[0].a, nullptr);
+  const std::vector<float> first = bone_lengths_at(placed.b, 0);
+  for (int f = 1; f < placed.b.frames; ++f) {
+    const std::vector<float> lengths = bone_lengths_at(placed.b, f);
+    for (size_t i = 0; i < first.size(); ++i) CHECK(std::abs(lengths[i] - first[i]) < 1e-4f);
+  }
 }
 
 TEST_CASE("config: condition and decode round-trip, bad values name the field",
