@@ -35,6 +35,7 @@ namespace reactgan {
   X(decoder_frame) \
   X(dropout) \
   X(ema_decay) \
+  X(average_from_epoch) \
   X(noise_dims) \
   X(diversity_weight) \
   X(diversity_target) \
@@ -148,6 +149,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
           "'noise_dims') make a model of over 100 million weights (400 MB)");
   require(c.dropout >= 0 && c.dropout < 1, "field 'dropout' must be from 0 to below 1");
   require(c.ema_decay >= 0 && c.ema_decay < 1, "field 'ema_decay' must be from 0 to below 1");
+  require(c.average_from_epoch >= 0 && c.average_from_epoch <= 10'000'000,
+          "field 'average_from_epoch' must be from 0 (off) to 10000000");
   require(c.learning_rate > 0 && c.learning_rate <= 1, "field 'learning_rate' must be in (0, 1]");
   require(c.real_label > 0 && c.real_label <= 1, "field 'real_label' must be in (0, 1]");
   for (float weight :

@@ -49,6 +49,11 @@ struct ModelConfig {
   // (ema = decay * ema + (1 - decay) * weights after every step; 0 off, the paper), as GAN
   // generators since Karras et al. 2018 are: it damps the adversarial game's jitter.
   float ema_decay = 0.0f;
+  // From this epoch on (counted from 1; 0 off), the saved generator is instead the plain
+  // mean of the trained weights after every step since (stochastic weight averaging,
+  // Izmailov et al. 2018): a long average that, unlike a long EMA, carries nothing of the
+  // untrained weights. Validation still picks the epoch saved.
+  int average_from_epoch = 0;
   // Diverse reactions (the paper's future work, "accommodating random noise z"): a noise
   // vector z of noise_dims values, drawn once per clip from N(0, I), joins the decoder's
   // input at every frame. 0: deterministic (the paper). z = 0 is the model's typical

@@ -181,6 +181,7 @@ struct TrainingState {
   int epoch = 0;
   int best_epoch = 0;
   double best_validation_afd = 1e30;
+  int64_t averaged_steps = 0;  // steps in the plain mean (config.average_from_epoch)
 
   TrainingState(const ModelConfig& config, const torch::Device& training_device)
       : device(training_device),
@@ -205,9 +206,18 @@ struct TrainingState {
                                      target = average->parameters();
     for (size_t i = 0; i < source.size(); ++i) target[i].mul_(decay).add_(source[i], 1 - decay);
   }
+  // After a step: the moving average, or from average_from_epoch the plain mean since.
+  void update_saved_weights(const ModelConfig& config) {
+    if (config.average_from_epoch > 0 && epoch + 1 >= config.average_from_epoch) {
+      ++averaged_steps;  // the first step of the mean replaces whatever was averaged before
+      update_average(static_cast<float>(averaged_steps - 1) / static_cast<float>(averaged_steps));
+    } else if (config.ema_decay > 0) {
+      update_average(config.ema_decay);
+    }
+  }
   // What validation scores and the model folder gets.
   ReactionGenerator& saved(const ModelConfig& config) {
-    return config.ema_decay > 0 ? average : generator;
+    return config.ema_decay > 0 || averaged_steps > 0 ? average : generator;
   }
 };
 
@@ -227,6 +237,7 @@ void save_checkpoint(TrainingState& state, const std::string& path) {
   archive.write("epoch", torch::tensor(static_cast<int64_t>(state.epoch)));
   archive.write("best_epoch", torch::tensor(static_cast<int64_t>(state.best_epoch)));
   archive.write("best_validation_afd", torch::tensor(state.best_validation_afd, torch::kDouble));
+  archive.write("averaged_steps", torch::tensor(state.averaged_steps));
   std::ostringstream bytes;
   archive.save_to(bytes);
   write_file_atomically(path, bytes.str());
@@ -256,6 +267,8 @@ void load_checkpoint(TrainingState& state, const std::string& path) {
     state.best_epoch = static_cast<int>(value.item<int64_t>());
     archive.read("best_validation_afd", value);
     state.best_validation_afd = value.item<double>();
+    // Checkpoints before the plain mean had none.
+    if (archive.try_read("averaged_steps", value)) state.averaged_steps = value.item<int64_t>();
   } catch (const c10::Error& error) {
     throw InputError(at_place(
         path, 0,
@@ -266,7 +279,8 @@ void load_checkpoint(TrainingState& state, const std::string& path) {
         std::string("cannot resume from this checkpoint (") + printable(error.what(), 200) + ")"));
   }
   if (state.epoch < 0 || state.epoch > 10'000'000 || state.best_epoch < 0 ||
-      state.best_epoch > state.epoch || std::isnan(state.best_validation_afd))
+      state.best_epoch > state.epoch || std::isnan(state.best_validation_afd) ||
+      state.averaged_steps < 0)
     throw InputError(at_place(path, 0, "cannot resume: its epoch counters are out of range"));
 }
 
@@ -503,7 +517,7 @@ void train_step(TrainingState& state, const ModelConfig& config,
     losses[5] = diversity.item<double>();
   }
   step(state.generator_optimizer, state.generator->parameters(), group, shard.weight);
-  if (config.ema_decay > 0) state.update_average(config.ema_decay);
+  state.update_saved_weights(config);
   if (group) {
     for (double& value : losses) value *= shard.weight;
     group->sum(losses);

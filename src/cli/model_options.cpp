@@ -55,7 +55,7 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_flag("--paper", o.paper,
                    "the paper's own mode: --condition none --decode absolute --losses "
                    "adv,dm,skl,con,l1 --decoder-frame a (no --mirror, --decoder-a, --dropout, "
-                   "--ema or --attention-prior)");
+                   "--ema, --average-from or --attention-prior)");
   command.add_flag("--no-dm", o.no_dm,
                    "train without the multi-class discriminator D_m (Table 4's ablation)");
   command.add_option(
@@ -142,6 +142,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "save the moving average of the generator's weights with this decay per "
                   "step (default 0.99; 0 saves the trained weights, as --paper does)")
       ->check(CLI::Range(0.0f, 0.9999f));
+  command
+      .add_option("--average-from", o.average_from,
+                  "from this epoch on, save the plain mean of the generator's weights after "
+                  "every step since instead of --ema's moving average (stochastic weight "
+                  "averaging; default 0, off)")
+      ->check(CLI::Range(0, 10'000'000));
   command.add_option("--contact-weight", o.contact_weight, "contact loss weight (default 1)");
   command.add_option("--contact-reach", o.contact_reach,
                      "A-B joint distances below this count in the contact loss, metres "
@@ -211,6 +217,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.dropout >= 0 && !o.paper) config.dropout = o.dropout;
   // Measured on SBU fold 1 (README): 0.99 lowers the mean AFD from 0.068 to 0.065.
   config.ema_decay = o.paper ? 0.0f : o.ema >= 0 ? o.ema : 0.99f;
+  config.average_from_epoch = o.paper ? 0 : o.average_from;
   if (o.contact_weight >= 0) config.interaction_weight = o.contact_weight;
   if (o.contact_reach >= 0) config.interaction_reach = o.contact_reach;
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;

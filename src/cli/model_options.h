@@ -36,6 +36,7 @@ struct ModelOptions {
   float continuity_lambda = -1, alpha = -1, beta = -1, gamma = -1;
   float dropout = -1;
   float ema = -1;
+  int average_from = 0;
   float contact_weight = -1, contact_reach = -1, ground_weight = -1;
   int noise = 0;  // --noise: z's size for a sampler (0: deterministic)
   float diversity_weight = -1, diversity_target = -1;

@@ -1,3 +1,4 @@
+#include "model/train/generator.h"  // LibTorch before Catch: its CHECK would replace Catch's
 #include "model/train/trainer.h"
 
 #include <catch2/catch.hpp>
@@ -120,6 +121,53 @@ TEST_CASE("Ctrl-C stops training with a checkpoint that resumes", "[model][train
   TrainRequest rest = tiny_request(dir.path().string(), 3);
   rest.resume = true;
   CHECK(train_reaction_gan(rest, train, {}).history.front().epoch == 3);
+}
+
+namespace {
+// One of the generators a checkpoint holds ("generator": the trained weights, "average":
+// the saved ones), as flat weights.
+std::vector<torch::Tensor> checkpoint_weights(const std::string& dir, const std::string& which) {
+  torch::serialize::InputArchive archive, module;
+  archive.load_from(dir + "/checkpoint.pt");
+  archive.read(which, module);
+  ReactionGenerator generator(ReactionModel::load(dir).config());
+  generator->load(module);
+  return generator->parameters();
+}
+}  // namespace
+
+TEST_CASE("averaging from an epoch saves the plain mean of the weights since then across a resume",
+          "[model][training]") {
+  const auto train = synthetic(1, {4}, {"s01s02"});  // one clip: one step per epoch
+  auto run = [&](const TempDir& dir, int epochs, int average_from, bool resume) {
+    TrainRequest request = tiny_request(dir.path().string(), epochs);
+    request.config.ema_decay = 0.9f;  // the moving average until the mean starts
+    request.config.average_from_epoch = average_from;
+    request.resume = resume;
+    train_reaction_gan(request, train, {});
+  };
+  TempDir two, three, averaged, resumed;
+  run(two, 2, 0, false);
+  run(three, 3, 0, false);
+  run(averaged, 3, 2, false);
+  run(resumed, 2, 2, false);
+  run(resumed, 3, 2, true);
+  const std::vector<torch::Tensor> w2 = checkpoint_weights(two.path().string(), "generator"),
+                                   w3 = checkpoint_weights(three.path().string(), "generator");
+  for (const TempDir* dir : {&averaged, &resumed}) {
+    const std::vector<torch::Tensor> mean = checkpoint_weights(dir->path().string(), "average"),
+                                     trained =
+                                         checkpoint_weights(dir->path().string(), "generator");
+    double off_mean = 0, off_trained = 0, moved = 0;
+    for (size_t i = 0; i < w3.size(); ++i) {
+      off_mean = std::max(off_mean, (mean[i] - (w2[i] + w3[i]) / 2).abs().max().item<double>());
+      off_trained = std::max(off_trained, (trained[i] - w3[i]).abs().max().item<double>());
+      moved = std::max(moved, (w3[i] - w2[i]).abs().max().item<double>());
+    }
+    CHECK(moved > 1e-4);        // the two steps' weights differ
+    CHECK(off_mean < 1e-6);     // the mean of epochs 2 and 3's steps, no EMA left in it
+    CHECK(off_trained < 1e-6);  // and training itself is as without the mean
+  }
 }
 
 TEST_CASE("a perfect prediction scores AFD 0; the baseline on its own training data too",
