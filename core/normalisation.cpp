@@ -16,6 +16,14 @@ Eigen::Vector3f pelvis(const Motion& motion, int frame) {
 }
 
 Eigen::Vector3f facing_direction(const Motion& motion, int frame) {
+  const std::optional<Eigen::Vector3f> forward = facing_direction_if_any(motion, frame);
+  if (!forward)
+    throw InputError("cannot tell which way the character faces at frame " + std::to_string(frame) +
+                     ": hips and shoulders have no left-right extent");
+  return *forward;
+}
+
+std::optional<Eigen::Vector3f> facing_direction_if_any(const Motion& motion, int frame) {
   // Hips and shoulders together: either line alone is noisy in Kinect data.
   Eigen::Vector3f across =
       (motion.at(frame, sbu::kLeftHip) - motion.at(frame, sbu::kRightHip)) +
@@ -24,10 +32,8 @@ Eigen::Vector3f facing_direction(const Motion& motion, int frame) {
   Eigen::Vector3f forward = across.cross(Eigen::Vector3f::UnitY());
   forward.y() = 0.0f;
   const float length = forward.norm();
-  if (!(length > 1e-6f))
-    throw InputError("cannot tell which way the character faces at frame " + std::to_string(frame) +
-                     ": hips and shoulders have no left-right extent");
-  return forward / length;
+  if (!(length > 1e-6f) || !std::isfinite(length)) return std::nullopt;
+  return Eigen::Vector3f(forward / length);
 }
 
 NormalisingTransform normalising_transform(const Motion& a) {

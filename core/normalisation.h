@@ -3,6 +3,7 @@
 // A faces +Z at frame 0 and translate so that A's pelvis at frame 0 is the origin. B is
 // expressed in the same frame. The inverse returns generated motion to world space.
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "core/interaction.h"
 
@@ -29,6 +30,9 @@ Eigen::Vector3f pelvis(const Motion& motion, int frame);
 // (left-right across, crossed with up). Unit length; throws InputError when the body is
 // degenerate (hips and shoulders collapsed onto a vertical line).
 Eigen::Vector3f facing_direction(const Motion& motion, int frame);
+// The same, without the throw: nothing for a degenerate or non-finite body (a decoder's
+// frame falls back to A's then).
+std::optional<Eigen::Vector3f> facing_direction_if_any(const Motion& motion, int frame);
 
 NormalisingTransform normalising_transform(const Motion& a);
 Motion apply_transform(const NormalisingTransform& transform, const Motion& world);

@@ -1,31 +1,25 @@
 #include "model/runtime/decoder_frame.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "core/normalisation.h"
 #include "core/skeleton.h"
 
 namespace reactgan::runtime {
-
-namespace {
-struct Point {
-  float x, y, z;
-};
-Point joint(const float* pose, int j) { return {pose[3 * j], pose[3 * j + 1], pose[3 * j + 2]}; }
-}  // namespace
 
 DecoderFrame DecoderFrame::of_start(const float* start, int joints, bool path_in_a) {
   DecoderFrame frame;
   frame.path_in_a = path_in_a;
   if (!start || joints <= sbu::kRightHip || joints <= sbu::kRightShoulder) return frame;
-  const Point lh = joint(start, sbu::kLeftHip), rh = joint(start, sbu::kRightHip);
-  const Point ls = joint(start, sbu::kLeftShoulder), rs = joint(start, sbu::kRightShoulder);
-  // As core/normalisation.cpp's facing_direction: across x up, with +Y up.
-  const float across_x = (lh.x - rh.x) + (ls.x - rs.x), across_z = (lh.z - rh.z) + (ls.z - rs.z);
-  const float forward_x = -across_z, forward_z = across_x;
-  const float length = std::sqrt(forward_x * forward_x + forward_z * forward_z);
-  if (!(length > 1e-6f) || !std::isfinite(length)) return frame;
-  frame.sin_yaw = forward_x / length, frame.cos_yaw = forward_z / length;
-  frame.x = 0.5f * (lh.x + rh.x), frame.z = 0.5f * (lh.z + rh.z);
+  Motion pose(1, joints, 0.0f);
+  std::copy(start, start + static_cast<size_t>(joints) * 3, pose.positions.begin());
+  // B's frame is A's normalisation applied to B's start: the same pelvis and facing.
+  const std::optional<Eigen::Vector3f> forward = facing_direction_if_any(pose, 0);
+  if (!forward) return frame;
+  frame.sin_yaw = forward->x(), frame.cos_yaw = forward->z();
+  const Eigen::Vector3f centre = pelvis(pose, 0);
+  frame.x = centre.x(), frame.z = centre.z();
   if (joints > sbu::kTorso) {
     float torso[3] = {start[3 * sbu::kTorso], 0.0f, start[3 * sbu::kTorso + 2]};
     frame.to_frame(torso, 1);
