@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""When B moves: the recorded and the generated B's movement over each clip's time, beside
+A's, per class, over the held-out clips of a leave-one-subject-out crossval.
+
+Movement at a frame is the mean joint distance from the character's first frame, split in
+two: B's pose about the torso (each joint's offset from the torso, against the first
+frame's) and B's path (the torso's way over the floor). Each clip's curve is sampled at 11
+points from its first frame (0) to its last (1), so that clips of any length average
+together, and the curves are averaged over the class's clips (cm). A B that reacts follows
+A's curve, rising as A strikes and easing after; a B that ignores A's timing rises at an
+even rate from the first frame to the last. The last column, "half", is the point of the
+clip by which the mean curve reaches half its peak.
+
+Usage (from the repository, after a build and `reactgan crossval --split loso --out DIR`):
+
+  PYTHONPATH=build/python /usr/bin/python3 scripts/movement_over_time.py ../shared/data/sbu DIR
+"""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+import reactgan
+from afd_path_and_pose import held_out_clips
+
+TORSO = reactgan.joint_names.index("torso")
+POINTS = np.linspace(0.0, 1.0, 11)
+
+
+def pose_movement(m):
+    about_torso = m - m[:, TORSO:TORSO + 1]
+    return np.linalg.norm(about_torso - about_torso[:1], axis=2).mean(1)
+
+
+def path_movement(m):
+    return np.linalg.norm((m[:, TORSO] - m[:1, TORSO])[:, [0, 2]], axis=1)
+
+
+def sampled(curve):
+    return np.interp(POINTS, np.linspace(0.0, 1.0, len(curve)), curve)
+
+
+def half_point(curve):
+    """The first sampled point of the clip where the curve reaches half its peak."""
+    return float(POINTS[np.argmax(curve >= 0.5 * curve.max())]) if curve.max() > 0 else 0.0
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("data", help="the SBU copy crossval ran on")
+    parser.add_argument("crossval", help="crossval's --out folder (--split loso)")
+    args = parser.parse_args()
+    if not os.path.isdir(args.data):
+        sys.exit(f"{args.data}: no such folder (the SBU copy crossval ran on)")
+    if os.environ.get("REACTGAN_CHECK_ARGS") == "1":  # the docs test: arguments only
+        return
+    curves = {}  # label -> [[pose, path] x (recorded, generated, A)] per clip
+    for subject in range(1, 8):
+        unit = os.path.join(args.crossval, f"subject-{subject}")
+        if not os.path.isdir(unit):
+            sys.exit(f"{unit}: no such unit; run crossval --split loso --out {args.crossval}")
+        model = reactgan.Model(unit)
+        with open(os.path.join(unit, "config.json")) as config:
+            classes = set(json.load(config)["class_ids"])  # the classes the model learnt
+        for path in held_out_clips(args.data, subject):
+            label = path.split(os.sep)[-3]
+            if int(label) not in classes:
+                continue
+            clip = reactgan.read_motion(path)
+            a, b = np.asarray(clip.a), np.asarray(clip.b)
+            g = np.asarray(model.react(a, start=b))
+            curves.setdefault(label, []).append(
+                [[sampled(part(m)) for part in (pose_movement, path_movement)] for m in (b, g, a)])
+    print("SBU class folders: 03 kicking, 04 pushing, 05 shaking hands, 07 exchanging, 08 punching")
+    print("movement (cm) at 0, 0.1, ..., 1 of the clip; half: where the curve reaches half its peak")
+    for label, clips in sorted(curves.items()):
+        mean = np.mean(clips, 0) * 100.0
+        for part, part_name in enumerate(("pose", "path")):
+            for who, who_name in enumerate(("recorded B", "generated B", "A")):
+                curve = mean[who, part]
+                values = " ".join(f"{v:5.1f}" for v in curve)
+                print(f"{label} {part_name} {who_name:11s} {values}   half {half_point(curve):.1f}")
+
+
+if __name__ == "__main__":
+    main()
