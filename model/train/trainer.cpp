@@ -117,6 +117,22 @@ Interaction b_turned(const Interaction& interaction, float degrees) {
   return out;
 }
 
+// Both people held at their first frame for `seconds` before the clip.
+Interaction still_led(const Interaction& interaction, float seconds) {
+  Interaction out = interaction;
+  for (Motion* motion : {&out.a, &out.b}) {
+    const int lead = static_cast<int>(std::lround(seconds * motion->fps));
+    Motion led(motion->frames + lead, motion->joints, motion->fps);
+    const size_t pose = static_cast<size_t>(motion->joints) * 3;
+    for (int f = 0; f < lead; ++f)
+      std::copy_n(motion->positions.begin(), pose, led.positions.begin() + f * pose);
+    std::copy(motion->positions.begin(), motion->positions.end(),
+              led.positions.begin() + lead * pose);
+    *motion = std::move(led);
+  }
+  return out;
+}
+
 Interaction scaled(const Interaction& interaction, float scale) {
   Interaction out = interaction;
   for (Motion* motion : {&out.a, &out.b})
@@ -141,6 +157,10 @@ std::vector<Interaction> with_augmented(const std::vector<Interaction>& interact
   for (float scale : config.body_scales)
     for (size_t i = 0; i < turned; ++i)
       if (scale != 1.0f) out.push_back(scaled(out[i], scale));
+  const size_t sized = out.size();
+  for (float lead : config.still_leads)
+    for (size_t i = 0; i < sized; ++i)
+      if (lead > 0.0f && out[i].a.frames > 0) out.push_back(still_led(out[i], lead));
   return out;
 }
 

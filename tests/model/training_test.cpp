@@ -350,6 +350,32 @@ TEST_CASE("augmentation: mirrored, time-warped and scaled copies of both people"
   CHECK(bigger.label == original.label);
 }
 
+TEST_CASE("augmentation: both people stand still for the lead before the clip",
+          "[model][training]") {
+  const std::vector<Interaction> data = synthetic(2, {8}, {"s01s02"});
+  ModelConfig config = preset_config("tiny");
+  config.still_leads = {0.0f, 1.0f};  // 0: no copy
+  const std::vector<Interaction> out = with_augmented(data, config);
+  REQUIRE(out.size() == 4);
+  const Interaction& original = out[1];
+  const Interaction& led = out[3];  // the second clip opened by a second of standing still
+  const int lead = static_cast<int>(std::lround(original.a.fps));
+  for (const auto& [before, after] : {std::pair{&original.a, &led.a}, {&original.b, &led.b}}) {
+    REQUIRE(after->frames == before->frames + lead);
+    CHECK(after->fps == before->fps);
+    float still = 0, rest = 0;
+    for (int f = 0; f < after->frames; ++f)
+      for (int j = 0; j < after->joints; ++j) {
+        const Eigen::Vector3f& from = f < lead ? before->at(0, j) : before->at(f - lead, j);
+        (f < lead ? still : rest) =
+            std::max(f < lead ? still : rest, (after->at(f, j) - from).norm());
+      }
+    CHECK(still == 0.0f);  // held at the first frame for the lead
+    CHECK(rest == 0.0f);   // then the clip as it was
+  }
+  CHECK(led.label == original.label);
+}
+
 TEST_CASE("augmentation: B turned about its own first pelvis, A as it was", "[model][training]") {
   const std::vector<Interaction> data = synthetic(2, {8}, {"s01s02"});
   ModelConfig config = preset_config("tiny");
