@@ -11,15 +11,16 @@ A's curve, rising as A strikes and easing after; a B that ignores A's timing ris
 even rate from the first frame to the last. The last column, "half", is the point of the
 clip by which the mean curve reaches half its peak.
 
-With --lead SECONDS, each clip's A also opens with that long standing still (its first
-frame held), as a mocap take opens with idle, and the script says how far B moves before
-A does (the recorded B stands still there), and the AFD of B's reaction after the lead
-against the recording, beside the AFD without the lead.
+With --idle SECONDS, each clip's A also stands still for that long before the clip and
+after it (its first and last frames held), as a mocap take opens and ends with idle, and
+the script says how far B moves before A does and after A has stopped (from where B stood
+when A stopped), and the AFD of B's reaction during the clip against the recording, beside
+the AFD without the idle.
 
 Usage (from the repository, after a build and `reactgan crossval --split loso --out DIR`):
 
   PYTHONPATH=build/python /usr/bin/python3 scripts/movement_over_time.py ../shared/data/sbu DIR
-  PYTHONPATH=build/python /usr/bin/python3 scripts/movement_over_time.py --lead 1 ../shared/data/sbu DIR
+  PYTHONPATH=build/python /usr/bin/python3 scripts/movement_over_time.py --idle 1 ../shared/data/sbu DIR
 """
 import argparse
 import json
@@ -58,17 +59,17 @@ def main():
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("data", help="the SBU copy crossval ran on")
     parser.add_argument("crossval", help="crossval's --out folder (--split loso)")
-    parser.add_argument("--lead", type=float, default=0.0,
-                        help="also react to A opened by this many seconds of standing still")
+    parser.add_argument("--idle", type=float, default=0.0,
+                        help="also react to A standing still this many seconds before and after")
     args = parser.parse_args()
-    if not 0.0 <= args.lead <= 10.0:
-        sys.exit(f"--lead {args.lead}: give 0-10 seconds")
+    if not 0.0 <= args.idle <= 10.0:
+        sys.exit(f"--idle {args.idle}: give 0-10 seconds")
     if not os.path.isdir(args.data):
         sys.exit(f"{args.data}: no such folder (the SBU copy crossval ran on)")
     if os.environ.get("REACTGAN_CHECK_ARGS") == "1":  # the docs test: arguments only
         return
     curves = {}  # label -> [[pose, path] x (recorded, generated, A)] per clip
-    leads = {}  # label -> [B's movement before A moves (m), AFD after the lead, AFD without]
+    idles = {}  # label -> [B moves before A (m), after A (m), AFD during the clip, without]
     for subject in range(1, 8):
         unit = os.path.join(args.crossval, f"subject-{subject}")
         if not os.path.isdir(unit):
@@ -85,11 +86,15 @@ def main():
             g = np.asarray(model.react(a, start=b))
             curves.setdefault(label, []).append(
                 [[sampled(part(m)) for part in (pose_movement, path_movement)] for m in (b, g, a)])
-            if args.lead > 0:
-                frames = int(round(args.lead * clip.fps))
-                led = np.asarray(model.react(np.concatenate([np.repeat(a[:1], frames, 0), a]), start=b))
-                before = np.linalg.norm(led[:frames + 1] - led[:1], axis=2).mean(1).max()
-                leads.setdefault(label, []).append([before, afd(led[frames:], b), afd(g, b)])
+            if args.idle > 0:
+                pad = int(round(args.idle * clip.fps))
+                held = np.concatenate([np.repeat(a[:1], pad, 0), a, np.repeat(a[-1:], pad, 0)])
+                idle = np.asarray(model.react(held, start=b))
+                stop = pad + len(a) - 1  # A's last moving frame
+                moved = lambda m, at: np.linalg.norm(m - m[at:at + 1], axis=2).mean(1).max()
+                idles.setdefault(label, []).append(
+                    [moved(idle[:pad + 1], 0), moved(idle[stop:], 0),
+                     afd(idle[pad:pad + len(a)], b), afd(g, b)])
     print("SBU class folders: 03 kicking, 04 pushing, 05 shaking hands, 07 exchanging, 08 punching")
     print("movement (cm) at 0, 0.1, ..., 1 of the clip; half: where the curve reaches half its peak")
     for label, clips in sorted(curves.items()):
@@ -99,12 +104,12 @@ def main():
                 curve = mean[who, part]
                 values = " ".join(f"{v:5.1f}" for v in curve)
                 print(f"{label} {part_name} {who_name:11s} {values}   half {half_point(curve):.1f}")
-    if leads:
-        print(f"with A standing still for {args.lead:g} s first:")
-        print("class  B moves before A (cm)   AFD after the lead   AFD without it")
-        for label, rows in sorted(leads.items()):
+    if idles:
+        print(f"with A standing still for {args.idle:g} s before and after:")
+        print("class  B moves before A (cm)  after A stops (cm)  AFD during the clip  without idle")
+        for label, rows in sorted(idles.items()):
             m = np.mean(rows, 0)
-            print(f"{label:5s} {m[0] * 100:21.1f} {m[1]:20.4f} {m[2]:16.4f}")
+            print(f"{label:5s} {m[0] * 100:21.1f} {m[1] * 100:19.1f} {m[2]:20.4f} {m[3]:13.4f}")
 
 
 if __name__ == "__main__":

@@ -74,7 +74,7 @@ namespace reactgan {
   X(time_warps) \
   X(body_scales) \
   X(b_turns) \
-  X(still_leads) \
+  X(idle_pads) \
   X(sensor_noise) \
   X(window) \
   X(window_stride)
@@ -175,8 +175,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
     require(turn >= -90 && turn <= 90, "field 'b_turns' holds an angle outside -90 to 90 degrees");
   for (float scale : c.body_scales)
     require(scale >= 0.5f && scale <= 2, "field 'body_scales' holds a scale outside 0.5-2");
-  for (float lead : c.still_leads)
-    require(lead >= 0 && lead <= 5, "field 'still_leads' holds a lead outside 0-5 seconds");
+  for (float idle : c.idle_pads)
+    require(idle >= 0 && idle <= 5, "field 'idle_pads' holds a pad outside 0-5 seconds");
 }
 
 }  // namespace

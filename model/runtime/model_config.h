@@ -127,10 +127,11 @@ struct ModelConfig {
   // angle (degrees), A unchanged: SBU's B faces A within +-45 degrees (sd), so its reaction
   // comes at many headings, and a network learns the same flinch at each only from copies.
   std::vector<float> b_turns;
-  // Also train on copies that open with both people standing still for each lead (seconds)
-  // before the clip: SBU's clips are cut where A starts, but a mocap take opens with a
-  // second or more of idle, and a B that has only seen cut clips sets off before A moves.
-  std::vector<float> still_leads;
+  // Also train on copies with both people standing still for each of these (seconds)
+  // before the clip and after it: SBU's clips are cut where A starts and stops, but a mocap
+  // take opens and ends with a second or more of idle, and a B that has only seen cut clips
+  // sets off before A moves and drifts on after A stops.
+  std::vector<float> idle_pads;
   // Gaussian noise of this sd (metres) on every coordinate of A in each training batch,
   // drawn afresh at every step: another sensor's jitter, which SBU's one Kinect does not show.
   float sensor_noise = 0.0f;

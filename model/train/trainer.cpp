@@ -117,18 +117,18 @@ Interaction b_turned(const Interaction& interaction, float degrees) {
   return out;
 }
 
-// Both people held at their first frame for `seconds` before the clip.
-Interaction still_led(const Interaction& interaction, float seconds) {
+// Both people held at their first frame for `seconds` before the clip and at their last
+// for as long after it.
+Interaction idle_padded(const Interaction& interaction, float seconds) {
   Interaction out = interaction;
   for (Motion* motion : {&out.a, &out.b}) {
     const int lead = static_cast<int>(std::lround(seconds * motion->fps));
-    Motion led(motion->frames + lead, motion->joints, motion->fps);
-    const size_t pose = static_cast<size_t>(motion->joints) * 3;
-    for (int f = 0; f < lead; ++f)
-      std::copy_n(motion->positions.begin(), pose, led.positions.begin() + f * pose);
-    std::copy(motion->positions.begin(), motion->positions.end(),
-              led.positions.begin() + lead * pose);
-    *motion = std::move(led);
+    Motion held(lead + motion->frames + lead, motion->joints, motion->fps);
+    for (int f = 0; f < held.frames; ++f) {
+      const int source = std::clamp(f - lead, 0, motion->frames - 1);
+      for (int j = 0; j < motion->joints; ++j) held.at(f, j) = motion->at(source, j);
+    }
+    *motion = std::move(held);
   }
   return out;
 }
@@ -158,9 +158,9 @@ std::vector<Interaction> with_augmented(const std::vector<Interaction>& interact
     for (size_t i = 0; i < turned; ++i)
       if (scale != 1.0f) out.push_back(scaled(out[i], scale));
   const size_t sized = out.size();
-  for (float lead : config.still_leads)
+  for (float idle : config.idle_pads)
     for (size_t i = 0; i < sized; ++i)
-      if (lead > 0.0f && out[i].a.frames > 0) out.push_back(still_led(out[i], lead));
+      if (idle > 0.0f && out[i].a.frames > 0) out.push_back(idle_padded(out[i], idle));
   return out;
 }
 

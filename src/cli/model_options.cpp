@@ -114,9 +114,10 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->delimiter(',')
       ->check(CLI::Range(-90.0f, 90.0f));
   command
-      .add_option("--still-lead", o.still_leads,
-                  "also train on copies opening with both people standing still for each "
-                  "lead in seconds, as a mocap take opens with idle (e.g. 1)")
+      .add_option("--idle", o.idle_pads,
+                  "also train on copies with both people standing still for this many "
+                  "seconds before and after the clip, per value, as a mocap take opens and "
+                  "ends with idle (e.g. 1)")
       ->delimiter(',')
       ->check(CLI::Range(0.0f, 5.0f));
   command
@@ -210,7 +211,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.mirror = o.mirror && !o.paper;
   if (!o.paper) config.time_warps = o.time_warps, config.body_scales = o.body_scales;
   if (!o.paper) config.sensor_noise = o.sensor_noise, config.b_turns = o.b_turns;
-  if (!o.paper) config.still_leads = o.still_leads;
+  if (!o.paper) config.idle_pads = o.idle_pads;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   config.decoder_frame = o.paper ? "a" : o.decoder_frame;
   if (o.paper) config.dropout = 0;

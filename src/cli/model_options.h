@@ -30,7 +30,7 @@ struct ModelOptions {
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   std::vector<float> b_turns;                  // --b-turn: augmentation, degrees
-  std::vector<float> still_leads;              // --still-lead: augmentation, seconds
+  std::vector<float> idle_pads;                // --idle: augmentation, seconds
   float sensor_noise = 0;                      // --sensor-noise: sd in metres on A
   int window = 40, stride = 5;
   int continuity_k = -1, continuity_dt = -1;

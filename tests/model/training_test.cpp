@@ -350,30 +350,32 @@ TEST_CASE("augmentation: mirrored, time-warped and scaled copies of both people"
   CHECK(bigger.label == original.label);
 }
 
-TEST_CASE("augmentation: both people stand still for the lead before the clip",
+TEST_CASE("augmentation: both people stand still for the idle pad before the clip and after",
           "[model][training]") {
   const std::vector<Interaction> data = synthetic(2, {8}, {"s01s02"});
   ModelConfig config = preset_config("tiny");
-  config.still_leads = {0.0f, 1.0f};  // 0: no copy
+  config.idle_pads = {0.0f, 1.0f};  // 0: no copy
   const std::vector<Interaction> out = with_augmented(data, config);
   REQUIRE(out.size() == 4);
   const Interaction& original = out[1];
-  const Interaction& led = out[3];  // the second clip opened by a second of standing still
-  const int lead = static_cast<int>(std::lround(original.a.fps));
-  for (const auto& [before, after] : {std::pair{&original.a, &led.a}, {&original.b, &led.b}}) {
-    REQUIRE(after->frames == before->frames + lead);
+  const Interaction& padded = out[3];  // the second clip with a second of standing still
+  const int pad = static_cast<int>(std::lround(original.a.fps));
+  for (const auto& [before, after] :
+       {std::pair{&original.a, &padded.a}, {&original.b, &padded.b}}) {
+    REQUIRE(after->frames == before->frames + 2 * pad);
     CHECK(after->fps == before->fps);
-    float still = 0, rest = 0;
+    float lead = 0, clip = 0, tail = 0;
     for (int f = 0; f < after->frames; ++f)
       for (int j = 0; j < after->joints; ++j) {
-        const Eigen::Vector3f& from = f < lead ? before->at(0, j) : before->at(f - lead, j);
-        (f < lead ? still : rest) =
-            std::max(f < lead ? still : rest, (after->at(f, j) - from).norm());
+        const int source = std::clamp(f - pad, 0, before->frames - 1);
+        float& part = f < pad ? lead : f < pad + before->frames ? clip : tail;
+        part = std::max(part, (after->at(f, j) - before->at(source, j)).norm());
       }
-    CHECK(still == 0.0f);  // held at the first frame for the lead
-    CHECK(rest == 0.0f);   // then the clip as it was
+    CHECK(lead == 0.0f);  // held at the first frame
+    CHECK(clip == 0.0f);  // then the clip as it was
+    CHECK(tail == 0.0f);  // then held at the last
   }
-  CHECK(led.label == original.label);
+  CHECK(padded.label == original.label);
 }
 
 TEST_CASE("augmentation: B turned about its own first pelvis, A as it was", "[model][training]") {
