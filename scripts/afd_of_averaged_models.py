@@ -16,14 +16,13 @@ runs that differ only in --seed or in options):
       ../shared/data/sbu DIR1 DIR2 [DIR3 ...]
 """
 import argparse
-import json
 import os
 import sys
 
 import numpy as np
 
 import reactgan
-from afd_path_and_pose import afd, held_out_clips
+from afd_path_and_pose import afd, learnt_clips, unit_folder
 
 
 def movement(motion):
@@ -44,20 +43,10 @@ def main():
         return
     unit_afd, moves = [], {}
     for subject in range(1, 8):
-        units = [os.path.join(d, f"subject-{subject}") for d in args.crossvals]
-        for unit in units:
-            if not os.path.isdir(unit):
-                sys.exit(f"{unit}: no such unit; run crossval --split loso --out {os.path.dirname(unit)}")
+        units = [unit_folder(d, subject) for d in args.crossvals]
         models = [reactgan.Model(unit) for unit in units]
-        with open(os.path.join(units[0], "config.json")) as config:
-            classes = set(json.load(config)["class_ids"])
         per_class = {}
-        for path in held_out_clips(args.data, subject):
-            label = path.split(os.sep)[-3]
-            if int(label) not in classes:
-                continue
-            clip = reactgan.read_motion(path)
-            a, b = np.asarray(clip.a), np.asarray(clip.b)
+        for label, a, b, _fps in learnt_clips(args.data, units[0], subject):
             reactions = [np.asarray(model.react(a, start=b)) for model in models]
             reactions.append(np.mean(reactions, 0))
             still = np.repeat(b[:1], len(b), 0)

@@ -48,6 +48,25 @@ def held_out_clips(data, subject):
             yield from sorted(glob.glob(os.path.join(folder, "*", "*", "skeleton_pos.txt")))
 
 
+def unit_folder(crossval, subject):
+    """The model crossval trained with subject held out; exits saying so when missing."""
+    unit = os.path.join(crossval, f"subject-{subject}")
+    if not os.path.isdir(unit):
+        sys.exit(f"{unit}: no such unit; run crossval --split loso --out {crossval}")
+    return unit
+
+
+def learnt_clips(data, unit, subject):
+    """(label, A, B, fps) of subject's held-out clips whose class the unit's model learnt."""
+    with open(os.path.join(unit, "config.json")) as config:
+        classes = set(json.load(config)["class_ids"])
+    for path in held_out_clips(data, subject):
+        label = path.split(os.sep)[-3]
+        if int(label) in classes:
+            clip = reactgan.read_motion(path)
+            yield label, np.asarray(clip.a), np.asarray(clip.b), clip.fps
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -60,18 +79,9 @@ def main():
         return
     per_class = {}
     for subject in range(1, 8):
-        unit = os.path.join(args.crossval, f"subject-{subject}")
-        if not os.path.isdir(unit):
-            sys.exit(f"{unit}: no such unit; run crossval --split loso --out {args.crossval}")
+        unit = unit_folder(args.crossval, subject)
         model = reactgan.Model(unit)
-        with open(os.path.join(unit, "config.json")) as config:
-            classes = set(json.load(config)["class_ids"])  # the classes the model learnt
-        for path in held_out_clips(args.data, subject):
-            clip = reactgan.read_motion(path)
-            label = path.split(os.sep)[-3]
-            if int(label) not in classes:
-                continue
-            a, b = np.asarray(clip.a), np.asarray(clip.b)
+        for label, a, b, _fps in learnt_clips(args.data, unit, subject):
             per_class.setdefault(label, []).append(scores(b, np.asarray(model.react(a, start=b))))
     print("SBU class folders: 03 kicking, 04 pushing, 05 shaking hands, 07 exchanging, 08 punching")
     print("class  clips   AFD   still   pose error (generated / still)   path error (generated / still)")

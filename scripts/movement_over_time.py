@@ -23,14 +23,13 @@ Usage (from the repository, after a build and `reactgan crossval --split loso --
   PYTHONPATH=build/python /usr/bin/python3 scripts/movement_over_time.py --idle 1 ../shared/data/sbu DIR
 """
 import argparse
-import json
 import os
 import sys
 
 import numpy as np
 
 import reactgan
-from afd_path_and_pose import afd, held_out_clips
+from afd_path_and_pose import afd, learnt_clips, unit_folder
 
 TORSO = reactgan.joint_names.index("torso")
 POINTS = np.linspace(0.0, 1.0, 11)
@@ -71,23 +70,14 @@ def main():
     curves = {}  # label -> [[pose, path] x (recorded, generated, A)] per clip
     idles = {}  # label -> [B moves before A (m), after A (m), AFD during the clip, without]
     for subject in range(1, 8):
-        unit = os.path.join(args.crossval, f"subject-{subject}")
-        if not os.path.isdir(unit):
-            sys.exit(f"{unit}: no such unit; run crossval --split loso --out {args.crossval}")
+        unit = unit_folder(args.crossval, subject)
         model = reactgan.Model(unit)
-        with open(os.path.join(unit, "config.json")) as config:
-            classes = set(json.load(config)["class_ids"])  # the classes the model learnt
-        for path in held_out_clips(args.data, subject):
-            label = path.split(os.sep)[-3]
-            if int(label) not in classes:
-                continue
-            clip = reactgan.read_motion(path)
-            a, b = np.asarray(clip.a), np.asarray(clip.b)
+        for label, a, b, fps in learnt_clips(args.data, unit, subject):
             g = np.asarray(model.react(a, start=b))
             curves.setdefault(label, []).append(
                 [[sampled(part(m)) for part in (pose_movement, path_movement)] for m in (b, g, a)])
             if args.idle > 0:
-                pad = int(round(args.idle * clip.fps))
+                pad = int(round(args.idle * fps))
                 held = np.concatenate([np.repeat(a[:1], pad, 0), a, np.repeat(a[-1:], pad, 0)])
                 idle = np.asarray(model.react(held, start=b))
                 stop = pad + len(a) - 1  # A's last moving frame
