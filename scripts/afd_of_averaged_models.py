@@ -15,14 +15,14 @@ runs that differ only in --seed or in options):
   PYTHONPATH=build/python /usr/bin/python3 scripts/afd_of_averaged_models.py \\
       ../shared/data/sbu DIR1 DIR2 [DIR3 ...]
 """
-import argparse
 import os
 import sys
 
 import numpy as np
 
 import reactgan
-from afd_path_and_pose import afd, learnt_clips, unit_folder
+from afd_path_and_pose import (afd, arguments_only, learnt_clips, script_parser,
+                               unit_folder)
 
 
 def movement(motion):
@@ -30,16 +30,13 @@ def movement(motion):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = script_parser(__doc__)
     parser.add_argument("data", help="the SBU copy the crossvals ran on")
     parser.add_argument("crossvals", nargs="+", help="crossval --split loso --out folders")
     args = parser.parse_args()
-    if not os.path.isdir(args.data):
-        sys.exit(f"{args.data}: no such folder (the SBU copy crossval ran on)")
     if len(args.crossvals) < 2:
         sys.exit("give two or more crossval folders: one model has nothing to average with")
-    if os.environ.get("REACTGAN_CHECK_ARGS") == "1":  # the docs test: arguments only
+    if arguments_only(args):
         return
     unit_afd, moves = [], {}
     for subject in range(1, 8):

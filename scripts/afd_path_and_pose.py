@@ -28,6 +28,19 @@ import reactgan
 TORSO = reactgan.joint_names.index("torso")
 
 
+def script_parser(doc):
+    """An argument parser whose help is the script's docstring."""
+    return argparse.ArgumentParser(description=doc.split("\n\n")[0],
+                                   formatter_class=argparse.RawDescriptionHelpFormatter)
+
+
+def arguments_only(args, data_is="the SBU copy crossval ran on"):
+    """Exits when args.data is no folder; True under the docs test, which checks arguments only."""
+    if not os.path.isdir(args.data):
+        sys.exit(f"{args.data}: no such folder ({data_is})")
+    return os.environ.get("REACTGAN_CHECK_ARGS") == "1"
+
+
 def afd(x, truth):
     return float(np.mean(np.sum((x - truth) ** 2, -1)))
 
@@ -68,14 +81,11 @@ def learnt_clips(data, unit, subject):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = script_parser(__doc__)
     parser.add_argument("data", help="the SBU copy crossval ran on")
     parser.add_argument("crossval", help="crossval's --out folder (--split loso)")
     args = parser.parse_args()
-    if not os.path.isdir(args.data):
-        sys.exit(f"{args.data}: no such folder (the SBU copy crossval ran on)")
-    if os.environ.get("REACTGAN_CHECK_ARGS") == "1":  # the docs test: arguments only
+    if arguments_only(args):
         return
     per_class = {}
     for subject in range(1, 8):

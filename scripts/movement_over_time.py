@@ -22,14 +22,13 @@ Usage (from the repository, after a build and `reactgan crossval --split loso --
   PYTHONPATH=build/python /usr/bin/python3 scripts/movement_over_time.py ../shared/data/sbu DIR
   PYTHONPATH=build/python /usr/bin/python3 scripts/movement_over_time.py --idle 1 ../shared/data/sbu DIR
 """
-import argparse
-import os
 import sys
 
 import numpy as np
 
 import reactgan
-from afd_path_and_pose import afd, learnt_clips, unit_folder
+from afd_path_and_pose import (afd, arguments_only, learnt_clips, script_parser,
+                               unit_folder)
 
 TORSO = reactgan.joint_names.index("torso")
 POINTS = np.linspace(0.0, 1.0, 11)
@@ -54,8 +53,7 @@ def half_point(curve):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = script_parser(__doc__)
     parser.add_argument("data", help="the SBU copy crossval ran on")
     parser.add_argument("crossval", help="crossval's --out folder (--split loso)")
     parser.add_argument("--idle", type=float, default=0.0,
@@ -63,9 +61,7 @@ def main():
     args = parser.parse_args()
     if not 0.0 <= args.idle <= 10.0:
         sys.exit(f"--idle {args.idle}: give 0-10 seconds")
-    if not os.path.isdir(args.data):
-        sys.exit(f"{args.data}: no such folder (the SBU copy crossval ran on)")
-    if os.environ.get("REACTGAN_CHECK_ARGS") == "1":  # the docs test: arguments only
+    if arguments_only(args):
         return
     curves = {}  # label -> [[pose, path] x (recorded, generated, A)] per clip
     idles = {}  # label -> [B moves before A (m), after A (m), AFD during the clip, without]

@@ -32,6 +32,7 @@ namespace reactgan {
   X(decode) \
   X(default_start) \
   X(decoder_sees_a) \
+  X(discriminator_sees_a) \
   X(decoder_frame) \
   X(dropout) \
   X(ema_decay) \
@@ -62,6 +63,8 @@ namespace reactgan {
   X(motion_weight) \
   X(velocity_loss) \
   X(velocity_weight) \
+  X(timing_loss) \
+  X(timing_weight) \
   X(articulation_loss) \
   X(articulation_weight) \
   X(reach_loss) \
@@ -135,7 +138,8 @@ double parameter_count(const ModelConfig& c) {
   const double decoder =
       4.0 * d * (dims + c.decoder_state_dims() + parts + c.noise_dims + c.placement_dims() + d);
   const double attention = d * parts + d * d;
-  const double discriminator = 8.0 * c.discriminator_units * (2 * dims + c.discriminator_units);
+  const double discriminator = 8.0 * c.discriminator_units *
+                               ((c.discriminator_sees_a ? 3 : 2) * dims + c.discriminator_units);
   return encoder + decoder + attention + discriminator;
 }
 
@@ -156,7 +160,7 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   require(c.real_label > 0 && c.real_label <= 1, "field 'real_label' must be in (0, 1]");
   for (float weight :
        {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight, c.interaction_weight,
-        c.interaction_reach, c.ground_weight, c.motion_weight, c.velocity_weight,
+        c.interaction_reach, c.ground_weight, c.motion_weight, c.velocity_weight, c.timing_weight,
         c.articulation_weight, c.reach_weight, c.diversity_weight, c.diversity_target})
     require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
   require(c.continuity_k >= 1 && c.continuity_dt >= 1 && c.window >= 0 && c.window_stride >= 1,

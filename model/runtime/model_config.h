@@ -15,6 +15,10 @@ struct ModelConfig {
   int part_units = 40;           // LSTM units per body part (seq2seq: 5x this in one LSTM)
   int decoder_units = 200;       // the attentive decoder LSTM
   int discriminator_units = 64;  // per direction of the bidirectional LSTM
+  // The discriminators see B beside the A it answers ([b_t; a_t] per frame), a conditional
+  // GAN's critic, instead of B alone (the paper): B alone cannot be told from a B that moves
+  // at the wrong time, so only this critic can call a reaction fake for not following A.
+  bool discriminator_sees_a = false;
   int joints = 15;
   // Streaming variant: decoder step t attends only to A's frames s <= t + lookahead, so B's
   // frame t is ready once A's frame t + lookahead has arrived (the encoder is causal).
@@ -99,6 +103,10 @@ struct ModelConfig {
   float motion_weight = 1.0f;
   bool velocity_loss = false;
   float velocity_weight = 1.0f;
+  // The shape of B's movement over the clip against the recording's, whatever its size
+  // (train/losses.h's timing_loss): B moving when A does rather than at an even rate.
+  bool timing_loss = false;
+  float timing_weight = 1.0f;
   // The pose about B's torso against the recording's, apart from B's path (train/losses.h).
   bool articulation_loss = false;
   float articulation_weight = 1.0f;

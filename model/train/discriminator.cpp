@@ -12,8 +12,14 @@ torch::Tensor reverse_within_length(const torch::Tensor& x, const torch::Tensor&
   return x.gather(1, index.unsqueeze(2).expand({x.size(0), frames, x.size(2)}));
 }
 
+torch::Tensor judged_input(const ModelConfig& config, const torch::Tensor& b,
+                           const torch::Tensor& a) {
+  return config.discriminator_sees_a ? torch::cat({b, a}, 2) : b;
+}
+
 DualDiscriminatorImpl::DualDiscriminatorImpl(const ModelConfig& config) {
-  const int64_t dims = config.joints * 3, units = config.discriminator_units;
+  const int64_t dims = config.joints * 3 * (config.discriminator_sees_a ? 2 : 1);
+  const int64_t units = config.discriminator_units;
   forward_lstm = register_module(
       "forward_lstm", torch::nn::LSTM(torch::nn::LSTMOptions(dims, units).batch_first(true)));
   backward_lstm = register_module(

@@ -1,7 +1,8 @@
 #pragma once
-// The class-aware dual discriminator (paper 3.2). It sees B only, never A: a bidirectional
-// LSTM shared by a binary head D_b (real or synthetic) and a multi-class head D_m with N+1
-// outputs (the N classes plus "synthetic").
+// The class-aware dual discriminator (paper 3.2). It sees B only, never A (with
+// config.discriminator_sees_a, [B; A] per frame: judged_input below): a
+// bidirectional LSTM shared by a binary head D_b (real or synthetic) and a multi-class head
+// D_m with N+1 outputs (the N classes plus "synthetic").
 #include <torch/torch.h>
 
 #include "model/runtime/model_config.h"
@@ -30,6 +31,11 @@ struct DualDiscriminatorImpl : torch::nn::Module {
   torch::Tensor run(torch::nn::LSTM& lstm, const torch::Tensor& x);
 };
 TORCH_MODULE(DualDiscriminator);
+
+// What the discriminators judge of a B [batch, T, J*3]: B alone (the paper), or with
+// config.discriminator_sees_a B beside the A it answers, [B; A] per frame.
+torch::Tensor judged_input(const ModelConfig& config, const torch::Tensor& b,
+                           const torch::Tensor& a);
 
 // Reverses each row's first lengths[i] steps in place of order; padding stays at the end.
 torch::Tensor reverse_within_length(const torch::Tensor& x, const torch::Tensor& lengths);

@@ -59,6 +59,23 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
   return frame_mean((step(predicted) - step(truth)).abs().sum(2), both_real);
 }
 
+torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                          const torch::Tensor& mask) {
+  auto movement = [](const torch::Tensor& poses) {  // [B, T]
+    const torch::Tensor joints = joints_of(poses);
+    return ((joints - joints.narrow(1, 0, 1)).pow(2).sum(3) + 1e-8).sqrt().mean(2);
+  };
+  const torch::Tensor frames = mask.sum(1).clamp_min(1.0f);  // [B]
+  auto centred = [&](const torch::Tensor& curve) {
+    return (curve - ((curve * mask).sum(1) / frames).unsqueeze(1)) * mask;
+  };
+  const torch::Tensor p = centred(movement(predicted)), r = centred(movement(truth));
+  // The epsilon inside the root keeps a B that stands still (no spread) at correlation 0
+  // with a finite gradient.
+  const torch::Tensor corr = (p * r).sum(1) / (p.pow(2).sum(1) * r.pow(2).sum(1) + 1e-12f).sqrt();
+  return (1.0f - corr).mean();
+}
+
 torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                       const torch::Tensor& mask) {
   return frame_mean((predicted - truth).pow(2).sum(2), mask);

@@ -44,6 +44,15 @@ torch::Tensor articulation_loss(const torch::Tensor& predicted, const torch::Ten
 torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                             const torch::Tensor& mask);
 
+// L_time = 1 - corr(m_hat, m), per clip over its real frames, averaged over the batch; m_t is
+// the mean distance of B's joints from B's first frame at t. The shape of B's movement over
+// the clip, whatever its size: L1 is lowest for a B that drifts at an even rate whatever A
+// does (when B's step comes is uncertain, the mean of steps at unknown times is a ramp),
+// while a person's movement rises as A strikes and eases after; a ramp against that curve
+// scores well below 1 in correlation, and the size is left to the other terms.
+torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                          const torch::Tensor& mask);
+
 // Bone lengths [..., bones] of poses [..., J*3].
 torch::Tensor bone_lengths(const torch::Tensor& poses,
                            const std::vector<std::pair<int, int>>& bones);

@@ -392,10 +392,10 @@ double discriminator_step(TrainingState& state, const ModelConfig& config, const
   state.discriminator_optimizer.zero_grad();
   double loss = 0;
   if (batch) {
-    const DiscriminatorOutput real_out =
-        state.discriminator->forward(batch->b, batch->mask, batch->lengths);
-    const DiscriminatorOutput fake_out =
-        state.discriminator->forward(fake.detach(), batch->mask, batch->lengths);
+    const DiscriminatorOutput real_out = state.discriminator->forward(
+        judged_input(config, batch->b, batch->a), batch->mask, batch->lengths);
+    const DiscriminatorOutput fake_out = state.discriminator->forward(
+        judged_input(config, fake.detach(), batch->a), batch->mask, batch->lengths);
     torch::Tensor d_loss = torch::zeros({}, fake.options());
     if (config.adversarial)
       d_loss = d_loss + discriminator_unsupervised_loss(real_out, fake_out, config.real_label);
@@ -424,8 +424,8 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   GeneratorLosses losses;
   torch::Tensor g_loss = torch::zeros({}, fake.options());
   if (adversarial) {
-    const DiscriminatorOutput judged =
-        state.discriminator->forward(fake, batch.mask, batch.lengths);
+    const DiscriminatorOutput judged = state.discriminator->forward(
+        judged_input(config, fake, batch.a), batch.mask, batch.lengths);
     if (config.adversarial) g_loss = g_loss + generator_unsupervised_loss(judged);
     if (config.multiclass) g_loss = g_loss + generator_supervised_loss(judged, batch.labels);
   }
@@ -450,6 +450,8 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
     g_loss = g_loss + config.motion_weight * motion_loss(fake, batch.b, batch.mask);
   if (config.velocity_loss)
     g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, batch.mask);
+  if (config.timing_loss)
+    g_loss = g_loss + config.timing_weight * timing_loss(fake, batch.b, batch.mask);
   if (config.articulation_loss)
     g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, batch.mask);
   if (config.reach_loss)

@@ -27,18 +27,20 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->check(CLI::IsMember({"seq2seq", "part", "part_attentive"}))
       ->capture_default_str();
   command
-      .add_option("--losses", o.losses,
-                  "loss terms: the paper's adv (D_b), dm (D_m), skl (bone), con (continuity), l1, "
-                  "and l2 (squared error, what AFD measures), contact (A-B joint distances where "
-                  "they are close), ground (feet below the floor), motion (each joint's distance "
-                  "from B's first frame against the recording's), velocity (frame-to-frame "
-                  "steps against the recording's), articulation (the pose about B's torso "
-                  "against the recording's, apart from B's path) and reach (B's closest hand "
-                  "approach to A's hands against the recording's, where those meet); e.g. "
-                  "--losses l1")
+      .add_option(
+          "--losses", o.losses,
+          "loss terms: the paper's adv (D_b), dm (D_m), skl (bone), con (continuity), l1, "
+          "and l2 (squared error, what AFD measures), contact (A-B joint distances where "
+          "they are close), ground (feet below the floor), motion (each joint's distance "
+          "from B's first frame against the recording's), velocity (frame-to-frame "
+          "steps against the recording's), timing (the shape of B's movement over the clip "
+          "against the recording's, whatever its size), articulation (the pose about B's torso "
+          "against the recording's, apart from B's path) and reach (B's closest hand "
+          "approach to A's hands against the recording's, where those meet); e.g. "
+          "--losses l1")
       ->delimiter(',')
       ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground", "motion",
-                             "velocity", "articulation", "reach"}))
+                             "velocity", "timing", "articulation", "reach"}))
       ->capture_default_str();
   command
       .add_option("--condition", o.condition,
@@ -54,7 +56,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->capture_default_str();
   command.add_flag("--paper", o.paper,
                    "the paper's own mode: --condition none --decode absolute --losses "
-                   "adv,dm,skl,con,l1 --decoder-frame a (no --mirror, --decoder-a, --dropout, "
+                   "adv,dm,skl,con,l1 --decoder-frame a (no --mirror, --decoder-a, "
+                   "--discriminator-a, --dropout, "
                    "--ema, --average-from or --attention-prior)");
   command.add_flag("--no-dm", o.no_dm,
                    "train without the multi-class discriminator D_m (Table 4's ablation)");
@@ -67,6 +70,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--motion-weight", o.motion_weight, "weight of --losses ...,motion (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command.add_option("--velocity-weight", o.velocity_weight, "weight of --losses ...,velocity (1)")
+      ->check(CLI::Range(0.0f, 1000.0f));
+  command
+      .add_option("--timing-weight", o.timing_weight,
+                  "weight of --losses ...,timing (1; one minus the correlation of B's movement "
+                  "curve with the recording's)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--articulation-weight", o.articulation_weight,
@@ -82,6 +90,9 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "sigma in frames at the model's rate (0: the paper's attention; --paper: 0)")
       ->check(CLI::Range(0.0f, 1000.0f))
       ->capture_default_str();
+  command.add_flag("--discriminator-a,!--no-discriminator-a", o.discriminator_sees_a,
+                   "the discriminators judge B beside the A it answers, so that a B moving at "
+                   "the wrong time is fake (the paper's discriminators see B alone)");
   command.add_flag("--decoder-a,!--no-decoder-a", o.decoder_sees_a,
                    "the decoder also sees A's pose at the frame it decodes (the paper's decoder "
                    "sees A only through attention)");
@@ -193,6 +204,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.ground_loss = has("ground");
   config.motion_loss = has("motion");
   config.velocity_loss = has("velocity");
+  config.timing_loss = has("timing");
   config.articulation_loss = has("articulation");
   config.reach_loss = has("reach");
   config.condition = o.condition;
@@ -201,6 +213,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
     config.condition = "none", config.decode = "absolute";
     config.interaction_loss = config.ground_loss = config.l2_loss = false;
     config.motion_loss = config.velocity_loss = config.articulation_loss = false;
+    config.timing_loss = false;
     config.reach_loss = false;
   }
   if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
@@ -213,6 +226,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (!o.paper) config.sensor_noise = o.sensor_noise, config.b_turns = o.b_turns;
   if (!o.paper) config.idle_pads = o.idle_pads;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
+  config.discriminator_sees_a = o.discriminator_sees_a && !o.paper;
   config.decoder_frame = o.paper ? "a" : o.decoder_frame;
   if (o.paper) config.dropout = 0;
   if (o.windows) config.window = o.window, config.window_stride = o.stride;
@@ -231,6 +245,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;
   if (o.motion_weight >= 0) config.motion_weight = o.motion_weight;
   if (o.velocity_weight >= 0) config.velocity_weight = o.velocity_weight;
+  if (o.timing_weight >= 0) config.timing_weight = o.timing_weight;
   if (o.articulation_weight >= 0) config.articulation_weight = o.articulation_weight;
   if (o.reach_weight >= 0) config.reach_weight = o.reach_weight;
   config.attention_prior = o.paper ? 0.0f : o.attention_prior;

@@ -26,6 +26,7 @@ struct ModelOptions {
   int batch_size = 32;
   bool windows = false;
   bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)
+  bool discriminator_sees_a = false;           // --discriminator-a
   bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
@@ -41,7 +42,8 @@ struct ModelOptions {
   float contact_weight = -1, contact_reach = -1, ground_weight = -1;
   int noise = 0;  // --noise: z's size for a sampler (0: deterministic)
   float diversity_weight = -1, diversity_target = -1;
-  float motion_weight = -1, velocity_weight = -1, articulation_weight = -1, reach_weight = -1;
+  float motion_weight = -1, velocity_weight = -1, timing_weight = -1, articulation_weight = -1,
+        reach_weight = -1;
   // --attention-prior SIGMA (frames); 0: the paper's attention. 2 (0.13 s at 15 fps): on SBU's
   // seven leave-one-subject-out units, the same mean AFD as none, every unit below "still"
   // (none: one above), attention following A in time (docs/evaluation.md).

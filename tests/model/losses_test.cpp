@@ -129,6 +129,41 @@ TEST_CASE("velocity loss compares frame-to-frame steps, padding ignored", "[mode
   CHECK(velocity_loss(standing, walk, one_pair).item<float>() == Approx(15 * 0.1).epsilon(1e-4));
 }
 
+TEST_CASE("timing loss compares when B moves and not how far", "[model][losses]") {
+  // B's right hand rises and falls back over six frames (movement 0 1 2 2 1 0 x 0.1 m / 15).
+  const std::vector<float> bump = {0, 1, 2, 2, 1, 0};
+  auto moving = [](std::vector<float> curve, float size) {
+    return poses(static_cast<int>(curve.size()), [=](int t, int j) {
+      return std::tuple{0.0f, j == sbu::kRightHand ? size * curve[t] : 0.0f, 0.0f};
+    });
+  };
+  const torch::Tensor mask = torch::ones({1, 6});
+  const torch::Tensor recorded = moving(bump, 0.1f);
+  // Three times the movement at the same times: the shape is right.
+  CHECK(timing_loss(moving(bump, 0.3f), recorded, mask).item<float>() == Approx(0.0).margin(1e-4));
+  // An even ramp over the clip is uncorrelated with the rise and fall (by hand: the centred
+  // products -2.5 0 -0.5 0.5 0 2.5 sum to 0); a B that sets off as the recording's eases is
+  // anti-correlated (by hand: -1 / sqrt(4.833 x 4)).
+  CHECK(timing_loss(moving({0, 1, 2, 3, 4, 5}, 0.1f), recorded, mask).item<float>() ==
+        Approx(1.0).margin(1e-3));
+  CHECK(timing_loss(moving({0, 0, 0, 1, 2, 2}, 0.1f), recorded, mask).item<float>() ==
+        Approx(1.2274).margin(1e-3));
+  // Padding does not count: the rise alone against a B that rises and then runs off.
+  const torch::Tensor rise_mask = torch::tensor({{1.f, 1.f, 1.f, 0.f, 0.f, 0.f}});
+  CHECK(timing_loss(moving({0, 1, 2, 9, 9, 9}, 0.1f), recorded, rise_mask).item<float>() ==
+        Approx(0.0).margin(1e-4));
+  // A B standing still has no shape: correlation 0, and its gradient finite.
+  torch::Tensor still = moving({0, 0, 0, 0, 0, 0}, 0.1f).requires_grad_(true);
+  const torch::Tensor loss = timing_loss(still, recorded, mask);
+  CHECK(loss.item<float>() == Approx(1.0).margin(1e-3));
+  loss.backward();
+  CHECK(torch::isfinite(still.grad()).all().item<bool>());
+  // The batch's mean over clips: the right shape and the ramp average to 0.5.
+  const torch::Tensor two = torch::cat({moving(bump, 0.3f), moving({0, 1, 2, 3, 4, 5}, 0.1f)});
+  CHECK(timing_loss(two, torch::cat({recorded, recorded}), torch::ones({2, 6})).item<float>() ==
+        Approx(0.5).margin(1e-3));
+}
+
 TEST_CASE("articulation loss compares the pose about the torso, not where B stands",
           "[model][losses]") {
   const torch::Tensor mask = torch::ones({1, 4});
