@@ -32,6 +32,7 @@ namespace reactgan {
   X(decode) \
   X(default_start) \
   X(decoder_sees_a) \
+  X(encoder_motion_gain) \
   X(discriminator_sees_a) \
   X(decoder_frame) \
   X(dropout) \
@@ -156,6 +157,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   require(c.ema_decay >= 0 && c.ema_decay < 1, "field 'ema_decay' must be from 0 to below 1");
   require(c.average_from_epoch >= 0 && c.average_from_epoch <= 10'000'000,
           "field 'average_from_epoch' must be from 0 (off) to 10000000");
+  require(c.encoder_motion_gain >= 0.1f && c.encoder_motion_gain <= 100.0f,
+          "field 'encoder_motion_gain' must be from 0.1 to 100");
   require(c.learning_rate > 0 && c.learning_rate <= 1, "field 'learning_rate' must be in (0, 1]");
   require(c.real_label > 0 && c.real_label <= 1, "field 'real_label' must be in (0, 1]");
   for (float weight :

@@ -24,6 +24,12 @@ struct ModelConfig {
   // frame t is ready once A's frame t + lookahead has arrived (the encoder is causal).
   bool causal = false;
   int lookahead = 0;
+  // The encoder reads A's first pose plus this many times A's motion since (a_0 + g (a_t -
+  // a_0)); 1: A itself, the paper. A's motion over a clip is a few tens of cm beside poses a
+  // metre or more from A's origin, so an encoder of A's plain coordinates hears its pose and
+  // barely its motion: on SBU a network of gain 1 makes nearly the same B for an A that
+  // stands still.
+  float encoder_motion_gain = 1.0f;
   // The attention's prior on time (model/runtime/attention_prior.h): sigma in frames, 0 none.
   float attention_prior = 0;
   std::vector<int> class_ids;          // SBU class ids in the order of D_m's outputs

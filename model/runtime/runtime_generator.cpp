@@ -71,6 +71,7 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.conditioned = config.conditioned();
   shape.residual = config.residual();
   shape.decoder_sees_a = config.decoder_sees_a;
+  shape.encoder_motion_gain = config.encoder_motion_gain;
   shape.noise_dims = config.noise_dims;
   shape.b_frame = config.b_frame();
   shape.b_path_in_a = config.decoder_frame == "b-pose";
@@ -158,6 +159,17 @@ Eigen::MatrixXf step_major_input(const std::vector<const float*>& a, int frames,
       input.col(static_cast<Eigen::Index>(t) * batch + k) =
           Eigen::Map<const Eigen::VectorXf>(a[k] + static_cast<size_t>(t) * dims, dims);
   return input;
+}
+
+// What the encoder reads of A, step-major: each sequence's first frame plus gain times its
+// motion since (ModelConfig::encoder_motion_gain).
+Eigen::MatrixXf encoder_view(const Eigen::MatrixXf& input, int batch, float gain) {
+  if (gain == 1.0f) return input;
+  const Eigen::MatrixXf first = input.leftCols(batch);  // frame 0 of every sequence
+  Eigen::MatrixXf view(input.rows(), input.cols());
+  for (Eigen::Index column = 0; column < input.cols(); column += batch)
+    view.middleCols(column, batch) = first + gain * (input.middleCols(column, batch) - first);
+  return view;
 }
 
 // One part's LSTM over all frames: the input projections in one product, then the
@@ -354,7 +366,8 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
   const int batch = static_cast<int>(a.size()), dims = shape_.dims();
   const Weights& w = weights_;
   const Eigen::MatrixXf input = step_major_input(a, frames, dims);
-  const Eigen::MatrixXf states = encode(w, input, frames, batch, shape_.encoder_dim());
+  const Eigen::MatrixXf states = encode(w, encoder_view(input, batch, shape_.encoder_motion_gain),
+                                        frames, batch, shape_.encoder_dim());
   const bool attentive = w.key_projection.size() > 0;
   Eigen::MatrixXf keys;
   if (attentive) {  // [A, B*T], sequence-major

@@ -22,6 +22,7 @@ struct GeneratorShape {
   bool conditioned = false;          // condition "start": x_hat(-1) is B's start pose
   bool residual = false;             // decode "residual": each frame adds to the previous
   bool decoder_sees_a = false;       // the decoder's input also holds A's current frame
+  float encoder_motion_gain = 1.0f;  // the encoder reads a_0 + gain (a_t - a_0)
   int noise_dims = 0;                // z's size for a model with a sampler (0: none)
   bool b_frame = false;              // the decoder works in B's frame (runtime/decoder_frame.h)
   bool b_path_in_a = false;          // ... but for B's path ("b-pose")

@@ -62,6 +62,10 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
   }
   Eigen::VectorXf a(s.dims());
   for (int j = 0; j < s.joints; ++j) a.segment<3>(3 * j) = transform_.apply(frame.at(0, j));
+  if (frames_ == 0) first_a_ = a;
+  // The encoder reads A's first pose plus the gain times its motion since, as offline.
+  const Eigen::VectorXf heard =
+      s.encoder_motion_gain == 1.0f ? a : first_a_ + s.encoder_motion_gain * (a - first_a_);
 
   if (frames_ == states_.cols()) {  // grow the history
     states_.conservativeResize(Eigen::NoChange, 2 * states_.cols());
@@ -72,7 +76,8 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
   for (size_t p = 0; p < w.encoders.size(); ++p) {
     const LstmWeights& lstm = w.encoders[p];
     Eigen::VectorXf x(static_cast<Eigen::Index>(w.part_coordinates[p].size()));
-    for (size_t i = 0; i < w.part_coordinates[p].size(); ++i) x[i] = a[w.part_coordinates[p][i]];
+    for (size_t i = 0; i < w.part_coordinates[p].size(); ++i)
+      x[i] = heard[w.part_coordinates[p][i]];
     Eigen::VectorXf z = lstm.input * x + lstm.bias;
     packed_product(lstm.recurrent_t, part_h_[p], z, fused::Start::accumulate);
     lstm_cell_update(z, part_h_[p], part_c_[p]);

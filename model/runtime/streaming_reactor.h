@@ -40,6 +40,7 @@ class StreamingReactor {
   DecoderFrame b_frame_;  // B's frame, for a b_frame model (runtime/decoder_frame.h)
   std::vector<Eigen::VectorXf> part_h_, part_c_;
   Eigen::MatrixXf states_, keys_, a_;  // columns: A's frames so far (capacity grows)
+  Eigen::VectorXf first_a_;            // A's first frame, normalised (the encoder's view)
   Eigen::VectorXf h_, c_, step_input_;
   Eigen::VectorXf hidden_, alpha_;  // attention scratch
   std::vector<float> start_world_;  // empty: none given

@@ -71,6 +71,12 @@ torch::Tensor ReactionGeneratorImpl::encode(const torch::Tensor& a) {
   return torch::cat(states, 2);  // h_s = h_s^1 (+) ... (+) h_s^5
 }
 
+torch::Tensor ReactionGeneratorImpl::encoder_view(const torch::Tensor& a) const {
+  if (config.encoder_motion_gain == 1.0f) return a;
+  const torch::Tensor first = a.narrow(1, 0, 1);
+  return first + config.encoder_motion_gain * (a - first);
+}
+
 torch::Tensor ReactionGeneratorImpl::initial_pose(const torch::Tensor& a,
                                                   const torch::Tensor& start) const {
   const int64_t batch = a.size(0), dims = a.size(2);
@@ -114,7 +120,7 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   if (config.noise_dims > 0)
     z = noise.defined() ? noise.to(a.options()).view({batch, config.noise_dims})
                         : torch::zeros({batch, config.noise_dims}, a.options());
-  const torch::Tensor states = encode(a);
+  const torch::Tensor states = encode(encoder_view(a));
   torch::Tensor keys, fixed_context;
   if (attention)
     keys = attention->project_keys(states);

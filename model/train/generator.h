@@ -32,6 +32,9 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   torch::Tensor initial_pose(const torch::Tensor& a, const torch::Tensor& start) const;
   // Per-frame encoder states h_s [B, T, E].
   torch::Tensor encode(const torch::Tensor& a);
+  // What the encoder reads of A [B, T, J*3]: its first pose plus config.encoder_motion_gain
+  // times its motion since.
+  torch::Tensor encoder_view(const torch::Tensor& a) const;
   // The decoder from x_hat(-1) = previous: the fused loop where it applies, else
   // decode_stepwise. z: the decoder's constant input (the sampler's z, then a b_frame
   // model's placement), or undefined.

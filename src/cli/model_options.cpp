@@ -57,8 +57,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_flag("--paper", o.paper,
                    "the paper's own mode: --condition none --decode absolute --losses "
                    "adv,dm,skl,con,l1 --decoder-frame a (no --mirror, --decoder-a, "
-                   "--discriminator-a, --dropout, "
-                   "--ema, --average-from or --attention-prior)");
+                   "--discriminator-a, --motion-gain, --dropout, --ema, --average-from or "
+                   "--attention-prior)");
   command.add_flag("--no-dm", o.no_dm,
                    "train without the multi-class discriminator D_m (Table 4's ablation)");
   command.add_option(
@@ -90,6 +90,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "sigma in frames at the model's rate (0: the paper's attention; --paper: 0)")
       ->check(CLI::Range(0.0f, 1000.0f))
       ->capture_default_str();
+  command
+      .add_option("--motion-gain", o.encoder_motion_gain,
+                  "the encoder reads A's first pose plus this many times A's motion since, so "
+                  "that it hears A move as well as stand (default 1, A itself; --paper: 1)")
+      ->check(CLI::Range(0.1f, 100.0f));
   command.add_flag("--discriminator-a,!--no-discriminator-a", o.discriminator_sees_a,
                    "the discriminators judge B beside the A it answers, so that a B moving at "
                    "the wrong time is fake (the paper's discriminators see B alone)");
@@ -227,6 +232,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (!o.paper) config.idle_pads = o.idle_pads;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   config.discriminator_sees_a = o.discriminator_sees_a && !o.paper;
+  if (o.encoder_motion_gain > 0 && !o.paper) config.encoder_motion_gain = o.encoder_motion_gain;
   config.decoder_frame = o.paper ? "a" : o.decoder_frame;
   if (o.paper) config.dropout = 0;
   if (o.windows) config.window = o.window, config.window_stride = o.stride;

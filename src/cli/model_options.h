@@ -27,6 +27,7 @@ struct ModelOptions {
   bool windows = false;
   bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)
   bool discriminator_sees_a = false;           // --discriminator-a
+  float encoder_motion_gain = -1;              // --motion-gain (-1: the config's default)
   bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation

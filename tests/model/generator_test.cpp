@@ -66,6 +66,20 @@ TEST_CASE("padding never changes the real frames' output", "[model]") {
   }
 }
 
+TEST_CASE("the encoder hears A's motion times the gain and A's first pose as it is", "[model]") {
+  ModelConfig config = tiny();
+  const torch::Tensor a = torch::rand({2, 5, 45});
+  CHECK(ReactionGenerator(config)->encoder_view(a).equal(a));  // gain 1: A itself
+  config.encoder_motion_gain = 4.0f;
+  const torch::Tensor heard = ReactionGenerator(config)->encoder_view(a);
+  const torch::Tensor first = a.narrow(1, 0, 1);
+  CHECK(torch::allclose(heard.narrow(1, 0, 1), first));
+  CHECK(torch::allclose(heard - first, 4.0f * (a - first), 1e-5, 1e-6));
+  // A standing still is heard as it is, whatever the gain.
+  const torch::Tensor still = first.expand({2, 5, 45});
+  CHECK(torch::allclose(ReactionGenerator(config)->encoder_view(still), still));
+}
+
 TEST_CASE("the discriminator sees B only, with N+1 class outputs, and ignores padding", "[model]") {
   torch::manual_seed(1);
   DualDiscriminator discriminator(tiny());

@@ -82,6 +82,7 @@ TEST_CASE("model config presets and JSON round trip", "[model][io]") {
            {R"({"generator": "part", "gamma": 1e39})", "expected a finite number"},
            {R"({"generator": "part", "ema_decay": 2})", "ema_decay"},
            {R"({"generator": "part", "dropout": 2})", "dropout"},
+           {R"({"generator": "part", "encoder_motion_gain": 0})", "encoder_motion_gain"},
            {R"({"generator": "part", "learning_rate": -0.001})", "learning_rate"},
            {far_start, "beyond 100 m"},
            {R"({"generator": "part", "gamma": 1e30})", "loss weights"}}) {

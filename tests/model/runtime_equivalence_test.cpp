@@ -19,12 +19,14 @@ using namespace reactgan;
 using reactgan::testing::max_difference;
 
 namespace {
-ModelConfig config_for(const std::string& generator, bool causal = false, float prior = 0) {
+ModelConfig config_for(const std::string& generator, bool causal = false, float prior = 0,
+                       float motion_gain = 1) {
   ModelConfig config = preset_config("sbu");  // real sizes: 40 per part, 200 decoder
   config.generator = generator;
   config.causal = causal;
   config.lookahead = causal ? 2 : 0;
   config.attention_prior = prior;
+  config.encoder_motion_gain = motion_gain;
   config.class_ids = {3, 4, 5, 7, 8};
   return config;
 }
@@ -38,13 +40,15 @@ TEST_CASE("the Eigen runtime matches LibTorch to 1e-5 m on random and synthetic 
   Interaction real = synthesise_interaction(options, "s02s03", 8, 0);
   normalise(real);
   for (const char* variant : {"part_attentive", "part", "seq2seq"}) {
-    for (int mode = 0; mode < 3; ++mode) {  // offline, causal, offline with a prior on time
+    // Offline, causal, offline with a prior on time, offline with A's motion amplified.
+    for (int mode = 0; mode < 4; ++mode) {
       const bool causal = mode == 1;
-      const float prior = mode == 2 ? 2.0f : 0.0f;
-      if (mode > 0 && std::string(variant) != "part_attentive") continue;
-      INFO(variant << (causal ? " causal" : "") << (prior > 0 ? " with a prior" : ""));
+      const float prior = mode == 2 ? 2.0f : 0.0f, gain = mode == 3 ? 4.0f : 1.0f;
+      if ((mode == 1 || mode == 2) && std::string(variant) != "part_attentive") continue;
+      INFO(variant << (causal ? " causal" : "") << (prior > 0 ? " with a prior" : "")
+                   << (gain != 1 ? " with a motion gain" : ""));
       torch::manual_seed(5);
-      ReactionGenerator generator(config_for(variant, causal, prior));
+      ReactionGenerator generator(config_for(variant, causal, prior, gain));
       generator->eval();
       const std::string path =
           dir.file(std::string(variant) + std::to_string(mode) + ".safetensors");
@@ -90,30 +94,32 @@ TEST_CASE("the Eigen runtime matches LibTorch to 1e-5 m on random and synthetic 
 
 TEST_CASE("streaming gives the causal model's offline output frame by frame", "[runtime]") {
   TempDir dir;
-  torch::manual_seed(9);
-  // With a prior on time, which the streaming reactor must apply at the step it decodes.
-  ReactionGenerator generator(config_for("part_attentive", true, 3.0f));
-  const std::string path = dir.file("streaming.safetensors");
-  save_generator_safetensors(generator, path);
-  const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
-
   SynthOptions options;
   const Interaction world = synthesise_interaction(options, "s01s02", 5, 0);
   const NormalisingTransform transform = normalising_transform(world.a);
   const Motion a = apply_transform(transform, world.a);
-  const std::vector<float> offline = runtime.forward(a.positions.data(), a.frames);
+  for (float gain : {1.0f, 4.0f}) {  // A as it is, and A's motion amplified for the encoder
+    INFO("motion gain " << gain);
+    torch::manual_seed(9);
+    // With a prior on time, which the streaming reactor must apply at the step it decodes.
+    ReactionGenerator generator(config_for("part_attentive", true, 3.0f, gain));
+    const std::string path = dir.file("streaming.safetensors");
+    save_generator_safetensors(generator, path);
+    const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
+    const std::vector<float> offline = runtime.forward(a.positions.data(), a.frames);
 
-  runtime::StreamingReactor reactor(runtime);
-  std::vector<std::vector<float>> streamed;
-  for (int f = 0; f < world.a.frames; ++f) {
-    auto b = reactor.push(&world.a.positions[static_cast<size_t>(f) * 45]);
-    CHECK(b.has_value() == (f >= 2));  // a look-ahead of two frames
-    if (b) streamed.push_back(*b);
+    runtime::StreamingReactor reactor(runtime);
+    std::vector<std::vector<float>> streamed;
+    for (int f = 0; f < world.a.frames; ++f) {
+      auto b = reactor.push(&world.a.positions[static_cast<size_t>(f) * 45]);
+      CHECK(b.has_value() == (f >= 2));  // a look-ahead of two frames
+      if (b) streamed.push_back(*b);
+    }
+    for (auto& b : reactor.finish()) streamed.push_back(b);
+    REQUIRE(streamed.size() == static_cast<size_t>(world.a.frames));
+    const float worst = testing::streamed_vs_offline(streamed, offline, transform);
+    CHECK(worst <= 2e-5f);
   }
-  for (auto& b : reactor.finish()) streamed.push_back(b);
-  REQUIRE(streamed.size() == static_cast<size_t>(world.a.frames));
-  const float worst = testing::streamed_vs_offline(streamed, offline, transform);
-  CHECK(worst <= 2e-5f);
 
   torch::manual_seed(9);
   ReactionGenerator offline_only(config_for("part_attentive", false));
