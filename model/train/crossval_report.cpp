@@ -61,6 +61,7 @@ nlohmann::json reaction_per_class(const std::vector<CrossvalUnit>& units) {
       {"speed_ratio", {"reaction", "speed_ratio"}},
       {"onset_error_frames", {"reaction", "onset_error_frames"}},
       {"attention_alignment", {"reaction", "attention_alignment"}},
+      {"still_a_movement_ratio", {"reaction", "still_a_movement_ratio"}},
       {"closest_approach_cm", {"generated", "closest_approach_cm"}},
       {"closest_approach_recorded_cm", {"recorded", "closest_approach_cm"}}};
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
@@ -103,13 +104,15 @@ namespace {
 
 // What B does per class, over the units: beside AFD and "still", how far and how fast B
 // moves against the recording, its onset error, the network's own closest approach (no
-// contact solver) against the recording's, and the attention's alignment with time.
+// contact solver) against the recording's, the attention's alignment with time, and how far
+// B moves for an A that stands still against how far it moves with A.
 std::string reaction_markdown(const nlohmann::json& report) {
   if (!report.contains("classes") || report.at("classes").empty()) return "";
   std::string out =
       "\n| what B does, mean over units | AFD | AFD \"still\" | movement / recorded | peak "
       "speed / recorded | onset error (frames) | closest approach, generated / recorded (cm) "
-      "| attention alignment |\n|---|---|---|---|---|---|---|---|\n";
+      "| attention alignment | movement for a still A / with A |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   auto cell = [](const nlohmann::json& scores, const char* field, const char* format) {
     if (!scores.contains(field)) return std::string("-");
     char text[32];
@@ -125,7 +128,8 @@ std::string reaction_markdown(const nlohmann::json& report) {
            cell(scores, "afd_still", "%.4f") + " | " + cell(scores, "movement_ratio", "%.2f") +
            " | " + cell(scores, "speed_ratio", "%.2f") + " | " +
            cell(scores, "onset_error_frames", "%.1f") + " | " + approach + " | " +
-           cell(scores, "attention_alignment", "%.2f") + " |\n";
+           cell(scores, "attention_alignment", "%.2f") + " | " +
+           cell(scores, "still_a_movement_ratio", "%.2f") + " |\n";
   }
   return out;
 }

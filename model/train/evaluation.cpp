@@ -44,6 +44,12 @@ nlohmann::json scores_json(const ClassScores& s) {
       {"onset_error_frames", s.onset_error_frames}};
   reaction["attention_alignment"] =
       s.attention_alignment > -1 ? nlohmann::json(s.attention_alignment) : nlohmann::json();
+  reaction["still_a_movement_cm"] =
+      s.still_a_movement_cm > -1 ? nlohmann::json(s.still_a_movement_cm) : nlohmann::json();
+  reaction["still_a_movement_ratio"] =
+      s.still_a_movement_cm > -1
+          ? nlohmann::json(ratio(s.still_a_movement_cm, s.generated_reaction.movement_cm))
+          : nlohmann::json();
   return {{"sequences", s.sequences},
           {"afd", s.afd},
           {"afd_nn", s.afd_nn},
@@ -77,12 +83,13 @@ void divide_contacts(ContactMeasures& m, double count, bool has_approach) {
   for (double* value : contact_fields(m)) *value /= count;
   if (!has_approach) m.closest_approach_cm = -1;
 }
-// The "still" baseline: B keeps its first pose for the whole clip.
-Motion still_reaction(const Motion& b) {
-  Motion still = b;
-  for (int f = 1; f < b.frames; ++f)
-    std::copy(b.positions.begin(), b.positions.begin() + b.joints * 3,
-              still.positions.begin() + static_cast<size_t>(f) * b.joints * 3);
+// A motion's first frame held for its length: the "still" baseline of B, and an A that
+// stands still.
+Motion held_first_frame(const Motion& motion) {
+  Motion still = motion;
+  for (int f = 1; f < motion.frames; ++f)
+    std::copy(motion.positions.begin(), motion.positions.begin() + motion.joints * 3,
+              still.positions.begin() + static_cast<size_t>(f) * motion.joints * 3);
   return still;
 }
 // The mean over classes of the mean over each class's sequences, as ClassScores averages.
@@ -203,20 +210,24 @@ std::string EvaluationReport::contacts_table() const {
 std::string EvaluationReport::reaction_table() const {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-16s %-24s %-22s %-19s %9s\n", "class",
-                "movement cm (gen/rec)", "peak speed m/s", "onset frame (err)", "attention");
+  std::snprintf(line, sizeof line, "%-16s %-24s %-22s %-19s %9s  %s\n", "class",
+                "movement cm (gen/rec)", "peak speed m/s", "onset frame (err)", "attention",
+                "for a still A (cm, / with A)");
   out += line;
   auto row = [&](const std::string& name, const ClassScores& s) {
     const ReactionMeasures &r = s.recorded_reaction, &g = s.generated_reaction;
-    char attention[32] = "-";
+    char attention[32] = "-", still_a[48] = "-";
     if (s.attention_alignment > -1)
       std::snprintf(attention, sizeof attention, "%.2f", s.attention_alignment);
+    if (s.still_a_movement_cm > -1)
+      std::snprintf(still_a, sizeof still_a, "%5.1f (%4.2f)", s.still_a_movement_cm,
+                    ratio(s.still_a_movement_cm, g.movement_cm));
     std::snprintf(line, sizeof line,
                   "%-16s %5.1f / %5.1f = %4.2f   %4.2f / %4.2f = %4.2f   %4.1f / %4.1f (%4.1f)   "
-                  "%9s\n",
+                  "%9s  %s\n",
                   name.c_str(), g.movement_cm, r.movement_cm, ratio(g.movement_cm, r.movement_cm),
                   g.peak_speed, r.peak_speed, ratio(g.peak_speed, r.peak_speed), g.onset_frame,
-                  r.onset_frame, s.onset_error_frames, attention);
+                  r.onset_frame, s.onset_error_frames, attention, still_a);
     out += line;
   };
   for (const auto& [name, scores] : per_class) row(name, scores);
@@ -258,6 +269,15 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
     return reactions;
   };
   const std::vector<Motion> generated = react({});
+  // The same B's for an A that stands still: how much of B's movement A's motion makes.
+  std::vector<Motion> still_a;
+  for (const Motion* a : test_a) still_a.push_back(held_first_frame(*a));
+  std::vector<const Motion*> still_a_pointers;
+  for (const Motion& a : still_a) still_a_pointers.push_back(&a);
+  std::vector<Motion> for_still_a = model.react_normalised(still_a_pointers, starts, {}, nullptr);
+  if (refine)
+    for (size_t i = 0; i < for_still_a.size(); ++i)
+      for_still_a[i] = refine(still_a[i], for_still_a[i]);
   std::vector<std::vector<Motion>> samples;
   if (config.noise_dims > 0) {
     const int count = sampling.samples > 0 ? sampling.samples : kDefaultEvalSamples;
@@ -265,8 +285,9 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
     for (int k = 1; k <= count; ++k)
       samples.push_back(react(runtime::reaction_noise(config.noise_dims, sampling.seed, k)));
   }
-  EvaluationReport report = score_reactions(test_items, generated, train_items, config.class_ids,
-                                            classifier_options, progress, samples, attention);
+  EvaluationReport report =
+      score_reactions(test_items, generated, train_items, config.class_ids, classifier_options,
+                      progress, samples, attention, for_still_a);
   report.sampling.seed = sampling.seed;
   return report;
 }
@@ -325,7 +346,8 @@ std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& 
                                          const std::vector<Motion>& generated,
                                          const NearestNeighbourBaseline& baseline,
                                          const ClassifierVerdict& verdict,
-                                         const std::vector<std::vector<float>>& attention) {
+                                         const std::vector<std::vector<float>>& attention,
+                                         const std::vector<Motion>& for_still_a) {
   std::map<int, ClassScores> by_class;
   std::map<int, int> with_attention;
   for (size_t i = 0; i < test_items.size(); ++i) {
@@ -334,7 +356,7 @@ std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& 
     ++s.sequences;
     s.afd += average_frame_distance(generated[i], item.b);
     s.afd_nn += average_frame_distance(baseline.react(item.a), item.b);
-    s.afd_still += average_frame_distance(still_reaction(item.b), item.b);
+    s.afd_still += average_frame_distance(held_first_frame(item.b), item.b);
     const Motion start = item.b.slice(0, 1);
     const float floor = floor_height(item.a, item.b);  // the recording's floor
     const std::vector<float> own_bones = bone_lengths_at(start, 0);
@@ -349,6 +371,9 @@ std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& 
       if (with_attention[item.label]++ == 0) s.attention_alignment = 0;
       s.attention_alignment += attention_alignment(attention[i], generated[i].frames);
     }
+    if (i < for_still_a.size())
+      s.still_a_movement_cm =
+          std::max(s.still_a_movement_cm, 0.0) + measure_reaction(for_still_a[i]).movement_cm;
   }
   for (auto& [label, count] : with_attention) by_class[label].attention_alignment /= count;
   return by_class;
@@ -357,12 +382,18 @@ std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& 
 // Each class's means, into report.per_class, and the mean over classes (the closest
 // approach over the classes that have one), into report.mean.
 void average_classes(std::map<int, ClassScores>& by_class, EvaluationReport& report) {
-  int with_approach = 0, with_attention = 0;
+  int with_approach = 0, with_attention = 0, with_still_a = 0;
   for (auto& [label, s] : by_class) {
     for (double* value :
          {&s.afd, &s.afd_nn, &s.afd_still, &s.mpjpe_cm, &s.accuracy, &s.accuracy_prototype})
       *value /= s.sequences;
     for (double* value : reaction_fields(s)) *value /= s.sequences;
+    if (s.still_a_movement_cm > -1) {
+      s.still_a_movement_cm /= s.sequences;
+      report.mean.still_a_movement_cm = std::max(report.mean.still_a_movement_cm, 0.0);
+      report.mean.still_a_movement_cm += s.still_a_movement_cm;
+      ++with_still_a;
+    }
     const bool has_approach = approach_for_class(label) != Approach::None;
     divide_contacts(s.recorded, s.sequences, has_approach);
     divide_contacts(s.generated, s.sequences, has_approach);
@@ -395,6 +426,7 @@ void average_classes(std::map<int, ClassScores>& by_class, EvaluationReport& rep
     *value /= classes;
   for (double* value : reaction_fields(report.mean)) *value /= classes;
   if (with_attention > 0) report.mean.attention_alignment /= with_attention;
+  if (with_still_a > 0) report.mean.still_a_movement_cm /= with_still_a;
   for (ContactMeasures* m : {&report.mean.recorded, &report.mean.generated}) {
     const double approach_sum = m->closest_approach_cm;
     divide_contacts(*m, classes, true);
@@ -411,9 +443,12 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
                                  const ClassifierOptions& classifier_options,
                                  const std::function<void(const std::string&)>& progress,
                                  const std::vector<std::vector<Motion>>& samples,
-                                 const std::vector<std::vector<float>>& attention) {
+                                 const std::vector<std::vector<float>>& attention,
+                                 const std::vector<Motion>& for_still_a) {
   if (generated.size() != test_items.size())
     throw std::invalid_argument("score_reactions: one reaction per test sequence");
+  if (!for_still_a.empty() && for_still_a.size() != test_items.size())
+    throw std::invalid_argument("score_reactions: one reaction to a still A per test sequence");
   for (const std::vector<Motion>& sample : samples)
     if (sample.size() != test_items.size())
       throw std::invalid_argument("score_reactions: each sample answers every test sequence");
@@ -428,7 +463,7 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
   if (progress && cached) progress("  the same classifier was trained before: read from the cache");
   const ClassifierVerdict verdict = classify(classifier, test_items, generated, samples);
   std::map<int, ClassScores> by_class =
-      sum_per_class(test_items, generated, baseline, verdict, attention);
+      sum_per_class(test_items, generated, baseline, verdict, attention, for_still_a);
 
   EvaluationReport report;
   if (test_items.size() >= 2)

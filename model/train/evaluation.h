@@ -32,6 +32,10 @@ struct ClassScores {
   double onset_error_frames = 0;
   // Mean over sequences of attention_alignment (core/reaction_metrics.h); -1: no attention.
   double attention_alignment = -1;
+  // How far the generated B moves when A stands still at its first frame for the clip's
+  // length (the mean over sequences, cm; -1: not measured). A person would stand still; a
+  // network that moves B on the clock rather than on A moves as far as with A.
+  double still_a_movement_cm = -1;
 };
 
 // Over the whole test set, on the prototype classifier's penultimate features of (A, B):
@@ -77,7 +81,8 @@ struct EvaluationReport {
 // samples (optional): samples[k][i], a sampler's k-th reaction to test[i].a; then the
 // classifier-feature scores (FID, diversity, multimodality) are on the samples, and
 // report.sampling is filled in. attention (optional): attention[i], generated[i]'s
-// weights (frames x frames), for the alignment score.
+// weights (frames x frames), for the alignment score. for_still_a (optional):
+// for_still_a[i], the reaction to test[i].a's first frame held for its length.
 EvaluationReport score_reactions(const std::vector<const Interaction*>& test,
                                  const std::vector<Motion>& generated,
                                  const std::vector<const Interaction*>& train,
@@ -85,7 +90,8 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test,
                                  const ClassifierOptions& classifier,
                                  const std::function<void(const std::string&)>& progress = {},
                                  const std::vector<std::vector<Motion>>& samples = {},
-                                 const std::vector<std::vector<float>>& attention = {});
+                                 const std::vector<std::vector<float>>& attention = {},
+                                 const std::vector<Motion>& for_still_a = {});
 
 // train and test: normalised interactions (test: the held-out sets). Only classes of the
 // model count. A start-conditioned model gets each test clip's recorded first pose of B

@@ -48,7 +48,8 @@ TEST_CASE("crossval's report says what B does per class, over the units that hav
     kick["reaction"] = {{"movement_ratio", movement_ratio},
                         {"speed_ratio", 0.5},
                         {"onset_error_frames", 2.0},
-                        {"attention_alignment", alignment}};
+                        {"attention_alignment", alignment},
+                        {"still_a_movement_ratio", movement_ratio * 2}};
     kick["generated"] = {{"closest_approach_cm", approach}};
     kick["recorded"] = {{"closest_approach_cm", 20.0}};
     return eval;
@@ -61,10 +62,11 @@ TEST_CASE("crossval's report says what B does per class, over the units that hav
   CHECK(kick["attention_alignment"].get<double>() == Approx(0.2));  // only unit 1 has one
   CHECK(kick["closest_approach_cm"].get<double>() == Approx(40.0));
   CHECK(kick["onset_error_frames"].get<double>() == Approx(2.0));
+  CHECK(kick["still_a_movement_ratio"].get<double>() == Approx(1.2));
   const std::string markdown = crossval_markdown(report);
   CHECK_THAT(markdown, Catch::Contains("what B does") &&
                            Catch::Contains("| kicking | 0.0600 | 0.0900 | 0.60 | 0.50 | 2.0 | "
-                                           "40.0 / 20.0 | 0.20 |"));
+                                           "40.0 / 20.0 | 0.20 | 1.20 |"));
   // Reports written before these measures have none.
   CHECK(crossval_report("folds", {{1, eval_with(0.06, 0.09, 0.4)}})["classes"]["kicking"].count(
             "movement_ratio") == 0);

@@ -245,6 +245,22 @@ TEST_CASE(
   CHECK(
       nlohmann::json::parse(frozen.to_json())["mean"]["reaction"]["attention_alignment"].is_null());
   CHECK_THAT(exact.reaction_table(), Catch::Contains("movement cm") && Catch::Contains("1.00"));
+  // For an A standing still: a B that stands still then scores 0, one that moves as it does
+  // with A (a network on the clock) the whole of its movement; not measured, null.
+  const EvaluationReport waits =
+      score_reactions(items, perfect, items, {3, 4}, classifier, {}, {}, {}, still);
+  CHECK(waits.mean.still_a_movement_cm == 0.0);
+  const EvaluationReport on_the_clock =
+      score_reactions(items, perfect, items, {3, 4}, classifier, {}, {}, {}, perfect);
+  CHECK(on_the_clock.mean.still_a_movement_cm ==
+        Approx(on_the_clock.mean.generated_reaction.movement_cm));
+  const nlohmann::json clock = nlohmann::json::parse(on_the_clock.to_json());
+  CHECK(clock["kicking"]["reaction"]["still_a_movement_ratio"].get<double>() == Approx(1.0));
+  CHECK(clock["mean"]["reaction"]["still_a_movement_cm"].get<double>() > 5.0);
+  CHECK(j["mean"]["reaction"]["still_a_movement_ratio"].is_null());
+  CHECK_THAT(on_the_clock.reaction_table(),
+             Catch::Contains("for a still A") && Catch::Contains("(1.00)"));
+  CHECK_THROWS(score_reactions(items, perfect, items, {3, 4}, classifier, {}, {}, {}, {still[0]}));
 }
 
 TEST_CASE("the prototype classifier is trained once per data and options, then read back",
