@@ -21,6 +21,10 @@ const std::vector<std::string>& scored_fields() {
   return fields;
 }
 
+// The per-class entries of a unit's eval.json: every key but the mean over classes and a
+// sampler's scores ("sampling").
+bool is_class(const std::string& key) { return key != "mean" && key != "sampling"; }
+
 double mean_of(const std::vector<double>& values) {
   double sum = 0;
   for (double v : values) sum += v;
@@ -67,7 +71,7 @@ nlohmann::json reaction_per_class(const std::vector<CrossvalUnit>& units) {
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
   for (const CrossvalUnit& unit : units)
     for (const auto& [name, scores] : unit.eval.items()) {
-      if (name == "mean") continue;
+      if (!is_class(name)) continue;
       for (const auto& [field, path] : fields)
         if (const std::optional<double> value = number_at(scores, path))
           values[name][field].push_back(*value);
@@ -75,6 +79,21 @@ nlohmann::json reaction_per_class(const std::vector<CrossvalUnit>& units) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [name, by_field] : values)
     for (const auto& [field, list] : by_field) out[name][field] = mean_of(list);
+  return out;
+}
+
+// A sampler's scores (K reactions per A) averaged over the units, when every unit has them.
+std::optional<nlohmann::json> sampling_over(const std::vector<CrossvalUnit>& units) {
+  std::map<std::string, std::vector<double>> values;
+  for (const CrossvalUnit& unit : units)
+    for (const char* field : {"afd_mean", "afd_best_of_k", "apd", "samples"}) {
+      const std::optional<double> value = number_at(unit.eval, {"sampling", field});
+      if (!value) return std::nullopt;
+      values[field].push_back(*value);
+    }
+  if (units.empty()) return std::nullopt;
+  nlohmann::json out;
+  for (const auto& [field, list] : values) out[field] = mean_of(list);
   return out;
 }
 
@@ -86,7 +105,7 @@ nlohmann::json crossval_report(const std::string& split, const std::vector<Cross
   for (const CrossvalUnit& unit : units) {
     nlohmann::json classes = nlohmann::json::object();
     for (const auto& [name, scores] : unit.eval.items())
-      if (name != "mean") classes[name] = scores;
+      if (is_class(name)) classes[name] = scores;
     const nlohmann::json& mean = unit.eval.at("mean");
     report["folds"].push_back({{"fold", unit.unit}, {"mean", mean}, {"classes", classes}});
     for (const std::string& field : scored_fields())
@@ -97,6 +116,8 @@ nlohmann::json crossval_report(const std::string& split, const std::vector<Cross
     report["std"][field] = sample_std(per_field[field]);
   }
   report["classes"] = reaction_per_class(units);
+  if (const std::optional<nlohmann::json> sampling = sampling_over(units))
+    report["sampling"] = *sampling;
   return report;
 }
 
@@ -190,6 +211,16 @@ std::string crossval_markdown(const nlohmann::json& report) {
     out += "\n";
   }
   out += reaction_markdown(report);
+  if (report.contains("sampling")) {
+    const nlohmann::json& s = report.at("sampling");
+    std::snprintf(line, sizeof line,
+                  "\nThe sampler, %.0f reactions per A, mean over units: AFD per sample %.4f, the "
+                  "best of the %.0f %.4f, APD (AFD between two samples of one A) %.4f.\n",
+                  s.at("samples").get<double>(), s.at("afd_mean").get<double>(),
+                  s.at("samples").get<double>(), s.at("afd_best_of_k").get<double>(),
+                  s.at("apd").get<double>());
+    out += line;
+  }
   return out;
 }
 

@@ -71,3 +71,28 @@ TEST_CASE("crossval's report says what B does per class, over the units that hav
   CHECK(crossval_report("folds", {{1, eval_with(0.06, 0.09, 0.4)}})["classes"]["kicking"].count(
             "movement_ratio") == 0);
 }
+
+TEST_CASE("a sampler's crossval: its sampling scores are no class, and the report averages them",
+          "[crossval]") {
+  // eval.json of a model trained with --noise holds "sampling" beside the classes; the
+  // report once read it as a class and threw at the end of a 20-minute crossval.
+  auto unit = [](double per_sample, double best) {
+    nlohmann::json eval = eval_with(0.06, 0.09, 0.4);
+    eval["sampling"] = {
+        {"samples", 5},          {"seed", 1},  {"afd_per_sample", {0.07}}, {"afd_mean", per_sample},
+        {"afd_best_of_k", best}, {"apd", 0.01}};
+    return eval;
+  };
+  const nlohmann::json report =
+      crossval_report("loso", {{1, unit(0.07, 0.05)}, {2, unit(0.09, 0.07)}});
+  CHECK_FALSE(report["folds"][0]["classes"].contains("sampling"));
+  CHECK(report["sampling"]["afd_mean"].get<double>() == Approx(0.08));
+  CHECK(report["sampling"]["afd_best_of_k"].get<double>() == Approx(0.06));
+  const std::string markdown = crossval_markdown(report);
+  CHECK_THAT(markdown, Catch::Contains("AFD per sample 0.0800") &&
+                           Catch::Contains("the best of the 5 0.0600") &&
+                           !Catch::Contains("| sampling |"));
+  // Without a sampler in every unit there is no such line.
+  CHECK_FALSE(crossval_report("loso", {{1, unit(0.07, 0.05)}, {2, eval_with(0.06, 0.09, 0.4)}})
+                  .contains("sampling"));
+}
