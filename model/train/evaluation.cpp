@@ -261,12 +261,15 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
     if (config.conditioned()) starts.push_back(item->b.positions.data());  // B's first frame
   }
   std::vector<std::vector<float>> attention;
-  auto react = [&](const std::vector<float>& noise) {
-    std::vector<Motion> reactions =
-        model.react_normalised(test_a, starts, noise, noise.empty() ? &attention : nullptr);
+  auto react_to = [&](const std::vector<const Motion*>& a, const std::vector<float>& noise,
+                      std::vector<std::vector<float>>* weights) {
+    std::vector<Motion> reactions = model.react_normalised(a, starts, noise, weights);
     if (refine)
-      for (size_t i = 0; i < reactions.size(); ++i) reactions[i] = refine(*test_a[i], reactions[i]);
+      for (size_t i = 0; i < reactions.size(); ++i) reactions[i] = refine(*a[i], reactions[i]);
     return reactions;
+  };
+  auto react = [&](const std::vector<float>& noise) {
+    return react_to(test_a, noise, noise.empty() ? &attention : nullptr);
   };
   const std::vector<Motion> generated = react({});
   // The same B's for an A that stands still: how much of B's movement A's motion makes.
@@ -274,10 +277,7 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
   for (const Motion* a : test_a) still_a.push_back(held_first_frame(*a));
   std::vector<const Motion*> still_a_pointers;
   for (const Motion& a : still_a) still_a_pointers.push_back(&a);
-  std::vector<Motion> for_still_a = model.react_normalised(still_a_pointers, starts, {}, nullptr);
-  if (refine)
-    for (size_t i = 0; i < for_still_a.size(); ++i)
-      for_still_a[i] = refine(still_a[i], for_still_a[i]);
+  const std::vector<Motion> for_still_a = react_to(still_a_pointers, {}, nullptr);
   std::vector<std::vector<Motion>> samples;
   if (config.noise_dims > 0) {
     const int count = sampling.samples > 0 ? sampling.samples : kDefaultEvalSamples;

@@ -866,6 +866,10 @@ TEST_CASE("eval reports the still baseline and what animators see", "[cli][condi
   // Recorded B is its own skeleton at frame 0 and never below its own floor.
   CHECK(report["kicking"]["recorded"]["foot_sink"].get<double>() == 0.0);
   CHECK(report["kicking"]["generated"]["bone_error_cm"].get<double>() < 0.1);
+  // And how far B moves for an A that stands still, beside how far it moves with A.
+  CHECK_THAT(eval.output, Catch::Contains("for a still A"));
+  CHECK(report["kicking"]["reaction"]["still_a_movement_cm"].get<double>() >= 0.0);
+  CHECK(report["mean"]["reaction"]["still_a_movement_ratio"].is_number());
 }
 
 TEST_CASE("hostile inputs through the CLI: an error naming the file, exit 1, outputs untouched",
