@@ -129,4 +129,7 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except reactgan.InputError as error:  # a clip that cannot be read: say which, no trace
+        sys.exit(str(error))
