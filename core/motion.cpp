@@ -16,6 +16,14 @@ Motion Motion::slice(int begin, int count) const {
   return out;
 }
 
+Motion Motion::held_first_frame() const {
+  Motion still = *this;
+  const size_t stride = static_cast<size_t>(joints) * 3;
+  for (int f = 1; f < frames; ++f)
+    std::copy(positions.begin(), positions.begin() + stride, still.positions.begin() + f * stride);
+  return still;
+}
+
 Motion resample_motion(const Motion& motion, float fps, int frames) {
   if (motion.empty() || fps <= 0 || frames <= 0)
     throw std::invalid_argument("resample_motion: needs frames and a positive frame rate");

@@ -32,6 +32,8 @@ struct Motion {
   float duration_seconds() const { return fps > 0 ? frames / fps : 0.0f; }
   // Frames [begin, begin + count) as a new motion.
   Motion slice(int begin, int count) const;
+  // The first frame held for the motion's length: a person who stands still.
+  Motion held_first_frame() const;
 
  private:
   size_t index(int frame, int joint) const {

@@ -41,6 +41,7 @@ namespace reactgan {
   X(noise_dims) \
   X(diversity_weight) \
   X(diversity_target) \
+  X(variety_loss) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \
@@ -79,6 +80,7 @@ namespace reactgan {
   X(body_scales) \
   X(b_turns) \
   X(idle_pads) \
+  X(still_pairs) \
   X(sensor_noise) \
   X(window) \
   X(window_stride)
@@ -184,6 +186,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
     require(scale >= 0.5f && scale <= 2, "field 'body_scales' holds a scale outside 0.5-2");
   for (float idle : c.idle_pads)
     require(idle >= 0 && idle <= 5, "field 'idle_pads' holds a pad outside 0-5 seconds");
+  require(c.still_pairs >= 0 && c.still_pairs <= 1,
+          "field 'still_pairs' must be a share from 0 to 1");
 }
 
 }  // namespace

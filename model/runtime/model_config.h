@@ -75,6 +75,11 @@ struct ModelConfig {
   // under the reconstruction and adversarial losses is where the recorded B's vary.
   float diversity_weight = 30.0f;
   float diversity_target = 0.015f;  // m^2
+  // The terms against the recording (L1, motion, timing, reach, ...) take, per clip, only
+  // the closer of its two samples (the variety loss of Gupta et al. 2018); bone, continuity
+  // and the critics take both. Each sample is then free to be one person's reaction instead
+  // of both being pulled to the mean of them, which moves less than any one of them.
+  bool variety_loss = false;
   // The start pose used when the caller has none: the mean first pose of B in training.
   std::vector<float> default_start;
 
@@ -146,6 +151,12 @@ struct ModelConfig {
   // take opens and ends with a second or more of idle, and a B that has only seen cut clips
   // sets off before A moves and drifts on after A stops.
   std::vector<float> idle_pads;
+  // Also train on this share (0-1) of the clips as still pairs: A and B both held at their
+  // first frame for the clip's length. Every SBU clip is cut where A starts, so time since
+  // the first frame tells B's phase as well as A's motion does, and a network trained on
+  // cut clips alone moves B on that clock (for an A that stands still, B moves as far as
+  // with A). A still pair is the one copy where the clock runs and B must not move.
+  float still_pairs = 0.0f;
   // Gaussian noise of this sd (metres) on every coordinate of A in each training batch,
   // drawn afresh at every step: another sensor's jitter, which SBU's one Kinect does not show.
   float sensor_noise = 0.0f;

@@ -92,8 +92,15 @@ std::optional<nlohmann::json> sampling_over(const std::vector<CrossvalUnit>& uni
       values[field].push_back(*value);
     }
   if (units.empty()) return std::nullopt;
+  // The samples' movement and speed, where every unit's eval measured them (since
+  // 2026-12-20).
+  for (const char* field : {"movement_ratio", "speed_ratio"})
+    for (const CrossvalUnit& unit : units)
+      if (const std::optional<double> value = number_at(unit.eval, {"sampling", field}))
+        values[field].push_back(*value);
   nlohmann::json out;
-  for (const auto& [field, list] : values) out[field] = mean_of(list);
+  for (const auto& [field, list] : values)
+    if (list.size() == units.size()) out[field] = mean_of(list);
   return out;
 }
 
@@ -220,6 +227,12 @@ std::string crossval_markdown(const nlohmann::json& report) {
                   s.at("samples").get<double>(), s.at("afd_best_of_k").get<double>(),
                   s.at("apd").get<double>());
     out += line;
+    if (s.contains("movement_ratio") && s.contains("speed_ratio")) {
+      std::snprintf(line, sizeof line,
+                    "Its samples move %.2f of the recording's, at %.2f of its peak speed.\n",
+                    s.at("movement_ratio").get<double>(), s.at("speed_ratio").get<double>());
+      out += line;
+    }
   }
   return out;
 }

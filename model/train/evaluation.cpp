@@ -83,15 +83,6 @@ void divide_contacts(ContactMeasures& m, double count, bool has_approach) {
   for (double* value : contact_fields(m)) *value /= count;
   if (!has_approach) m.closest_approach_cm = -1;
 }
-// A motion's first frame held for its length: the "still" baseline of B, and an A that
-// stands still.
-Motion held_first_frame(const Motion& motion) {
-  Motion still = motion;
-  for (int f = 1; f < motion.frames; ++f)
-    std::copy(motion.positions.begin(), motion.positions.begin() + motion.joints * 3,
-              still.positions.begin() + static_cast<size_t>(f) * motion.joints * 3);
-  return still;
-}
 // The mean over classes of the mean over each class's sequences, as ClassScores averages.
 double class_mean(const std::vector<const Interaction*>& items, const std::vector<double>& values) {
   std::map<int, std::pair<double, int>> by_class;
@@ -126,6 +117,18 @@ SamplingScores score_samples(const std::vector<const Interaction*>& items,
         apd[i] += average_frame_distance(samples[k][i], samples[l][i]) / static_cast<double>(pairs);
   scores.afd_best_of_k = class_mean(items, best);
   scores.apd = class_mean(items, apd);
+  std::vector<double> moved(count, 0.0), speed(count, 0.0), recorded_moved, recorded_speed;
+  for (size_t i = 0; i < count; ++i) {
+    for (const std::vector<Motion>& sample : samples) {
+      const ReactionMeasures one = measure_reaction(sample[i]);
+      moved[i] += one.movement_cm / static_cast<double>(samples.size());
+      speed[i] += one.peak_speed / static_cast<double>(samples.size());
+    }
+    const ReactionMeasures recorded = measure_reaction(items[i]->b);
+    recorded_moved.push_back(recorded.movement_cm), recorded_speed.push_back(recorded.peak_speed);
+  }
+  scores.movement_ratio = ratio(class_mean(items, moved), class_mean(items, recorded_moved));
+  scores.speed_ratio = ratio(class_mean(items, speed), class_mean(items, recorded_speed));
   return scores;
 }
 }  // namespace
@@ -145,13 +148,15 @@ std::string EvaluationReport::to_json() const {
                      {"afd_per_sample", sampling.afd_per_sample},
                      {"afd_mean", sampling.afd_mean},
                      {"afd_best_of_k", sampling.afd_best_of_k},
-                     {"apd", sampling.apd}};
+                     {"apd", sampling.apd},
+                     {"movement_ratio", sampling.movement_ratio},
+                     {"speed_ratio", sampling.speed_ratio}};
   return j.dump(2);
 }
 
 std::string EvaluationReport::to_table() const {
   std::string out;
-  char line[256];
+  char line[384];
   std::snprintf(line, sizeof line, "%-16s %5s %8s %8s %9s %9s %9s %10s\n", "class", "seqs", "AFD",
                 "AFD(NN)", "AFD(still)", "MPJPE cm", "accuracy", "prototype");
   out += line;
@@ -173,10 +178,11 @@ std::string EvaluationReport::to_table() const {
   if (sampling.samples > 0) {
     std::snprintf(line, sizeof line,
                   "sampler, %d samples per A (seed %llu): AFD per sample %.4f (the typical "
-                  "reaction, z = 0: %.4f), best of %d %.4f, APD between samples %.4f\n",
+                  "reaction, z = 0: %.4f), best of %d %.4f, APD between samples %.4f; the "
+                  "samples move %.2f of the recording's, at %.2f of its peak speed\n",
                   sampling.samples, static_cast<unsigned long long>(sampling.seed),
                   sampling.afd_mean, mean.afd, sampling.samples, sampling.afd_best_of_k,
-                  sampling.apd);
+                  sampling.apd, sampling.movement_ratio, sampling.speed_ratio);
     out += line;
   }
   return out;
@@ -274,7 +280,7 @@ EvaluationReport evaluate_model(const ReactionModel& model, const std::vector<In
   const std::vector<Motion> generated = react({});
   // The same B's for an A that stands still: how much of B's movement A's motion makes.
   std::vector<Motion> still_a;
-  for (const Motion* a : test_a) still_a.push_back(held_first_frame(*a));
+  for (const Motion* a : test_a) still_a.push_back(a->held_first_frame());
   std::vector<const Motion*> still_a_pointers;
   for (const Motion& a : still_a) still_a_pointers.push_back(&a);
   const std::vector<Motion> for_still_a = react_to(still_a_pointers, {}, nullptr);
@@ -356,7 +362,7 @@ std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& 
     ++s.sequences;
     s.afd += average_frame_distance(generated[i], item.b);
     s.afd_nn += average_frame_distance(baseline.react(item.a), item.b);
-    s.afd_still += average_frame_distance(held_first_frame(item.b), item.b);
+    s.afd_still += average_frame_distance(item.b.held_first_frame(), item.b);
     const Motion start = item.b.slice(0, 1);
     const float floor = floor_height(item.a, item.b);  // the recording's floor
     const std::vector<float> own_bones = bone_lengths_at(start, 0);

@@ -57,6 +57,10 @@ struct SamplingScores {
   double afd_mean = 0;                 // the mean of afd_per_sample
   double afd_best_of_k = 0;            // per A the best of its K samples
   double apd = 0;  // diversity as APD: mean AFD between two samples of the same A
+  // The samples' movement and peak speed over the recording's (each the mean over classes
+  // of its mean over clips and samples, as the reaction table's ratios): does each sample
+  // move as a person does, or as the typical reaction does.
+  double movement_ratio = 0, speed_ratio = 0;
 };
 
 struct SampleRequest {

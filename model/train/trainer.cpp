@@ -133,6 +133,20 @@ Interaction idle_padded(const Interaction& interaction, float seconds) {
   return out;
 }
 
+// Both people held at their first frame for the clip's length.
+Interaction still_pair(const Interaction& interaction) {
+  Interaction out = interaction;
+  out.a = interaction.a.held_first_frame();
+  out.b = interaction.b.held_first_frame();
+  return out;
+}
+
+// Every clip whose index takes the running share past a whole number: `share` of them,
+// spread evenly over the classes' order rather than the first ones.
+bool in_share(size_t index, float share) {
+  return std::floor((index + 1) * double(share)) > std::floor(index * double(share));
+}
+
 Interaction scaled(const Interaction& interaction, float scale) {
   Interaction out = interaction;
   for (Motion* motion : {&out.a, &out.b})
@@ -161,6 +175,9 @@ std::vector<Interaction> with_augmented(const std::vector<Interaction>& interact
   for (float idle : config.idle_pads)
     for (size_t i = 0; i < sized; ++i)
       if (idle > 0.0f && out[i].a.frames > 0) out.push_back(idle_padded(out[i], idle));
+  for (size_t i = 0; i < sized; ++i)
+    if (config.still_pairs > 0.0f && in_share(i, config.still_pairs))
+      out.push_back(still_pair(out[i]));
   return out;
 }
 
@@ -416,9 +433,11 @@ struct GeneratorLosses {
 
 // The generator's loss on the batch: the adversarial terms from the discriminators'
 // verdict on fake, and the config's reconstruction, bone, continuity, contact and ground
-// terms; the reach term's parts beside them.
+// terms; the reach term's parts beside them. The terms against the recording count the
+// frames of fit_mask (the batch's mask, or under the variety loss the closer samples' rows).
 GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config,
                                  const Batch& batch, const torch::Tensor& fake,
+                                 const torch::Tensor& fit_mask,
                                  const torch::Tensor& reference_bones, bool adversarial) {
   static const auto bones = skeleton_bones();
   GeneratorLosses losses;
@@ -429,7 +448,7 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
     if (config.adversarial) g_loss = g_loss + generator_unsupervised_loss(judged);
     if (config.multiclass) g_loss = g_loss + generator_supervised_loss(judged, batch.labels);
   }
-  losses.l1 = l1_loss(fake, batch.b, batch.mask);
+  losses.l1 = l1_loss(fake, batch.b, fit_mask);
   // A start-conditioned B keeps its own body: the bones of its first pose.
   const torch::Tensor bone_reference =
       config.conditioned() ? bone_lengths(batch.start, bones).unsqueeze(1) : reference_bones;
@@ -440,22 +459,21 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   if (config.bone_loss) g_loss = g_loss + config.alpha * losses.bone;
   if (config.continuity_loss) g_loss = g_loss + config.beta * losses.continuity;
   if (config.interaction_loss)
-    g_loss =
-        g_loss + config.interaction_weight *
-                     interaction_loss(batch.a, fake, batch.b, batch.mask, config.interaction_reach);
-  if (config.l2_loss) g_loss = g_loss + config.l2_weight * l2_loss(fake, batch.b, batch.mask);
+    g_loss = g_loss + config.interaction_weight * interaction_loss(batch.a, fake, batch.b, fit_mask,
+                                                                   config.interaction_reach);
+  if (config.l2_loss) g_loss = g_loss + config.l2_weight * l2_loss(fake, batch.b, fit_mask);
   if (config.ground_loss)
-    g_loss = g_loss + config.ground_weight * ground_loss(batch.a, fake, batch.b, batch.mask);
+    g_loss = g_loss + config.ground_weight * ground_loss(batch.a, fake, batch.b, fit_mask);
   if (config.motion_loss)
-    g_loss = g_loss + config.motion_weight * motion_loss(fake, batch.b, batch.mask);
+    g_loss = g_loss + config.motion_weight * motion_loss(fake, batch.b, fit_mask);
   if (config.velocity_loss)
-    g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, batch.mask);
+    g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, fit_mask);
   if (config.timing_loss)
-    g_loss = g_loss + config.timing_weight * timing_loss(fake, batch.b, batch.mask);
+    g_loss = g_loss + config.timing_weight * timing_loss(fake, batch.b, fit_mask);
   if (config.articulation_loss)
-    g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, batch.mask);
+    g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, fit_mask);
   if (config.reach_loss)
-    losses.reach = reach_term(batch.a, fake, batch.b, batch.mask, config.interaction_reach);
+    losses.reach = reach_term(batch.a, fake, batch.b, fit_mask, config.interaction_reach);
   losses.total = g_loss;
   return losses;
 }
@@ -478,6 +496,19 @@ StepInput step_input(const std::vector<const Interaction*>& items, const ModelCo
     in.noise = torch::randn({2 * in.clips, config.noise_dims}, in.batch.a.options());
   }
   return in;
+}
+
+// The frames the terms against the recording count: every real frame, or under the variety
+// loss only those of each clip's sample closer to the recording in L1.
+torch::Tensor fit_mask(const ModelConfig& config, const StepInput& in, const torch::Tensor& fake) {
+  const torch::Tensor& mask = in.batch.mask;
+  if (!config.variety_loss || config.noise_dims <= 0) return mask;
+  torch::NoGradGuard no_grad;
+  const torch::Tensor per_clip =
+      ((fake - in.batch.b).abs().sum(2) * mask).sum(1) / mask.sum(1).clamp_min(1.0f);  // [2B]
+  const torch::Tensor first_closer =
+      (per_clip.narrow(0, 0, in.clips) <= per_clip.narrow(0, in.clips, in.clips)).to(mask.dtype());
+  return mask * torch::cat({first_closer, 1.0f - first_closer}).unsqueeze(1);
 }
 
 // The sampler's hinge between each clip's two samples (zero without a sampler).
@@ -523,7 +554,9 @@ void train_step(TrainingState& state, const ModelConfig& config,
         discriminator_step(state, config, in ? &in->batch : nullptr, fake, group, shard.weight);
   state.generator_optimizer.zero_grad();
   std::optional<GeneratorLosses> g;
-  if (in) g = generator_losses(state, config, in->batch, fake, reference_bones, adversarial);
+  if (in)
+    g = generator_losses(state, config, in->batch, fake, fit_mask(config, *in, fake),
+                         reference_bones, adversarial);
   const torch::Tensor reach = config.reach_loss
                                   ? reach_of_batch(config, g ? &*g : nullptr, group, shard.weight)
                                   : torch::Tensor();

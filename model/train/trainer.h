@@ -83,7 +83,8 @@ std::vector<float> mean_start_pose(const std::vector<Interaction>& interactions)
 std::vector<Interaction> with_mirrored(const std::vector<Interaction>& interactions);
 // The training sequences with the config's augmentation: mirrored (config.mirror), then
 // each of those time-warped by each factor, then each of all those turned and scaled, then
-// each of all those with both people standing still before and after, for each idle pad.
+// each of all those with both people standing still before and after, for each idle pad,
+// and a share (config.still_pairs) of those before the pads as still pairs.
 std::vector<Interaction> with_augmented(const std::vector<Interaction>& interactions,
                                         const ModelConfig& config);
 // Windows of `window` frames every `stride` frames; shorter sequences are kept whole.

@@ -137,6 +137,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->delimiter(',')
       ->check(CLI::Range(0.0f, 5.0f));
   command
+      .add_option("--still-pairs", o.still_pairs,
+                  "also train on this share of the clips (0-1) with A and B both standing "
+                  "still for the clip's length, so that B learns to move because A does, "
+                  "not because the clip has begun (e.g. 0.25)")
+      ->check(CLI::Range(0.0f, 1.0f));
+  command
       .add_option("--sensor-noise", o.sensor_noise,
                   "Gaussian noise of this sd (metres) on A's joints in every training batch, "
                   "fresh at each step (e.g. 0.02: another sensor's jitter)")
@@ -191,6 +197,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "how far apart two samples of the same A are pushed: their AFD, m^2 "
                   "(default 0.015)")
       ->check(CLI::NonNegativeNumber);
+  command
+      .add_flag("--variety", o.variety,
+                "with --noise: the terms against the recording take only the closer of "
+                "each clip's two samples (a variety loss), so that each sample may react as "
+                "one person does rather than as the mean of them")
+      ->needs("--noise");
 }
 
 ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
@@ -229,7 +241,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.mirror = o.mirror && !o.paper;
   if (!o.paper) config.time_warps = o.time_warps, config.body_scales = o.body_scales;
   if (!o.paper) config.sensor_noise = o.sensor_noise, config.b_turns = o.b_turns;
-  if (!o.paper) config.idle_pads = o.idle_pads;
+  if (!o.paper) config.idle_pads = o.idle_pads, config.still_pairs = o.still_pairs;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   config.discriminator_sees_a = o.discriminator_sees_a && !o.paper;
   if (o.encoder_motion_gain > 0 && !o.paper) config.encoder_motion_gain = o.encoder_motion_gain;
@@ -258,6 +270,9 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.noise_dims = o.paper ? 0 : o.noise;
   if (o.diversity_weight >= 0) config.diversity_weight = o.diversity_weight;
   if (o.diversity_target >= 0) config.diversity_target = o.diversity_target;
+  if (o.variety && o.noise <= 0)
+    throw InputError("--variety needs a sampler: add --noise N (e.g. --noise 16)");
+  config.variety_loss = o.variety && config.noise_dims > 0;
   config.seed = source.seed;
   config.fps = source.fps;
   return config;

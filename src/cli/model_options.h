@@ -33,6 +33,7 @@ struct ModelOptions {
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   std::vector<float> b_turns;                  // --b-turn: augmentation, degrees
   std::vector<float> idle_pads;                // --idle: augmentation, seconds
+  float still_pairs = 0;                       // --still-pairs: share of clips
   float sensor_noise = 0;                      // --sensor-noise: sd in metres on A
   int window = 40, stride = 5;
   int continuity_k = -1, continuity_dt = -1;
@@ -43,6 +44,7 @@ struct ModelOptions {
   float contact_weight = -1, contact_reach = -1, ground_weight = -1;
   int noise = 0;  // --noise: z's size for a sampler (0: deterministic)
   float diversity_weight = -1, diversity_target = -1;
+  bool variety = false;  // --variety: the sampler's recording terms on the closer sample
   float motion_weight = -1, velocity_weight = -1, timing_weight = -1, articulation_weight = -1,
         reach_weight = -1;
   // --attention-prior SIGMA (frames); 0: the paper's attention. 2 (0.13 s at 15 fps): on SBU's

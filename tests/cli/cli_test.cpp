@@ -1186,6 +1186,16 @@ TEST_CASE("REACTGAN_CHECK_ARGS=1 checks a command line without doing its work", 
                                       "train --out " + dir.file("m") + " --epochs 3");
   CHECK(training.status == 0);
   CHECK_FALSE(std::filesystem::exists(dir.file("m")));
+  // The variety loss is a sampler's: without --noise it is refused, naming what to add.
+  const Result variety = run_program("env REACTGAN_CHECK_ARGS=1 " + std::string(REACTGAN_BINARY),
+                                     "train --out " + dir.file("m") + " --variety");
+  CHECK(variety.status != 0);
+  CHECK_THAT(variety.output, Catch::Contains("--variety") && Catch::Contains("--noise"));
+  const Result still_pairs =
+      run_program("env REACTGAN_CHECK_ARGS=1 " + std::string(REACTGAN_BINARY),
+                  "train --out " + dir.file("m") + " --still-pairs 1.5");
+  CHECK(still_pairs.status != 0);
+  CHECK_THAT(still_pairs.output, Catch::Contains("--still-pairs"));
 }
 
 TEST_CASE("train --fold 0 trains on every clip (the model users get); eval then says no test set",

@@ -95,4 +95,16 @@ TEST_CASE("a sampler's crossval: its sampling scores are no class, and the repor
   // Without a sampler in every unit there is no such line.
   CHECK_FALSE(crossval_report("loso", {{1, unit(0.07, 0.05)}, {2, eval_with(0.06, 0.09, 0.4)}})
                   .contains("sampling"));
+  // The samples' movement and speed, averaged where every unit measured them; a unit from
+  // before they were measured leaves them out and keeps the rest.
+  nlohmann::json moving = unit(0.07, 0.05), moving_more = unit(0.09, 0.07);
+  moving["sampling"]["movement_ratio"] = 0.8, moving["sampling"]["speed_ratio"] = 0.5;
+  moving_more["sampling"]["movement_ratio"] = 1.0, moving_more["sampling"]["speed_ratio"] = 0.7;
+  const nlohmann::json measured = crossval_report("loso", {{1, moving}, {2, moving_more}});
+  CHECK(measured["sampling"]["movement_ratio"].get<double>() == Approx(0.9));
+  CHECK_THAT(crossval_markdown(measured),
+             Catch::Contains("Its samples move 0.90 of the recording's, at 0.60 of its peak"));
+  const nlohmann::json mixed = crossval_report("loso", {{1, moving}, {2, unit(0.09, 0.07)}});
+  CHECK_FALSE(mixed["sampling"].contains("movement_ratio"));
+  CHECK(mixed["sampling"]["afd_mean"].get<double>() == Approx(0.08));
 }

@@ -142,6 +142,19 @@ TEST_CASE("the diversity hinge: sqrt(target) - sqrt(AFD between the samples), at
   CHECK(diversity_loss(first, second, mask, 0.005f).item<float>() == 0.0f);
 }
 
+namespace {
+// A tiny start-conditioned residual sampler with four noise values.
+TrainRequest tiny_sampler_request(int batch_size) {
+  TrainRequest request;
+  request.config = preset_config("tiny");
+  request.config.batch_size = batch_size;
+  request.config.noise_dims = 4;
+  request.config.condition = "start";
+  request.config.decode = "residual";
+  return request;
+}
+}  // namespace
+
 TEST_CASE("training a sampler makes two samples of one A differ; without the hinge they do not",
           "[model][sampler][training]") {
   TempDir dir;
@@ -151,12 +164,7 @@ TEST_CASE("training a sampler makes two samples of one A differ; without the hin
   for (const Interaction& interaction : train)
     a.push_back(&interaction.a), starts.push_back(interaction.b.positions.data());
   auto spread_after_training = [&](float weight, const std::string& name) {
-    TrainRequest request;
-    request.config = preset_config("tiny");
-    request.config.batch_size = 4;
-    request.config.noise_dims = 4;
-    request.config.condition = "start";
-    request.config.decode = "residual";
+    TrainRequest request = tiny_sampler_request(4);
     request.config.diversity_weight = weight;
     request.config.diversity_target = 0.01f;
     request.model_dir = dir.file(name);
@@ -180,6 +188,57 @@ TEST_CASE("training a sampler makes two samples of one A differ; without the hin
   INFO("AFD between two samples: with the hinge " << with_hinge << ", without " << without);
   CHECK(with_hinge > 0.5 * 0.01);  // most of the way to the target
   CHECK(with_hinge > 3 * without);
+}
+
+TEST_CASE("the variety loss lets each sample react as one person does, not as their mean",
+          "[model][sampler][training]") {
+  // One A, two recorded B's from the same start: one slides 0.4 m to its left over the
+  // clip, the other 0.4 m to its right. Their mean stands still.
+  const Interaction base = synthetic(1, {3}, {"s01s02"})[0];
+  std::vector<Interaction> train;
+  for (float side : {1.0f, -1.0f})
+    for (int copy = 0; copy < 4; ++copy) {
+      Interaction sliding = base;
+      sliding.b = base.b.held_first_frame();
+      for (int f = 0; f < sliding.b.frames; ++f)
+        for (int j = 0; j < sliding.b.joints; ++j)
+          sliding.b.at(f, j).x() += side * 0.4f * f / (sliding.b.frames - 1);
+      train.push_back(sliding);
+    }
+  // Over eight samples, how far the nearest one ends from each recorded B's end (m), the
+  // two summed: samples that all stand at one point, anywhere, are 0.8 m off in all.
+  auto miss_after_training = [&](bool variety, const std::string& name) {
+    TempDir dir;
+    TrainRequest request = tiny_sampler_request(8);
+    request.config.class_ids = {3};
+    request.config.diversity_weight = 0;  // the variety loss alone parts the samples
+    request.config.adversarial = request.config.multiclass = false;
+    // Squared error, whose optimum for one A is the mean of its B's (L1's is anywhere
+    // between two equal halves, so it would part samples by chance).
+    request.config.l1_loss = false;
+    request.config.l2_loss = true;
+    request.config.variety_loss = variety;
+    request.model_dir = dir.file(name);
+    request.epochs = 60;
+    train_reaction_gan(request, train, {});
+    const ReactionModel model = ReactionModel::load(request.model_dir);
+    const int last = base.b.frames - 1;
+    double nearest_left = 1e9, nearest_right = 1e9;
+    for (uint64_t seed = 1; seed <= 8; ++seed) {
+      const Motion b = model.react_normalised({&base.a}, {base.b.positions.data()},
+                                              runtime::reaction_noise(4, 1, seed))[0];
+      const double slide = pelvis(b, last).x() - pelvis(b, 0).x();
+      nearest_left = std::min(nearest_left, std::abs(slide - 0.4));
+      nearest_right = std::min(nearest_right, std::abs(slide + 0.4));
+    }
+    return nearest_left + nearest_right;
+  };
+  const double with_variety = miss_after_training(true, "variety");
+  const double without = miss_after_training(false, "each");
+  INFO("nearest samples' miss of the two recorded ends (m): variety " << with_variety << ", each "
+                                                                      << without);
+  CHECK(with_variety < 0.25);  // a sample near each recorded end (0.08 when written)
+  CHECK(without > 0.5);        // the samples near the mean, which stands still (0.64)
 }
 
 TEST_CASE("eval's sampling scores: per-sample AFD, best of K and APD by hand",
@@ -207,10 +266,21 @@ TEST_CASE("eval's sampling scores: per-sample AFD, best of K and APD by hand",
   CHECK(report.sampling.afd_mean == Approx(0.05).epsilon(1e-4));
   CHECK(report.sampling.afd_best_of_k == Approx(0.01).epsilon(1e-4));
   CHECK(report.sampling.apd == Approx(0.16).epsilon(1e-4));
+  // Shifted whole, each sample moves from its first frame as the recording does.
+  CHECK(report.sampling.movement_ratio == Approx(1.0).epsilon(1e-4));
+  CHECK(report.sampling.speed_ratio == Approx(1.0).epsilon(1e-3));
+  // Beside a sample that stands still, the samples move half as much.
+  std::vector<Motion> standing;
+  for (const Interaction& interaction : data) standing.push_back(interaction.b.held_first_frame());
+  const EvaluationReport half =
+      score_reactions(items, typical, items, {3, 4}, classifier, {}, {near, standing});
+  CHECK(half.sampling.movement_ratio == Approx(0.5).epsilon(1e-4));
+  CHECK(half.sampling.speed_ratio == Approx(0.5).epsilon(1e-3));
   CHECK(report.distribution.samples_per_input == 2);
   CHECK(report.distribution.multimodality > 0);  // two different samples per A
   CHECK_THAT(report.to_json(), Catch::Contains("\"afd_best_of_k\"") && Catch::Contains("\"apd\"") &&
-                                   Catch::Contains("\"afd_per_sample\""));
+                                   Catch::Contains("\"afd_per_sample\"") &&
+                                   Catch::Contains("\"movement_ratio\""));
   // Without samples there is no sampling section.
   const EvaluationReport single = score_reactions(items, typical, items, {3, 4}, classifier);
   CHECK(single.sampling.samples == 0);

@@ -394,6 +394,37 @@ TEST_CASE("augmentation: both people stand still for the idle pad before the cli
   CHECK(padded.label == original.label);
 }
 
+TEST_CASE("augmentation: a share of the clips as still pairs where neither person moves",
+          "[model][training]") {
+  const std::vector<Interaction> data = synthetic(8, {8}, {"s01s02"});
+  ModelConfig config = preset_config("tiny");
+  config.still_pairs = 0.25f;
+  const std::vector<Interaction> out = with_augmented(data, config);
+  REQUIRE(out.size() == 10);  // a quarter of 8 clips: 2 still pairs, after the originals
+  for (size_t copy = 8; copy < out.size(); ++copy) {
+    const Interaction& still = out[copy];
+    // Spread out, not the first two: clips 3 and 7 (the running share passes 1 and 2).
+    const Interaction& original = out[copy == 8 ? 3 : 7];
+    CHECK(still.label == original.label);
+    for (const auto& [before, after] :
+         {std::pair{&original.a, &still.a}, {&original.b, &still.b}}) {
+      REQUIRE(after->frames == before->frames);
+      float from_first = 0;  // the copy's furthest joint from the original's first frame
+      for (int f = 0; f < after->frames; ++f)
+        for (int j = 0; j < after->joints; ++j)
+          from_first = std::max(from_first, (after->at(f, j) - before->at(0, j)).norm());
+      CHECK(from_first == 0.0f);
+    }
+    float original_moves = 0;  // so that the check above could fail
+    for (int j = 0; j < original.b.joints; ++j)
+      original_moves = std::max(
+          original_moves, (original.b.at(original.b.frames - 1, j) - original.b.at(0, j)).norm());
+    CHECK(original_moves > 0.01f);
+  }
+  config.still_pairs = 0;
+  CHECK(with_augmented(data, config).size() == 8);
+}
+
 TEST_CASE("augmentation: B turned about its own first pelvis, A as it was", "[model][training]") {
   const std::vector<Interaction> data = synthetic(2, {8}, {"s01s02"});
   ModelConfig config = preset_config("tiny");
