@@ -73,12 +73,7 @@ torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& t
   // The epsilon inside the root keeps a B that stands still (no spread) at correlation 0
   // with a finite gradient.
   const torch::Tensor corr = (p * r).sum(1) / (p.pow(2).sum(1) * r.pow(2).sum(1) + 1e-12f).sqrt();
-  // Each clip weighs as much as its recorded B moves about its mean (its curve's sd), over
-  // the batch's mean: the shape of a B that hardly moves is the sensor's jitter, and a
-  // still pair has none to match.
-  const torch::Tensor spread = (r.pow(2).sum(1) / frames).sqrt();
-  const torch::Tensor weight = spread / spread.mean().clamp_min(1e-6f);
-  return ((1.0f - corr) * weight).mean();
+  return (1.0f - corr).mean();
 }
 
 torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,

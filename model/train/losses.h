@@ -49,9 +49,7 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
 // the clip, whatever its size: L1 is lowest for a B that drifts at an even rate whatever A
 // does (when B's step comes is uncertain, the mean of steps at unknown times is a ramp),
 // while a person's movement rises as A strikes and eases after; a ramp against that curve
-// scores well below 1 in correlation, and the size is left to the other terms. Each clip
-// weighs by its recorded curve's sd over the batch's mean: a B that hardly moves has no shape
-// but the sensor's jitter to match.
+// scores well below 1 in correlation, and the size is left to the other terms.
 torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                           const torch::Tensor& mask);
 

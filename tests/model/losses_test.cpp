@@ -162,15 +162,6 @@ TEST_CASE("timing loss compares when B moves and not how far", "[model][losses]"
   const torch::Tensor two = torch::cat({moving(bump, 0.3f), moving({0, 1, 2, 3, 4, 5}, 0.1f)});
   CHECK(timing_loss(two, torch::cat({recorded, recorded}), torch::ones({2, 6})).item<float>() ==
         Approx(0.5).margin(1e-3));
-  // Each clip weighs by how far its recording moves: the ramp against a recording of a
-  // tenth the movement counts a tenth as much (weights 1.82 and 0.18, mean 1), and against
-  // a recording that stands still (a still pair), not at all.
-  const torch::Tensor small = moving(bump, 0.01f);
-  CHECK(timing_loss(two, torch::cat({recorded, small}), torch::ones({2, 6})).item<float>() ==
-        Approx(0.5 * 0.01 / 0.055).margin(1e-3));  // the ramp's 1, weighed 0.18, over two
-  const torch::Tensor standing = moving({0, 0, 0, 0, 0, 0}, 0.1f);
-  CHECK(timing_loss(two, torch::cat({standing, recorded}), torch::ones({2, 6})).item<float>() ==
-        Approx(1.0).margin(1e-3));
 }
 
 TEST_CASE("articulation loss compares the pose about the torso, not where B stands",
