@@ -42,6 +42,9 @@ namespace reactgan {
   X(diversity_weight) \
   X(diversity_target) \
   X(variety_loss) \
+  X(variety_samples) \
+  X(motion_gate) \
+  X(motion_gate_lead) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \
@@ -188,6 +191,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
     require(idle >= 0 && idle <= 5, "field 'idle_pads' holds a pad outside 0-5 seconds");
   require(c.still_pairs >= 0 && c.still_pairs <= 1,
           "field 'still_pairs' must be a share from 0 to 1");
+  require(c.variety_samples >= 2 && c.variety_samples <= 8,
+          "field 'variety_samples' must be from 2 to 8");
 }
 
 }  // namespace
@@ -248,6 +253,15 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
   if (config.decoder_frame == "a+b" && config.decoder_sees_a)
     throw InputError(
         at_place(source, 0, "field 'decoder_frame' a+b does not go with 'decoder_sees_a'"));
+  if (config.motion_gate && !config.conditioned())
+    throw InputError(at_place(source, 0,
+                              "field 'motion_gate' gates B's motion from its start: it needs "
+                              "'condition' start"));
+  if (config.motion_gate_lead < 0 || config.motion_gate_lead > 1000 ||
+      (config.motion_gate && config.causal && config.motion_gate_lead > config.lookahead))
+    throw InputError(at_place(source, 0,
+                              "field 'motion_gate_lead' must be from 0 to 1000 frames, and for "
+                              "a causal model at most its 'lookahead'"));
   if (!config.default_start.empty() &&
       config.default_start.size() != static_cast<size_t>(config.joints) * 3)
     throw InputError(at_place(source, 0, "field 'default_start' needs joints x 3 values"));

@@ -80,6 +80,18 @@ struct ModelConfig {
   // and the critics take both. Each sample is then free to be one person's reaction instead
   // of both being pulled to the mean of them, which moves less than any one of them.
   bool variety_loss = false;
+  // Under the variety loss, how many samples each clip draws in training (2-8): the closest
+  // of them takes the terms against the recording. More samples let each one stray further
+  // from the mean, at their cost in training time.
+  int variety_samples = 2;
+  // B's motion gated by how far A has moved (a condition "start" model): each frame's pose
+  // is start + g_t (decoded - start), g_t = m_t^2 / (m_t^2 + s^2), where m_t is the largest
+  // mean joint distance of A from its first frame up to frame t + motion_gate_lead, and s a
+  // learnt scale (metres, from 3 cm). For an A that stands still B stands still, and B can
+  // move only as far ahead of A as the lead; without it B moves on the clock, as much for a
+  // still A as with one. A causal model's lead is at most its lookahead.
+  bool motion_gate = false;
+  int motion_gate_lead = 0;  // frames at the model's rate
   // The start pose used when the caller has none: the mean first pose of B in training.
   std::vector<float> default_start;
 

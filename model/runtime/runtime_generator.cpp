@@ -1,6 +1,7 @@
 #include "model/runtime/runtime_generator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "core/error.h"
@@ -8,6 +9,7 @@
 #include "core/skeleton.h"
 #include "model/runtime/internal/decoder_step.h"
 #include "model/runtime/model_config.h"
+#include "model/runtime/motion_gate.h"
 #include "model/runtime/safetensors.h"
 
 namespace reactgan::runtime {
@@ -77,6 +79,8 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.b_path_in_a = config.decoder_frame == "b-pose";
   shape.both_frames = config.decoder_frame == "a+b";
   shape.default_start = config.default_start;
+  shape.motion_gate = config.motion_gate;
+  shape.motion_gate_lead = config.motion_gate_lead;
   shape.fps = config.fps;
   return shape;
 }
@@ -127,6 +131,12 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
   }
   w.output = matrix(tensor(file, path, "output.weight", {state, decoder}));
   w.output_bias = vector(tensor(file, path, "output.bias", {state}));
+  if (s.motion_gate) {
+    const float log_scale = tensor(file, path, "motion_gate_log_scale", {1}).values[0];
+    w.motion_gate_scale = std::exp(log_scale);
+    if (!std::isfinite(w.motion_gate_scale) || w.motion_gate_scale <= 0)
+      throw InputError(at_place(path, 0, "tensor 'motion_gate_log_scale' is not a finite scale"));
+  }
   pack_transposes(w);
   return g;
 }
@@ -385,14 +395,29 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
     decode_folded(input, states, keys, step_input, frames, attention, out);
   else
     decode_fused(input, states, keys, step_input, frames, attention, out);
-  if (!shape_.b_frame) return out;
-  for (int k = 0; k < batch; ++k) {  // the decoder's states, one frame after another -> poses
-    std::vector<float> poses(static_cast<size_t>(frames) * dims);
-    for (int t = 0; t < frames; ++t)
-      pose_of_state(shape_, b_frames[k], out[k].data() + t * state_dims, poses.data() + t * dims);
-    out[k] = std::move(poses);
+  if (shape_.b_frame) {
+    for (int k = 0; k < batch; ++k) {  // the decoder's states, one frame after another -> poses
+      std::vector<float> poses(static_cast<size_t>(frames) * dims);
+      for (int t = 0; t < frames; ++t)
+        pose_of_state(shape_, b_frames[k], out[k].data() + t * state_dims, poses.data() + t * dims);
+      out[k] = std::move(poses);
+    }
   }
+  if (shape_.motion_gate) gate_motion(a, frames, starts, out);
   return out;
+}
+
+void RuntimeGenerator::gate_motion(const std::vector<const float*>& a, int frames,
+                                   const std::vector<const float*>& starts,
+                                   std::vector<std::vector<float>>& out) const {
+  const int dims = shape_.dims();
+  for (size_t k = 0; k < out.size(); ++k) {
+    MotionGate gate(shape_.motion_gate_lead, weights_.motion_gate_scale);
+    for (int t = 0; t < frames; ++t) gate.push(a[k] + static_cast<size_t>(t) * dims, dims);
+    const Eigen::VectorXf start = initial_pose(k < starts.size() ? starts[k] : nullptr);
+    for (int t = 0; t < frames; ++t)
+      gate_pose(gate.at(t), start.data(), dims, out[k].data() + static_cast<size_t>(t) * dims);
+  }
 }
 
 }  // namespace reactgan::runtime

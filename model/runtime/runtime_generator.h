@@ -28,6 +28,8 @@ struct GeneratorShape {
   bool b_path_in_a = false;          // ... but for B's path ("b-pose")
   bool both_frames = false;          // "a+b": the decoder's state holds B in both frames
   std::vector<float> default_start;  // the start without one given (conditioned models)
+  bool motion_gate = false;          // B's motion gated by A's (runtime/motion_gate.h)
+  int motion_gate_lead = 0;          // frames
   float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
@@ -97,6 +99,7 @@ class RuntimeGenerator {
     RowMatrix decoder_rest;     // [4D, decoder_input() - E]
     RowMatrix output;           // [dims, D]
     Eigen::VectorXf output_bias;
+    float motion_gate_scale = 0;  // metres (runtime/motion_gate.h), with shape().motion_gate
     // The transposes of the matrices above, packed once at load for small_gemm
     // (model/runtime/small_gemm.h): a product with a few columns then reads the weights in
     // the order the AVX-512 kernel uses them, where Eigen's GEMV reduces across every row
@@ -106,6 +109,10 @@ class RuntimeGenerator {
   const Weights& weights() const { return weights_; }
 
  private:
+  // B's motion gated by A's (shape().motion_gate): out[k] from starts[k] by a[k]'s motion.
+  void gate_motion(const std::vector<const float*>& a, int frames,
+                   const std::vector<const float*>& starts,
+                   std::vector<std::vector<float>>& out) const;
   // The decoder's input before step 0: [x_hat(-1) ; context ; (a_t) ; (z) ; (placement)]
   // per sequence; b_frames[k] receives sequence k's frame for a b_frame model.
   Eigen::MatrixXf first_step_input(const Eigen::MatrixXf& states, int frames,

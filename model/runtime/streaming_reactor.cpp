@@ -30,6 +30,7 @@ void StreamingReactor::reset() {
   frames_ = decoded_ = 0;
   start_world_.clear();
   b_frame_ = {};
+  gate_ = MotionGate(s.motion_gate_lead, generator_.weights().motion_gate_scale);
 }
 
 void StreamingReactor::set_start(const float* b_world) {
@@ -56,13 +57,14 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
     for (int j = 0; j < s.joints && !start_world_.empty(); ++j)
       start.segment<3>(3 * j) =
           transform_.apply(Eigen::Map<const Eigen::Vector3f>(start_world_.data() + 3 * j));
-    step_input_.head(s.dims()) =
-        generator_.initial_pose(start_world_.empty() ? nullptr : start.data());  // A's frame
+    start_ = generator_.initial_pose(start_world_.empty() ? nullptr : start.data());
+    step_input_.head(s.dims()) = start_;  // A's frame
     if (s.b_frame) enter_decoder_frame(s, step_input_.data(), b_frame_);
   }
   Eigen::VectorXf a(s.dims());
   for (int j = 0; j < s.joints; ++j) a.segment<3>(3 * j) = transform_.apply(frame.at(0, j));
   if (frames_ == 0) first_a_ = a;
+  if (s.motion_gate) gate_.push(a.data(), s.dims());
   // The encoder reads A's first pose plus the gain times its motion since, as offline.
   const Eigen::VectorXf heard =
       s.encoder_motion_gain == 1.0f ? a : first_a_ + s.encoder_motion_gain * (a - first_a_);
@@ -110,6 +112,7 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   const Eigen::VectorXf state = decoder_step(w, s, step_input_, h_, c_);
   Eigen::VectorXf pose(s.dims());
   pose_of_state(s, b_frame_, state.data(), pose.data());
+  if (s.motion_gate) gate_pose(gate_.at(decoded_), start_.data(), s.dims(), pose.data());
   ++decoded_;
   std::vector<float> world(s.dims());
   for (int j = 0; j < s.joints; ++j) {

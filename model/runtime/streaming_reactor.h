@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/normalisation.h"
+#include "model/runtime/motion_gate.h"
 #include "model/runtime/runtime_generator.h"
 
 namespace reactgan::runtime {
@@ -41,6 +42,8 @@ class StreamingReactor {
   std::vector<Eigen::VectorXf> part_h_, part_c_;
   Eigen::MatrixXf states_, keys_, a_;  // columns: A's frames so far (capacity grows)
   Eigen::VectorXf first_a_;            // A's first frame, normalised (the encoder's view)
+  Eigen::VectorXf start_;              // B's start in A's frame (the motion gate's origin)
+  MotionGate gate_{0, 0.0f};           // with shape().motion_gate
   Eigen::VectorXf h_, c_, step_input_;
   Eigen::VectorXf hidden_, alpha_;  // attention scratch
   std::vector<float> start_world_;  // empty: none given

@@ -1,5 +1,7 @@
 #include "model/train/generator.h"
 
+#include <cmath>
+
 #include "core/skeleton.h"
 #include "model/train/internal/decoder_frames.h"
 #include "model/train/internal/fused_decoder.h"
@@ -49,6 +51,27 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
     output->weight.mul_(0.1);
     output->bias.zero_();
   }
+  // From 3 cm: about Kinect's jitter on a standing person, so a still A holds B still.
+  if (config.motion_gate)
+    motion_gate_log_scale =
+        register_parameter("motion_gate_log_scale", torch::full({1}, std::log(0.03f)));
+}
+
+torch::Tensor ReactionGeneratorImpl::motion_gate(const torch::Tensor& a,
+                                                 const torch::Tensor& mask) const {
+  const int64_t batch = a.size(0), frames = a.size(1);
+  const torch::Tensor joints = a.view({batch, frames, -1, 3});
+  // Padding counts as no motion, so the largest distance is over real frames only.
+  const torch::Tensor away = (joints - joints.narrow(1, 0, 1)).norm(2, 3).mean(2) * mask;
+  const torch::Tensor farthest = std::get<0>(away.cummax(1));  // [B, T]
+  const torch::Tensor seen =
+      torch::arange(frames, torch::TensorOptions().dtype(torch::kLong).device(a.device()))
+          .add(config.motion_gate_lead)
+          .clamp_max(frames - 1);
+  const torch::Tensor reach = farthest.index_select(1, seen).square();
+  const torch::Tensor scale = motion_gate_log_scale.exp().square();
+  // Clamped so that a still A under a vanishing scale gives 0 (B holds), not 0 / 0.
+  return (reach / (reach + scale).clamp_min(1e-20)).unsqueeze(2);
 }
 
 torch::Tensor ReactionGeneratorImpl::encode(const torch::Tensor& a) {
@@ -115,6 +138,18 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
                                                const torch::Tensor& lengths,
                                                const torch::Tensor& start,
                                                const torch::Tensor& noise) {
+  GeneratorOutput out = forward_ungated(a, mask, lengths, start, noise);
+  if (!config.motion_gate) return out;
+  const torch::Tensor origin = initial_pose(a, start).unsqueeze(1);  // [B, 1, J*3]
+  out.poses = origin + motion_gate(a, mask) * (out.poses - origin);
+  return out;
+}
+
+GeneratorOutput ReactionGeneratorImpl::forward_ungated(const torch::Tensor& a,
+                                                       const torch::Tensor& mask,
+                                                       const torch::Tensor& lengths,
+                                                       const torch::Tensor& start,
+                                                       const torch::Tensor& noise) {
   const int64_t batch = a.size(0);
   torch::Tensor z;  // the same at every frame
   if (config.noise_dims > 0)

@@ -28,6 +28,12 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   GeneratorOutput forward(const torch::Tensor& a, const torch::Tensor& mask,
                           const torch::Tensor& lengths, const torch::Tensor& start = {},
                           const torch::Tensor& noise = {});
+  // The same, before the motion gate (config.motion_gate; the whole of forward without it).
+  GeneratorOutput forward_ungated(const torch::Tensor& a, const torch::Tensor& mask,
+                                  const torch::Tensor& lengths, const torch::Tensor& start,
+                                  const torch::Tensor& noise);
+  // The motion gate g_t [B, T, 1] from A [B, T, J*3] (runtime/motion_gate.h).
+  torch::Tensor motion_gate(const torch::Tensor& a, const torch::Tensor& mask) const;
   // x_hat(-1): the start pose, the default start, or zeros (the paper).
   torch::Tensor initial_pose(const torch::Tensor& a, const torch::Tensor& start) const;
   // Per-frame encoder states h_s [B, T, E].
@@ -56,6 +62,7 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   BahdanauAttention attention{nullptr};
   torch::nn::LSTMCell decoder{nullptr};
   torch::nn::Linear output{nullptr};
+  torch::Tensor motion_gate_log_scale;  // [1], log metres; with config.motion_gate
   int64_t encoder_dim = 0;
   // The part encoders and the attentive decoder loop each run as one operation with a
   // hand-written backward pass (train/internal/fused_encoder.h, fused_decoder.h); false:

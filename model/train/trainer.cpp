@@ -478,46 +478,61 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   return losses;
 }
 
+// How many samples of each clip a training step draws: one without a sampler, two with
+// one, variety_samples under the variety loss.
+int64_t samples_per_clip(const ModelConfig& config) {
+  if (config.noise_dims <= 0) return 1;
+  return config.variety_loss ? config.variety_samples : 2;
+}
+
 // What the generator reacts with in a training step: the batch, and for a model with a
-// sampler the batch twice over with a fresh z for each copy.
+// sampler the batch repeated once per sample with a fresh z for each copy.
 struct StepInput {
   Batch batch;
-  torch::Tensor noise;  // [2B, noise_dims], or undefined
-  int64_t clips = 0;    // B: the first B rows are sample 1, the next B sample 2
+  torch::Tensor noise;  // [S*B, noise_dims], or undefined
+  int64_t clips = 0;    // B: rows k*B to (k+1)*B - 1 are sample k + 1
+  int64_t samples = 1;  // S
 };
 StepInput step_input(const std::vector<const Interaction*>& items, const ModelConfig& config,
                      const torch::Device& device) {
   StepInput in;
   in.batch = to_device(make_batch(items, config), device);
   in.clips = in.batch.a.size(0);
+  in.samples = samples_per_clip(config);
   if (config.sensor_noise > 0) in.batch = with_sensor_noise(in.batch, config.sensor_noise);
-  if (config.noise_dims > 0) {
-    in.batch = repeated(in.batch, 2);
-    in.noise = torch::randn({2 * in.clips, config.noise_dims}, in.batch.a.options());
+  if (in.samples > 1) {
+    in.batch = repeated(in.batch, static_cast<int>(in.samples));
+    in.noise = torch::randn({in.samples * in.clips, config.noise_dims}, in.batch.a.options());
   }
   return in;
 }
 
 // The frames the terms against the recording count: every real frame, or under the variety
-// loss only those of each clip's sample closer to the recording in L1.
+// loss only those of each clip's sample closest to the recording in L1 (the first on a tie).
 torch::Tensor fit_mask(const ModelConfig& config, const StepInput& in, const torch::Tensor& fake) {
   const torch::Tensor& mask = in.batch.mask;
-  if (!config.variety_loss || config.noise_dims <= 0) return mask;
+  if (!config.variety_loss || in.samples < 2) return mask;
   torch::NoGradGuard no_grad;
   const torch::Tensor per_clip =
-      ((fake - in.batch.b).abs().sum(2) * mask).sum(1) / mask.sum(1).clamp_min(1.0f);  // [2B]
-  const torch::Tensor first_closer =
-      (per_clip.narrow(0, 0, in.clips) <= per_clip.narrow(0, in.clips, in.clips)).to(mask.dtype());
-  return mask * torch::cat({first_closer, 1.0f - first_closer}).unsqueeze(1);
+      ((fake - in.batch.b).abs().sum(2) * mask).sum(1) / mask.sum(1).clamp_min(1.0f);  // [S*B]
+  const torch::Tensor closest = per_clip.view({in.samples, in.clips}).argmin(0);       // [B]
+  const torch::Tensor chosen =
+      torch::one_hot(closest, in.samples).t().reshape({-1}).to(mask.dtype());  // [S*B]
+  return mask * chosen.unsqueeze(1);
 }
 
-// The sampler's hinge between each clip's two samples (zero without a sampler).
+// The sampler's hinge between each clip's consecutive samples, averaged over the pairs
+// (zero without a sampler).
 torch::Tensor diversity_term(const ModelConfig& config, const StepInput& in,
                              const torch::Tensor& fake) {
-  if (config.noise_dims <= 0) return torch::zeros({}, fake.options());
+  if (in.samples < 2) return torch::zeros({}, fake.options());
   const torch::Tensor mask = in.batch.mask.narrow(0, 0, in.clips);
-  return diversity_loss(fake.narrow(0, 0, in.clips), fake.narrow(0, in.clips, in.clips), mask,
-                        config.diversity_target);
+  torch::Tensor sum = torch::zeros({}, fake.options());
+  for (int64_t k = 0; k + 1 < in.samples; ++k)
+    sum = sum + diversity_loss(fake.narrow(0, k * in.clips, in.clips),
+                               fake.narrow(0, (k + 1) * in.clips, in.clips), mask,
+                               config.diversity_target);
+  return sum / static_cast<double>(in.samples - 1);
 }
 
 // The weighted reach term of this worker's share: its error sum over the meeting clips of

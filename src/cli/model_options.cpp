@@ -95,6 +95,13 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "the encoder reads A's first pose plus this many times A's motion since, so "
                   "that it hears A move as well as stand (default 1, A itself; --paper: 1)")
       ->check(CLI::Range(0.1f, 100.0f));
+  command
+      .add_option("--motion-gate", o.motion_gate_lead,
+                  "gate B's motion by A's: B moves from its start only as far as A has moved "
+                  "from its own (a learnt scale from 3 cm), seeing A this many frames ahead, so "
+                  "B stands still while A does (e.g. 0; a causal model: at most its lookahead; "
+                  "--paper: off)")
+      ->check(CLI::Range(0, 1000));
   command.add_flag("--discriminator-a,!--no-discriminator-a", o.discriminator_sees_a,
                    "the discriminators judge B beside the A it answers, so that a B moving at "
                    "the wrong time is fake (the paper's discriminators see B alone)");
@@ -203,6 +210,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                 "each clip's two samples (a variety loss), so that each sample may react as "
                 "one person does rather than as the mean of them")
       ->needs("--noise");
+  command
+      .add_option("--variety-samples", o.variety_samples,
+                  "with --variety: samples each clip draws in training, the closest of them "
+                  "taking the terms against the recording (2-8, default 2)")
+      ->check(CLI::Range(2, 8))
+      ->needs("--variety");
 }
 
 ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
@@ -243,6 +256,16 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (!o.paper) config.sensor_noise = o.sensor_noise, config.b_turns = o.b_turns;
   if (!o.paper) config.idle_pads = o.idle_pads, config.still_pairs = o.still_pairs;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
+  if (o.motion_gate_lead >= 0 && !o.paper) {
+    if (!config.conditioned())
+      throw InputError("--motion-gate gates B's motion from its start: it needs --condition start");
+    if (config.causal && o.motion_gate_lead > config.lookahead)
+      throw InputError("--motion-gate " + std::to_string(o.motion_gate_lead) +
+                       ": a causal model sees A only " + std::to_string(config.lookahead) +
+                       " frames ahead; give at most that");
+    config.motion_gate = true;
+    config.motion_gate_lead = o.motion_gate_lead;
+  }
   config.discriminator_sees_a = o.discriminator_sees_a && !o.paper;
   if (o.encoder_motion_gain > 0 && !o.paper) config.encoder_motion_gain = o.encoder_motion_gain;
   config.decoder_frame = o.paper ? "a" : o.decoder_frame;
@@ -273,6 +296,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.variety && o.noise <= 0)
     throw InputError("--variety needs a sampler: add --noise N (e.g. --noise 16)");
   config.variety_loss = o.variety && config.noise_dims > 0;
+  config.variety_samples = o.variety_samples;
   config.seed = source.seed;
   config.fps = source.fps;
   return config;

@@ -29,6 +29,7 @@ struct ModelOptions {
   bool discriminator_sees_a = false;           // --discriminator-a
   float encoder_motion_gain = -1;              // --motion-gain (-1: the config's default)
   bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)
+  int motion_gate_lead = -1;                   // --motion-gate LEAD (-1: off)
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   std::vector<float> b_turns;                  // --b-turn: augmentation, degrees
@@ -44,7 +45,8 @@ struct ModelOptions {
   float contact_weight = -1, contact_reach = -1, ground_weight = -1;
   int noise = 0;  // --noise: z's size for a sampler (0: deterministic)
   float diversity_weight = -1, diversity_target = -1;
-  bool variety = false;  // --variety: the sampler's recording terms on the closer sample
+  bool variety = false;     // --variety: the sampler's recording terms on the closer sample
+  int variety_samples = 2;  // --variety-samples: samples per clip under --variety
   float motion_weight = -1, velocity_weight = -1, timing_weight = -1, articulation_weight = -1,
         reach_weight = -1;
   // --attention-prior SIGMA (frames); 0: the paper's attention. 2 (0.13 s at 15 fps): on SBU's

@@ -1196,6 +1196,31 @@ TEST_CASE("REACTGAN_CHECK_ARGS=1 checks a command line without doing its work", 
                   "train --out " + dir.file("m") + " --still-pairs 1.5");
   CHECK(still_pairs.status != 0);
   CHECK_THAT(still_pairs.output, Catch::Contains("--still-pairs"));
+  // More samples per clip belong to the variety loss, and 9 is beyond what a step affords.
+  for (const char* arguments :
+       {" --noise 16 --variety-samples 4", " --noise 16 --variety --variety-samples 9"}) {
+    const Result samples = run_program("env REACTGAN_CHECK_ARGS=1 " + std::string(REACTGAN_BINARY),
+                                       "train --out " + dir.file("m") + arguments);
+    INFO(arguments);
+    CHECK(samples.status != 0);
+    CHECK_THAT(samples.output, Catch::Contains("--variety-samples"));
+  }
+}
+
+TEST_CASE("train --motion-gate is refused, saying why, without a start or beyond the lookahead",
+          "[cli]") {
+  TempDir dir;
+  const Result unconditioned = run("train --out " + dir.file("m") +
+                                   " --epochs 1 --preset tiny --condition none --motion-gate 0");
+  CHECK(unconditioned.status != 0);
+  CHECK_THAT(unconditioned.output,
+             Catch::Contains("--motion-gate") && Catch::Contains("--condition start"));
+  const Result too_far =
+      run("train --out " + dir.file("m") + " --epochs 1 --preset sbu_streaming --motion-gate 3");
+  CHECK(too_far.status != 0);
+  CHECK_THAT(too_far.output,
+             Catch::Contains("--motion-gate 3") && Catch::Contains("2 frames ahead"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("m/generator.safetensors")));
 }
 
 TEST_CASE("train --fold 0 trains on every clip (the model users get); eval then says no test set",

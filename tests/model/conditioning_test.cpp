@@ -126,11 +126,7 @@ TEST_CASE("streaming a start-conditioned model equals its offline output", "[run
 
   runtime::StreamingReactor reactor(runtime);
   reactor.set_start(world.b.positions.data());  // world space: the reactor normalises it
-  std::vector<std::vector<float>> streamed;
-  for (int f = 0; f < world.a.frames; ++f)
-    if (auto b = reactor.push(&world.a.positions[static_cast<size_t>(f) * 45]))
-      streamed.push_back(*b);
-  for (auto& b : reactor.finish()) streamed.push_back(b);
+  const auto streamed = testing::streamed_reaction(reactor, world.a);
   REQUIRE(streamed.size() == static_cast<size_t>(world.a.frames));
   const float worst = testing::streamed_vs_offline(streamed, offline, transform);
   CHECK(worst <= 2e-5f);

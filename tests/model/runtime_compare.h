@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/normalisation.h"
+#include "model/runtime/streaming_reactor.h"
 
 namespace reactgan::testing {
 
@@ -33,6 +34,18 @@ inline float streamed_vs_offline(const std::vector<std::vector<float>>& streamed
         worst = std::max(worst, std::abs(normalised[axis] - offline[f * 45 + 3 * j + axis]));
     }
   return worst;
+}
+
+// Every frame of B the reactor gives for A (world space, 15 joints), pushed one frame at a
+// time and finished.
+inline std::vector<std::vector<float>> streamed_reaction(runtime::StreamingReactor& reactor,
+                                                         const Motion& a_world) {
+  std::vector<std::vector<float>> streamed;
+  for (int f = 0; f < a_world.frames; ++f)
+    if (auto b = reactor.push(&a_world.positions[static_cast<size_t>(f) * 45]))
+      streamed.push_back(*b);
+  for (auto& b : reactor.finish()) streamed.push_back(b);
+  return streamed;
 }
 
 }  // namespace reactgan::testing

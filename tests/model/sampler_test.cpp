@@ -207,7 +207,7 @@ TEST_CASE("the variety loss lets each sample react as one person does, not as th
     }
   // Over eight samples, how far the nearest one ends from each recorded B's end (m), the
   // two summed: samples that all stand at one point, anywhere, are 0.8 m off in all.
-  auto miss_after_training = [&](bool variety, const std::string& name) {
+  auto miss_after_training = [&](bool variety, int samples, const std::string& name) {
     TempDir dir;
     TrainRequest request = tiny_sampler_request(8);
     request.config.class_ids = {3};
@@ -218,6 +218,7 @@ TEST_CASE("the variety loss lets each sample react as one person does, not as th
     request.config.l1_loss = false;
     request.config.l2_loss = true;
     request.config.variety_loss = variety;
+    request.config.variety_samples = samples;
     request.model_dir = dir.file(name);
     request.epochs = 60;
     train_reaction_gan(request, train, {});
@@ -233,12 +234,15 @@ TEST_CASE("the variety loss lets each sample react as one person does, not as th
     }
     return nearest_left + nearest_right;
   };
-  const double with_variety = miss_after_training(true, "variety");
-  const double without = miss_after_training(false, "each");
-  INFO("nearest samples' miss of the two recorded ends (m): variety " << with_variety << ", each "
-                                                                      << without);
+  const double with_variety = miss_after_training(true, 2, "variety");
+  // Four samples per clip, the closest taking the recording's terms: still one near each end.
+  const double with_four = miss_after_training(true, 4, "variety4");
+  const double without = miss_after_training(false, 2, "each");
+  INFO("nearest samples' miss of the two recorded ends (m): variety "
+       << with_variety << ", four samples " << with_four << ", each " << without);
   CHECK(with_variety < 0.25);  // a sample near each recorded end (0.08 when written)
-  CHECK(without > 0.5);        // the samples near the mean, which stands still (0.64)
+  CHECK(with_four < 0.25);
+  CHECK(without > 0.5);  // the samples near the mean, which stands still (0.64)
 }
 
 TEST_CASE("eval's sampling scores: per-sample AFD, best of K and APD by hand",

@@ -1,0 +1,37 @@
+#include "model/runtime/motion_gate.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace reactgan::runtime {
+
+float distance_from_first(const float* first, const float* frame, int dims) {
+  const int joints = dims / 3;
+  float sum = 0;
+  for (int j = 0; j < joints; ++j) {
+    const float dx = frame[3 * j] - first[3 * j], dy = frame[3 * j + 1] - first[3 * j + 1],
+                dz = frame[3 * j + 2] - first[3 * j + 2];
+    sum += std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  return joints > 0 ? sum / static_cast<float>(joints) : 0.0f;
+}
+
+void MotionGate::push(const float* a_frame, int dims) {
+  if (first_.empty()) first_.assign(a_frame, a_frame + dims);
+  const float distance = distance_from_first(first_.data(), a_frame, dims);
+  farthest_.push_back(farthest_.empty() ? distance : std::max(farthest_.back(), distance));
+}
+
+float MotionGate::at(int t) const {
+  if (farthest_.empty()) return 0.0f;
+  const int seen = std::min<int>(t + lead_, static_cast<int>(farthest_.size()) - 1);
+  const float m2 = farthest_[std::max(seen, 0)] * farthest_[std::max(seen, 0)];
+  const float s2 = scale_ * scale_;
+  return m2 / std::max(m2 + s2, 1e-20f);  // as LibTorch's: a still A under no scale holds B
+}
+
+void gate_pose(float gate, const float* start, int dims, float* pose) {
+  for (int i = 0; i < dims; ++i) pose[i] = start[i] + gate * (pose[i] - start[i]);
+}
+
+}  // namespace reactgan::runtime

@@ -1,0 +1,169 @@
+// The motion gate (ModelConfig::motion_gate): B moves from its start only as far as A has
+// moved from its own, so B stands still while A does. LibTorch, the Eigen runtime and the
+// streaming reactor give the same B.
+#include <cmath>
+
+#include "core/error.h"
+#include "core/normalisation.h"
+#include "datasets/synthetic.h"
+#include "model/runtime/runtime_generator.h"
+#include "model/runtime/streaming_reactor.h"
+#include "model/train/batch.h"
+#include "model/train/generator_io.h"
+#include "model/train/reaction_model.h"
+#include "model/train/trainer.h"
+#include "tests/model/runtime_compare.h"
+#include "tests/model/synthetic_data.h"
+#include "tests/temp_dir.h"
+
+// After the LibTorch headers: c10's logging defines a CHECK macro of its own.
+#include <catch2/catch.hpp>
+
+using namespace reactgan;
+using reactgan::testing::max_difference;
+
+namespace {
+
+constexpr int kStillFrames = 10;  // A stands still for its first 10 frames
+constexpr int kLead = 2;
+
+ModelConfig gated_config(bool gate) {
+  ModelConfig config = preset_config("sbu");
+  config.condition = "start";
+  config.decode = "residual";
+  config.causal = true;
+  config.lookahead = kLead;
+  config.class_ids = {3, 4, 5, 7, 8};
+  config.motion_gate = gate;
+  config.motion_gate_lead = kLead;
+  return config;
+}
+
+// A synthetic pair in world space whose A holds its first pose for kStillFrames frames.
+Interaction late_a() {
+  SynthOptions options;
+  Interaction pair = synthesise_interaction(options, "s01s02", 5, 1);
+  for (int f = 1; f < kStillFrames; ++f)
+    for (int j = 0; j < pair.a.joints; ++j) pair.a.at(f, j) = pair.a.at(0, j);
+  return pair;
+}
+
+// B's largest joint distance from its start at each frame (normalised, [T, 45]).
+std::vector<float> away_from_start(const torch::Tensor& poses, const torch::Tensor& start) {
+  const torch::Tensor away = (poses - start.view({1, -1})).abs().amax(1);
+  return std::vector<float>(away.data_ptr<float>(), away.data_ptr<float>() + away.numel());
+}
+
+}  // namespace
+
+TEST_CASE("the motion gate holds B at its start until A moves; runtime and streaming agree",
+          "[model][runtime][motion_gate]") {
+  TempDir dir;
+  const Interaction world = late_a();
+  Interaction pair = world;
+  const NormalisingTransform transform = normalise(pair);
+  const Batch batch = make_input_batch({&pair.a}, {pair.b.positions.data()});
+  torch::NoGradGuard no_grad;
+  std::vector<float> ungated_away;
+  for (bool gate : {false, true}) {
+    torch::manual_seed(21);
+    ReactionGenerator generator(gated_config(gate));
+    generator->eval();
+    // A wide scale, so that the gate is between 0 and 1 over most of the clip.
+    if (gate) generator->motion_gate_log_scale.fill_(std::log(0.3f));
+    const torch::Tensor poses =
+        generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses[0];
+    const std::vector<float> away = away_from_start(poses, batch.start[0]);
+    if (!gate) {
+      ungated_away = away;
+      continue;
+    }
+    INFO("B's largest joint distance from its start, frame 0 to 9: ungated "
+         << ungated_away[0] << " .. " << ungated_away[kStillFrames - 1]);
+    // B may move only once A has, seen kLead frames ahead: frames 0-7 are the start itself.
+    for (int t = 0; t + kLead < kStillFrames; ++t) {
+      CHECK(away[t] == 0.0f);
+      CHECK(ungated_away[t] > 1e-3f);  // without the gate the untrained decoder drifts
+    }
+    CHECK(away[kStillFrames] > 1e-3f);  // A has moved: so does B
+
+    const std::string path = dir.file("gated.safetensors");
+    save_generator_safetensors(generator, path);
+    const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
+    REQUIRE(runtime.shape().motion_gate);
+    CHECK(runtime.weights().motion_gate_scale == Approx(0.3f));
+    const std::vector<float> offline =
+        runtime.forward(pair.a.positions.data(), pair.a.frames, nullptr, pair.b.positions.data());
+    CHECK(max_difference(poses, offline) <= 1e-5f);
+    // Several clips at once take the fused decoder: the same gate per clip.
+    const std::vector<const float*> many(6, pair.a.positions.data());
+    const auto fused = runtime.forward(many, pair.a.frames, nullptr,
+                                       std::vector<const float*>(6, pair.b.positions.data()));
+    CHECK(max_difference(poses, fused[5]) <= 1e-5f);
+
+    runtime::StreamingReactor reactor(runtime);
+    reactor.set_start(world.b.positions.data());
+    const auto streamed = testing::streamed_reaction(reactor, world.a);
+    REQUIRE(streamed.size() == static_cast<size_t>(world.a.frames));
+    CHECK(testing::streamed_vs_offline(streamed, offline, transform) <= 2e-5f);
+  }
+}
+
+TEST_CASE("with the motion gate, B stands still for an A that does; training learns its scale",
+          "[model][training][motion_gate]") {
+  TempDir dir;
+  const std::vector<Interaction> data = testing::synthetic(1, {5, 8}, {"s01s02", "s02s03"});
+  TrainRequest request;
+  request.config = preset_config("tiny");
+  request.config.condition = "start";
+  request.config.decode = "residual";
+  request.config.motion_gate = true;
+  request.config.batch_size = 4;
+  request.model_dir = dir.path().string();
+  request.epochs = 3;
+  REQUIRE(train_reaction_gan(request, data, data).epochs_done == 3);
+
+  const runtime::RuntimeGenerator runtime =
+      runtime::RuntimeGenerator::load(dir.file("generator.safetensors"));
+  CHECK(runtime.weights().motion_gate_scale != Approx(0.03f).epsilon(1e-6));  // it trained
+  const ReactionModel model = ReactionModel::load(dir.path().string());
+  const Motion still_a = data[0].a.held_first_frame();
+  const Motion start = data[0].b.slice(0, 1);
+  const Reaction still = model.react(still_a, &start);
+  for (int f = 0; f < still.b.frames; ++f)
+    for (int j = 0; j < still.b.joints; ++j)
+      CHECK((still.b.at(f, j) - start.at(0, j)).norm() < 1e-5f);
+  const Reaction moving = model.react(data[0].a, &start);
+  float farthest = 0;
+  for (int f = 0; f < moving.b.frames; ++f)
+    farthest = std::max(farthest, (moving.b.at(f, 0) - start.at(0, 0)).norm());
+  CHECK(farthest > 1e-3f);  // with A moving, B does
+}
+
+TEST_CASE("a model whose gate scale is no finite length is refused, naming the tensor",
+          "[model][runtime][motion_gate][hostile]") {
+  TempDir dir;
+  for (float log_scale : {1000.0f, -1000.0f}) {  // exp: infinity, zero
+    ReactionGenerator generator(gated_config(true));
+    generator->motion_gate_log_scale.detach().fill_(log_scale);
+    const std::string path = dir.file("hostile.safetensors");
+    save_generator_safetensors(generator, path);
+    CHECK_THROWS_WITH(
+        runtime::RuntimeGenerator::load(path),
+        Catch::Contains("hostile.safetensors") && Catch::Contains("motion_gate_log_scale"));
+  }
+}
+
+TEST_CASE("config: the motion gate needs a start, and a causal model's lead its lookahead",
+          "[model][motion_gate]") {
+  ModelConfig config = gated_config(true);
+  CHECK(ModelConfig::from_json(config.to_json(), "m.json").motion_gate_lead == kLead);
+  ModelConfig unconditioned = config;
+  unconditioned.condition = "none";
+  CHECK_THROWS_WITH(ModelConfig::from_json(unconditioned.to_json(), "m.json"),
+                    Catch::Contains("m.json") && Catch::Contains("'condition' start"));
+  ModelConfig too_far = config;
+  too_far.motion_gate_lead = kLead + 1;
+  CHECK_THROWS_WITH(ModelConfig::from_json(too_far.to_json(), "m.json"),
+                    Catch::Contains("motion_gate_lead") && Catch::Contains("lookahead"));
+}
