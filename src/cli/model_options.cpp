@@ -97,11 +97,14 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->check(CLI::Range(0.1f, 100.0f));
   command
       .add_option("--motion-gate", o.motion_gate_lead,
-                  "gate B's motion by A's: B moves from its start only as far as A has moved "
-                  "from its own (a learnt scale from 3 cm), seeing A this many frames ahead, so "
-                  "B stands still while A does (e.g. 0; a causal model: at most its lookahead; "
-                  "--paper: off)")
+                  "B moves from its start only as far as A has moved from its own (a learnt "
+                  "scale from 3 cm), seeing A this many frames ahead, so that B stands still "
+                  "while A does (default 0; a causal model: at most its lookahead; off with "
+                  "--paper, --condition none or --no-motion-gate)")
       ->check(CLI::Range(0, 1000));
+  command.add_flag("--no-motion-gate", o.no_motion_gate,
+                   "B moves on the decoder's own clock, as much for a still A as with one "
+                   "(the models before 2026-12-20)");
   command.add_flag("--discriminator-a,!--no-discriminator-a", o.discriminator_sees_a,
                    "the discriminators judge B beside the A it answers, so that a B moving at "
                    "the wrong time is fake (the paper's discriminators see B alone)");
@@ -218,6 +221,31 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->needs("--variety");
 }
 
+namespace {
+
+// The motion gate is on for every model with B's start (measured on SBU's held-out people,
+// docs/evaluation.md): --motion-gate LEAD sets its lead, and asking for it where it cannot
+// apply is refused by name.
+void apply_motion_gate(const ModelOptions& o, ModelConfig& config) {
+  const bool asked = o.motion_gate_lead >= 0;
+  if (asked && o.no_motion_gate)
+    throw InputError("--motion-gate and --no-motion-gate: give one of them");
+  if (o.paper || o.no_motion_gate) return;
+  if (!config.conditioned()) {
+    if (asked)
+      throw InputError("--motion-gate gates B's motion from its start: it needs --condition start");
+    return;
+  }
+  const int lead = asked ? o.motion_gate_lead : 0;
+  if (config.causal && lead > config.lookahead)
+    throw InputError("--motion-gate " + std::to_string(lead) + ": a causal model sees A only " +
+                     std::to_string(config.lookahead) + " frames ahead; give at most that");
+  config.motion_gate = true;
+  config.motion_gate_lead = lead;
+}
+
+}  // namespace
+
 ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   ModelConfig config = preset_config(o.preset);
   config.generator = o.generator;
@@ -256,16 +284,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (!o.paper) config.sensor_noise = o.sensor_noise, config.b_turns = o.b_turns;
   if (!o.paper) config.idle_pads = o.idle_pads, config.still_pairs = o.still_pairs;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
-  if (o.motion_gate_lead >= 0 && !o.paper) {
-    if (!config.conditioned())
-      throw InputError("--motion-gate gates B's motion from its start: it needs --condition start");
-    if (config.causal && o.motion_gate_lead > config.lookahead)
-      throw InputError("--motion-gate " + std::to_string(o.motion_gate_lead) +
-                       ": a causal model sees A only " + std::to_string(config.lookahead) +
-                       " frames ahead; give at most that");
-    config.motion_gate = true;
-    config.motion_gate_lead = o.motion_gate_lead;
-  }
+  apply_motion_gate(o, config);
   config.discriminator_sees_a = o.discriminator_sees_a && !o.paper;
   if (o.encoder_motion_gain > 0 && !o.paper) config.encoder_motion_gain = o.encoder_motion_gain;
   config.decoder_frame = o.paper ? "a" : o.decoder_frame;

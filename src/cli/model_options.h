@@ -29,7 +29,8 @@ struct ModelOptions {
   bool discriminator_sees_a = false;           // --discriminator-a
   float encoder_motion_gain = -1;              // --motion-gain (-1: the config's default)
   bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)
-  int motion_gate_lead = -1;                   // --motion-gate LEAD (-1: off)
+  int motion_gate_lead = -1;                   // --motion-gate LEAD (-1: the default, 0)
+  bool no_motion_gate = false;                 // --no-motion-gate
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   std::vector<float> b_turns;                  // --b-turn: augmentation, degrees

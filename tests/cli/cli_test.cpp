@@ -209,6 +209,9 @@ TEST_CASE("train --decoder-frame b with the reach loss trains a model that react
   CHECK(config["decoder_frame"] == "b");
   CHECK(config["reach_loss"] == true);
   CHECK(config["reach_weight"] == 5.0);
+  // The default gates B's motion by A's, from the frame A moves (a lead of 0).
+  CHECK(config["motion_gate"] == true);
+  CHECK(config["motion_gate_lead"] == 0);
   REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes shake").status == 0);
   const Result react =
       run("react --model " + model + " --input " + dir.file("d/s01s02/05/001/skeleton_pos.txt") +
@@ -222,8 +225,9 @@ TEST_CASE("train --decoder-frame b with the reach loss trains a model that react
               "--decoder-frame b --out " +
               dir.file("paper"))
               .status == 0);
-  CHECK(nlohmann::json::parse(std::ifstream(dir.file("paper/config.json")))["decoder_frame"] ==
-        "a");
+  const nlohmann::json paper = nlohmann::json::parse(std::ifstream(dir.file("paper/config.json")));
+  CHECK(paper["decoder_frame"] == "a");
+  CHECK(paper["motion_gate"] == false);
   const Result bad = run("train --preset tiny --epochs 1 --decoder-frame c --out " + dir.file("x"));
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Catch::Contains("--decoder-frame"));
@@ -555,7 +559,7 @@ TEST_CASE(
   CHECK_FALSE(fs::exists(dir.file("y")));
 }
 
-TEST_CASE("export writes EXR joint textures; react adds the recorded B in green on request",
+TEST_CASE("export writes EXR joint textures - react adds the recorded B in green on request",
           "[cli][exr]") {
   TempDir dir;
   REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes hug").status == 0);
@@ -1207,7 +1211,7 @@ TEST_CASE("REACTGAN_CHECK_ARGS=1 checks a command line without doing its work", 
   }
 }
 
-TEST_CASE("train --motion-gate is refused, saying why, without a start or beyond the lookahead",
+TEST_CASE("train --motion-gate is refused with the reason without a start or beyond the lookahead",
           "[cli]") {
   TempDir dir;
   const Result unconditioned = run("train --out " + dir.file("m") +
@@ -1220,10 +1224,14 @@ TEST_CASE("train --motion-gate is refused, saying why, without a start or beyond
   CHECK(too_far.status != 0);
   CHECK_THAT(too_far.output,
              Catch::Contains("--motion-gate 3") && Catch::Contains("2 frames ahead"));
+  const Result both = run("train --out " + dir.file("m") +
+                          " --epochs 1 --preset tiny --motion-gate 0 --no-motion-gate");
+  CHECK(both.status != 0);
+  CHECK_THAT(both.output, Catch::Contains("--no-motion-gate"));
   CHECK_FALSE(std::filesystem::exists(dir.file("m/generator.safetensors")));
 }
 
-TEST_CASE("train --fold 0 trains on every clip (the model users get); eval then says no test set",
+TEST_CASE("train --fold 0 trains on every clip (the model users get) - eval then says no test set",
           "[cli]") {
   TempDir dir;
   const Result trained =

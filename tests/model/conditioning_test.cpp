@@ -44,7 +44,7 @@ Interaction normalised_sample(int label) {
 
 }  // namespace
 
-TEST_CASE("a start-conditioned generator depends on B's start; the paper's does not",
+TEST_CASE("a start-conditioned generator depends on B's start - the paper's does not",
           "[model][condition]") {
   const Interaction sample = normalised_sample(5);
   Motion moved = sample.b;

@@ -52,7 +52,7 @@ TEST_CASE("bone loss against one uniform reference skeleton", "[model][losses]")
         Approx(0.7f).epsilon(1e-4));
 }
 
-TEST_CASE("continuity loss by hand; k = 1 is constant", "[model][losses]") {
+TEST_CASE("continuity loss by hand - k = 1 is constant", "[model][losses]") {
   // Joint 0 moves 0.1 m per frame along x, the rest stay: ||x_{t+1}-x_t||^2 = 0.01,
   // ||x_{t+2}-x_t||^2 = 0.04, so each term is |0.01 - 0.04 + lambda|.
   const torch::Tensor moving = poses(5, [](int t, int j) {

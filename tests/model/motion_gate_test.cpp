@@ -56,7 +56,7 @@ std::vector<float> away_from_start(const torch::Tensor& poses, const torch::Tens
 
 }  // namespace
 
-TEST_CASE("the motion gate holds B at its start until A moves; runtime and streaming agree",
+TEST_CASE("the motion gate holds B at its start until A moves and runtime and streaming agree",
           "[model][runtime][motion_gate]") {
   TempDir dir;
   const Interaction world = late_a();
@@ -109,7 +109,7 @@ TEST_CASE("the motion gate holds B at its start until A moves; runtime and strea
   }
 }
 
-TEST_CASE("with the motion gate, B stands still for an A that does; training learns its scale",
+TEST_CASE("with the motion gate B stands still for an A that does and training learns its scale",
           "[model][training][motion_gate]") {
   TempDir dir;
   const std::vector<Interaction> data = testing::synthetic(1, {5, 8}, {"s01s02", "s02s03"});
@@ -140,7 +140,7 @@ TEST_CASE("with the motion gate, B stands still for an A that does; training lea
   CHECK(farthest > 1e-3f);  // with A moving, B does
 }
 
-TEST_CASE("a model whose gate scale is no finite length is refused, naming the tensor",
+TEST_CASE("a model whose gate scale is no finite length is refused naming the tensor",
           "[model][runtime][motion_gate][hostile]") {
   TempDir dir;
   for (float log_scale : {1000.0f, -1000.0f}) {  // exp: infinity, zero
@@ -154,7 +154,7 @@ TEST_CASE("a model whose gate scale is no finite length is refused, naming the t
   }
 }
 
-TEST_CASE("config: the motion gate needs a start, and a causal model's lead its lookahead",
+TEST_CASE("config: the motion gate needs a start and a causal model lead within its lookahead",
           "[model][motion_gate]") {
   ModelConfig config = gated_config(true);
   CHECK(ModelConfig::from_json(config.to_json(), "m.json").motion_gate_lead == kLead);

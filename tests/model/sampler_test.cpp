@@ -155,7 +155,7 @@ TrainRequest tiny_sampler_request(int batch_size) {
 }
 }  // namespace
 
-TEST_CASE("training a sampler makes two samples of one A differ; without the hinge they do not",
+TEST_CASE("training a sampler makes two samples of one A differ - without the hinge they do not",
           "[model][sampler][training]") {
   TempDir dir;
   const auto train = synthetic(2, {3, 8}, {"s01s02", "s02s03"});

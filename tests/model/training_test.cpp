@@ -170,7 +170,7 @@ TEST_CASE("averaging from an epoch saves the plain mean of the weights since the
   }
 }
 
-TEST_CASE("a perfect prediction scores AFD 0; the baseline on its own training data too",
+TEST_CASE("a perfect prediction scores AFD 0 - the baseline on its own training data too",
           "[model][eval]") {
   const auto data = synthetic(1, {3, 4}, {"s01s02", "s02s03", "s03s04"});
   std::vector<const Interaction*> items;
@@ -210,7 +210,7 @@ TEST_CASE("a perfect prediction scores AFD 0; the baseline on its own training d
 
 TEST_CASE(
     "eval measures the reaction: a perfect one moves as much as the recording, a still "
-    "one not at all; attention along time aligns",
+    "one not at all - attention along time aligns",
     "[model][eval]") {
   const auto data = synthetic(1, {3, 4}, {"s01s02", "s02s03", "s03s04"});
   std::vector<const Interaction*> items;

@@ -93,7 +93,7 @@ void edit_glb(const std::string& path, const std::string& out,
 
 }  // namespace
 
-TEST_CASE("VRM 1.0, VRM 0.x and glTF extras declare the humanoid; bad entries are left out",
+TEST_CASE("VRM 1.0, VRM 0.x and glTF extras declare the humanoid - bad entries are left out",
           "[retarget][declared]") {
   std::map<std::string, std::string> vrm;
   const SkeletonGraph g = anonymous_body(vrm);

@@ -63,7 +63,7 @@ TEST_CASE("rig files nested 100,000 deep are refused before Assimp reads them",
                     Catch::Contains("many.fbx") && Catch::Contains("more than 200000 models"));
 }
 
-TEST_CASE("glTF node trees with a cycle or a stray child index are refused; 9,000 deep is read",
+TEST_CASE("glTF node trees with a cycle or a stray child index are refused - 9,000 deep is read",
           "[retarget][hostile]") {
   TempDir dir;
   std::ofstream(dir.file("cycle.gltf"))

@@ -174,7 +174,7 @@ TEST_CASE("FBX and Collada rigs load too (converted by the assimp tool)", "[reta
   }
 }
 
-TEST_CASE("a JSON joint map overrides the mapping; bad maps and rigs name the problem",
+TEST_CASE("a JSON joint map overrides the mapping - bad maps and rigs name the problem",
           "[retarget][rig]") {
   TempDir dir;
   Rig rig = mixamo_rig();
