@@ -1,6 +1,8 @@
 #include "model/runtime/live_reactor.h"
 
 #include "core/rest_pose_start.h"
+#include "model/runtime/motion_gate.h"
+#include "model/runtime/reaction_pipeline.h"
 
 namespace reactgan::runtime {
 
@@ -20,8 +22,10 @@ LiveReactor::LiveReactor(const RuntimeGenerator& generator, const float* start_w
 void LiveReactor::reset() {
   reactor_.reset();
   keeper_.reset();
-  frames_kept_ = 0;
+  frames_kept_ = frames_pushed_ = 0;
+  first_a_.clear(), unseen_a_.clear(), ready_.clear();
   const GeneratorShape& shape = generator_.shape();
+  waiting_ = shape.conditioned && !start_world_.empty();
   // As react_in_world: only a start-conditioned model starts from B's pose and keeps its
   // body (without a start, its first frame's); another places B itself.
   if (start_world_.empty()) {
@@ -33,14 +37,55 @@ void LiveReactor::reset() {
 }
 
 std::optional<std::vector<float>> LiveReactor::step(const float* a_world) {
-  std::optional<std::vector<float>> pose = reactor_.push(a_world);
-  if (pose) keep(*pose);
+  ++frames_pushed_;
+  if (waiting_)
+    while_waiting(a_world);
+  else
+    through(a_world);
+  return next_ready();
+}
+
+void LiveReactor::through(const float* a_world) {
+  if (std::optional<std::vector<float>> pose = reactor_.push(a_world)) ready_.push_back(*pose);
+}
+
+void LiveReactor::while_waiting(const float* a_world) {
+  const int dims = generator_.shape().dims();
+  if (first_a_.empty()) first_a_.assign(a_world, a_world + dims);
+  unseen_a_.emplace_back(a_world, a_world + dims);
+  if (distance_from_first(first_a_.data(), a_world, dims) >= kIdleDistance) {
+    // A moves: the model starts kIdleLead frames back (or at A's first frame), as offline.
+    waiting_ = false;
+    for (const std::vector<float>& frame : unseen_a_) through(frame.data());
+    unseen_a_.clear();
+    return;
+  }
+  // A has stood kIdleLead frames past the oldest unseen one: B waits at that frame.
+  if (static_cast<int>(unseen_a_.size()) > kIdleLead) {
+    ready_.push_back(start_world_);
+    unseen_a_.pop_front();
+  }
+}
+
+std::optional<std::vector<float>> LiveReactor::next_ready() {
+  if (ready_.empty()) return std::nullopt;
+  std::vector<float> pose = std::move(ready_.front());
+  ready_.pop_front();
+  keep(pose);
   return pose;
 }
 
 std::vector<std::vector<float>> LiveReactor::finish() {
-  std::vector<std::vector<float>> poses = reactor_.finish();
-  for (std::vector<float>& pose : poses) keep(pose);
+  if (waiting_ && !unseen_a_.empty()) {
+    // A never moved: B waits to the end, the last frame the model's (as offline).
+    for (size_t k = 0; k + 1 < unseen_a_.size(); ++k) ready_.push_back(start_world_);
+    through(unseen_a_.back().data());
+    unseen_a_.clear();
+  }
+  waiting_ = false;
+  for (std::vector<float>& pose : reactor_.finish()) ready_.push_back(std::move(pose));
+  std::vector<std::vector<float>> poses;
+  while (std::optional<std::vector<float>> pose = next_ready()) poses.push_back(std::move(*pose));
   return poses;
 }
 

@@ -4,6 +4,7 @@
 // react_in_world keeps a clip's (core/body_size.h's from_start). What a game, the C API,
 // the Python module and the Blender add-on's Live mode step. A arrives at the model's frame
 // rate (there is no resampling frame by frame).
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -23,18 +24,26 @@ class LiveReactor {
               bool start_as_posed = false);
 
   // A's next frame (joints x 3, world space). B's frame once one is ready (from the
-  // look-ahead-th frame on), in world space.
+  // look-ahead-th frame on), in world space. With a start, B waits out A's opening idle
+  // as react does (reaction_pipeline.h's kIdleDistance): it stands at its start, those
+  // frames coming kIdleLead frames behind A, and the model reacts from kIdleLead frames
+  // before A moved.
   std::optional<std::vector<float>> step(const float* a_world);
   // B's remaining frames once A has ended.
   std::vector<std::vector<float>> finish();
   // A new clip from the same start pose.
   void reset();
-  int frames_pushed() const { return reactor_.frames_pushed(); }
-  int frames_pending() const { return reactor_.frames_pending(); }
+  int frames_pushed() const { return frames_pushed_; }
+  int frames_pending() const { return frames_pushed_ - frames_kept_; }
   const RuntimeGenerator& generator() const { return generator_; }
 
  private:
   void keep(std::vector<float>& pose);
+  // Through the streaming model: B's frame for A's frame, when one is ready, into ready_.
+  void through(const float* a_world);
+  // While A stands: the waiting frame now known, or the model started once A moves.
+  void while_waiting(const float* a_world);
+  std::optional<std::vector<float>> next_ready();
 
   const RuntimeGenerator& generator_;
   StreamingReactor reactor_;
@@ -42,6 +51,13 @@ class LiveReactor {
   std::optional<StartKeeper> keeper_;  // a start-conditioned model
   Motion rest_pose_;                   // the start as given, when a rest pose to ease out of
   int frames_kept_ = 0;
+  int frames_pushed_ = 0;
+  // A's opening idle (with a start): still waiting for A to move, A's first frame, the
+  // last kIdleLead + 1 frames of A not yet given to the model.
+  bool waiting_ = false;
+  std::vector<float> first_a_;
+  std::deque<std::vector<float>> unseen_a_;
+  std::deque<std::vector<float>> ready_;  // B's frames made, not yet returned
 };
 
 }  // namespace reactgan::runtime

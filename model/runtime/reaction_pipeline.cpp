@@ -5,6 +5,7 @@
 
 #include "core/body_size.h"
 #include "core/normalisation.h"
+#include "model/runtime/motion_gate.h"
 #include "model/runtime/runtime_generator.h"
 
 namespace reactgan::runtime {
@@ -39,7 +40,54 @@ Motion react_in_windows(const ForwardPass& forward, const Motion& a, const Motio
   return b;
 }
 
+// B for a normalised clip at the model's rate: whole, or in windows when it is long.
+Motion react_at_model_rate(const ForwardPass& forward, const ReactionModelInfo& model,
+                           const Motion& a, const Motion& start, std::vector<float>* attention) {
+  if (model.conditioned && !attention && a.frames > kReactWindow)
+    return react_in_windows(forward, a, start);
+  return react_whole(forward, a, start, attention);
+}
+
+// B for a clip whose first `idle` frames A stands still: B holds its start through them,
+// and the model reacts to the rest,
+// normalised on its own first frame as a cut clip is. The attention map, when asked for,
+// is the rest's, placed at its frames (the idle rows and columns are 0).
+Motion react_after_idle(const ForwardPass& forward, const ReactionModelInfo& model, const Motion& a,
+                        const Motion& start, int idle, std::vector<float>* attention) {
+  const int rest_frames = std::max(a.frames - idle, 1);
+  const Motion rest = a.slice(a.frames - rest_frames, rest_frames);
+  const NormalisingTransform local = normalising_transform(rest);
+  std::vector<float> rest_attention;
+  const Motion moved =
+      invert_transform(local, react_at_model_rate(forward, model, apply_transform(local, rest),
+                                                  apply_transform(local, start),
+                                                  attention ? &rest_attention : nullptr));
+  const size_t pose = static_cast<size_t>(a.joints) * 3;
+  Motion b(a.frames, a.joints, a.fps);
+  const int held = a.frames - rest_frames;
+  for (int f = 0; f < held; ++f)
+    std::copy(start.positions.begin(), start.positions.end(), b.positions.begin() + f * pose);
+  std::copy(moved.positions.begin(), moved.positions.end(), b.positions.begin() + held * pose);
+  if (attention) {
+    attention->assign(static_cast<size_t>(a.frames) * a.frames, 0.0f);
+    for (int t = 0; t < rest_frames; ++t)
+      for (int s = 0; s < rest_frames; ++s)
+        (*attention)[static_cast<size_t>(t + held) * a.frames + s + held] =
+            rest_attention[static_cast<size_t>(t) * rest_frames + s];
+  }
+  return b;
+}
+
 }  // namespace
+
+int opening_idle_frames(const Motion& a) {
+  const size_t pose = static_cast<size_t>(a.joints) * 3;
+  for (int f = 0; f < a.frames; ++f)
+    if (distance_from_first(a.positions.data(), a.positions.data() + f * pose,
+                            static_cast<int>(pose)) >= kIdleDistance)
+      return std::max(f - kIdleLead, 0);
+  return a.frames;
+}
 
 WorldReaction react_in_world(const ForwardPass& forward, const ReactionModelInfo& model,
                              const Motion& a_world, const Motion* start_world,
@@ -55,9 +103,12 @@ WorldReaction react_in_world(const ForwardPass& forward, const ReactionModelInfo
   reaction.resampled = std::abs(a.fps - model.fps) > 0.01f * model.fps;
   const Motion a_model = reaction.resampled ? resample_motion(a, model.fps) : a;
   const bool attention = with_attention && model.has_attention;
-  Motion b = model.conditioned && !attention && a_model.frames > kReactWindow
-                 ? react_in_windows(forward, a_model, start)
-                 : react_whole(forward, a_model, start, attention ? &reaction.attention : nullptr);
+  std::vector<float>* attention_map = attention ? &reaction.attention : nullptr;
+  // Only with a start: without one the model places B, and a live reactor could not know
+  // where B waits before it has seen the model's first frame.
+  const int idle = model.conditioned && !start.empty() ? opening_idle_frames(a_model) : 0;
+  Motion b = idle > 0 ? react_after_idle(forward, model, a_model, start, idle, attention_map)
+                      : react_at_model_rate(forward, model, a_model, start, attention_map);
   if (attention) reaction.attention_frames = a_model.frames;
   if (reaction.resampled) b = resample_motion(b, a.fps, a.frames);
   // B starts as it stands and keeps its body: the start pose's bone lengths throughout

@@ -4,7 +4,8 @@
 // game engine) goes through react_in_world, so they cannot drift apart.
 //
 //   A (world) -> A's frame (A faces +Z, pelvis at the origin at frame 0)
-//     -> the model's frame rate -> the generator (long clips in windows)
+//     -> the model's frame rate -> B waits out A's opening idle
+//     -> the generator (long clips in windows)
 //     -> A's frame rate and length -> B eased into its start pose, keeping its bone lengths
 //     -> the world
 #include <functional>
@@ -41,6 +42,16 @@ struct WorldReaction {
 // started where B ended in the one before: the model was trained on clips of up to 46
 // frames, and attention over a whole long clip costs frames^2.
 inline constexpr int kReactWindow = 128;
+
+// A take that opens with idle: a start-conditioned B given a start stands at it until A's joints
+// have moved kIdleDistance (mean over the joints, metres) from A's first frame, and the
+// generator reacts from kIdleLead frames (at the model's rate) before that, as SBU's clips
+// are cut where A starts: otherwise its clock runs through the idle and B lags or jumps.
+inline constexpr float kIdleDistance = 0.02f;
+inline constexpr int kIdleLead = 2;
+// The frames of a's (model rate) opening idle that B waits out: 0 when A moves at once, all
+// of them when A never moves.
+int opening_idle_frames(const Motion& a);
 
 // start_world: B's start pose (its first frame is used), or null. with_attention: also
 // return the frames x frames attention map (then the clip is never split into windows).

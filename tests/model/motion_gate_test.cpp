@@ -6,6 +6,8 @@
 #include "core/error.h"
 #include "core/normalisation.h"
 #include "datasets/synthetic.h"
+#include "model/runtime/live_reactor.h"
+#include "model/runtime/reaction_pipeline.h"
 #include "model/runtime/runtime_generator.h"
 #include "model/runtime/streaming_reactor.h"
 #include "model/train/batch.h"
@@ -106,6 +108,41 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
     const auto streamed = testing::streamed_reaction(reactor, world.a);
     REQUIRE(streamed.size() == static_cast<size_t>(world.a.frames));
     CHECK(testing::streamed_vs_offline(streamed, offline, transform) <= 2e-5f);
+  }
+}
+
+TEST_CASE("a live reactor waits out A's opening idle as react does", "[runtime][motion_gate]") {
+  TempDir dir;
+  torch::manual_seed(23);
+  ReactionGenerator generator(gated_config(true));
+  save_generator_safetensors(generator, dir.file("live.safetensors"));
+  const runtime::RuntimeGenerator runtime =
+      runtime::RuntimeGenerator::load(dir.file("live.safetensors"));
+  const Interaction world = late_a();
+  const Motion start = world.b.slice(0, 1);
+  const int idle = runtime::opening_idle_frames(world.a);
+  REQUIRE(idle == kStillFrames - runtime::kIdleLead);
+  // A that stands, then moves; and A that never moves.
+  for (const Motion& a : {world.a, world.a.held_first_frame()}) {
+    const Motion offline = runtime::react_in_world(runtime, a, &start).b;
+    runtime::LiveReactor live(runtime, start.positions.data(), /*start_as_posed=*/true);
+    std::vector<std::vector<float>> streamed;
+    for (int f = 0; f < a.frames; ++f)
+      if (auto b = live.step(&a.positions[static_cast<size_t>(f) * 45])) {
+        CHECK(f >= runtime::kIdleLead);  // B's frames come kIdleLead (= lookahead) behind A
+        streamed.push_back(*b);
+      }
+    CHECK(live.frames_pending() == runtime::kIdleLead);
+    for (auto& b : live.finish()) streamed.push_back(b);
+    REQUIRE(streamed.size() == static_cast<size_t>(a.frames));
+    float worst = 0, waiting = 0;
+    for (int f = 0; f < a.frames; ++f)
+      for (int i = 0; i < 45; ++i) {
+        worst = std::max(worst, std::abs(streamed[f][i] - offline.positions[f * 45 + i]));
+        if (f < idle) waiting = std::max(waiting, std::abs(streamed[f][i] - start.positions[i]));
+      }
+    CHECK(worst <= 1e-4f);
+    CHECK(waiting <= 1e-5f);  // B stands at its start while A does
   }
 }
 

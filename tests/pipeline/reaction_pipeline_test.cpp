@@ -112,3 +112,55 @@ TEST_CASE("react_in_world: a conditioned B starts exactly at its start pose", "[
       runtime::react_in_world(copy_of_a, {15.0f, false, true}, shake.a, &start);
   CHECK(worst_distance(free.b, shake.a) < 1e-5);
 }
+
+TEST_CASE("react_in_world: B waits out A's opening idle and the model reacts from A's start",
+          "[pipeline]") {
+  const Interaction shake = synthesise_interaction(SynthOptions{}, "s01s02", 5, 0);
+  // A stands for 20 frames (1.3 s at 15 fps), then walks at 0.54 m/s: 3.6 cm a frame.
+  Motion a = walking_pose(60, 15.0f, shake);
+  for (int f = 59; f >= 0; --f)
+    for (int j = 0; j < a.joints; ++j) a.at(f, j) = a.at(std::max(f - 19, 0), j);
+  REQUIRE(runtime::opening_idle_frames(a) == 20 - runtime::kIdleLead);
+  const int idle = 20 - runtime::kIdleLead;
+  std::vector<int> frames_seen;
+  std::vector<Eigen::Vector3f> first_pelvis;
+  const runtime::ForwardPass recording = [&](const float* a_in, int frames,
+                                             std::vector<float>* attention, const float* start) {
+    frames_seen.push_back(frames);
+    first_pelvis.push_back(0.5f * (Eigen::Map<const Eigen::Vector3f>(a_in + 3 * sbu::kLeftHip) +
+                                   Eigen::Map<const Eigen::Vector3f>(a_in + 3 * sbu::kRightHip)));
+    return copy_of_a(a_in, frames, attention, start);
+  };
+  const Motion start = shake.b.slice(0, 1);
+  const runtime::WorldReaction reaction =
+      runtime::react_in_world(recording, {15.0f, true, true}, a, &start, true);
+  // The model sees A from 2 frames before it moves, normalised on that frame as a cut clip.
+  REQUIRE(frames_seen == std::vector<int>{60 - idle});
+  CHECK(first_pelvis[0].norm() < 1e-5f);
+  // Until then B stands exactly at its start.
+  REQUIRE(reaction.b.frames == 60);
+  for (int f = 0; f < idle; ++f)
+    for (int j = 0; j < start.joints; ++j)
+      CHECK((reaction.b.at(f, j) - start.at(0, j)).norm() < 1e-4f);
+  // The attention map covers the whole clip, the waiting frames' rows empty.
+  REQUIRE(reaction.attention.size() == 60u * 60u);
+  for (int t : {0, idle - 1, idle, 59}) {
+    float row = 0;
+    for (int s = 0; s < 60; ++s) row += reaction.attention[static_cast<size_t>(t) * 60 + s];
+    CHECK(row == Approx(t < idle ? 0.0f : 1.0f).margin(1e-5));
+  }
+  // An A that never moves: B waits throughout, the model sees one frame.
+  frames_seen.clear();
+  const Motion still = a.slice(0, 15);
+  CHECK(runtime::opening_idle_frames(still) == 15);
+  const runtime::WorldReaction waiting =
+      runtime::react_in_world(recording, {15.0f, true, true}, still, &start);
+  CHECK(frames_seen == std::vector<int>{1});
+  for (int f = 0; f < 14; ++f) CHECK((waiting.b.at(f, 0) - start.at(0, 0)).norm() < 1e-4f);
+  // An unconditioned model places B itself, as a conditioned one without a start does:
+  // nothing waits.
+  frames_seen.clear();
+  runtime::react_in_world(recording, {15.0f, false, true}, a, &start);
+  runtime::react_in_world(recording, {15.0f, true, true}, a, nullptr);
+  CHECK(frames_seen == std::vector<int>{60, 60});
+}
