@@ -23,6 +23,7 @@ add_library(fuzz_parsers STATIC
   ${root}/model/runtime/decoder_step.cpp
   ${root}/model/runtime/lstm_weights.cpp
   ${root}/model/runtime/model_config.cpp
+  ${root}/model/runtime/motion_gate.cpp
   ${root}/model/runtime/runtime_generator.cpp
   ${root}/model/runtime/safetensors.cpp
   ${root}/model/runtime/small_gemm.cpp
