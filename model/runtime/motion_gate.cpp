@@ -24,8 +24,8 @@ void MotionGate::push(const float* a_frame, int dims) {
 
 float MotionGate::at(int t) const {
   if (farthest_.empty()) return 0.0f;
-  const int seen = std::min<int>(t + lead_, static_cast<int>(farthest_.size()) - 1);
-  const float m2 = farthest_[std::max(seen, 0)] * farthest_[std::max(seen, 0)];
+  const size_t seen = std::min(static_cast<size_t>(t + lead_), farthest_.size() - 1);
+  const float m2 = farthest_[seen] * farthest_[seen];
   const float s2 = scale_ * scale_;
   return m2 / std::max(m2 + s2, 1e-20f);  // as LibTorch's: a still A under no scale holds B
 }

@@ -5,7 +5,6 @@
 // and may move only as far ahead of A's motion as the lead. The LibTorch generator computes
 // the same in tensor expressions (its scale is learnt); the runtime and the streaming
 // reactor use these.
-#include <Eigen/Core>
 #include <vector>
 
 namespace reactgan::runtime {
@@ -21,7 +20,6 @@ class MotionGate {
   void push(const float* a_frame, int dims);
   // The gate of frame t, from A up to t + lead (or A's last frame pushed).
   float at(int t) const;
-  void reset() { first_.clear(), farthest_.clear(); }
 
  private:
   int lead_;
