@@ -70,6 +70,7 @@ namespace reactgan {
   X(velocity_weight) \
   X(timing_loss) \
   X(timing_weight) \
+  X(timing_about_torso) \
   X(articulation_loss) \
   X(articulation_weight) \
   X(reach_loss) \

@@ -130,6 +130,10 @@ struct ModelConfig {
   // (train/losses.h's timing_loss): B moving when A does rather than at an even rate.
   bool timing_loss = false;
   float timing_weight = 1.0f;
+  // The timing term on B's pose about its torso alone: B's path (where B stands) is left to
+  // the other terms. On the whole body the term also shapes the path's movement over the
+  // clip, and a path that must move in A's rhythm steps where a person would stand still.
+  bool timing_about_torso = false;
   // The pose about B's torso against the recording's, apart from B's path (train/losses.h).
   bool articulation_loss = false;
   float articulation_weight = 1.0f;

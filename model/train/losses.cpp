@@ -60,9 +60,10 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
 }
 
 torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                          const torch::Tensor& mask) {
-  auto movement = [](const torch::Tensor& poses) {  // [B, T]
-    const torch::Tensor joints = joints_of(poses);
+                          const torch::Tensor& mask, bool about_torso) {
+  auto movement = [about_torso](const torch::Tensor& poses) {  // [B, T]
+    torch::Tensor joints = joints_of(poses);
+    if (about_torso) joints = joints - joints.narrow(2, sbu::kTorso, 1);
     return ((joints - joints.narrow(1, 0, 1)).pow(2).sum(3) + 1e-8).sqrt().mean(2);
   };
   const torch::Tensor frames = mask.sum(1).clamp_min(1.0f);  // [B]

@@ -49,9 +49,11 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
 // the clip, whatever its size: L1 is lowest for a B that drifts at an even rate whatever A
 // does (when B's step comes is uncertain, the mean of steps at unknown times is a ramp),
 // while a person's movement rises as A strikes and eases after; a ramp against that curve
-// scores well below 1 in correlation, and the size is left to the other terms.
+// scores well below 1 in correlation, and the size is left to the other terms. With
+// about_torso, m_t is the distance of B's joints from the first frame's about B's torso:
+// the pose's movement without the path's.
 torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                          const torch::Tensor& mask);
+                          const torch::Tensor& mask, bool about_torso = false);
 
 // Bone lengths [..., bones] of poses [..., J*3].
 torch::Tensor bone_lengths(const torch::Tensor& poses,

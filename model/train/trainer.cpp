@@ -469,7 +469,8 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   if (config.velocity_loss)
     g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, fit_mask);
   if (config.timing_loss)
-    g_loss = g_loss + config.timing_weight * timing_loss(fake, batch.b, fit_mask);
+    g_loss = g_loss +
+             config.timing_weight * timing_loss(fake, batch.b, fit_mask, config.timing_about_torso);
   if (config.articulation_loss)
     g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, fit_mask);
   if (config.reach_loss)

@@ -77,6 +77,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "curve with the recording's)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
+      .add_option("--timing-of", o.timing_of,
+                  "whose movement curve --losses ...,timing shapes: body (B's joints, path "
+                  "and pose; default) or pose (B's pose about its torso, leaving B's path to "
+                  "the other terms)")
+      ->check(CLI::IsMember({"body", "pose"}));
+  command
       .add_option("--articulation-weight", o.articulation_weight,
                   "weight of --losses ...,articulation (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
@@ -306,6 +312,11 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.motion_weight >= 0) config.motion_weight = o.motion_weight;
   if (o.velocity_weight >= 0) config.velocity_weight = o.velocity_weight;
   if (o.timing_weight >= 0) config.timing_weight = o.timing_weight;
+  if (!o.timing_of.empty() && !config.timing_loss)
+    throw InputError("--timing-of " + o.timing_of +
+                     " shapes the timing term: add timing to --losses (e.g. --losses "
+                     "adv,dm,skl,con,l1,articulation,reach,timing)");
+  config.timing_about_torso = o.timing_of == "pose";
   if (o.articulation_weight >= 0) config.articulation_weight = o.articulation_weight;
   if (o.reach_weight >= 0) config.reach_weight = o.reach_weight;
   config.attention_prior = o.paper ? 0.0f : o.attention_prior;

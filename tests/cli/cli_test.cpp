@@ -1231,6 +1231,32 @@ TEST_CASE("train --motion-gate is refused with the reason without a start or bey
   CHECK_FALSE(std::filesystem::exists(dir.file("m/generator.safetensors")));
 }
 
+TEST_CASE("train --timing-of pose puts the timing term on the pose about the torso", "[cli]") {
+  TempDir dir;
+  const Result trained =
+      run("train --preset tiny --epochs 1 --per-class 1 --classes shake --losses "
+          "adv,dm,skl,con,l1,articulation,reach,timing --timing-weight 5 --timing-of pose --out " +
+          dir.file("m"));
+  INFO(trained.output);
+  REQUIRE(trained.status == 0);
+  const nlohmann::json config = nlohmann::json::parse(std::ifstream(dir.file("m/config.json")));
+  CHECK(config["timing_loss"] == true);
+  CHECK(config["timing_weight"] == 5.0);
+  CHECK(config["timing_about_torso"] == true);
+  // Without the term there is nothing to shape, and an unknown curve is refused by name.
+  const Result without = run("train --out " + dir.file("x") +
+                             " --epochs 1 --preset tiny "
+                             "--timing-of pose");
+  CHECK(without.status != 0);
+  CHECK_THAT(without.output, Catch::Contains("--timing-of pose") && Catch::Contains("--losses"));
+  const Result unknown = run("train --out " + dir.file("x") +
+                             " --epochs 1 --preset tiny "
+                             "--losses adv,l1,timing --timing-of feet");
+  CHECK(unknown.status != 0);
+  CHECK_THAT(unknown.output, Catch::Contains("--timing-of"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
+}
+
 TEST_CASE("train --fold 0 trains on every clip (the model users get) - eval then says no test set",
           "[cli]") {
   TempDir dir;

@@ -164,6 +164,32 @@ TEST_CASE("timing loss compares when B moves and not how far", "[model][losses]"
         Approx(0.5).margin(1e-3));
 }
 
+TEST_CASE("timing loss about the torso shapes the pose's movement and leaves the path",
+          "[model][losses]") {
+  // The recorded B raises its right hand and lowers it (the bump), standing where it is.
+  const std::vector<float> bump = {0, 1, 2, 2, 1, 0};
+  auto moving = [](std::vector<float> hand, std::vector<float> walk) {
+    return poses(static_cast<int>(hand.size()), [=](int t, int j) {
+      return std::tuple{0.1f * walk[t], j == sbu::kRightHand ? 0.1f * hand[t] : 0.0f, 0.0f};
+    });
+  };
+  const torch::Tensor mask = torch::ones({1, 6});
+  const torch::Tensor recorded = moving(bump, {0, 0, 0, 0, 0, 0});
+  // The same hand while B walks off at an even rate: about the torso the shape is right,
+  // on the whole body the walk's ramp dominates the curve and the term punishes it.
+  const torch::Tensor walking = moving(bump, {0, 1, 2, 3, 4, 5});
+  CHECK(timing_loss(walking, recorded, mask, true).item<float>() == Approx(0.0).margin(1e-4));
+  CHECK(timing_loss(walking, recorded, mask, false).item<float>() > 0.5f);
+  // A B that only walks, its pose unchanged, has no pose movement: correlation 0 about the
+  // torso (its gradient finite), whatever its path.
+  torch::Tensor walk_only = moving({0, 0, 0, 0, 0, 0}, {0, 1, 2, 2, 1, 0}).requires_grad_(true);
+  const torch::Tensor loss = timing_loss(walk_only, recorded, mask, true);
+  CHECK(loss.item<float>() == Approx(1.0).margin(1e-3));
+  loss.backward();
+  CHECK(torch::isfinite(walk_only.grad()).all().item<bool>());
+  CHECK(timing_loss(walk_only, recorded, mask, false).item<float>() == Approx(0.0).margin(1e-4));
+}
+
 TEST_CASE("articulation loss compares the pose about the torso, not where B stands",
           "[model][losses]") {
   const torch::Tensor mask = torch::ones({1, 4});
