@@ -1,5 +1,6 @@
 #include "model/runtime/live_reactor.h"
 
+#include "core/normalisation.h"
 #include "core/rest_pose_start.h"
 #include "model/runtime/motion_gate.h"
 #include "model/runtime/reaction_pipeline.h"
@@ -23,9 +24,11 @@ void LiveReactor::reset() {
   reactor_.reset();
   keeper_.reset();
   frames_kept_ = frames_pushed_ = 0;
-  first_a_.clear(), unseen_a_.clear(), ready_.clear();
+  first_a_.clear(), unseen_a_.clear(), ready_.clear(), wait_pose_.clear();
+  waited_frames_ = 0;
   const GeneratorShape& shape = generator_.shape();
-  waiting_ = shape.conditioned && !start_world_.empty();
+  // As react_in_world: B waits at its start, or at the model's default start without one.
+  waiting_ = shape.conditioned && (!start_world_.empty() || !shape.default_start.empty());
   // As react_in_world: only a start-conditioned model starts from B's pose and keeps its
   // body (without a start, its first frame's); another places B itself.
   if (start_world_.empty()) {
@@ -51,20 +54,40 @@ void LiveReactor::through(const float* a_world) {
 
 void LiveReactor::while_waiting(const float* a_world) {
   const int dims = generator_.shape().dims();
-  if (first_a_.empty()) first_a_.assign(a_world, a_world + dims);
+  if (first_a_.empty()) {
+    first_a_.assign(a_world, a_world + dims);
+    wait_pose_ = start_world_.empty() ? default_start_in_world() : start_world_;
+  }
   unseen_a_.emplace_back(a_world, a_world + dims);
   if (distance_from_first(first_a_.data(), a_world, dims) >= kIdleDistance) {
     // A moves: the model starts kIdleLead frames back (or at A's first frame), as offline.
     waiting_ = false;
+    start_model_where_b_waited();
     for (const std::vector<float>& frame : unseen_a_) through(frame.data());
     unseen_a_.clear();
     return;
   }
   // A has stood kIdleLead frames past the oldest unseen one: B waits at that frame.
   if (static_cast<int>(unseen_a_.size()) > kIdleLead) {
-    ready_.push_back(start_world_);
+    ready_.push_back(wait_pose_);
+    ++waited_frames_;
     unseen_a_.pop_front();
   }
+}
+
+std::vector<float> LiveReactor::default_start_in_world() const {
+  const GeneratorShape& shape = generator_.shape();
+  const NormalisingTransform by_first_a =
+      normalising_transform(pose_motion(first_a_.data(), shape.joints, shape.fps));
+  return invert_transform(by_first_a,
+                          pose_motion(shape.default_start.data(), shape.joints, shape.fps))
+      .positions;
+}
+
+void LiveReactor::start_model_where_b_waited() {
+  // Without a start the model places B itself, unless B has waited: then it goes on from
+  // where B stood, as react_after_idle does offline.
+  if (start_world_.empty() && waited_frames_ > 0) reactor_.set_start(wait_pose_.data());
 }
 
 std::optional<std::vector<float>> LiveReactor::next_ready() {
@@ -78,7 +101,9 @@ std::optional<std::vector<float>> LiveReactor::next_ready() {
 std::vector<std::vector<float>> LiveReactor::finish() {
   if (waiting_ && !unseen_a_.empty()) {
     // A never moved: B waits to the end, the last frame the model's (as offline).
-    for (size_t k = 0; k + 1 < unseen_a_.size(); ++k) ready_.push_back(start_world_);
+    for (size_t k = 0; k + 1 < unseen_a_.size(); ++k) ready_.push_back(wait_pose_);
+    waited_frames_ += static_cast<int>(unseen_a_.size());  // offline waits out every frame
+    start_model_where_b_waited();
     through(unseen_a_.back().data());
     unseen_a_.clear();
   }

@@ -24,10 +24,10 @@ class LiveReactor {
               bool start_as_posed = false);
 
   // A's next frame (joints x 3, world space). B's frame once one is ready (from the
-  // look-ahead-th frame on), in world space. With a start, B waits out A's opening idle
-  // as react does (reaction_pipeline.h's kIdleDistance): it stands at its start, those
-  // frames coming kIdleLead frames behind A, and the model reacts from kIdleLead frames
-  // before A moved.
+  // look-ahead-th frame on), in world space. B waits out A's opening idle as react does
+  // (reaction_pipeline.h's kIdleDistance): it stands at its start (without one, at the
+  // model's default start placed by A's first frame), those frames coming kIdleLead frames
+  // behind A, and the model reacts from kIdleLead frames before A moved.
   std::optional<std::vector<float>> step(const float* a_world);
   // B's remaining frames once A has ended.
   std::vector<std::vector<float>> finish();
@@ -43,6 +43,10 @@ class LiveReactor {
   void through(const float* a_world);
   // While A stands: the waiting frame now known, or the model started once A moves.
   void while_waiting(const float* a_world);
+  // The model's default start placed by A's first frame, as react_in_world places it.
+  std::vector<float> default_start_in_world() const;
+  // Gives the model B's waiting pose as its start when B waited without one.
+  void start_model_where_b_waited();
   std::optional<std::vector<float>> next_ready();
 
   const RuntimeGenerator& generator_;
@@ -52,10 +56,13 @@ class LiveReactor {
   Motion rest_pose_;                   // the start as given, when a rest pose to ease out of
   int frames_kept_ = 0;
   int frames_pushed_ = 0;
-  // A's opening idle (with a start): still waiting for A to move, A's first frame, the
+  // A's opening idle: still waiting for A to move, A's first frame, where B waits (its
+  // start, or the model's default by A's first frame), the frames B has waited, and the
   // last kIdleLead + 1 frames of A not yet given to the model.
   bool waiting_ = false;
   std::vector<float> first_a_;
+  std::vector<float> wait_pose_;
+  int waited_frames_ = 0;
   std::deque<std::vector<float>> unseen_a_;
   std::deque<std::vector<float>> ready_;  // B's frames made, not yet returned
 };

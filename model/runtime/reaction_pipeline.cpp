@@ -80,6 +80,13 @@ Motion react_after_idle(const ForwardPass& forward, const ReactionModelInfo& mod
 
 }  // namespace
 
+Motion default_start_motion(const ReactionModelInfo& model) {
+  if (!model.conditioned || model.default_start.empty()) return Motion();
+  Motion start(1, static_cast<int>(model.default_start.size() / 3), model.fps);
+  start.positions = model.default_start;
+  return start;
+}
+
 int opening_idle_frames(const Motion& a) {
   const size_t pose = static_cast<size_t>(a.joints) * 3;
   for (int f = 0; f < a.frames; ++f)
@@ -104,10 +111,10 @@ WorldReaction react_in_world(const ForwardPass& forward, const ReactionModelInfo
   const Motion a_model = reaction.resampled ? resample_motion(a, model.fps) : a;
   const bool attention = with_attention && model.has_attention;
   std::vector<float>* attention_map = attention ? &reaction.attention : nullptr;
-  // Only with a start: without one the model places B, and a live reactor could not know
-  // where B waits before it has seen the model's first frame.
-  const int idle = model.conditioned && !start.empty() ? opening_idle_frames(a_model) : 0;
-  Motion b = idle > 0 ? react_after_idle(forward, model, a_model, start, idle, attention_map)
+  // B waits at its start, or without one where the model places B by A's first frame.
+  const Motion wait_at = start.empty() ? default_start_motion(model) : start;
+  const int idle = model.conditioned && !wait_at.empty() ? opening_idle_frames(a_model) : 0;
+  Motion b = idle > 0 ? react_after_idle(forward, model, a_model, wait_at, idle, attention_map)
                       : react_at_model_rate(forward, model, a_model, start, attention_map);
   if (attention) reaction.attention_frames = a_model.frames;
   if (reaction.resampled) b = resample_motion(b, a.fps, a.frames);
@@ -129,9 +136,10 @@ WorldReaction react_in_world(const RuntimeGenerator& generator, const Motion& a_
     return generator.forward(a, frames, attention, start, z);
   };
   const GeneratorShape& shape = generator.shape();
-  return react_in_world(forward,
-                        {shape.fps, shape.conditioned, shape.generator == "part_attentive"},
-                        a_world, start_world, with_attention);
+  return react_in_world(
+      forward,
+      {shape.fps, shape.conditioned, shape.generator == "part_attentive", shape.default_start},
+      a_world, start_world, with_attention);
 }
 
 }  // namespace reactgan::runtime

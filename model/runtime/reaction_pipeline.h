@@ -26,6 +26,9 @@ struct ReactionModelInfo {
   float fps = 15.0f;         // the frame rate the model was trained at
   bool conditioned = false;  // B's start pose is an input (condition "start")
   bool has_attention = false;
+  // Where the model places B without a start (conditioned models; in A's normalised frame,
+  // dims values, or empty): B waits there through A's opening idle.
+  std::vector<float> default_start;
 };
 
 struct WorldReaction {
@@ -43,15 +46,19 @@ struct WorldReaction {
 // frames, and attention over a whole long clip costs frames^2.
 inline constexpr int kReactWindow = 128;
 
-// A take that opens with idle: a start-conditioned B given a start stands at it until A's joints
-// have moved kIdleDistance (mean over the joints, metres) from A's first frame, and the
-// generator reacts from kIdleLead frames (at the model's rate) before that, as SBU's clips
-// are cut where A starts: otherwise its clock runs through the idle and B lags or jumps.
+// A take that opens with idle: a start-conditioned B stands at its start (without one, at
+// the model's default start placed by A's first frame) until A's joints have moved
+// kIdleDistance (mean over the joints, metres) from A's first frame, and the generator
+// reacts from kIdleLead frames (at the model's rate) before that, as SBU's clips are cut
+// where A starts: otherwise its clock runs through the idle and B lags or jumps.
 inline constexpr float kIdleDistance = 0.02f;
 inline constexpr int kIdleLead = 2;
 // The frames of a's (model rate) opening idle that B waits out: 0 when A moves at once, all
 // of them when A never moves.
 int opening_idle_frames(const Motion& a);
+// The model's default start as a one-frame motion in A's normalised frame; empty for a
+// model without one.
+Motion default_start_motion(const ReactionModelInfo& model);
 
 // start_world: B's start pose (its first frame is used), or null. with_attention: also
 // return the frames x frames attention map (then the clip is never split into windows).

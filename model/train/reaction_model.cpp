@@ -62,9 +62,11 @@ Reaction ReactionModel::react(const Motion& a_world, const Motion* start_world) 
     }
     return tensor_to_motion(out.poses, 0, frames, config().joints, config().fps).positions;
   };
-  runtime::WorldReaction world = runtime::react_in_world(
-      forward, {config().fps, config().conditioned(), config().generator == "part_attentive"},
-      a_world, start_world, true);
+  runtime::WorldReaction world =
+      runtime::react_in_world(forward,
+                              {config().fps, config().conditioned(),
+                               config().generator == "part_attentive", config().default_start},
+                              a_world, start_world, true);
   return {std::move(world.b), std::move(world.b_normalised), std::move(world.attention)};
 }
 

@@ -111,39 +111,48 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
   }
 }
 
-TEST_CASE("a live reactor waits out A's opening idle as react does", "[runtime][motion_gate]") {
+TEST_CASE("a live reactor waits out A's opening idle as react does, with a start or without",
+          "[runtime][motion_gate]") {
   TempDir dir;
   torch::manual_seed(23);
-  ReactionGenerator generator(gated_config(true));
+  const Interaction world = late_a();
+  ModelConfig config = gated_config(true);
+  // Without a start, B waits where the model places it: its default start, here the
+  // recorded B's first frame in A's normalised frame, so that both cases wait at one pose.
+  config.default_start =
+      apply_transform(normalising_transform(world.a), world.b.slice(0, 1)).positions;
+  ReactionGenerator generator(config);
   save_generator_safetensors(generator, dir.file("live.safetensors"));
   const runtime::RuntimeGenerator runtime =
       runtime::RuntimeGenerator::load(dir.file("live.safetensors"));
-  const Interaction world = late_a();
   const Motion start = world.b.slice(0, 1);
   const int idle = runtime::opening_idle_frames(world.a);
   REQUIRE(idle == kStillFrames - runtime::kIdleLead);
-  // A that stands, then moves; and A that never moves.
-  for (const Motion& a : {world.a, world.a.held_first_frame()}) {
-    const Motion offline = runtime::react_in_world(runtime, a, &start).b;
-    runtime::LiveReactor live(runtime, start.positions.data(), /*start_as_posed=*/true);
-    std::vector<std::vector<float>> streamed;
-    for (int f = 0; f < a.frames; ++f)
-      if (auto b = live.step(&a.positions[static_cast<size_t>(f) * 45])) {
-        CHECK(f >= runtime::kIdleLead);  // B's frames come kIdleLead (= lookahead) behind A
-        streamed.push_back(*b);
-      }
-    CHECK(live.frames_pending() == runtime::kIdleLead);
-    for (auto& b : live.finish()) streamed.push_back(b);
-    REQUIRE(streamed.size() == static_cast<size_t>(a.frames));
-    float worst = 0, waiting = 0;
-    for (int f = 0; f < a.frames; ++f)
-      for (int i = 0; i < 45; ++i) {
-        worst = std::max(worst, std::abs(streamed[f][i] - offline.positions[f * 45 + i]));
-        if (f < idle) waiting = std::max(waiting, std::abs(streamed[f][i] - start.positions[i]));
-      }
-    CHECK(worst <= 1e-4f);
-    CHECK(waiting <= 1e-5f);  // B stands at its start while A does
-  }
+  // A that stands, then moves; and A that never moves; each with B's start and without.
+  for (const bool given_start : {true, false})
+    for (const Motion& a : {world.a, world.a.held_first_frame()}) {
+      INFO((given_start ? "with a start" : "without a start"));
+      const Motion offline = runtime::react_in_world(runtime, a, given_start ? &start : nullptr).b;
+      runtime::LiveReactor live(runtime, given_start ? start.positions.data() : nullptr,
+                                /*start_as_posed=*/true);
+      std::vector<std::vector<float>> streamed;
+      for (int f = 0; f < a.frames; ++f)
+        if (auto b = live.step(&a.positions[static_cast<size_t>(f) * 45])) {
+          CHECK(f >= runtime::kIdleLead);  // B's frames come kIdleLead (= lookahead) behind A
+          streamed.push_back(*b);
+        }
+      CHECK(live.frames_pending() == runtime::kIdleLead);
+      for (auto& b : live.finish()) streamed.push_back(b);
+      REQUIRE(streamed.size() == static_cast<size_t>(a.frames));
+      float worst = 0, waiting = 0;
+      for (int f = 0; f < a.frames; ++f)
+        for (int i = 0; i < 45; ++i) {
+          worst = std::max(worst, std::abs(streamed[f][i] - offline.positions[f * 45 + i]));
+          if (f < idle) waiting = std::max(waiting, std::abs(streamed[f][i] - start.positions[i]));
+        }
+      CHECK(worst <= 1e-4f);
+      CHECK(waiting <= 1e-4f);  // B stands at its start (or the default, placed there) while A does
+    }
 }
 
 TEST_CASE("with the motion gate B stands still for an A that does and training learns its scale",

@@ -41,7 +41,7 @@ Motion walking_pose(int frames, float fps, const Interaction& source) {
 
 TEST_CASE("react_in_world: a generator that answers A gives back A in the world", "[pipeline]") {
   const Interaction kick = synthesise_interaction(SynthOptions{}, "s01s02", 3, 0);
-  const runtime::ReactionModelInfo model{15.0f, false, true};
+  const runtime::ReactionModelInfo model{15.0f, false, true, {}};
   const runtime::WorldReaction same =
       runtime::react_in_world(copy_of_a, model, kick.a, nullptr, true);
   CHECK_FALSE(same.resampled);
@@ -64,7 +64,7 @@ TEST_CASE("react_in_world: A at another frame rate is resampled to the model's a
     return copy_of_a(a, frames, attention, start);
   };
   const runtime::WorldReaction reaction =
-      runtime::react_in_world(counting, {15.0f, false, false}, walk, nullptr);
+      runtime::react_in_world(counting, {15.0f, false, false, {}}, walk, nullptr);
   CHECK(reaction.resampled);
   CHECK(frames_seen == 16);  // 1 s at the model's 15 fps: frames 0..15
   CHECK(reaction.b.frames == 61);
@@ -85,7 +85,7 @@ TEST_CASE("react_in_world: long clips of start-conditioned models react in windo
   };
   const Motion start = walk.slice(0, 1);
   const runtime::WorldReaction reaction =
-      runtime::react_in_world(recording, {15.0f, true, true}, walk, &start);
+      runtime::react_in_world(recording, {15.0f, true, true, {}}, walk, &start);
   CHECK(windows == std::vector<int>{runtime::kReactWindow, runtime::kReactWindow, 44});
   CHECK(started == std::vector<bool>{true, true, true});  // each from where B ended before
   // Each window normalised on its own first frame of A and back: B = A, every frame.
@@ -93,7 +93,7 @@ TEST_CASE("react_in_world: long clips of start-conditioned models react in windo
   // With the attention map asked for, one call sees the whole clip.
   windows.clear();
   const runtime::WorldReaction whole =
-      runtime::react_in_world(recording, {15.0f, true, true}, walk, &start, true);
+      runtime::react_in_world(recording, {15.0f, true, true, {}}, walk, &start, true);
   CHECK(windows == std::vector<int>{300});
   CHECK(whole.attention_frames == 300);
 }
@@ -104,12 +104,12 @@ TEST_CASE("react_in_world: a conditioned B starts exactly at its start pose", "[
   // the first frame must still be exactly the start pose.
   const Motion start = shake.b.slice(0, 1);
   const runtime::WorldReaction reaction =
-      runtime::react_in_world(copy_of_a, {15.0f, true, true}, shake.a, &start);
+      runtime::react_in_world(copy_of_a, {15.0f, true, true, {}}, shake.a, &start);
   for (int j = 0; j < start.joints; ++j)
     CHECK((reaction.b.at(0, j) - start.at(0, j)).norm() < 1e-4f);
   // Unconditioned models ignore the start.
   const runtime::WorldReaction free =
-      runtime::react_in_world(copy_of_a, {15.0f, false, true}, shake.a, &start);
+      runtime::react_in_world(copy_of_a, {15.0f, false, true, {}}, shake.a, &start);
   CHECK(worst_distance(free.b, shake.a) < 1e-5);
 }
 
@@ -133,7 +133,7 @@ TEST_CASE("react_in_world: B waits out A's opening idle and the model reacts fro
   };
   const Motion start = shake.b.slice(0, 1);
   const runtime::WorldReaction reaction =
-      runtime::react_in_world(recording, {15.0f, true, true}, a, &start, true);
+      runtime::react_in_world(recording, {15.0f, true, true, {}}, a, &start, true);
   // The model sees A from 2 frames before it moves, normalised on that frame as a cut clip.
   REQUIRE(frames_seen == std::vector<int>{60 - idle});
   CHECK(first_pelvis[0].norm() < 1e-5f);
@@ -154,13 +154,26 @@ TEST_CASE("react_in_world: B waits out A's opening idle and the model reacts fro
   const Motion still = a.slice(0, 15);
   CHECK(runtime::opening_idle_frames(still) == 15);
   const runtime::WorldReaction waiting =
-      runtime::react_in_world(recording, {15.0f, true, true}, still, &start);
+      runtime::react_in_world(recording, {15.0f, true, true, {}}, still, &start);
   CHECK(frames_seen == std::vector<int>{1});
   for (int f = 0; f < 14; ++f) CHECK((waiting.b.at(f, 0) - start.at(0, 0)).norm() < 1e-4f);
-  // An unconditioned model places B itself, as a conditioned one without a start does:
-  // nothing waits.
+  // An unconditioned model places B itself, as does a conditioned one with neither a start
+  // nor a default start: nothing waits.
   frames_seen.clear();
-  runtime::react_in_world(recording, {15.0f, false, true}, a, &start);
-  runtime::react_in_world(recording, {15.0f, true, true}, a, nullptr);
+  runtime::react_in_world(recording, {15.0f, false, true, {}}, a, &start);
+  runtime::react_in_world(recording, {15.0f, true, true, {}}, a, nullptr);
   CHECK(frames_seen == std::vector<int>{60, 60});
+  // Without a start, B waits at the model's default start, placed by A's first frame (here
+  // the recorded B's first frame in A's normalised frame, so it waits there in the world),
+  // and the model reacts from A's start as with one.
+  frames_seen.clear();
+  const std::vector<float> default_start =
+      apply_transform(normalising_transform(a), start).positions;
+  const runtime::WorldReaction unstarted =
+      runtime::react_in_world(recording, {15.0f, true, true, default_start}, a, nullptr);
+  CHECK(frames_seen == std::vector<int>{60 - idle});
+  for (int f = 0; f < idle; ++f)
+    for (int j = 0; j < start.joints; ++j)
+      CHECK((unstarted.b.at(f, j) - start.at(0, j)).norm() < 1e-4f);
+  CHECK(worst_distance(unstarted.b, reaction.b) < 1e-4);  // as if that start were given
 }
