@@ -67,7 +67,11 @@ nlohmann::json reaction_per_class(const std::vector<CrossvalUnit>& units) {
       {"attention_alignment", {"reaction", "attention_alignment"}},
       {"still_a_movement_ratio", {"reaction", "still_a_movement_ratio"}},
       {"closest_approach_cm", {"generated", "closest_approach_cm"}},
-      {"closest_approach_recorded_cm", {"recorded", "closest_approach_cm"}}};
+      {"closest_approach_recorded_cm", {"recorded", "closest_approach_cm"}},
+      {"samples_afd", {"reaction", "samples", "afd_per_sample"}},
+      {"samples_movement_ratio", {"reaction", "samples", "movement_ratio"}},
+      {"samples_speed_ratio", {"reaction", "samples", "speed_ratio"}},
+      {"samples_onset_error_frames", {"reaction", "samples", "onset_error_frames"}}};
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
   for (const CrossvalUnit& unit : units)
     for (const auto& [name, scores] : unit.eval.items()) {
@@ -133,6 +137,24 @@ namespace {
 // What B does per class, over the units: beside AFD and "still", how far and how fast B
 // moves against the recording, its onset error, the network's own closest approach (no
 // contact solver) against the recording's, the attention's alignment with time, and how far
+// What a sampler's samples do per class, over the units (when the units measured them):
+// each sample against the recording, as the table above measures the typical reaction.
+template <typename Cell>
+std::string samples_markdown(const nlohmann::json& report, const Cell& cell) {
+  std::string out;
+  for (const auto& [name, scores] : report.at("classes").items())
+    if (scores.contains("samples_afd"))
+      out += "| " + name + " | " + cell(scores, "samples_afd", "%.4f") + " | " +
+             cell(scores, "afd_still", "%.4f") + " | " +
+             cell(scores, "samples_movement_ratio", "%.2f") + " | " +
+             cell(scores, "samples_speed_ratio", "%.2f") + " | " +
+             cell(scores, "samples_onset_error_frames", "%.1f") + " |\n";
+  if (out.empty()) return out;
+  return "\n| what each sample does, mean over units | AFD per sample | AFD \"still\" | movement / "
+         "recorded | peak speed / recorded | onset error (frames) |\n|---|---|---|---|---|---|\n" +
+         out;
+}
+
 // B moves for an A that stands still against how far it moves with A.
 std::string reaction_markdown(const nlohmann::json& report) {
   if (!report.contains("classes") || report.at("classes").empty()) return "";
@@ -159,7 +181,7 @@ std::string reaction_markdown(const nlohmann::json& report) {
            cell(scores, "attention_alignment", "%.2f") + " | " +
            cell(scores, "still_a_movement_ratio", "%.2f") + " |\n";
   }
-  return out;
+  return out + samples_markdown(report, cell);
 }
 
 }  // namespace

@@ -50,6 +50,13 @@ nlohmann::json scores_json(const ClassScores& s) {
       s.still_a_movement_cm > -1
           ? nlohmann::json(ratio(s.still_a_movement_cm, s.generated_reaction.movement_cm))
           : nlohmann::json();
+  if (s.samples_afd > -1)
+    reaction["samples"] = {
+        {"afd_per_sample", s.samples_afd},
+        {"generated", reaction_json(s.samples_reaction)},
+        {"movement_ratio", ratio(s.samples_reaction.movement_cm, s.recorded_reaction.movement_cm)},
+        {"speed_ratio", ratio(s.samples_reaction.peak_speed, s.recorded_reaction.peak_speed)},
+        {"onset_error_frames", s.samples_onset_error_frames}};
   return {{"sequences", s.sequences},
           {"afd", s.afd},
           {"afd_nn", s.afd_nn},
@@ -78,6 +85,10 @@ std::vector<double*> reaction_fields(ClassScores& s) {
           &s.generated_reaction.peak_speed,
           &s.generated_reaction.onset_frame,
           &s.onset_error_frames};
+}
+std::vector<double*> sample_fields(ClassScores& s) {
+  return {&s.samples_afd, &s.samples_reaction.movement_cm, &s.samples_reaction.peak_speed,
+          &s.samples_reaction.onset_frame, &s.samples_onset_error_frames};
 }
 void divide_contacts(ContactMeasures& m, double count, bool has_approach) {
   for (double* value : contact_fields(m)) *value /= count;
@@ -213,6 +224,35 @@ std::string EvaluationReport::contacts_table() const {
   return out;
 }
 
+namespace {
+
+// The sampler's rows of the reaction table: each sample against the recording, per class.
+std::string samples_rows(const EvaluationReport& report) {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "\nthe sampler's %d samples per A, each against the recording:\n"
+                "%-16s %-24s %-22s %-19s %14s\n",
+                report.sampling.samples, "class", "movement cm (gen/rec)", "peak speed m/s",
+                "onset frame (err)", "AFD per sample");
+  out += line;
+  auto row = [&](const std::string& name, const ClassScores& s) {
+    const ReactionMeasures &r = s.recorded_reaction, &g = s.samples_reaction;
+    std::snprintf(line, sizeof line,
+                  "%-16s %5.1f / %5.1f = %4.2f   %4.2f / %4.2f = %4.2f   %4.1f / %4.1f (%4.1f)   "
+                  "%14.4f\n",
+                  name.c_str(), g.movement_cm, r.movement_cm, ratio(g.movement_cm, r.movement_cm),
+                  g.peak_speed, r.peak_speed, ratio(g.peak_speed, r.peak_speed), g.onset_frame,
+                  r.onset_frame, s.samples_onset_error_frames, s.samples_afd);
+    out += line;
+  };
+  for (const auto& [name, scores] : report.per_class) row(name, scores);
+  row("mean", report.mean);
+  return out;
+}
+
+}  // namespace
+
 std::string EvaluationReport::reaction_table() const {
   std::string out;
   char line[256];
@@ -238,6 +278,7 @@ std::string EvaluationReport::reaction_table() const {
   };
   for (const auto& [name, scores] : per_class) row(name, scores);
   row("mean", mean);
+  if (mean.samples_afd > -1) out += samples_rows(*this);
   return out;
 }
 
@@ -347,13 +388,31 @@ void add_reaction(ClassScores& s, const ReactionMeasures& recorded,
   for (size_t i = 0; i < to.size(); ++i) *to[i] += *from[i];
 }
 
+// One sequence's samples, each field the mean over its samples, added to the class's sums.
+void add_samples(ClassScores& s, const Interaction& item,
+                 const std::vector<std::vector<Motion>>& samples, size_t i) {
+  if (samples.empty()) return;
+  const double onset = measure_reaction(item.b).onset_frame;
+  const double count = static_cast<double>(samples.size());
+  s.samples_afd = std::max(s.samples_afd, 0.0);
+  for (const std::vector<Motion>& sample : samples) {
+    const ReactionMeasures one = measure_reaction(sample[i]);
+    s.samples_afd += average_frame_distance(sample[i], item.b) / count;
+    s.samples_reaction.movement_cm += one.movement_cm / count;
+    s.samples_reaction.peak_speed += one.peak_speed / count;
+    s.samples_reaction.onset_frame += one.onset_frame / count;
+    s.samples_onset_error_frames += std::abs(one.onset_frame - onset) / count;
+  }
+}
+
 // Sums per class of every score, over its test sequences (attention alignment: its mean).
 std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& test_items,
                                          const std::vector<Motion>& generated,
                                          const NearestNeighbourBaseline& baseline,
                                          const ClassifierVerdict& verdict,
                                          const std::vector<std::vector<float>>& attention,
-                                         const std::vector<Motion>& for_still_a) {
+                                         const std::vector<Motion>& for_still_a,
+                                         const std::vector<std::vector<Motion>>& samples) {
   std::map<int, ClassScores> by_class;
   std::map<int, int> with_attention;
   for (size_t i = 0; i < test_items.size(); ++i) {
@@ -373,6 +432,7 @@ std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& 
     s.accuracy += verdict.on_generated[i] == item.label;
     s.accuracy_prototype += verdict.on_real[i] == item.label;
     add_reaction(s, measure_reaction(item.b), measure_reaction(generated[i]));
+    add_samples(s, item, samples, i);
     if (i < attention.size() && !attention[i].empty()) {
       if (with_attention[item.label]++ == 0) s.attention_alignment = 0;
       s.attention_alignment += attention_alignment(attention[i], generated[i].frames);
@@ -388,12 +448,19 @@ std::map<int, ClassScores> sum_per_class(const std::vector<const Interaction*>& 
 // Each class's means, into report.per_class, and the mean over classes (the closest
 // approach over the classes that have one), into report.mean.
 void average_classes(std::map<int, ClassScores>& by_class, EvaluationReport& report) {
-  int with_approach = 0, with_attention = 0, with_still_a = 0;
+  int with_approach = 0, with_attention = 0, with_still_a = 0, with_samples = 0;
   for (auto& [label, s] : by_class) {
     for (double* value :
          {&s.afd, &s.afd_nn, &s.afd_still, &s.mpjpe_cm, &s.accuracy, &s.accuracy_prototype})
       *value /= s.sequences;
     for (double* value : reaction_fields(s)) *value /= s.sequences;
+    if (s.samples_afd > -1) {
+      for (double* value : sample_fields(s)) *value /= s.sequences;
+      report.mean.samples_afd = std::max(report.mean.samples_afd, 0.0);
+      const std::vector<double*> to = sample_fields(report.mean), from = sample_fields(s);
+      for (size_t i = 0; i < to.size(); ++i) *to[i] += *from[i];
+      ++with_samples;
+    }
     if (s.still_a_movement_cm > -1) {
       s.still_a_movement_cm /= s.sequences;
       report.mean.still_a_movement_cm = std::max(report.mean.still_a_movement_cm, 0.0);
@@ -433,6 +500,8 @@ void average_classes(std::map<int, ClassScores>& by_class, EvaluationReport& rep
   for (double* value : reaction_fields(report.mean)) *value /= classes;
   if (with_attention > 0) report.mean.attention_alignment /= with_attention;
   if (with_still_a > 0) report.mean.still_a_movement_cm /= with_still_a;
+  if (with_samples > 0)
+    for (double* value : sample_fields(report.mean)) *value /= with_samples;
   for (ContactMeasures* m : {&report.mean.recorded, &report.mean.generated}) {
     const double approach_sum = m->closest_approach_cm;
     divide_contacts(*m, classes, true);
@@ -469,7 +538,7 @@ EvaluationReport score_reactions(const std::vector<const Interaction*>& test_ite
   if (progress && cached) progress("  the same classifier was trained before: read from the cache");
   const ClassifierVerdict verdict = classify(classifier, test_items, generated, samples);
   std::map<int, ClassScores> by_class =
-      sum_per_class(test_items, generated, baseline, verdict, attention, for_still_a);
+      sum_per_class(test_items, generated, baseline, verdict, attention, for_still_a, samples);
 
   EvaluationReport report;
   if (test_items.size() >= 2)

@@ -36,6 +36,14 @@ struct ClassScores {
   // length (the mean over sequences, cm; -1: not measured). A person would stand still; a
   // network that moves B on the clock rather than on A moves as far as with A.
   double still_a_movement_cm = -1;
+  // A sampler's K reactions to each A (means over sequences of the mean over samples):
+  // their AFD, how much, how fast and when each sample moves, and its onset's distance from
+  // the recorded one. samples_afd is -1 without samples. The typical reaction (z = 0) is a
+  // mean of reactions and moves less than any one; these say whether each sample reacts as
+  // a person does.
+  double samples_afd = -1;
+  ReactionMeasures samples_reaction;
+  double samples_onset_error_frames = 0;
 };
 
 // Over the whole test set, on the prototype classifier's penultimate features of (A, B):
@@ -77,6 +85,7 @@ struct EvaluationReport {
   std::string to_table() const;        // AFD, baselines, accuracy
   std::string contacts_table() const;  // bones, feet, overlap, closest approach
   std::string reaction_table() const;  // movement, speed, onset, attention alignment
+                                       // (and a sampler's samples, per class)
 };
 
 // Scores given reactions (generated[i] answers test[i].a): the core of evaluate_model,

@@ -107,4 +107,19 @@ TEST_CASE("a sampler's crossval: its sampling scores are no class, and the repor
   const nlohmann::json mixed = crossval_report("loso", {{1, moving}, {2, unit(0.09, 0.07)}});
   CHECK_FALSE(mixed["sampling"].contains("movement_ratio"));
   CHECK(mixed["sampling"]["afd_mean"].get<double>() == Approx(0.08));
+  // What each sample does per class, averaged over the units, in a table of its own.
+  moving["kicking"]["reaction"]["samples"] = {{"afd_per_sample", 0.08},
+                                              {"movement_ratio", 0.9},
+                                              {"speed_ratio", 0.6},
+                                              {"onset_error_frames", 3.0}};
+  moving_more["kicking"]["reaction"]["samples"] = {{"afd_per_sample", 0.10},
+                                                   {"movement_ratio", 1.1},
+                                                   {"speed_ratio", 0.8},
+                                                   {"onset_error_frames", 2.0}};
+  const nlohmann::json per_class = crossval_report("loso", {{1, moving}, {2, moving_more}});
+  CHECK(per_class["classes"]["kicking"]["samples_movement_ratio"].get<double>() == Approx(1.0));
+  CHECK_THAT(crossval_markdown(per_class),
+             Catch::Contains("what each sample does") &&
+                 Catch::Contains("| kicking | 0.0900 | 0.0900 | 1.00 | 0.70 | 2.5 |"));
+  CHECK_THAT(crossval_markdown(measured), !Catch::Contains("what each sample does"));
 }

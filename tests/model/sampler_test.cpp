@@ -1,6 +1,7 @@
 // The sampler (ModelConfig::noise_dims): z per seed, its path through both runtimes, the
 // diversity hinge, training that makes samples differ, and the sampling scores of eval.
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numeric>
 
 #include "core/metrics.h"
@@ -280,6 +281,28 @@ TEST_CASE("eval's sampling scores: per-sample AFD, best of K and APD by hand",
       score_reactions(items, typical, items, {3, 4}, classifier, {}, {near, standing});
   CHECK(half.sampling.movement_ratio == Approx(0.5).epsilon(1e-4));
   CHECK(half.sampling.speed_ratio == Approx(0.5).epsilon(1e-3));
+  // Per class too: each sample against the recording, averaged over the samples. The
+  // shifted samples' AFD (0.01, 0.09) and movement are the recording's; a sample standing
+  // still has onset 0, so its error is the recording's onset.
+  for (const auto& [name, s] : report.per_class) {
+    INFO(name);
+    CHECK(s.samples_afd == Approx(0.05).epsilon(1e-4));
+    CHECK(s.samples_reaction.movement_cm == Approx(s.recorded_reaction.movement_cm).epsilon(1e-4));
+    CHECK(s.samples_onset_error_frames == Approx(0.0).margin(1e-9));
+  }
+  for (const auto& [name, s] : half.per_class) {
+    INFO(name);
+    CHECK(s.samples_reaction.movement_cm ==
+          Approx(0.5 * s.recorded_reaction.movement_cm).epsilon(1e-4));
+    CHECK(s.recorded_reaction.onset_frame > 0);
+    CHECK(s.samples_onset_error_frames == Approx(0.5 * s.recorded_reaction.onset_frame));
+  }
+  CHECK(half.mean.samples_afd > 0);
+  CHECK_THAT(half.reaction_table(),
+             Catch::Contains("2 samples per A") && Catch::Contains("AFD per sample"));
+  const nlohmann::json per_class = nlohmann::json::parse(half.to_json());
+  CHECK(per_class["kicking"]["reaction"]["samples"]["movement_ratio"].get<double>() ==
+        Approx(0.5).epsilon(1e-4));
   CHECK(report.distribution.samples_per_input == 2);
   CHECK(report.distribution.multimodality > 0);  // two different samples per A
   CHECK_THAT(report.to_json(), Catch::Contains("\"afd_best_of_k\"") && Catch::Contains("\"apd\"") &&
@@ -288,5 +311,7 @@ TEST_CASE("eval's sampling scores: per-sample AFD, best of K and APD by hand",
   // Without samples there is no sampling section.
   const EvaluationReport single = score_reactions(items, typical, items, {3, 4}, classifier);
   CHECK(single.sampling.samples == 0);
-  CHECK_THAT(single.to_json(), !Catch::Contains("\"sampling\""));
+  CHECK_THAT(single.to_json(), !Catch::Contains("\"sampling\"") && !Catch::Contains("\"samples\""));
+  CHECK(single.mean.samples_afd == -1);
+  CHECK_THAT(single.reaction_table(), !Catch::Contains("AFD per sample"));
 }
