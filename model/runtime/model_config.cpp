@@ -71,6 +71,7 @@ namespace reactgan {
   X(timing_loss) \
   X(timing_weight) \
   X(timing_about_torso) \
+  X(timing_classes) \
   X(articulation_loss) \
   X(articulation_weight) \
   X(reach_loss) \
@@ -180,6 +181,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   for (float bone : c.reference_bones)
     require(bone >= 0 && bone <= 10, "field 'reference_bones' holds a bone beyond 10 m");
   for (int id : c.class_ids) require(id >= 0 && id <= 1000, "field 'class_ids' holds a bad id");
+  for (int id : c.timing_classes)
+    require(id >= 0 && id <= 1000, "field 'timing_classes' holds a bad id");
   for (float warp : c.time_warps)
     require(warp >= 0.25f && warp <= 4, "field 'time_warps' holds a factor outside 0.25-4");
   require(c.sensor_noise >= 0 && c.sensor_noise <= 0.5f,

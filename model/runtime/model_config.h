@@ -134,6 +134,10 @@ struct ModelConfig {
   // the other terms. On the whole body the term also shapes the path's movement over the
   // clip, and a path that must move in A's rhythm steps where a person would stand still.
   bool timing_about_torso = false;
+  // The classes (SBU ids) whose clips the timing term shapes; empty: every class. A strike
+  // (kick, punch, push) sets B's timing; a handover's or a handshake's small reaction is
+  // better left to the other terms than made to follow its curve in whatever direction.
+  std::vector<int> timing_classes;
   // The pose about B's torso against the recording's, apart from B's path (train/losses.h).
   bool articulation_loss = false;
   float articulation_weight = 1.0f;

@@ -60,7 +60,8 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
 }
 
 torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                          const torch::Tensor& mask, bool about_torso) {
+                          const torch::Tensor& mask, bool about_torso,
+                          const torch::Tensor& clip_weights) {
   auto movement = [about_torso](const torch::Tensor& poses) {  // [B, T]
     torch::Tensor joints = joints_of(poses);
     if (about_torso) joints = joints - joints.narrow(2, sbu::kTorso, 1);
@@ -74,7 +75,8 @@ torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& t
   // The epsilon inside the root keeps a B that stands still (no spread) at correlation 0
   // with a finite gradient.
   const torch::Tensor corr = (p * r).sum(1) / (p.pow(2).sum(1) * r.pow(2).sum(1) + 1e-12f).sqrt();
-  return (1.0f - corr).mean();
+  if (!clip_weights.defined()) return (1.0f - corr).mean();
+  return ((1.0f - corr) * clip_weights).sum() / clip_weights.sum().clamp_min(1e-12f);
 }
 
 torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,

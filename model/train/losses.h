@@ -51,9 +51,11 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
 // while a person's movement rises as A strikes and eases after; a ramp against that curve
 // scores well below 1 in correlation, and the size is left to the other terms. With
 // about_torso, m_t is the distance of B's joints from the first frame's about B's torso:
-// the pose's movement without the path's.
+// the pose's movement without the path's. clip_weights [B] (optional): the mean over the
+// batch weighs each clip so (ModelConfig::timing_classes); 0 for a batch of weight 0.
 torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                          const torch::Tensor& mask, bool about_torso = false);
+                          const torch::Tensor& mask, bool about_torso = false,
+                          const torch::Tensor& clip_weights = {});
 
 // Bone lengths [..., bones] of poses [..., J*3].
 torch::Tensor bone_lengths(const torch::Tensor& poses,

@@ -431,6 +431,22 @@ struct GeneratorLosses {
   ReachTerm reach;  // not in total: its mean is over the whole batch (reach_of_batch)
 };
 
+// Each clip's weight in the timing term: 1 for a clip of config.timing_classes (every clip
+// when it is empty: undefined, the plain mean), else 0.
+torch::Tensor timing_clip_weights(const ModelConfig& config, const torch::Tensor& labels) {
+  if (config.timing_classes.empty()) return {};
+  const torch::Tensor index = labels.to(torch::kCPU).to(torch::kLong).contiguous();
+  std::vector<float> weights(static_cast<size_t>(index.numel()), 0.0f);
+  for (int64_t i = 0; i < index.numel(); ++i) {
+    const int64_t label = index.data_ptr<int64_t>()[i];
+    if (label < 0 || label >= static_cast<int64_t>(config.class_ids.size())) continue;
+    const int id = config.class_ids[static_cast<size_t>(label)];
+    weights[static_cast<size_t>(i)] =
+        std::count(config.timing_classes.begin(), config.timing_classes.end(), id) ? 1.0f : 0.0f;
+  }
+  return torch::tensor(weights).to(labels.device());
+}
+
 // The generator's loss on the batch: the adversarial terms from the discriminators'
 // verdict on fake, and the config's reconstruction, bone, continuity, contact and ground
 // terms; the reach term's parts beside them. The terms against the recording count the
@@ -469,8 +485,9 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   if (config.velocity_loss)
     g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, fit_mask);
   if (config.timing_loss)
-    g_loss = g_loss +
-             config.timing_weight * timing_loss(fake, batch.b, fit_mask, config.timing_about_torso);
+    g_loss = g_loss + config.timing_weight * timing_loss(fake, batch.b, fit_mask,
+                                                         config.timing_about_torso,
+                                                         timing_clip_weights(config, batch.labels));
   if (config.articulation_loss)
     g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, fit_mask);
   if (config.reach_loss)

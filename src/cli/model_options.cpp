@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "datasets/sbu_format.h"
 #include "model/train/compute_threads.h"
 
 namespace reactgan::cli {
@@ -82,6 +83,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "and pose; default) or pose (B's pose about its torso, leaving B's path to "
                   "the other terms)")
       ->check(CLI::IsMember({"body", "pose"}));
+  command
+      .add_option("--timing-classes", o.timing_classes,
+                  "the classes whose clips --losses ...,timing shapes, e.g. kick,push,punch "
+                  "(default: every class)")
+      ->delimiter(',');
   command
       .add_option("--articulation-weight", o.articulation_weight,
                   "weight of --losses ...,articulation (1)")
@@ -317,6 +323,16 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
                      " shapes the timing term: add timing to --losses (e.g. --losses "
                      "adv,dm,skl,con,l1,articulation,reach,timing)");
   config.timing_about_torso = o.timing_of == "pose";
+  if (!o.timing_classes.empty() && !config.timing_loss)
+    throw InputError(
+        "--timing-classes chooses the clips of the timing term: add timing to --losses");
+  for (const std::string& name : o.timing_classes) {
+    const int id = sbu_format::class_id_from_name(name);
+    if (id == 0)
+      throw InputError("--timing-classes: unknown class '" + name +
+                       "' (give names such as kick, push, punch, or SBU ids)");
+    config.timing_classes.push_back(id);
+  }
   if (o.articulation_weight >= 0) config.articulation_weight = o.articulation_weight;
   if (o.reach_weight >= 0) config.reach_weight = o.reach_weight;
   config.attention_prior = o.paper ? 0.0f : o.attention_prior;

@@ -1231,11 +1231,14 @@ TEST_CASE("train --motion-gate is refused with the reason without a start or bey
   CHECK_FALSE(std::filesystem::exists(dir.file("m/generator.safetensors")));
 }
 
-TEST_CASE("train --timing-of pose puts the timing term on the pose about the torso", "[cli]") {
+TEST_CASE("train --timing-of pose and --timing-classes choose what the timing term shapes",
+          "[cli]") {
   TempDir dir;
+  // Shaking hands only, the term on kicks and punches: it trains, shaping no clip.
   const Result trained =
       run("train --preset tiny --epochs 1 --per-class 1 --classes shake --losses "
-          "adv,dm,skl,con,l1,articulation,reach,timing --timing-weight 5 --timing-of pose --out " +
+          "adv,dm,skl,con,l1,articulation,reach,timing --timing-weight 5 --timing-of pose "
+          "--timing-classes kick,punch --out " +
           dir.file("m"));
   INFO(trained.output);
   REQUIRE(trained.status == 0);
@@ -1243,17 +1246,25 @@ TEST_CASE("train --timing-of pose puts the timing term on the pose about the tor
   CHECK(config["timing_loss"] == true);
   CHECK(config["timing_weight"] == 5.0);
   CHECK(config["timing_about_torso"] == true);
-  // Without the term there is nothing to shape, and an unknown curve is refused by name.
-  const Result without = run("train --out " + dir.file("x") +
-                             " --epochs 1 --preset tiny "
-                             "--timing-of pose");
-  CHECK(without.status != 0);
-  CHECK_THAT(without.output, Catch::Contains("--timing-of pose") && Catch::Contains("--losses"));
-  const Result unknown = run("train --out " + dir.file("x") +
-                             " --epochs 1 --preset tiny "
-                             "--losses adv,l1,timing --timing-of feet");
-  CHECK(unknown.status != 0);
-  CHECK_THAT(unknown.output, Catch::Contains("--timing-of"));
+  CHECK(config["timing_classes"] == std::vector<int>{3, 8});  // SBU's ids of kick and punch
+  // Without the term there is nothing to shape, and an unknown curve or class is refused by
+  // name.
+  for (const std::string& options :
+       {std::string("--timing-of pose"), std::string("--timing-classes kick"),
+        std::string("--losses adv,l1,timing --timing-of feet"),
+        std::string("--losses adv,l1,timing --timing-classes kick,dance")}) {
+    const Result refused =
+        run("train --out " + dir.file("x") + " --epochs 1 --preset tiny " + options);
+    INFO(options);
+    CHECK(refused.status != 0);
+    const std::string option =
+        options.find("timing-of") != std::string::npos ? "--timing-of" : "--timing-classes";
+    CHECK_THAT(refused.output, Catch::Contains(option));
+    if (options.find("--losses") == std::string::npos)
+      CHECK_THAT(refused.output, Catch::Contains("add timing to --losses"));
+    if (options.find("dance") != std::string::npos)
+      CHECK_THAT(refused.output, Catch::Contains("'dance'"));
+  }
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 

@@ -162,6 +162,15 @@ TEST_CASE("timing loss compares when B moves and not how far", "[model][losses]"
   const torch::Tensor two = torch::cat({moving(bump, 0.3f), moving({0, 1, 2, 3, 4, 5}, 0.1f)});
   CHECK(timing_loss(two, torch::cat({recorded, recorded}), torch::ones({2, 6})).item<float>() ==
         Approx(0.5).margin(1e-3));
+  // Weighed per clip (train --timing-classes): only the ramp's clip counts, or only the
+  // right shape's; a batch of no weight costs nothing.
+  const torch::Tensor both = torch::cat({recorded, recorded});
+  CHECK(timing_loss(two, both, torch::ones({2, 6}), false, torch::tensor({0.0f, 1.0f}))
+            .item<float>() == Approx(1.0).margin(1e-3));
+  CHECK(timing_loss(two, both, torch::ones({2, 6}), false, torch::tensor({1.0f, 0.0f}))
+            .item<float>() == Approx(0.0).margin(1e-3));
+  CHECK(timing_loss(two, both, torch::ones({2, 6}), false, torch::tensor({0.0f, 0.0f}))
+            .item<float>() == Approx(0.0).margin(1e-6));
 }
 
 TEST_CASE("timing loss about the torso shapes the pose's movement and leaves the path",
