@@ -235,6 +235,27 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
 
 namespace {
 
+// --timing-weight, --timing-of and --timing-classes shape the timing term; the last two
+// are refused without it, and an unknown class is refused by name.
+void apply_timing_options(const ModelOptions& o, ModelConfig& config) {
+  if (o.timing_weight >= 0) config.timing_weight = o.timing_weight;
+  if (!o.timing_of.empty() && !config.timing_loss)
+    throw InputError("--timing-of " + o.timing_of +
+                     " shapes the timing term: add timing to --losses (e.g. --losses "
+                     "adv,dm,skl,con,l1,articulation,reach,timing)");
+  config.timing_about_torso = o.timing_of == "pose";
+  if (!o.timing_classes.empty() && !config.timing_loss)
+    throw InputError(
+        "--timing-classes chooses the clips of the timing term: add timing to --losses");
+  for (const std::string& name : o.timing_classes) {
+    const int id = sbu_format::class_id_from_name(name);
+    if (id == 0)
+      throw InputError("--timing-classes: unknown class '" + name +
+                       "' (give names such as kick, push, punch, or SBU ids)");
+    config.timing_classes.push_back(id);
+  }
+}
+
 // The motion gate is on for every model with B's start (measured on SBU's held-out people,
 // docs/evaluation.md): --motion-gate LEAD sets its lead, and asking for it where it cannot
 // apply is refused by name.
@@ -317,22 +338,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;
   if (o.motion_weight >= 0) config.motion_weight = o.motion_weight;
   if (o.velocity_weight >= 0) config.velocity_weight = o.velocity_weight;
-  if (o.timing_weight >= 0) config.timing_weight = o.timing_weight;
-  if (!o.timing_of.empty() && !config.timing_loss)
-    throw InputError("--timing-of " + o.timing_of +
-                     " shapes the timing term: add timing to --losses (e.g. --losses "
-                     "adv,dm,skl,con,l1,articulation,reach,timing)");
-  config.timing_about_torso = o.timing_of == "pose";
-  if (!o.timing_classes.empty() && !config.timing_loss)
-    throw InputError(
-        "--timing-classes chooses the clips of the timing term: add timing to --losses");
-  for (const std::string& name : o.timing_classes) {
-    const int id = sbu_format::class_id_from_name(name);
-    if (id == 0)
-      throw InputError("--timing-classes: unknown class '" + name +
-                       "' (give names such as kick, push, punch, or SBU ids)");
-    config.timing_classes.push_back(id);
-  }
+  apply_timing_options(o, config);
   if (o.articulation_weight >= 0) config.articulation_weight = o.articulation_weight;
   if (o.reach_weight >= 0) config.reach_weight = o.reach_weight;
   config.attention_prior = o.paper ? 0.0f : o.attention_prior;
