@@ -34,6 +34,14 @@ def script_parser(doc):
                                    formatter_class=argparse.RawDescriptionHelpFormatter)
 
 
+def sbu_copy_argument(doc, help_text="an SBU copy (<set>/<class>/<take>/skeleton_pos.txt)"):
+    """The arguments of a script that reads only an SBU copy; None under the docs test."""
+    parser = script_parser(doc)
+    parser.add_argument("data", help=help_text)
+    args = parser.parse_args()
+    return None if arguments_only(args, "an SBU copy") else args
+
+
 def arguments_only(args, data_is="the SBU copy crossval ran on"):
     """Exits when args.data is no folder; True under the docs test, which checks arguments only."""
     if not os.path.isdir(args.data):

@@ -32,7 +32,7 @@ import sys
 import numpy as np
 
 import reactgan
-from afd_path_and_pose import afd, arguments_only, scores, script_parser
+from afd_path_and_pose import afd, sbu_copy_argument, scores
 
 JOINTS = reactgan.joint_names
 TORSO, LEFT_HIP, RIGHT_HIP = (JOINTS.index(n) for n in ("torso", "left_hip", "right_hip"))
@@ -93,10 +93,8 @@ def movement(m):
 
 
 def main():
-    parser = script_parser(__doc__)
-    parser.add_argument("data", help="an SBU copy (<set>/<class>/<take>/skeleton_pos.txt)")
-    args = parser.parse_args()
-    if arguments_only(args, "an SBU copy"):
+    args = sbu_copy_argument(__doc__)
+    if args is None:
         return
     clips = list(clips_of(args.data))
     if not clips:

@@ -23,7 +23,7 @@ Usage (from the repository, after a build):
 """
 import numpy as np
 
-from afd_path_and_pose import arguments_only, script_parser
+from afd_path_and_pose import sbu_copy_argument
 from another_take import clips_of
 
 CLASSES = {"03": "kicking", "04": "pushing", "05": "shaking hands", "07": "exchanging",
@@ -62,10 +62,8 @@ def predictions(train, test):
 
 
 def main():
-    parser = script_parser(__doc__)
-    parser.add_argument("data", help="an SBU copy")
-    args = parser.parse_args()
-    if arguments_only(args, "an SBU copy"):
+    args = sbu_copy_argument(__doc__)
+    if args is None:
         return
     clips = [clip_facts(*clip) for clip in clips_of(args.data) if clip[1] in CLASSES]
     errors = {}  # (class, predictor) -> |error| per held-out clip
