@@ -24,6 +24,7 @@ add_library(fuzz_parsers STATIC
   ${root}/model/runtime/lstm_weights.cpp
   ${root}/model/runtime/model_config.cpp
   ${root}/model/runtime/motion_gate.cpp
+  ${root}/model/runtime/hand_reach.cpp
   ${root}/model/runtime/runtime_generator.cpp
   ${root}/model/runtime/safetensors.cpp
   ${root}/model/runtime/small_gemm.cpp

@@ -49,6 +49,7 @@ add_executable(reactgan_model_tests
   model/training_test.cpp
   model/conditioning_test.cpp
   model/motion_gate_test.cpp
+  model/hand_reach_test.cpp
   model/decoder_frame_test.cpp
   model/hostile_model_test.cpp
   model/sampler_test.cpp

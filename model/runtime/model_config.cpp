@@ -45,6 +45,7 @@ namespace reactgan {
   X(variety_samples) \
   X(motion_gate) \
   X(motion_gate_lead) \
+  X(hand_reach) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \
@@ -266,6 +267,10 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
     throw InputError(at_place(source, 0,
                               "field 'motion_gate_lead' must be from 0 to 1000 frames, and for "
                               "a causal model at most its 'lookahead'"));
+  if (config.hand_reach && (!config.motion_gate || config.joints != 15))
+    throw InputError(at_place(source, 0,
+                              "field 'hand_reach' moves SBU's hands (15 joints) as far as the "
+                              "motion gate lets B move: it needs 'joints' 15 and 'motion_gate'"));
   if (!config.default_start.empty() &&
       config.default_start.size() != static_cast<size_t>(config.joints) * 3)
     throw InputError(at_place(source, 0, "field 'default_start' needs joints x 3 values"));

@@ -92,6 +92,10 @@ struct ModelConfig {
   // still A as with one. A causal model's lead is at most its lookahead.
   bool motion_gate = false;
   int motion_gate_lead = 0;  // frames at the model's rate
+  // Each of B's hands closes its gap to A's nearer hand once within a learnt reach, by a
+  // learnt share (runtime/hand_reach.h), as a hand finishes a handshake it has begun; its
+  // strength is the motion gate's, so that it too holds for a still A. SBU's 15 joints.
+  bool hand_reach = false;
   // The start pose used when the caller has none: the mean first pose of B in training.
   std::vector<float> default_start;
 

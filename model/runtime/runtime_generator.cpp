@@ -81,6 +81,7 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.default_start = config.default_start;
   shape.motion_gate = config.motion_gate;
   shape.motion_gate_lead = config.motion_gate_lead;
+  shape.hand_reach = config.hand_reach;
   shape.fps = config.fps;
   return shape;
 }
@@ -136,6 +137,18 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
     w.motion_gate_scale = std::exp(log_scale);
     if (!std::isfinite(w.motion_gate_scale) || w.motion_gate_scale <= 0)
       throw InputError(at_place(path, 0, "tensor 'motion_gate_log_scale' is not a finite scale"));
+  }
+  if (s.hand_reach) {
+    auto length = [&](const char* name) {
+      const float value = std::exp(tensor(file, path, name, {1}).values[0]);
+      if (!std::isfinite(value) || value <= 0)
+        throw InputError(
+            at_place(path, 0, std::string("tensor '") + name + "' is not a finite length"));
+      return value;
+    };
+    w.hand_reach.radius = length("hand_reach_log_radius");
+    w.hand_reach.contact = length("hand_reach_log_contact");
+    w.hand_reach.softness = length("hand_reach_log_softness");
   }
   pack_transposes(w);
   return g;
@@ -415,8 +428,12 @@ void RuntimeGenerator::gate_motion(const std::vector<const float*>& a, int frame
     MotionGate gate(shape_.motion_gate_lead, weights_.motion_gate_scale);
     for (int t = 0; t < frames; ++t) gate.push(a[k] + static_cast<size_t>(t) * dims, dims);
     const Eigen::VectorXf start = initial_pose(k < starts.size() ? starts[k] : nullptr);
-    for (int t = 0; t < frames; ++t)
-      gate_pose(gate.at(t), start.data(), dims, out[k].data() + static_cast<size_t>(t) * dims);
+    for (int t = 0; t < frames; ++t) {
+      float* pose = out[k].data() + static_cast<size_t>(t) * dims;
+      gate_pose(gate.at(t), start.data(), dims, pose);
+      if (shape_.hand_reach)
+        weights_.hand_reach.apply(gate.at(t), a[k] + static_cast<size_t>(t) * dims, pose);
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "model/runtime/decoder_frame.h"
+#include "model/runtime/hand_reach.h"
 #include "model/runtime/lstm_weights.h"
 
 namespace reactgan::runtime {
@@ -30,6 +31,7 @@ struct GeneratorShape {
   std::vector<float> default_start;  // the start without one given (conditioned models)
   bool motion_gate = false;          // B's motion gated by A's (runtime/motion_gate.h)
   int motion_gate_lead = 0;          // frames
+  bool hand_reach = false;           // B's hands reach A's (runtime/hand_reach.h)
   float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
@@ -100,6 +102,7 @@ class RuntimeGenerator {
     RowMatrix output;           // [dims, D]
     Eigen::VectorXf output_bias;
     float motion_gate_scale = 0;  // metres (runtime/motion_gate.h), with shape().motion_gate
+    HandReach hand_reach;         // with shape().hand_reach
     // The transposes of the matrices above, packed once at load for small_gemm
     // (model/runtime/small_gemm.h): a product with a few columns then reads the weights in
     // the order the AVX-512 kernel uses them, where Eigen's GEMV reduces across every row
@@ -109,7 +112,8 @@ class RuntimeGenerator {
   const Weights& weights() const { return weights_; }
 
  private:
-  // B's motion gated by A's (shape().motion_gate): out[k] from starts[k] by a[k]'s motion.
+  // B's motion gated by A's (shape().motion_gate): out[k] from starts[k] by a[k]'s motion;
+  // then B's hands reach A's by as much (shape().hand_reach).
   void gate_motion(const std::vector<const float*>& a, int frames,
                    const std::vector<const float*>& starts,
                    std::vector<std::vector<float>>& out) const;

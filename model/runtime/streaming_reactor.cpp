@@ -113,6 +113,7 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   Eigen::VectorXf pose(s.dims());
   pose_of_state(s, b_frame_, state.data(), pose.data());
   if (s.motion_gate) gate_pose(gate_.at(decoded_), start_.data(), s.dims(), pose.data());
+  if (s.hand_reach) w.hand_reach.apply(gate_.at(decoded_), a_.col(decoded_).data(), pose.data());
   ++decoded_;
   std::vector<float> world(s.dims());
   for (int j = 0; j < s.joints; ++j) {

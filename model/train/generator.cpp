@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/skeleton.h"
+#include "model/runtime/hand_reach.h"
 #include "model/train/internal/decoder_frames.h"
 #include "model/train/internal/fused_decoder.h"
 #include "model/train/internal/fused_encoder.h"
@@ -55,6 +56,16 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.motion_gate)
     motion_gate_log_scale =
         register_parameter("motion_gate_log_scale", torch::full({1}, std::log(0.03f)));
+  // From runtime::HandReach's defaults: a hand within 30 cm of A's closes to 10 cm.
+  if (config.hand_reach) {
+    const runtime::HandReach reach;
+    hand_reach_log_radius =
+        register_parameter("hand_reach_log_radius", torch::full({1}, std::log(reach.radius)));
+    hand_reach_log_contact =
+        register_parameter("hand_reach_log_contact", torch::full({1}, std::log(reach.contact)));
+    hand_reach_log_softness =
+        register_parameter("hand_reach_log_softness", torch::full({1}, std::log(reach.softness)));
+  }
 }
 
 torch::Tensor ReactionGeneratorImpl::motion_gate(const torch::Tensor& a,
@@ -72,6 +83,42 @@ torch::Tensor ReactionGeneratorImpl::motion_gate(const torch::Tensor& a,
   const torch::Tensor scale = motion_gate_log_scale.exp().square();
   // Clamped so that a still A under a vanishing scale gives 0 (B holds), not 0 / 0.
   return (reach / (reach + scale).clamp_min(1e-20)).unsqueeze(2);
+}
+
+torch::Tensor ReactionGeneratorImpl::reach_hands(const torch::Tensor& b, const torch::Tensor& a,
+                                                 const torch::Tensor& gate) const {
+  using runtime::HandReach;
+  const int64_t batch = b.size(0), frames = b.size(1);
+  const torch::Tensor a_joints = a.view({batch, frames, -1, 3});
+  const torch::Tensor b_joints = b.reshape({batch, frames, -1, 3});
+  const auto long_options = torch::TensorOptions().dtype(torch::kLong).device(b.device());
+  const torch::Tensor a_hands =
+      a_joints.index_select(2, torch::tensor({sbu::kLeftHand, sbu::kRightHand}, long_options));
+  auto length = [](const torch::Tensor& v) {
+    return (v.square().sum(-1) + HandReach::kEpsilon).sqrt();  // finite gradient at 0
+  };
+  const torch::Tensor radius = hand_reach_log_radius.exp();
+  const torch::Tensor contact = hand_reach_log_contact.exp();
+  const torch::Tensor softness = hand_reach_log_softness.exp();
+  torch::Tensor moved = b_joints;
+  for (const auto& [hand, elbow] :
+       {std::pair{sbu::kLeftHand, sbu::kLeftElbow}, std::pair{sbu::kRightHand, sbu::kRightElbow}}) {
+    const torch::Tensor b_hand = b_joints.select(2, hand);  // [B, T, 3]
+    // A's hand nearer B's, as a soft minimum over both (no jump where they tie).
+    const torch::Tensor to_each = length(a_hands - b_hand.unsqueeze(2));  // [B, T, 2]
+    const torch::Tensor weights = torch::softmax(-to_each / HandReach::kNearness, 2);
+    const torch::Tensor target = (weights.unsqueeze(3) * a_hands).sum(2);
+    const torch::Tensor gap = target - b_hand;
+    const torch::Tensor distance = length(gap).unsqueeze(2);  // [B, T, 1]
+    const torch::Tensor share = gate * torch::sigmoid((radius - distance) / softness) *
+                                (1 - contact / distance).clamp_min(0);
+    const torch::Tensor step = share * gap;
+    const torch::Tensor offsets = torch::zeros_like(b_joints);
+    offsets.select(2, hand).copy_(step);
+    offsets.select(2, elbow).copy_(HandReach::kElbowShare * step);
+    moved = moved + offsets;
+  }
+  return moved.reshape(b.sizes());
 }
 
 torch::Tensor ReactionGeneratorImpl::encode(const torch::Tensor& a) {
@@ -141,7 +188,9 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   GeneratorOutput out = forward_ungated(a, mask, lengths, start, noise);
   if (!config.motion_gate) return out;
   const torch::Tensor origin = initial_pose(a, start).unsqueeze(1);  // [B, 1, J*3]
-  out.poses = origin + motion_gate(a, mask) * (out.poses - origin);
+  const torch::Tensor gate = motion_gate(a, mask);
+  out.poses = origin + gate * (out.poses - origin);
+  if (config.hand_reach) out.poses = reach_hands(out.poses, a, gate);
   return out;
 }
 

@@ -117,6 +117,10 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_flag("--no-motion-gate", o.no_motion_gate,
                    "B moves on the decoder's own clock, as much for a still A as with one "
                    "(the models before 2026-12-20)");
+  command.add_flag("--hand-reach", o.hand_reach,
+                   "each of B's hands closes its gap to A's nearer hand once within a learnt "
+                   "reach (from 30 cm to a learnt 10 cm), as a hand finishes the handshake it "
+                   "has begun; as strong as the motion gate (needs it; not with --paper)");
   command.add_flag("--discriminator-a,!--no-discriminator-a", o.discriminator_sees_a,
                    "the discriminators judge B beside the A it answers, so that a B moving at "
                    "the wrong time is fake (the paper's discriminators see B alone)");
@@ -277,6 +281,18 @@ void apply_motion_gate(const ModelOptions& o, ModelConfig& config) {
   config.motion_gate_lead = lead;
 }
 
+// The hand reach moves B's hands as far as the motion gate lets B move, so it needs the gate.
+void apply_hand_reach(const ModelOptions& o, ModelConfig& config) {
+  if (!o.hand_reach) return;
+  if (o.paper)
+    throw InputError("--hand-reach and --paper: the paper's generator has no hand reach");
+  if (!config.motion_gate)
+    throw InputError(
+        "--hand-reach reaches as far as the motion gate lets B move: it needs the gate (drop "
+        "--no-motion-gate; --condition start)");
+  config.hand_reach = true;
+}
+
 }  // namespace
 
 ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
@@ -318,6 +334,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (!o.paper) config.idle_pads = o.idle_pads, config.still_pairs = o.still_pairs;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   apply_motion_gate(o, config);
+  apply_hand_reach(o, config);
   config.discriminator_sees_a = o.discriminator_sees_a && !o.paper;
   if (o.encoder_motion_gain > 0 && !o.paper) config.encoder_motion_gain = o.encoder_motion_gain;
   config.decoder_frame = o.paper ? "a" : o.decoder_frame;

@@ -31,6 +31,7 @@ struct ModelOptions {
   bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)
   int motion_gate_lead = -1;                   // --motion-gate LEAD (-1: the default, 0)
   bool no_motion_gate = false;                 // --no-motion-gate
+  bool hand_reach = false;                     // --hand-reach
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   std::vector<float> b_turns;                  // --b-turn: augmentation, degrees

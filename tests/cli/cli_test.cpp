@@ -1268,6 +1268,29 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
+TEST_CASE("train --hand-reach writes a model whose hands reach, and is refused without the gate",
+          "[cli]") {
+  TempDir dir;
+  const Result trained =
+      run("train --preset tiny --epochs 1 --per-class 1 --classes shake "
+          "--hand-reach --out " +
+          dir.file("m"));
+  INFO(trained.output);
+  REQUIRE(trained.status == 0);
+  const nlohmann::json config = nlohmann::json::parse(std::ifstream(dir.file("m/config.json")));
+  CHECK(config["hand_reach"] == true);
+  CHECK(config["motion_gate"] == true);
+  for (const std::string& options :
+       {std::string("--paper"), std::string("--no-motion-gate"), std::string("--condition none")}) {
+    const Result refused =
+        run("train --out " + dir.file("x") + " --epochs 1 --preset tiny --hand-reach " + options);
+    INFO(options);
+    CHECK(refused.status != 0);
+    CHECK_THAT(refused.output, Catch::Contains("--hand-reach"));
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
+}
+
 TEST_CASE("train --fold 0 trains on every clip (the model users get) - eval then says no test set",
           "[cli]") {
   TempDir dir;

@@ -94,20 +94,12 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
     const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
     REQUIRE(runtime.shape().motion_gate);
     CHECK(runtime.weights().motion_gate_scale == Approx(0.3f));
-    const std::vector<float> offline =
-        runtime.forward(pair.a.positions.data(), pair.a.frames, nullptr, pair.b.positions.data());
-    CHECK(max_difference(poses, offline) <= 1e-5f);
-    // Several clips at once take the fused decoder: the same gate per clip.
-    const std::vector<const float*> many(6, pair.a.positions.data());
-    const auto fused = runtime.forward(many, pair.a.frames, nullptr,
-                                       std::vector<const float*>(6, pair.b.positions.data()));
-    CHECK(max_difference(poses, fused[5]) <= 1e-5f);
-
-    runtime::StreamingReactor reactor(runtime);
-    reactor.set_start(world.b.positions.data());
-    const auto streamed = testing::streamed_reaction(reactor, world.a);
-    REQUIRE(streamed.size() == static_cast<size_t>(world.a.frames));
-    CHECK(testing::streamed_vs_offline(streamed, offline, transform) <= 2e-5f);
+    const testing::RuntimeAgreement agreement =
+        testing::runtime_agreement(poses, runtime, world, pair, transform);
+    CHECK(agreement.offline_error <= 1e-5f);
+    CHECK(agreement.batched_error <= 1e-5f);  // several clips take the fused decoder
+    REQUIRE(agreement.streamed_frames == static_cast<size_t>(world.a.frames));
+    CHECK(agreement.streamed_error <= 2e-5f);
   }
 }
 
@@ -159,14 +151,7 @@ TEST_CASE("with the motion gate B stands still for an A that does and training l
           "[model][training][motion_gate]") {
   TempDir dir;
   const std::vector<Interaction> data = testing::synthetic(1, {5, 8}, {"s01s02", "s02s03"});
-  TrainRequest request;
-  request.config = preset_config("tiny");
-  request.config.condition = "start";
-  request.config.decode = "residual";
-  request.config.motion_gate = true;
-  request.config.batch_size = 4;
-  request.model_dir = dir.path().string();
-  request.epochs = 3;
+  TrainRequest request = testing::tiny_gated_request(dir.path().string());
   REQUIRE(train_reaction_gan(request, data, data).epochs_done == 3);
 
   const runtime::RuntimeGenerator runtime =

@@ -48,4 +48,34 @@ inline std::vector<std::vector<float>> streamed_reaction(runtime::StreamingReact
   return streamed;
 }
 
+// How far the runtime's three paths are from LibTorch's poses [T, 45] for one clip: one
+// clip offline, six at once (the fused decoder) and streamed from A in world space with
+// B's start (world), against the normalised pair LibTorch saw.
+struct RuntimeAgreement {
+  std::vector<float> offline;  // the runtime's B for the clip, normalised
+  float offline_error = 0, batched_error = 0, streamed_error = 0;
+  size_t streamed_frames = 0;
+};
+
+inline RuntimeAgreement runtime_agreement(const torch::Tensor& poses,
+                                          const runtime::RuntimeGenerator& runtime,
+                                          const Interaction& world, const Interaction& normalised,
+                                          const NormalisingTransform& transform) {
+  RuntimeAgreement agreement;
+  const Motion& a = normalised.a;
+  agreement.offline =
+      runtime.forward(a.positions.data(), a.frames, nullptr, normalised.b.positions.data());
+  agreement.offline_error = max_difference(poses, agreement.offline);
+  const auto batched =
+      runtime.forward(std::vector<const float*>(6, a.positions.data()), a.frames, nullptr,
+                      std::vector<const float*>(6, normalised.b.positions.data()));
+  agreement.batched_error = max_difference(poses, batched[5]);
+  runtime::StreamingReactor reactor(runtime);
+  reactor.set_start(world.b.positions.data());
+  const auto streamed = streamed_reaction(reactor, world.a);
+  agreement.streamed_frames = streamed.size();
+  agreement.streamed_error = streamed_vs_offline(streamed, agreement.offline, transform);
+  return agreement;
+}
+
 }  // namespace reactgan::testing

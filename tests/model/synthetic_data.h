@@ -6,6 +6,7 @@
 
 #include "core/normalisation.h"
 #include "datasets/synthetic.h"
+#include "model/train/trainer.h"
 
 namespace reactgan::testing {
 
@@ -20,6 +21,20 @@ inline std::vector<Interaction> synthetic(int per_class, std::vector<int> classe
   std::vector<Interaction> out = synthesise_dataset(options);
   for (Interaction& interaction : out) normalise(interaction);
   return out;
+}
+
+// Three epochs of a tiny model with B's start, residual decoding and the motion gate, into
+// model_dir, batches of 4.
+inline TrainRequest tiny_gated_request(const std::string& model_dir) {
+  TrainRequest request;
+  request.config = preset_config("tiny");
+  request.config.condition = "start";
+  request.config.decode = "residual";
+  request.config.motion_gate = true;
+  request.config.batch_size = 4;
+  request.model_dir = model_dir;
+  request.epochs = 3;
+  return request;
 }
 
 }  // namespace reactgan::testing
