@@ -78,6 +78,7 @@ namespace reactgan {
   X(reach_loss) \
   X(reach_weight) \
   X(learning_rate) \
+  X(structure_learning_rate) \
   X(batch_size) \
   X(seed) \
   X(fps) \
@@ -168,6 +169,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   require(c.encoder_motion_gain >= 0.1f && c.encoder_motion_gain <= 100.0f,
           "field 'encoder_motion_gain' must be from 0.1 to 100");
   require(c.learning_rate > 0 && c.learning_rate <= 1, "field 'learning_rate' must be in (0, 1]");
+  require(c.structure_learning_rate >= 0 && c.structure_learning_rate <= 1,
+          "field 'structure_learning_rate' must be from 0 (learning_rate) to 1");
   require(c.real_label > 0 && c.real_label <= 1, "field 'real_label' must be in (0, 1]");
   for (float weight :
        {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight, c.interaction_weight,

@@ -154,6 +154,10 @@ struct ModelConfig {
   // RMSprop. The paper's 0.01 diverges here (SBU fold 1, sbu preset: validation AFD
   // 17 m^2 after one epoch, 46 after five); 0.001 reaches 0.19 (epoch 49). See the README.
   float learning_rate = 0.001f;
+  // The learning rate of the generator's few structural lengths (the motion gate's scale,
+  // the hand reach's lengths: log metres); 0: learning_rate. RMSprop steps each parameter by
+  // about its learning rate, so at 0.001 a log length moves at most 0.4 in SBU's 400 steps.
+  float structure_learning_rate = 0.0f;
   int batch_size = 32;
   uint64_t seed = 1;
   float fps = 15.0f;

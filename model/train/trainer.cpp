@@ -208,6 +208,27 @@ Module on_device(Module module, const torch::Device& device) {
   return module;
 }
 
+// The generator's structural lengths (log metres) take config.structure_learning_rate, the
+// rest config.learning_rate; without a rate of their own, one group as before.
+torch::optim::RMSprop generator_optimizer_of(ReactionGenerator& generator,
+                                             const ModelConfig& config) {
+  const torch::optim::RMSpropOptions network(config.learning_rate);
+  if (config.structure_learning_rate <= 0)
+    return torch::optim::RMSprop(generator->parameters(), network);
+  std::vector<torch::Tensor> weights, lengths;
+  for (const auto& item : generator->named_parameters()) {
+    const bool structural =
+        item.key().rfind("motion_gate_", 0) == 0 || item.key().rfind("hand_reach_", 0) == 0;
+    (structural ? lengths : weights).push_back(item.value());
+  }
+  std::vector<torch::optim::OptimizerParamGroup> groups;
+  groups.emplace_back(weights, std::make_unique<torch::optim::RMSpropOptions>(network));
+  if (!lengths.empty())
+    groups.emplace_back(
+        lengths, std::make_unique<torch::optim::RMSpropOptions>(config.structure_learning_rate));
+  return torch::optim::RMSprop(groups, network);
+}
+
 struct TrainingState {
   torch::Device device;
   ReactionGenerator generator;
@@ -225,8 +246,7 @@ struct TrainingState {
         generator(on_device(ReactionGenerator(config), device)),
         average(on_device(ReactionGenerator(config), device)),
         discriminator(on_device(DualDiscriminator(config), device)),
-        generator_optimizer(generator->parameters(),
-                            torch::optim::RMSpropOptions(config.learning_rate)),
+        generator_optimizer(generator_optimizer_of(generator, config)),
         discriminator_optimizer(discriminator->parameters(),
                                 torch::optim::RMSpropOptions(config.learning_rate)) {
     copy_weights(generator, average);

@@ -65,6 +65,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option(
       "--lr", o.learning_rate,
       "RMSprop learning rate (default 0.001; the paper's 0.01 diverges, see README)");
+  command
+      .add_option("--structure-lr", o.structure_learning_rate,
+                  "RMSprop learning rate of the generator's structural lengths, the motion "
+                  "gate's scale and the hand reach's (log metres; default: --lr's, at which "
+                  "they barely move from where they start)")
+      ->check(CLI::Range(0.0f, 1.0f));
   command.add_option("--batch-size", o.batch_size, "sequences per batch")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -327,6 +333,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
       !config.l1_loss && !has("l2"))
     throw InputError("--losses: at least one loss term is needed");
   if (o.learning_rate > 0) config.learning_rate = o.learning_rate;
+  config.structure_learning_rate = o.structure_learning_rate;
   config.batch_size = o.batch_size;
   config.mirror = o.mirror && !o.paper;
   if (!o.paper) config.time_warps = o.time_warps, config.body_scales = o.body_scales;

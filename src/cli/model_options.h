@@ -22,7 +22,8 @@ struct ModelOptions {
   std::string condition = "start", decode = "residual";
   bool paper = false;  // the paper's own mode: no start state, absolute poses, its five losses
   bool no_dm = false;
-  float learning_rate = -1;  // < 0: the config's default
+  float learning_rate = -1;           // < 0: the config's default
+  float structure_learning_rate = 0;  // --structure-lr (0: --lr's)
   int batch_size = 32;
   bool windows = false;
   bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)

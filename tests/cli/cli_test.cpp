@@ -1268,18 +1268,19 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
-TEST_CASE("train --hand-reach writes a model whose hands reach, and is refused without the gate",
+TEST_CASE("train --hand-reach and --structure-lr write a reaching model, refused without the gate",
           "[cli]") {
   TempDir dir;
   const Result trained =
       run("train --preset tiny --epochs 1 --per-class 1 --classes shake "
-          "--hand-reach --out " +
+          "--hand-reach --structure-lr 0.02 --out " +
           dir.file("m"));
   INFO(trained.output);
   REQUIRE(trained.status == 0);
   const nlohmann::json config = nlohmann::json::parse(std::ifstream(dir.file("m/config.json")));
   CHECK(config["hand_reach"] == true);
   CHECK(config["motion_gate"] == true);
+  CHECK(config["structure_learning_rate"] == Approx(0.02));
   for (const std::string& options :
        {std::string("--paper"), std::string("--no-motion-gate"), std::string("--condition none")}) {
     const Result refused =

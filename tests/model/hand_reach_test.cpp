@@ -177,22 +177,31 @@ TEST_CASE("LibTorch, the runtime and the streaming reactor reach alike, and a st
   CHECK(farthest == 0.0f);
 }
 
-TEST_CASE("training learns the hand reach with a finite gradient",
+TEST_CASE("training learns the hand reach, faster with a learning rate of its own",
           "[model][training][hand_reach]") {
-  TempDir dir;
   const std::vector<Interaction> data = testing::synthetic(1, {5, 7}, {"s01s02", "s02s03"});
-  TrainRequest request = testing::tiny_gated_request(dir.path().string());
-  request.config.hand_reach = true;
-  REQUIRE(train_reaction_gan(request, data, data).epochs_done == 3);
-  const runtime::RuntimeGenerator runtime =
-      runtime::RuntimeGenerator::load(dir.file("generator.safetensors"));
-  const runtime::HandReach& learnt = runtime.weights().hand_reach;
+  auto train = [&](float structure_learning_rate) {
+    TempDir dir;
+    TrainRequest request = testing::tiny_gated_request(dir.path().string());
+    request.config.hand_reach = true;
+    request.config.structure_learning_rate = structure_learning_rate;
+    REQUIRE(train_reaction_gan(request, data, data).epochs_done == 3);
+    return runtime::RuntimeGenerator::load(dir.file("generator.safetensors")).weights();
+  };
+  const runtime::RuntimeGenerator::Weights slow = train(0.0f), fast = train(0.05f);
+  const runtime::HandReach& learnt = slow.hand_reach;
   INFO("radius " << learnt.radius << ", contact " << learnt.contact << ", softness "
-                 << learnt.softness);
+                 << learnt.softness << "; with its own rate " << fast.hand_reach.radius);
   // The losses reached the reach (from 0.3, 0.1, 0.05) and left it finite.
   CHECK(learnt.radius != Approx(0.3f).epsilon(1e-6));
   CHECK(learnt.contact != Approx(0.1f).epsilon(1e-6));
   CHECK(std::isfinite(learnt.radius * learnt.contact * learnt.softness));
+  // At the network's rate a log length moves by about that rate per step; at 0.05 by 50
+  // times more, the motion gate's scale too.
+  auto moved = [](float value, float from) { return std::abs(std::log(value / from)); };
+  CHECK(moved(fast.hand_reach.radius, 0.3f) > 5 * moved(learnt.radius, 0.3f));
+  CHECK(moved(fast.motion_gate_scale, 0.03f) > 5 * moved(slow.motion_gate_scale, 0.03f));
+  CHECK(std::isfinite(fast.hand_reach.radius * fast.hand_reach.contact * fast.motion_gate_scale));
 }
 
 TEST_CASE("a hand reach with no finite length is refused, and it needs the gate and SBU's joints",
