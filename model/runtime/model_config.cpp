@@ -46,6 +46,7 @@ namespace reactgan {
   X(motion_gate) \
   X(motion_gate_lead) \
   X(hand_reach) \
+  X(path_gate) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \
@@ -274,6 +275,10 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
     throw InputError(at_place(source, 0,
                               "field 'hand_reach' moves SBU's hands (15 joints) as far as the "
                               "motion gate lets B move: it needs 'joints' 15 and 'motion_gate'"));
+  if (config.path_gate && (!config.motion_gate || config.joints != 15))
+    throw InputError(at_place(source, 0,
+                              "field 'path_gate' gates the way of SBU's torso (15 joints) "
+                              "beside the motion gate: it needs 'joints' 15 and 'motion_gate'"));
   if (!config.default_start.empty() &&
       config.default_start.size() != static_cast<size_t>(config.joints) * 3)
     throw InputError(at_place(source, 0, "field 'default_start' needs joints x 3 values"));

@@ -96,6 +96,13 @@ struct ModelConfig {
   // learnt share (runtime/hand_reach.h), as a hand finishes a handshake it has begun; its
   // strength is the motion gate's, so that it too holds for a still A. SBU's 15 joints.
   bool hand_reach = false;
+  // B's way over the floor gated by A's (a motion-gated model): B's torso's horizontal
+  // displacement since its start is kept by g_t = p_t^2 / (p_t^2 + s^2), where p_t is the
+  // farthest A's torso has gone over the floor from its first frame up to frame t +
+  // motion_gate_lead and s a learnt scale (from 3 cm); B's pose about its torso is the
+  // motion gate's. So B steps as far as A does: a handover's B keeps its place while a
+  // pushed B steps back (runtime/motion_gate.h). SBU's 15 joints.
+  bool path_gate = false;
   // The start pose used when the caller has none: the mean first pose of B in training.
   std::vector<float> default_start;
 
@@ -154,9 +161,10 @@ struct ModelConfig {
   // RMSprop. The paper's 0.01 diverges here (SBU fold 1, sbu preset: validation AFD
   // 17 m^2 after one epoch, 46 after five); 0.001 reaches 0.19 (epoch 49). See the README.
   float learning_rate = 0.001f;
-  // The learning rate of the generator's few structural lengths (the motion gate's scale,
-  // the hand reach's lengths: log metres); 0: learning_rate. RMSprop steps each parameter by
-  // about its learning rate, so at 0.001 a log length moves at most 0.4 in SBU's 400 steps.
+  // The learning rate of the generator's few structural lengths (the motion and path
+  // gates' scales, the hand reach's lengths: log metres); 0: learning_rate. RMSprop steps each
+  // parameter by about its learning rate, so at 0.001 a log length moves at most 0.4 in SBU's 400
+  // steps.
   float structure_learning_rate = 0.0f;
   int batch_size = 32;
   uint64_t seed = 1;

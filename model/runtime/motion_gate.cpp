@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/skeleton.h"
+
 namespace reactgan::runtime {
 
 float distance_from_first(const float* first, const float* frame, int dims) {
@@ -16,9 +18,18 @@ float distance_from_first(const float* first, const float* frame, int dims) {
   return joints > 0 ? sum / static_cast<float>(joints) : 0.0f;
 }
 
+float torso_path_from_first(const float* first, const float* frame, int dims) {
+  if (dims <= 3 * sbu::kTorso + 2) return 0.0f;
+  const float dx = frame[3 * sbu::kTorso] - first[3 * sbu::kTorso];
+  const float dz = frame[3 * sbu::kTorso + 2] - first[3 * sbu::kTorso + 2];
+  return std::sqrt(dx * dx + dz * dz);
+}
+
 void MotionGate::push(const float* a_frame, int dims) {
   if (first_.empty()) first_.assign(a_frame, a_frame + dims);
-  const float distance = distance_from_first(first_.data(), a_frame, dims);
+  const float distance = measure_ == GateMeasure::body
+                             ? distance_from_first(first_.data(), a_frame, dims)
+                             : torso_path_from_first(first_.data(), a_frame, dims);
   farthest_.push_back(farthest_.empty() ? distance : std::max(farthest_.back(), distance));
 }
 
@@ -32,6 +43,14 @@ float MotionGate::at(int t) const {
 
 void gate_pose(float gate, const float* start, int dims, float* pose) {
   for (int i = 0; i < dims; ++i) pose[i] = start[i] + gate * (pose[i] - start[i]);
+}
+
+void gate_path(float gate, const float* start, int dims, float* pose) {
+  if (dims <= 3 * sbu::kTorso + 2) return;
+  const float kept_away = 1.0f - gate;
+  const float dx = kept_away * (pose[3 * sbu::kTorso] - start[3 * sbu::kTorso]);
+  const float dz = kept_away * (pose[3 * sbu::kTorso + 2] - start[3 * sbu::kTorso + 2]);
+  for (int j = 0; j < dims / 3; ++j) pose[3 * j] -= dx, pose[3 * j + 2] -= dz;
 }
 
 }  // namespace reactgan::runtime

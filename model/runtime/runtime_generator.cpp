@@ -82,6 +82,7 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.motion_gate = config.motion_gate;
   shape.motion_gate_lead = config.motion_gate_lead;
   shape.hand_reach = config.hand_reach;
+  shape.path_gate = config.path_gate;
   shape.fps = config.fps;
   return shape;
 }
@@ -132,20 +133,17 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
   }
   w.output = matrix(tensor(file, path, "output.weight", {state, decoder}));
   w.output_bias = vector(tensor(file, path, "output.bias", {state}));
-  if (s.motion_gate) {
-    const float log_scale = tensor(file, path, "motion_gate_log_scale", {1}).values[0];
-    w.motion_gate_scale = std::exp(log_scale);
-    if (!std::isfinite(w.motion_gate_scale) || w.motion_gate_scale <= 0)
-      throw InputError(at_place(path, 0, "tensor 'motion_gate_log_scale' is not a finite scale"));
-  }
+  // The structural lengths are stored as logs (metres), so that training keeps them positive.
+  auto length = [&](const char* name) {
+    const float value = std::exp(tensor(file, path, name, {1}).values[0]);
+    if (!std::isfinite(value) || value <= 0)
+      throw InputError(
+          at_place(path, 0, std::string("tensor '") + name + "' is not a finite length"));
+    return value;
+  };
+  if (s.motion_gate) w.motion_gate_scale = length("motion_gate_log_scale");
+  if (s.path_gate) w.path_gate_scale = length("path_gate_log_scale");
   if (s.hand_reach) {
-    auto length = [&](const char* name) {
-      const float value = std::exp(tensor(file, path, name, {1}).values[0]);
-      if (!std::isfinite(value) || value <= 0)
-        throw InputError(
-            at_place(path, 0, std::string("tensor '") + name + "' is not a finite length"));
-      return value;
-    };
     w.hand_reach.radius = length("hand_reach_log_radius");
     w.hand_reach.contact = length("hand_reach_log_contact");
     w.hand_reach.softness = length("hand_reach_log_softness");
@@ -426,11 +424,17 @@ void RuntimeGenerator::gate_motion(const std::vector<const float*>& a, int frame
   const int dims = shape_.dims();
   for (size_t k = 0; k < out.size(); ++k) {
     MotionGate gate(shape_.motion_gate_lead, weights_.motion_gate_scale);
-    for (int t = 0; t < frames; ++t) gate.push(a[k] + static_cast<size_t>(t) * dims, dims);
+    MotionGate path_gate(shape_.motion_gate_lead, weights_.path_gate_scale,
+                         GateMeasure::torso_path);
+    for (int t = 0; t < frames; ++t) {
+      gate.push(a[k] + static_cast<size_t>(t) * dims, dims);
+      path_gate.push(a[k] + static_cast<size_t>(t) * dims, dims);
+    }
     const Eigen::VectorXf start = initial_pose(k < starts.size() ? starts[k] : nullptr);
     for (int t = 0; t < frames; ++t) {
       float* pose = out[k].data() + static_cast<size_t>(t) * dims;
       gate_pose(gate.at(t), start.data(), dims, pose);
+      if (shape_.path_gate) gate_path(path_gate.at(t), start.data(), dims, pose);
       if (shape_.hand_reach)
         weights_.hand_reach.apply(gate.at(t), a[k] + static_cast<size_t>(t) * dims, pose);
     }

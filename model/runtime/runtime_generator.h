@@ -32,6 +32,7 @@ struct GeneratorShape {
   bool motion_gate = false;          // B's motion gated by A's (runtime/motion_gate.h)
   int motion_gate_lead = 0;          // frames
   bool hand_reach = false;           // B's hands reach A's (runtime/hand_reach.h)
+  bool path_gate = false;            // B's path gated by A's torso's (runtime/motion_gate.h)
   float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
@@ -103,6 +104,7 @@ class RuntimeGenerator {
     Eigen::VectorXf output_bias;
     float motion_gate_scale = 0;  // metres (runtime/motion_gate.h), with shape().motion_gate
     HandReach hand_reach;         // with shape().hand_reach
+    float path_gate_scale = 0;    // metres, with shape().path_gate
     // The transposes of the matrices above, packed once at load for small_gemm
     // (model/runtime/small_gemm.h): a product with a few columns then reads the weights in
     // the order the AVX-512 kernel uses them, where Eigen's GEMV reduces across every row
@@ -113,7 +115,8 @@ class RuntimeGenerator {
 
  private:
   // B's motion gated by A's (shape().motion_gate): out[k] from starts[k] by a[k]'s motion;
-  // then B's hands reach A's by as much (shape().hand_reach).
+  // then B's path by A's torso's (shape().path_gate), and B's hands reach A's as far as the
+  // motion gate lets B move (shape().hand_reach).
   void gate_motion(const std::vector<const float*>& a, int frames,
                    const std::vector<const float*>& starts,
                    std::vector<std::vector<float>>& out) const;

@@ -31,6 +31,8 @@ void StreamingReactor::reset() {
   start_world_.clear();
   b_frame_ = {};
   gate_ = MotionGate(s.motion_gate_lead, generator_.weights().motion_gate_scale);
+  path_gate_ =
+      MotionGate(s.motion_gate_lead, generator_.weights().path_gate_scale, GateMeasure::torso_path);
 }
 
 void StreamingReactor::set_start(const float* b_world) {
@@ -65,6 +67,7 @@ std::optional<std::vector<float>> StreamingReactor::push(const float* a_world) {
   for (int j = 0; j < s.joints; ++j) a.segment<3>(3 * j) = transform_.apply(frame.at(0, j));
   if (frames_ == 0) first_a_ = a;
   if (s.motion_gate) gate_.push(a.data(), s.dims());
+  if (s.path_gate) path_gate_.push(a.data(), s.dims());
   // The encoder reads A's first pose plus the gain times its motion since, as offline.
   const Eigen::VectorXf heard =
       s.encoder_motion_gain == 1.0f ? a : first_a_ + s.encoder_motion_gain * (a - first_a_);
@@ -113,6 +116,7 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   Eigen::VectorXf pose(s.dims());
   pose_of_state(s, b_frame_, state.data(), pose.data());
   if (s.motion_gate) gate_pose(gate_.at(decoded_), start_.data(), s.dims(), pose.data());
+  if (s.path_gate) gate_path(path_gate_.at(decoded_), start_.data(), s.dims(), pose.data());
   if (s.hand_reach) w.hand_reach.apply(gate_.at(decoded_), a_.col(decoded_).data(), pose.data());
   ++decoded_;
   std::vector<float> world(s.dims());

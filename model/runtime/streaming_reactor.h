@@ -44,6 +44,7 @@ class StreamingReactor {
   Eigen::VectorXf first_a_;            // A's first frame, normalised (the encoder's view)
   Eigen::VectorXf start_;              // B's start in A's frame (the motion gate's origin)
   MotionGate gate_{0, 0.0f};           // with shape().motion_gate
+  MotionGate path_gate_{0, 0.0f};      // with shape().path_gate
   Eigen::VectorXf h_, c_, step_input_;
   Eigen::VectorXf hidden_, alpha_;  // attention scratch
   std::vector<float> start_world_;  // empty: none given

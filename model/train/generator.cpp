@@ -56,6 +56,9 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.motion_gate)
     motion_gate_log_scale =
         register_parameter("motion_gate_log_scale", torch::full({1}, std::log(0.03f)));
+  if (config.path_gate)
+    path_gate_log_scale =
+        register_parameter("path_gate_log_scale", torch::full({1}, std::log(0.03f)));
   // From runtime::HandReach's defaults: a hand within 30 cm of A's closes to 10 cm.
   if (config.hand_reach) {
     const runtime::HandReach reach;
@@ -68,21 +71,57 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   }
 }
 
+namespace {
+
+// g_t = m_t^2 / (m_t^2 + s^2) [B, T, 1] from away [B, T], A's distance from its first frame
+// by some measure: m_t is its largest up to frame t + lead (runtime::MotionGate).
+torch::Tensor gate_of(const torch::Tensor& away, const torch::Tensor& mask, int lead,
+                      const torch::Tensor& log_scale) {
+  const int64_t frames = away.size(1);
+  // Padding counts as no motion, so the largest distance is over real frames only.
+  const torch::Tensor farthest = std::get<0>((away * mask).cummax(1));  // [B, T]
+  const torch::Tensor seen =
+      torch::arange(frames, torch::TensorOptions().dtype(torch::kLong).device(away.device()))
+          .add(lead)
+          .clamp_max(frames - 1);
+  const torch::Tensor reach = farthest.index_select(1, seen).square();
+  const torch::Tensor scale = log_scale.exp().square();
+  // Clamped so that a still A under a vanishing scale gives 0 (B holds), not 0 / 0.
+  return (reach / (reach + scale).clamp_min(1e-20)).unsqueeze(2);
+}
+
+// B's torso's way over the floor since origin kept by gate [B, T, 1]: every joint moved by
+// -(1 - gate) d, d the torso's (x, z) displacement (runtime::gate_path).
+torch::Tensor gate_path(const torch::Tensor& poses, const torch::Tensor& origin,
+                        const torch::Tensor& gate) {
+  const int64_t batch = poses.size(0), frames = poses.size(1);
+  const torch::Tensor joints = poses.view({batch, frames, -1, 3});
+  const torch::Tensor torso = joints.select(2, sbu::kTorso) -
+                              origin.view({batch, 1, -1, 3}).select(2, sbu::kTorso);  // [B, T, 3]
+  const torch::Tensor floor_only = torch::tensor({1.0f, 0.0f, 1.0f}, poses.options());
+  const torch::Tensor kept_away = ((1 - gate) * torso * floor_only).unsqueeze(2);  // [B, T, 1, 3]
+  return (joints - kept_away).view(poses.sizes());
+}
+
+}  // namespace
+
 torch::Tensor ReactionGeneratorImpl::motion_gate(const torch::Tensor& a,
                                                  const torch::Tensor& mask) const {
   const int64_t batch = a.size(0), frames = a.size(1);
   const torch::Tensor joints = a.view({batch, frames, -1, 3});
-  // Padding counts as no motion, so the largest distance is over real frames only.
-  const torch::Tensor away = (joints - joints.narrow(1, 0, 1)).norm(2, 3).mean(2) * mask;
-  const torch::Tensor farthest = std::get<0>(away.cummax(1));  // [B, T]
-  const torch::Tensor seen =
-      torch::arange(frames, torch::TensorOptions().dtype(torch::kLong).device(a.device()))
-          .add(config.motion_gate_lead)
-          .clamp_max(frames - 1);
-  const torch::Tensor reach = farthest.index_select(1, seen).square();
-  const torch::Tensor scale = motion_gate_log_scale.exp().square();
-  // Clamped so that a still A under a vanishing scale gives 0 (B holds), not 0 / 0.
-  return (reach / (reach + scale).clamp_min(1e-20)).unsqueeze(2);
+  const torch::Tensor away = (joints - joints.narrow(1, 0, 1)).norm(2, 3).mean(2);
+  return gate_of(away, mask, config.motion_gate_lead, motion_gate_log_scale);
+}
+
+torch::Tensor ReactionGeneratorImpl::path_gate(const torch::Tensor& a,
+                                               const torch::Tensor& mask) const {
+  const int64_t batch = a.size(0), frames = a.size(1);
+  const torch::Tensor torso = a.view({batch, frames, -1, 3}).select(2, sbu::kTorso);
+  const torch::Tensor moved = torso - torso.narrow(1, 0, 1);
+  // sqrt of a sum clamped away from 0: a still A's torso has a finite gradient.
+  const torch::Tensor away =
+      (moved.select(2, 0).square() + moved.select(2, 2).square()).clamp_min(1e-12).sqrt();
+  return gate_of(away, mask, config.motion_gate_lead, path_gate_log_scale);
 }
 
 torch::Tensor ReactionGeneratorImpl::reach_hands(const torch::Tensor& b, const torch::Tensor& a,
@@ -190,6 +229,7 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   const torch::Tensor origin = initial_pose(a, start).unsqueeze(1);  // [B, 1, J*3]
   const torch::Tensor gate = motion_gate(a, mask);
   out.poses = origin + gate * (out.poses - origin);
+  if (config.path_gate) out.poses = gate_path(out.poses, origin, path_gate(a, mask));
   if (config.hand_reach) out.poses = reach_hands(out.poses, a, gate);
   return out;
 }

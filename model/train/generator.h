@@ -34,6 +34,8 @@ struct ReactionGeneratorImpl : torch::nn::Module {
                                   const torch::Tensor& noise);
   // The motion gate g_t [B, T, 1] from A [B, T, J*3] (runtime/motion_gate.h).
   torch::Tensor motion_gate(const torch::Tensor& a, const torch::Tensor& mask) const;
+  // The path gate [B, T, 1] from A's torso's way over the floor (config.path_gate).
+  torch::Tensor path_gate(const torch::Tensor& a, const torch::Tensor& mask) const;
   // B's hands [B, T, J*3] moved towards A's [B, T, J*3] by the learnt reach, as strong as
   // the motion gate [B, T, 1] (runtime/hand_reach.h).
   torch::Tensor reach_hands(const torch::Tensor& b, const torch::Tensor& a,
@@ -67,6 +69,7 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   torch::nn::LSTMCell decoder{nullptr};
   torch::nn::Linear output{nullptr};
   torch::Tensor motion_gate_log_scale;  // [1], log metres; with config.motion_gate
+  torch::Tensor path_gate_log_scale;    // [1], log metres; with config.path_gate
   // [1] each, log metres; with config.hand_reach (runtime/hand_reach.h)
   torch::Tensor hand_reach_log_radius, hand_reach_log_contact, hand_reach_log_softness;
   int64_t encoder_dim = 0;

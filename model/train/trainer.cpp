@@ -217,8 +217,9 @@ torch::optim::RMSprop generator_optimizer_of(ReactionGenerator& generator,
     return torch::optim::RMSprop(generator->parameters(), network);
   std::vector<torch::Tensor> weights, lengths;
   for (const auto& item : generator->named_parameters()) {
-    const bool structural =
-        item.key().rfind("motion_gate_", 0) == 0 || item.key().rfind("hand_reach_", 0) == 0;
+    const bool structural = item.key().rfind("motion_gate_", 0) == 0 ||
+                            item.key().rfind("path_gate_", 0) == 0 ||
+                            item.key().rfind("hand_reach_", 0) == 0;
     (structural ? lengths : weights).push_back(item.value());
   }
   std::vector<torch::optim::OptimizerParamGroup> groups;

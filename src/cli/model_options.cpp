@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "core/error.h"
 #include "datasets/sbu_format.h"
@@ -66,10 +67,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       "--lr", o.learning_rate,
       "RMSprop learning rate (default 0.001; the paper's 0.01 diverges, see README)");
   command
-      .add_option("--structure-lr", o.structure_learning_rate,
-                  "RMSprop learning rate of the generator's structural lengths, the motion "
-                  "gate's scale and the hand reach's (log metres; default: --lr's, at which "
-                  "they barely move from where they start)")
+      .add_option(
+          "--structure-lr", o.structure_learning_rate,
+          "RMSprop learning rate of the generator's structural lengths, the motion "
+          "and path gates' scales and the hand reach's (log metres; default: --lr's, at which "
+          "they barely move from where they start)")
       ->check(CLI::Range(0.0f, 1.0f));
   command.add_option("--batch-size", o.batch_size, "sequences per batch")
       ->check(CLI::PositiveNumber)
@@ -127,6 +129,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                    "each of B's hands closes its gap to A's nearer hand once within a learnt "
                    "reach (from 30 cm to a learnt 10 cm), as a hand finishes the handshake it "
                    "has begun; as strong as the motion gate (needs it; not with --paper)");
+  command.add_flag("--path-gate", o.path_gate,
+                   "B steps over the floor only as far as A's torso has (a learnt scale from "
+                   "3 cm), its pose about the torso left to the motion gate: a handover's B "
+                   "keeps its place, a pushed B steps back (needs the motion gate; not with "
+                   "--paper)");
   command.add_flag("--discriminator-a,!--no-discriminator-a", o.discriminator_sees_a,
                    "the discriminators judge B beside the A it answers, so that a B moving at "
                    "the wrong time is fake (the paper's discriminators see B alone)");
@@ -287,16 +294,20 @@ void apply_motion_gate(const ModelOptions& o, ModelConfig& config) {
   config.motion_gate_lead = lead;
 }
 
-// The hand reach moves B's hands as far as the motion gate lets B move, so it needs the gate.
-void apply_hand_reach(const ModelOptions& o, ModelConfig& config) {
-  if (!o.hand_reach) return;
-  if (o.paper)
-    throw InputError("--hand-reach and --paper: the paper's generator has no hand reach");
-  if (!config.motion_gate)
-    throw InputError(
-        "--hand-reach reaches as far as the motion gate lets B move: it needs the gate (drop "
-        "--no-motion-gate; --condition start)");
-  config.hand_reach = true;
+// The hand reach and the path gate work beside the motion gate, so they need it.
+void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
+  for (const auto& [asked, option, field] :
+       {std::tuple{o.hand_reach, "--hand-reach", &ModelConfig::hand_reach},
+        std::tuple{o.path_gate, "--path-gate", &ModelConfig::path_gate}}) {
+    if (!asked) continue;
+    if (o.paper)
+      throw InputError(std::string(option) + " and --paper: the paper's generator has neither");
+    if (!config.motion_gate)
+      throw InputError(std::string(option) +
+                       " works beside the motion gate: it needs the gate (drop "
+                       "--no-motion-gate; --condition start)");
+    config.*field = true;
+  }
 }
 
 }  // namespace
@@ -341,7 +352,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (!o.paper) config.idle_pads = o.idle_pads, config.still_pairs = o.still_pairs;
   config.decoder_sees_a = o.decoder_sees_a && !o.paper;
   apply_motion_gate(o, config);
-  apply_hand_reach(o, config);
+  apply_gate_companions(o, config);
   config.discriminator_sees_a = o.discriminator_sees_a && !o.paper;
   if (o.encoder_motion_gain > 0 && !o.paper) config.encoder_motion_gain = o.encoder_motion_gain;
   config.decoder_frame = o.paper ? "a" : o.decoder_frame;

@@ -33,6 +33,7 @@ struct ModelOptions {
   int motion_gate_lead = -1;                   // --motion-gate LEAD (-1: the default, 0)
   bool no_motion_gate = false;                 // --no-motion-gate
   bool hand_reach = false;                     // --hand-reach
+  bool path_gate = false;                      // --path-gate
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   std::vector<float> b_turns;                  // --b-turn: augmentation, degrees

@@ -1268,12 +1268,12 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
-TEST_CASE("train --hand-reach and --structure-lr write a reaching model, refused without the gate",
+TEST_CASE("train --hand-reach, --path-gate and --structure-lr, each refused without the gate",
           "[cli]") {
   TempDir dir;
   const Result trained =
       run("train --preset tiny --epochs 1 --per-class 1 --classes shake "
-          "--hand-reach --structure-lr 0.02 --out " +
+          "--hand-reach --path-gate --structure-lr 0.02 --out " +
           dir.file("m"));
   INFO(trained.output);
   REQUIRE(trained.status == 0);
@@ -1281,13 +1281,16 @@ TEST_CASE("train --hand-reach and --structure-lr write a reaching model, refused
   CHECK(config["hand_reach"] == true);
   CHECK(config["motion_gate"] == true);
   CHECK(config["structure_learning_rate"] == Approx(0.02));
+  CHECK(config["path_gate"] == true);
   for (const std::string& options :
        {std::string("--paper"), std::string("--no-motion-gate"), std::string("--condition none")}) {
-    const Result refused =
-        run("train --out " + dir.file("x") + " --epochs 1 --preset tiny --hand-reach " + options);
-    INFO(options);
-    CHECK(refused.status != 0);
-    CHECK_THAT(refused.output, Catch::Contains("--hand-reach"));
+    for (const std::string& companion : {std::string("--hand-reach"), std::string("--path-gate")}) {
+      const Result refused = run("train --out " + dir.file("x") + " --epochs 1 --preset tiny " +
+                                 companion + " " + options);
+      INFO(companion << " " << options);
+      CHECK(refused.status != 0);
+      CHECK_THAT(refused.output, Catch::Contains(companion));
+    }
   }
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/normalisation.h"
+#include "core/skeleton.h"
 #include "datasets/synthetic.h"
 #include "model/runtime/live_reactor.h"
 #include "model/runtime/reaction_pipeline.h"
@@ -197,4 +198,105 @@ TEST_CASE("config: the motion gate needs a start and a causal model lead within 
   too_far.motion_gate_lead = kLead + 1;
   CHECK_THROWS_WITH(ModelConfig::from_json(too_far.to_json(), "m.json"),
                     Catch::Contains("motion_gate_lead") && Catch::Contains("lookahead"));
+}
+
+TEST_CASE("the path gate keeps only the gate's share of B's way over the floor",
+          "[runtime][motion_gate][path_gate]") {
+  std::vector<float> start(45), pose(45);
+  for (int i = 0; i < 45; ++i) start[i] = 0.01f * static_cast<float>(i);
+  // B stepped (0.2, 0.05, 0.1) and bent: every joint moved with the torso, the hand more.
+  for (int j = 0; j < 15; ++j)
+    for (int axis = 0; axis < 3; ++axis)
+      pose[3 * j + axis] = start[3 * j + axis] + (axis == 0 ? 0.2f : axis == 1 ? 0.05f : 0.1f);
+  pose[3 * sbu::kRightHand + 2] += 0.3f;
+  std::vector<float> gated = pose;
+  runtime::gate_path(0.25f, start.data(), 45, gated.data());
+  for (int j = 0; j < 15; ++j) {
+    INFO("joint " << j);
+    // x and z lose three quarters of the torso's step; the height and the pose are kept.
+    CHECK(gated[3 * j] == Approx(pose[3 * j] - 0.75f * 0.2f));
+    CHECK(gated[3 * j + 1] == pose[3 * j + 1]);
+    CHECK(gated[3 * j + 2] == Approx(pose[3 * j + 2] - 0.75f * 0.1f));
+  }
+  CHECK(gated[3 * sbu::kRightHand + 2] - gated[3 * sbu::kTorso + 2] ==
+        Approx(pose[3 * sbu::kRightHand + 2] - pose[3 * sbu::kTorso + 2]));
+
+  // The gate measures A's torso over the floor: rising is no way, 3 cm sideways half of one.
+  std::vector<float> a_first(45, 0.0f), a_risen(45, 0.0f), a_stepped(45, 0.0f);
+  a_risen[3 * sbu::kTorso + 1] = 0.5f;
+  a_stepped[3 * sbu::kTorso] = 0.03f;
+  runtime::MotionGate gate(0, 0.03f, runtime::GateMeasure::torso_path);
+  for (const auto* frame : {&a_first, &a_risen, &a_stepped}) gate.push(frame->data(), 45);
+  CHECK(gate.at(0) == 0.0f);
+  CHECK(gate.at(1) == 0.0f);
+  CHECK(gate.at(2) == Approx(0.5f));
+}
+
+TEST_CASE("with the path gate B keeps its place while A's torso does, runtime alike",
+          "[model][runtime][path_gate]") {
+  TempDir dir;
+  // A moves its arms and legs but its torso keeps its place on the floor.
+  Interaction world = late_a();
+  for (int f = 1; f < world.a.frames; ++f) {
+    world.a.at(f, sbu::kTorso).x() = world.a.at(0, sbu::kTorso).x();
+    world.a.at(f, sbu::kTorso).z() = world.a.at(0, sbu::kTorso).z();
+  }
+  for (const bool torso_still : {true, false}) {
+    Interaction moving = late_a();
+    const Interaction& source = torso_still ? world : moving;
+    Interaction pair = source;
+    const NormalisingTransform transform = normalise(pair);
+    const Batch batch = make_input_batch({&pair.a}, {pair.b.positions.data()});
+    torch::NoGradGuard no_grad;
+    torch::manual_seed(29);
+    ModelConfig config = gated_config(true);
+    config.path_gate = true;
+    ReactionGenerator generator(config);
+    generator->eval();
+    generator->motion_gate_log_scale.fill_(std::log(0.3f));
+    generator->path_gate_log_scale.fill_(std::log(0.1f));
+    const torch::Tensor poses =
+        generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses[0];
+    const torch::Tensor torso = poses.view({-1, 15, 3}).select(1, sbu::kTorso);
+    const torch::Tensor start_torso = batch.start[0].view({15, 3})[sbu::kTorso];
+    const float way =
+        (torso - start_torso).index_select(1, torch::tensor({0, 2})).abs().max().item<float>();
+    const float pose_moved = (poses - batch.start[0].view({1, -1})).abs().max().item<float>();
+    INFO((torso_still ? "A's torso keeps its place" : "A's torso moves")
+         << ": B's torso way " << way);
+    CHECK(pose_moved > 1e-3f);  // B's pose still answers A's arms and legs
+    if (torso_still) CHECK(way < 1e-6f);
+    if (!torso_still) CHECK(way > 1e-4f);
+
+    const std::string path = dir.file("path.safetensors");
+    save_generator_safetensors(generator, path);
+    const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
+    REQUIRE(runtime.shape().path_gate);
+    CHECK(runtime.weights().path_gate_scale == Approx(0.1f));
+    const testing::RuntimeAgreement agreement =
+        testing::runtime_agreement(poses, runtime, source, pair, transform);
+    CHECK(agreement.offline_error <= 1e-5f);
+    CHECK(agreement.batched_error <= 1e-5f);
+    REQUIRE(agreement.streamed_frames == static_cast<size_t>(source.a.frames));
+    CHECK(agreement.streamed_error <= 2e-5f);
+  }
+}
+
+TEST_CASE("a path gate with no finite scale is refused, and the gate needs the motion gate",
+          "[model][runtime][path_gate][hostile]") {
+  TempDir dir;
+  ModelConfig config = gated_config(true);
+  config.path_gate = true;
+  for (float log_scale : {1000.0f, -1000.0f}) {
+    ReactionGenerator generator(config);
+    generator->path_gate_log_scale.detach().fill_(log_scale);
+    const std::string path = dir.file("hostile.safetensors");
+    save_generator_safetensors(generator, path);
+    CHECK_THROWS_WITH(
+        runtime::RuntimeGenerator::load(path),
+        Catch::Contains("hostile.safetensors") && Catch::Contains("path_gate_log_scale"));
+  }
+  config.motion_gate = false;
+  CHECK_THROWS_WITH(ModelConfig::from_json(config.to_json(), "m.json"),
+                    Catch::Contains("m.json") && Catch::Contains("'path_gate'"));
 }
