@@ -132,8 +132,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_flag("--path-gate", o.path_gate,
                    "B steps over the floor only as far as A's torso has (a learnt scale from "
                    "3 cm), its pose about the torso left to the motion gate: a handover's B "
-                   "keeps its place, a pushed B steps back (needs the motion gate; not with "
-                   "--paper)");
+                   "keeps its place, a pushed B steps back (the default wherever the motion "
+                   "gate is on; not with --paper)");
+  command.add_flag("--no-path-gate", o.no_path_gate,
+                   "B's way over the floor moves as the decoder says, under the motion gate "
+                   "alone (the default models before the path gate)");
   command.add_flag("--discriminator-a,!--no-discriminator-a", o.discriminator_sees_a,
                    "the discriminators judge B beside the A it answers, so that a B moving at "
                    "the wrong time is fake (the paper's discriminators see B alone)");
@@ -294,7 +297,8 @@ void apply_motion_gate(const ModelOptions& o, ModelConfig& config) {
   config.motion_gate_lead = lead;
 }
 
-// The hand reach and the path gate work beside the motion gate, so they need it.
+// The hand reach and the path gate work beside the motion gate, so they need it; the path
+// gate is on by default where the motion gate is.
 void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
   for (const auto& [asked, option, field] :
        {std::tuple{o.hand_reach, "--hand-reach", &ModelConfig::hand_reach},
@@ -308,6 +312,11 @@ void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
                        "--no-motion-gate; --condition start)");
     config.*field = true;
   }
+  if (o.path_gate && o.no_path_gate)
+    throw InputError("--path-gate and --no-path-gate: give one of them");
+  // On SBU's held-out people the path gate lowers the mean AFD on two seeds
+  // (docs/evaluation.md): it is on wherever the motion gate is.
+  if (config.motion_gate && !o.no_path_gate && config.joints == 15) config.path_gate = true;
 }
 
 }  // namespace

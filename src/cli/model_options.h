@@ -33,7 +33,8 @@ struct ModelOptions {
   int motion_gate_lead = -1;                   // --motion-gate LEAD (-1: the default, 0)
   bool no_motion_gate = false;                 // --no-motion-gate
   bool hand_reach = false;                     // --hand-reach
-  bool path_gate = false;                      // --path-gate
+  bool path_gate = false;                      // --path-gate (the default with the motion gate)
+  bool no_path_gate = false;                   // --no-path-gate
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation
   std::vector<float> b_turns;                  // --b-turn: augmentation, degrees

@@ -209,9 +209,11 @@ TEST_CASE("train --decoder-frame b with the reach loss trains a model that react
   CHECK(config["decoder_frame"] == "b");
   CHECK(config["reach_loss"] == true);
   CHECK(config["reach_weight"] == 5.0);
-  // The default gates B's motion by A's, from the frame A moves (a lead of 0).
+  // The default gates B's motion by A's, from the frame A moves (a lead of 0), and B's way
+  // over the floor by A's torso's.
   CHECK(config["motion_gate"] == true);
   CHECK(config["motion_gate_lead"] == 0);
+  CHECK(config["path_gate"] == true);
   REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes shake").status == 0);
   const Result react =
       run("react --model " + model + " --input " + dir.file("d/s01s02/05/001/skeleton_pos.txt") +
@@ -228,6 +230,7 @@ TEST_CASE("train --decoder-frame b with the reach loss trains a model that react
   const nlohmann::json paper = nlohmann::json::parse(std::ifstream(dir.file("paper/config.json")));
   CHECK(paper["decoder_frame"] == "a");
   CHECK(paper["motion_gate"] == false);
+  CHECK(paper["path_gate"] == false);
   const Result bad = run("train --preset tiny --epochs 1 --decoder-frame c --out " + dir.file("x"));
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Catch::Contains("--decoder-frame"));
@@ -1282,6 +1285,18 @@ TEST_CASE("train --hand-reach, --path-gate and --structure-lr, each refused with
   CHECK(config["motion_gate"] == true);
   CHECK(config["structure_learning_rate"] == Approx(0.02));
   CHECK(config["path_gate"] == true);
+  REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --no-path-gate "
+              "--out " +
+              dir.file("ungated"))
+              .status == 0);
+  const nlohmann::json ungated =
+      nlohmann::json::parse(std::ifstream(dir.file("ungated/config.json")));
+  CHECK(ungated["path_gate"] == false);
+  CHECK(ungated["motion_gate"] == true);
+  const Result both =
+      run("train --out " + dir.file("x") + " --epochs 1 --preset tiny --path-gate --no-path-gate");
+  CHECK(both.status != 0);
+  CHECK_THAT(both.output, Catch::Contains("--no-path-gate"));
   for (const std::string& options :
        {std::string("--paper"), std::string("--no-motion-gate"), std::string("--condition none")}) {
     for (const std::string& companion : {std::string("--hand-reach"), std::string("--path-gate")}) {
