@@ -71,6 +71,15 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   }
 }
 
+std::vector<torch::Tensor> ReactionGeneratorImpl::structural_parameters() const {
+  std::vector<torch::Tensor> lengths;
+  for (const torch::Tensor& length :
+       {motion_gate_log_scale, path_gate_log_scale, hand_reach_log_radius, hand_reach_log_contact,
+        hand_reach_log_softness})
+    if (length.defined()) lengths.push_back(length);
+  return lengths;
+}
+
 namespace {
 
 // g_t = m_t^2 / (m_t^2 + s^2) [B, T, 1] from away [B, T], A's distance from its first frame

@@ -40,6 +40,9 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   // the motion gate [B, T, 1] (runtime/hand_reach.h).
   torch::Tensor reach_hands(const torch::Tensor& b, const torch::Tensor& a,
                             const torch::Tensor& gate) const;
+  // The learnt lengths (the gates' scales, the hand reach's), those of the above the config
+  // has; the rest of parameters() is the network's weights (config.structure_learning_rate).
+  std::vector<torch::Tensor> structural_parameters() const;
   // x_hat(-1): the start pose, the default start, or zeros (the paper).
   torch::Tensor initial_pose(const torch::Tensor& a, const torch::Tensor& start) const;
   // Per-frame encoder states h_s [B, T, E].

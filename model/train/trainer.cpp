@@ -215,12 +215,13 @@ torch::optim::RMSprop generator_optimizer_of(ReactionGenerator& generator,
   const torch::optim::RMSpropOptions network(config.learning_rate);
   if (config.structure_learning_rate <= 0)
     return torch::optim::RMSprop(generator->parameters(), network);
-  std::vector<torch::Tensor> weights, lengths;
-  for (const auto& item : generator->named_parameters()) {
-    const bool structural = item.key().rfind("motion_gate_", 0) == 0 ||
-                            item.key().rfind("path_gate_", 0) == 0 ||
-                            item.key().rfind("hand_reach_", 0) == 0;
-    (structural ? lengths : weights).push_back(item.value());
+  const std::vector<torch::Tensor> lengths = generator->structural_parameters();
+  std::vector<torch::Tensor> weights;
+  for (const torch::Tensor& parameter : generator->parameters()) {
+    const bool structural =
+        std::any_of(lengths.begin(), lengths.end(),
+                    [&](const torch::Tensor& l) { return l.is_same(parameter); });
+    if (!structural) weights.push_back(parameter);
   }
   std::vector<torch::optim::OptimizerParamGroup> groups;
   groups.emplace_back(weights, std::make_unique<torch::optim::RMSpropOptions>(network));
