@@ -428,7 +428,7 @@ void RuntimeGenerator::gate_motion(const std::vector<const float*>& a, int frame
                          GateMeasure::torso_path);
     for (int t = 0; t < frames; ++t) {
       gate.push(a[k] + static_cast<size_t>(t) * dims, dims);
-      path_gate.push(a[k] + static_cast<size_t>(t) * dims, dims);
+      if (shape_.path_gate) path_gate.push(a[k] + static_cast<size_t>(t) * dims, dims);
     }
     const Eigen::VectorXf start = initial_pose(k < starts.size() ? starts[k] : nullptr);
     for (int t = 0; t < frames; ++t) {
