@@ -127,9 +127,7 @@ TEST_CASE("LibTorch, the runtime and the streaming reactor reach alike, and a st
           "[model][runtime][hand_reach]") {
   TempDir dir;
   const Interaction world = hands_near();
-  Interaction pair = world;
-  const NormalisingTransform transform = normalise(pair);
-  const Batch batch = make_input_batch({&pair.a}, {pair.b.positions.data()});
+  const testing::NormalisedClip clip = testing::normalised_clip(world);
   torch::NoGradGuard no_grad;
   torch::manual_seed(31);
   ReactionGenerator generator(reaching_config());
@@ -138,14 +136,12 @@ TEST_CASE("LibTorch, the runtime and the streaming reactor reach alike, and a st
   generator->motion_gate_log_scale.fill_(std::log(0.3f));
   generator->hand_reach_log_radius.fill_(std::log(1.5f));
   generator->hand_reach_log_softness.fill_(std::log(0.3f));
-  const torch::Tensor poses =
-      generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses[0];
+  const torch::Tensor poses = testing::generated_poses(generator, clip);
   generator->config.hand_reach = false;
-  const torch::Tensor unreached =
-      generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses[0];
+  const torch::Tensor unreached = testing::generated_poses(generator, clip);
   generator->config.hand_reach = true;
   // The reach moves B's hands towards A's: each frame's right hand is nearer A's left.
-  const torch::Tensor a_left = batch.a[0].view({-1, 15, 3}).select(1, sbu::kLeftHand);
+  const torch::Tensor a_left = clip.batch.a[0].view({-1, 15, 3}).select(1, sbu::kLeftHand);
   auto gap = [&](const torch::Tensor& b) {
     return (b.view({-1, 15, 3}).select(1, sbu::kRightHand) - a_left).norm(2, 1);
   };
@@ -159,7 +155,7 @@ TEST_CASE("LibTorch, the runtime and the streaming reactor reach alike, and a st
   CHECK(runtime.weights().hand_reach.radius == Approx(1.5f));
   CHECK(runtime.weights().hand_reach.contact == Approx(0.1f));
   const testing::RuntimeAgreement agreement =
-      testing::runtime_agreement(poses, runtime, world, pair, transform);
+      testing::runtime_agreement(poses, runtime, world, clip);
   CHECK(agreement.offline_error <= 1e-5f);
   CHECK(agreement.batched_error <= 1e-5f);  // several clips take the fused decoder
   REQUIRE(agreement.streamed_frames == static_cast<size_t>(world.a.frames));
@@ -167,13 +163,13 @@ TEST_CASE("LibTorch, the runtime and the streaming reactor reach alike, and a st
 
   // B's start has its hand within the reach, yet for an A that stands still B's
   // hands hold at the start too: the reach is as strong as the motion gate.
-  const Motion still_a = pair.a.held_first_frame();
-  const std::vector<float> still =
-      runtime.forward(still_a.positions.data(), still_a.frames, nullptr, pair.b.positions.data());
+  const Motion still_a = clip.pair.a.held_first_frame();
+  const std::vector<float> still = runtime.forward(still_a.positions.data(), still_a.frames,
+                                                   nullptr, clip.pair.b.positions.data());
   float farthest = 0;
   for (int f = 0; f < still_a.frames; ++f)
     for (int i = 0; i < kDims; ++i)
-      farthest = std::max(farthest, std::abs(still[f * kDims + i] - pair.b.positions[i]));
+      farthest = std::max(farthest, std::abs(still[f * kDims + i] - clip.pair.b.positions[i]));
   CHECK(farthest == 0.0f);
 }
 

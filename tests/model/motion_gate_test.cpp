@@ -63,9 +63,7 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
           "[model][runtime][motion_gate]") {
   TempDir dir;
   const Interaction world = late_a();
-  Interaction pair = world;
-  const NormalisingTransform transform = normalise(pair);
-  const Batch batch = make_input_batch({&pair.a}, {pair.b.positions.data()});
+  const testing::NormalisedClip clip = testing::normalised_clip(world);
   torch::NoGradGuard no_grad;
   std::vector<float> ungated_away;
   for (bool gate : {false, true}) {
@@ -74,9 +72,8 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
     generator->eval();
     // A wide scale, so that the gate is between 0 and 1 over most of the clip.
     if (gate) generator->motion_gate_log_scale.fill_(std::log(0.3f));
-    const torch::Tensor poses =
-        generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses[0];
-    const std::vector<float> away = away_from_start(poses, batch.start[0]);
+    const torch::Tensor poses = testing::generated_poses(generator, clip);
+    const std::vector<float> away = away_from_start(poses, clip.batch.start[0]);
     if (!gate) {
       ungated_away = away;
       continue;
@@ -96,7 +93,7 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
     REQUIRE(runtime.shape().motion_gate);
     CHECK(runtime.weights().motion_gate_scale == Approx(0.3f));
     const testing::RuntimeAgreement agreement =
-        testing::runtime_agreement(poses, runtime, world, pair, transform);
+        testing::runtime_agreement(poses, runtime, world, clip);
     CHECK(agreement.offline_error <= 1e-5f);
     CHECK(agreement.batched_error <= 1e-5f);  // several clips take the fused decoder
     REQUIRE(agreement.streamed_frames == static_cast<size_t>(world.a.frames));
@@ -244,9 +241,7 @@ TEST_CASE("with the path gate B keeps its place while A's torso does, runtime al
   for (const bool torso_still : {true, false}) {
     Interaction moving = late_a();
     const Interaction& source = torso_still ? world : moving;
-    Interaction pair = source;
-    const NormalisingTransform transform = normalise(pair);
-    const Batch batch = make_input_batch({&pair.a}, {pair.b.positions.data()});
+    const testing::NormalisedClip clip = testing::normalised_clip(source);
     torch::NoGradGuard no_grad;
     torch::manual_seed(29);
     ModelConfig config = gated_config(true);
@@ -255,13 +250,12 @@ TEST_CASE("with the path gate B keeps its place while A's torso does, runtime al
     generator->eval();
     generator->motion_gate_log_scale.fill_(std::log(0.3f));
     generator->path_gate_log_scale.fill_(std::log(0.1f));
-    const torch::Tensor poses =
-        generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses[0];
+    const torch::Tensor poses = testing::generated_poses(generator, clip);
     const torch::Tensor torso = poses.view({-1, 15, 3}).select(1, sbu::kTorso);
-    const torch::Tensor start_torso = batch.start[0].view({15, 3})[sbu::kTorso];
+    const torch::Tensor start_torso = clip.batch.start[0].view({15, 3})[sbu::kTorso];
     const float way =
         (torso - start_torso).index_select(1, torch::tensor({0, 2})).abs().max().item<float>();
-    const float pose_moved = (poses - batch.start[0].view({1, -1})).abs().max().item<float>();
+    const float pose_moved = (poses - clip.batch.start[0].view({1, -1})).abs().max().item<float>();
     INFO((torso_still ? "A's torso keeps its place" : "A's torso moves")
          << ": B's torso way " << way);
     CHECK(pose_moved > 1e-3f);  // B's pose still answers A's arms and legs
@@ -274,7 +268,7 @@ TEST_CASE("with the path gate B keeps its place while A's torso does, runtime al
     REQUIRE(runtime.shape().path_gate);
     CHECK(runtime.weights().path_gate_scale == Approx(0.1f));
     const testing::RuntimeAgreement agreement =
-        testing::runtime_agreement(poses, runtime, source, pair, transform);
+        testing::runtime_agreement(poses, runtime, source, clip);
     CHECK(agreement.offline_error <= 1e-5f);
     CHECK(agreement.batched_error <= 1e-5f);
     REQUIRE(agreement.streamed_frames == static_cast<size_t>(source.a.frames));

@@ -8,8 +8,31 @@
 
 #include "core/normalisation.h"
 #include "model/runtime/streaming_reactor.h"
+#include "model/train/batch.h"
+#include "model/train/generator.h"
 
 namespace reactgan::testing {
+
+// A world-space pair brought into A's normalised frame, and LibTorch's one-clip batch of it
+// (B's start from the pair's B): what the runtime-agreement tests feed LibTorch.
+struct NormalisedClip {
+  Interaction pair;  // normalised
+  NormalisingTransform transform;
+  Batch batch;
+};
+
+inline NormalisedClip normalised_clip(const Interaction& world) {
+  NormalisedClip clip{world, {}, {}};
+  clip.transform = normalise(clip.pair);
+  clip.batch = make_input_batch({&clip.pair.a}, {clip.pair.b.positions.data()});
+  return clip;
+}
+
+// LibTorch's B for the clip [T, J*3], normalised.
+inline torch::Tensor generated_poses(ReactionGenerator& generator, const NormalisedClip& clip) {
+  const Batch& batch = clip.batch;
+  return generator->forward(batch.a, batch.mask, batch.lengths, batch.start).poses[0];
+}
 
 // The largest |reference - values| over all elements (values in the tensor's order).
 inline float max_difference(const torch::Tensor& reference, const std::vector<float>& values) {
@@ -59,9 +82,10 @@ struct RuntimeAgreement {
 
 inline RuntimeAgreement runtime_agreement(const torch::Tensor& poses,
                                           const runtime::RuntimeGenerator& runtime,
-                                          const Interaction& world, const Interaction& normalised,
-                                          const NormalisingTransform& transform) {
+                                          const Interaction& world, const NormalisedClip& clip) {
   RuntimeAgreement agreement;
+  const Interaction& normalised = clip.pair;
+  const NormalisingTransform& transform = clip.transform;
   const Motion& a = normalised.a;
   agreement.offline =
       runtime.forward(a.positions.data(), a.frames, nullptr, normalised.b.positions.data());
