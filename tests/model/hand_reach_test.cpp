@@ -50,14 +50,7 @@ struct HandPair {
 };
 
 ModelConfig reaching_config() {
-  ModelConfig config = preset_config("sbu");
-  config.condition = "start";
-  config.decode = "residual";
-  config.causal = true;
-  config.lookahead = 2;
-  config.class_ids = {3, 4, 5, 7, 8};
-  config.motion_gate = true;
-  config.motion_gate_lead = 2;
+  ModelConfig config = testing::causal_gated_config(2);
   config.hand_reach = true;
   return config;
 }
@@ -154,12 +147,7 @@ TEST_CASE("LibTorch, the runtime and the streaming reactor reach alike, and a st
   REQUIRE(runtime.shape().hand_reach);
   CHECK(runtime.weights().hand_reach.radius == Approx(1.5f));
   CHECK(runtime.weights().hand_reach.contact == Approx(0.1f));
-  const testing::RuntimeAgreement agreement =
-      testing::runtime_agreement(poses, runtime, world, clip);
-  CHECK(agreement.offline_error <= 1e-5f);
-  CHECK(agreement.batched_error <= 1e-5f);  // several clips take the fused decoder
-  REQUIRE(agreement.streamed_frames == static_cast<size_t>(world.a.frames));
-  CHECK(agreement.streamed_error <= 2e-5f);
+  testing::check_runtime_agreement(poses, runtime, world, clip);
 
   // B's start has its hand within the reach, yet for an A that stands still B's
   // hands hold at the start too: the reach is as strong as the motion gate.

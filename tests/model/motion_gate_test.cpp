@@ -31,14 +31,8 @@ constexpr int kStillFrames = 10;  // A stands still for its first 10 frames
 constexpr int kLead = 2;
 
 ModelConfig gated_config(bool gate) {
-  ModelConfig config = preset_config("sbu");
-  config.condition = "start";
-  config.decode = "residual";
-  config.causal = true;
-  config.lookahead = kLead;
-  config.class_ids = {3, 4, 5, 7, 8};
+  ModelConfig config = testing::causal_gated_config(kLead);
   config.motion_gate = gate;
-  config.motion_gate_lead = kLead;
   return config;
 }
 
@@ -92,12 +86,7 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
     const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
     REQUIRE(runtime.shape().motion_gate);
     CHECK(runtime.weights().motion_gate_scale == Approx(0.3f));
-    const testing::RuntimeAgreement agreement =
-        testing::runtime_agreement(poses, runtime, world, clip);
-    CHECK(agreement.offline_error <= 1e-5f);
-    CHECK(agreement.batched_error <= 1e-5f);  // several clips take the fused decoder
-    REQUIRE(agreement.streamed_frames == static_cast<size_t>(world.a.frames));
-    CHECK(agreement.streamed_error <= 2e-5f);
+    testing::check_runtime_agreement(poses, runtime, world, clip);
   }
 }
 
@@ -267,12 +256,7 @@ TEST_CASE("with the path gate B keeps its place while A's torso does, runtime al
     const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
     REQUIRE(runtime.shape().path_gate);
     CHECK(runtime.weights().path_gate_scale == Approx(0.1f));
-    const testing::RuntimeAgreement agreement =
-        testing::runtime_agreement(poses, runtime, source, clip);
-    CHECK(agreement.offline_error <= 1e-5f);
-    CHECK(agreement.batched_error <= 1e-5f);
-    REQUIRE(agreement.streamed_frames == static_cast<size_t>(source.a.frames));
-    CHECK(agreement.streamed_error <= 2e-5f);
+    testing::check_runtime_agreement(poses, runtime, source, clip);
   }
 }
 

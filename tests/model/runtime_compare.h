@@ -11,6 +11,9 @@
 #include "model/train/batch.h"
 #include "model/train/generator.h"
 
+// After the LibTorch headers: c10's logging defines a CHECK macro of its own.
+#include <catch2/catch.hpp>
+
 namespace reactgan::testing {
 
 // A world-space pair brought into A's normalised frame, and LibTorch's one-clip batch of it
@@ -100,6 +103,18 @@ inline RuntimeAgreement runtime_agreement(const torch::Tensor& poses,
   agreement.streamed_frames = streamed.size();
   agreement.streamed_error = streamed_vs_offline(streamed, agreement.offline, transform);
   return agreement;
+}
+
+// The runtime gives LibTorch's poses for the clip one clip offline and six at once (to 1e-5;
+// several clips take the fused decoder) and every frame of it streamed (to 2e-5).
+inline void check_runtime_agreement(const torch::Tensor& poses,
+                                    const runtime::RuntimeGenerator& runtime,
+                                    const Interaction& world, const NormalisedClip& clip) {
+  const RuntimeAgreement agreement = runtime_agreement(poses, runtime, world, clip);
+  CHECK(agreement.offline_error <= 1e-5f);
+  CHECK(agreement.batched_error <= 1e-5f);
+  REQUIRE(agreement.streamed_frames == static_cast<size_t>(world.a.frames));
+  CHECK(agreement.streamed_error <= 2e-5f);
 }
 
 }  // namespace reactgan::testing

@@ -23,6 +23,20 @@ inline std::vector<Interaction> synthetic(int per_class, std::vector<int> classe
   return out;
 }
 
+// SBU's sizes with B's start and residual decoding, causal with `lead` frames of look-ahead
+// and the motion gate seeing that far: the gated models the tests build by hand.
+inline ModelConfig causal_gated_config(int lead) {
+  ModelConfig config = preset_config("sbu");
+  config.condition = "start";
+  config.decode = "residual";
+  config.causal = true;
+  config.lookahead = lead;
+  config.class_ids = {3, 4, 5, 7, 8};
+  config.motion_gate = true;
+  config.motion_gate_lead = lead;
+  return config;
+}
+
 // Three epochs of a tiny model with B's start, residual decoding and the motion gate, into
 // model_dir, batches of 4.
 inline TrainRequest tiny_gated_request(const std::string& model_dir) {
