@@ -47,6 +47,7 @@ namespace reactgan {
   X(motion_gate_lead) \
   X(hand_reach) \
   X(path_gate) \
+  X(return_gate) \
   X(adversarial) \
   X(multiclass) \
   X(bone_loss) \
@@ -279,6 +280,11 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
     throw InputError(at_place(source, 0,
                               "field 'path_gate' gates the way of SBU's torso (15 joints) "
                               "beside the motion gate: it needs 'joints' 15 and 'motion_gate'"));
+  if (config.return_gate && (!config.motion_gate || config.joints != 15))
+    throw InputError(at_place(source, 0,
+                              "field 'return_gate' eases SBU's pose (15 joints) about its torso "
+                              "by the motion gate's measure: it needs 'joints' 15 and "
+                              "'motion_gate'"));
   if (!config.default_start.empty() &&
       config.default_start.size() != static_cast<size_t>(config.joints) * 3)
     throw InputError(at_place(source, 0, "field 'default_start' needs joints x 3 values"));

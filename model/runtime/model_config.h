@@ -103,6 +103,13 @@ struct ModelConfig {
   // motion gate's. So B steps as far as A does: a handover's B keeps its place while a
   // pushed B steps back (runtime/motion_gate.h). SBU's 15 joints.
   bool path_gate = false;
+  // B's pose eases back as A's does (a motion-gated model): B's pose about its torso, as
+  // changed since its start, is kept by h_t = m_t / M_t, A's mean joint distance from its
+  // first frame at frame t + motion_gate_lead over the farthest it has been up to then (the
+  // motion gate's M_t). So a kicked B's flinch eases as the kick comes back, while B's torso
+  // and its way over the floor stay where the gates put them (runtime/motion_gate.h). SBU's
+  // 15 joints.
+  bool return_gate = false;
   // The start pose used when the caller has none: the mean first pose of B in training.
   std::vector<float> default_start;
 

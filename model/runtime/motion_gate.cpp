@@ -30,7 +30,15 @@ void MotionGate::push(const float* a_frame, int dims) {
   const float distance = measure_ == GateMeasure::body
                              ? distance_from_first(first_.data(), a_frame, dims)
                              : torso_path_from_first(first_.data(), a_frame, dims);
+  distances_.push_back(distance);
   farthest_.push_back(farthest_.empty() ? distance : std::max(farthest_.back(), distance));
+}
+
+float MotionGate::held(int t) const {
+  if (farthest_.empty()) return 1.0f;
+  const size_t seen = std::min(static_cast<size_t>(t + lead_), farthest_.size() - 1);
+  // As LibTorch's: under a millimetre's jitter A has not moved and B is held by the gate.
+  return farthest_[seen] > kHeldFloor ? distances_[seen] / farthest_[seen] : 1.0f;
 }
 
 float MotionGate::at(int t) const {
@@ -51,6 +59,19 @@ void gate_path(float gate, const float* start, int dims, float* pose) {
   const float dx = kept_away * (pose[3 * sbu::kTorso] - start[3 * sbu::kTorso]);
   const float dz = kept_away * (pose[3 * sbu::kTorso + 2] - start[3 * sbu::kTorso + 2]);
   for (int j = 0; j < dims / 3; ++j) pose[3 * j] -= dx, pose[3 * j + 2] -= dz;
+}
+
+void return_pose(float held, const float* start, int dims, float* pose) {
+  if (dims <= 3 * sbu::kTorso + 2) return;
+  const float* torso = pose + 3 * sbu::kTorso;
+  const float* start_torso = start + 3 * sbu::kTorso;
+  const float kept[3] = {torso[0], torso[1], torso[2]};  // the torso itself stays
+  for (int j = 0; j < dims / 3; ++j)
+    for (int axis = 0; axis < 3; ++axis) {
+      const float rest = start[3 * j + axis] - start_torso[axis];  // about the torso at start
+      const float about = pose[3 * j + axis] - kept[axis];
+      pose[3 * j + axis] = kept[axis] + rest + held * (about - rest);
+    }
 }
 
 }  // namespace reactgan::runtime

@@ -20,19 +20,26 @@ enum class GateMeasure { body, torso_path };
 // Tracks A frame by frame and gives the gate of each decoded frame.
 class MotionGate {
  public:
+  // Metres: a farthest distance under this counts as no motion in held() (and in LibTorch's).
+  static constexpr float kHeldFloor = 1e-3f;
   MotionGate(int lead, float scale, GateMeasure measure = GateMeasure::body)
       : lead_(lead), scale_(scale), measure_(measure) {}
   // A's next frame (normalised, dims values); its first frame is the reference.
   void push(const float* a_frame, int dims);
   // The gate of frame t, from A up to t + lead (or A's last frame pushed).
   float at(int t) const;
+  // The share of its farthest distance so far that A holds at frame t + lead (or A's last
+  // frame pushed): 1 while A moves away, less as A comes back (the return gate); 1 for an
+  // A that has not moved, whose gate holds B anyway.
+  float held(int t) const;
 
  private:
   int lead_;
   float scale_;
   GateMeasure measure_;
   std::vector<float> first_;
-  std::vector<float> farthest_;  // the largest distance from the first frame up to each frame
+  std::vector<float> distances_;  // the distance from the first frame at each frame
+  std::vector<float> farthest_;   // the largest distance from the first frame up to each frame
 };
 
 // pose = start + gate (pose - start), over dims values.
@@ -41,5 +48,9 @@ void gate_pose(float gate, const float* start, int dims, float* pose);
 // by the gate, every joint moved by -(1 - gate) d, so that B's pose about its torso is
 // untouched and B steps only as far as A's torso has gone (SBU's joints).
 void gate_path(float gate, const float* start, int dims, float* pose);
+// The return gate: B's pose about its torso, as changed since its start, is kept by the
+// share A holds of its farthest motion (MotionGate::held), so that B's flinch eases as A's
+// kick comes back; B's torso, and so its way over the floor, is untouched (SBU's joints).
+void return_pose(float held, const float* start, int dims, float* pose);
 
 }  // namespace reactgan::runtime

@@ -83,6 +83,7 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.motion_gate_lead = config.motion_gate_lead;
   shape.hand_reach = config.hand_reach;
   shape.path_gate = config.path_gate;
+  shape.return_gate = config.return_gate;
   shape.fps = config.fps;
   return shape;
 }
@@ -435,6 +436,7 @@ void RuntimeGenerator::gate_motion(const std::vector<const float*>& a, int frame
       float* pose = out[k].data() + static_cast<size_t>(t) * dims;
       gate_pose(gate.at(t), start.data(), dims, pose);
       if (shape_.path_gate) gate_path(path_gate.at(t), start.data(), dims, pose);
+      if (shape_.return_gate) return_pose(gate.held(t), start.data(), dims, pose);
       if (shape_.hand_reach)
         weights_.hand_reach.apply(gate.at(t), a[k] + static_cast<size_t>(t) * dims, pose);
     }

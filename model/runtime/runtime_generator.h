@@ -33,6 +33,7 @@ struct GeneratorShape {
   int motion_gate_lead = 0;          // frames
   bool hand_reach = false;           // B's hands reach A's (runtime/hand_reach.h)
   bool path_gate = false;            // B's path gated by A's torso's (runtime/motion_gate.h)
+  bool return_gate = false;          // B's pose eases back as A's does (runtime/motion_gate.h)
   float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
   int dims() const { return joints * 3; }
   int encoder_dim() const { return 5 * part_units; }
@@ -115,8 +116,9 @@ class RuntimeGenerator {
 
  private:
   // B's motion gated by A's (shape().motion_gate): out[k] from starts[k] by a[k]'s motion;
-  // then B's path by A's torso's (shape().path_gate), and B's hands reach A's as far as the
-  // motion gate lets B move (shape().hand_reach).
+  // then B's path by A's torso's (shape().path_gate), B's pose eased back as A comes back
+  // (shape().return_gate), and B's hands reach A's as far as the motion gate lets B move
+  // (shape().hand_reach).
   void gate_motion(const std::vector<const float*>& a, int frames,
                    const std::vector<const float*>& starts,
                    std::vector<std::vector<float>>& out) const;

@@ -117,6 +117,7 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   pose_of_state(s, b_frame_, state.data(), pose.data());
   if (s.motion_gate) gate_pose(gate_.at(decoded_), start_.data(), s.dims(), pose.data());
   if (s.path_gate) gate_path(path_gate_.at(decoded_), start_.data(), s.dims(), pose.data());
+  if (s.return_gate) return_pose(gate_.held(decoded_), start_.data(), s.dims(), pose.data());
   if (s.hand_reach) w.hand_reach.apply(gate_.at(decoded_), a_.col(decoded_).data(), pose.data());
   ++decoded_;
   std::vector<float> world(s.dims());

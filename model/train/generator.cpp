@@ -4,6 +4,7 @@
 
 #include "core/skeleton.h"
 #include "model/runtime/hand_reach.h"
+#include "model/runtime/motion_gate.h"
 #include "model/train/internal/decoder_frames.h"
 #include "model/train/internal/fused_decoder.h"
 #include "model/train/internal/fused_encoder.h"
@@ -112,6 +113,18 @@ torch::Tensor gate_path(const torch::Tensor& poses, const torch::Tensor& origin,
   return (joints - kept_away).view(poses.sizes());
 }
 
+// B's pose about its torso, as changed since origin [B, 1, J*3], kept by held [B, T, 1]; the
+// torso stays (runtime::return_pose).
+torch::Tensor return_pose(const torch::Tensor& poses, const torch::Tensor& origin,
+                          const torch::Tensor& held) {
+  const int64_t batch = poses.size(0), frames = poses.size(1);
+  const torch::Tensor joints = poses.view({batch, frames, -1, 3});
+  const torch::Tensor torso = joints.select(2, sbu::kTorso).unsqueeze(2);  // [B, T, 1, 3]
+  const torch::Tensor start = origin.view({batch, 1, -1, 3});
+  const torch::Tensor rest = start - start.select(2, sbu::kTorso).unsqueeze(2);  // [B, 1, J, 3]
+  return (torso + rest + held.unsqueeze(3) * (joints - torso - rest)).view(poses.sizes());
+}
+
 }  // namespace
 
 torch::Tensor ReactionGeneratorImpl::motion_gate(const torch::Tensor& a,
@@ -131,6 +144,23 @@ torch::Tensor ReactionGeneratorImpl::path_gate(const torch::Tensor& a,
   const torch::Tensor away =
       (moved.select(2, 0).square() + moved.select(2, 2).square()).clamp_min(1e-12).sqrt();
   return gate_of(away, mask, config.motion_gate_lead, path_gate_log_scale);
+}
+
+torch::Tensor ReactionGeneratorImpl::held_share(const torch::Tensor& a,
+                                                const torch::Tensor& mask) const {
+  const int64_t batch = a.size(0), frames = a.size(1);
+  const torch::Tensor joints = a.view({batch, frames, -1, 3});
+  const torch::Tensor away = (joints - joints.narrow(1, 0, 1)).norm(2, 3).mean(2) * mask;
+  const torch::Tensor farthest = std::get<0>(away.cummax(1));  // [B, T]
+  // Frame t + lead, but no later than each clip's last real frame, where the runtime's A ends.
+  const auto long_options = torch::TensorOptions().dtype(torch::kLong).device(a.device());
+  const torch::Tensor last = mask.sum(1, true).to(torch::kLong).sub(1).clamp_min(0);  // [B, 1]
+  const torch::Tensor seen = torch::min(
+      torch::arange(frames, long_options).add(config.motion_gate_lead).view({1, -1}), last);
+  const torch::Tensor now = away.gather(1, seen), most = farthest.gather(1, seen);
+  const float floor = runtime::MotionGate::kHeldFloor;
+  return torch::where(most > floor, now / most.clamp_min(floor), torch::ones_like(most))
+      .unsqueeze(2);
 }
 
 torch::Tensor ReactionGeneratorImpl::reach_hands(const torch::Tensor& b, const torch::Tensor& a,
@@ -239,6 +269,7 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   const torch::Tensor gate = motion_gate(a, mask);
   out.poses = origin + gate * (out.poses - origin);
   if (config.path_gate) out.poses = gate_path(out.poses, origin, path_gate(a, mask));
+  if (config.return_gate) out.poses = return_pose(out.poses, origin, held_share(a, mask));
   if (config.hand_reach) out.poses = reach_hands(out.poses, a, gate);
   return out;
 }

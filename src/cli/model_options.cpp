@@ -137,6 +137,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_flag("--no-path-gate", o.no_path_gate,
                    "B's way over the floor moves as the decoder says, under the motion gate "
                    "alone (the default models before the path gate)");
+  command.add_flag("--return-gate", o.return_gate,
+                   "B's pose about its torso eases back as A comes back from the farthest it "
+                   "has moved (A's distance from its first frame over its farthest so far), so "
+                   "that a kicked B's flinch eases as the kick comes back; B's way over the "
+                   "floor is left to the path gate (needs the motion gate; not with --paper)");
   command.add_flag("--discriminator-a,!--no-discriminator-a", o.discriminator_sees_a,
                    "the discriminators judge B beside the A it answers, so that a B moving at "
                    "the wrong time is fake (the paper's discriminators see B alone)");
@@ -297,12 +302,13 @@ void apply_motion_gate(const ModelOptions& o, ModelConfig& config) {
   config.motion_gate_lead = lead;
 }
 
-// The hand reach and the path gate work beside the motion gate, so they need it; the path
-// gate is on by default where the motion gate is.
+// The hand reach, the path gate and the return gate work beside the motion gate, so they
+// need it; the path gate is on by default where the motion gate is.
 void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
   for (const auto& [asked, option, field] :
        {std::tuple{o.hand_reach, "--hand-reach", &ModelConfig::hand_reach},
-        std::tuple{o.path_gate, "--path-gate", &ModelConfig::path_gate}}) {
+        std::tuple{o.path_gate, "--path-gate", &ModelConfig::path_gate},
+        std::tuple{o.return_gate, "--return-gate", &ModelConfig::return_gate}}) {
     if (!asked) continue;
     if (o.paper)
       throw InputError(std::string(option) + " and --paper: the paper's generator has neither");

@@ -214,6 +214,7 @@ TEST_CASE("train --decoder-frame b with the reach loss trains a model that react
   CHECK(config["motion_gate"] == true);
   CHECK(config["motion_gate_lead"] == 0);
   CHECK(config["path_gate"] == true);
+  CHECK(config["return_gate"] == true);
   REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes shake").status == 0);
   const Result react =
       run("react --model " + model + " --input " + dir.file("d/s01s02/05/001/skeleton_pos.txt") +
@@ -1271,12 +1272,12 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
-TEST_CASE("train --hand-reach, --path-gate and --structure-lr, each refused without the gate",
+TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each needs the gate",
           "[cli]") {
   TempDir dir;
   const Result trained =
       run("train --preset tiny --epochs 1 --per-class 1 --classes shake "
-          "--hand-reach --path-gate --structure-lr 0.02 --out " +
+          "--hand-reach --path-gate --return-gate --structure-lr 0.02 --out " +
           dir.file("m"));
   INFO(trained.output);
   REQUIRE(trained.status == 0);
@@ -1292,6 +1293,7 @@ TEST_CASE("train --hand-reach, --path-gate and --structure-lr, each refused with
   const nlohmann::json ungated =
       nlohmann::json::parse(std::ifstream(dir.file("ungated/config.json")));
   CHECK(ungated["path_gate"] == false);
+  CHECK(ungated["return_gate"] == false);  // opt-in
   CHECK(ungated["motion_gate"] == true);
   const Result both =
       run("train --out " + dir.file("x") + " --epochs 1 --preset tiny --path-gate --no-path-gate");
@@ -1299,7 +1301,8 @@ TEST_CASE("train --hand-reach, --path-gate and --structure-lr, each refused with
   CHECK_THAT(both.output, Catch::Contains("--no-path-gate"));
   for (const std::string& options :
        {std::string("--paper"), std::string("--no-motion-gate"), std::string("--condition none")}) {
-    for (const std::string& companion : {std::string("--hand-reach"), std::string("--path-gate")}) {
+    for (const std::string& companion :
+         {std::string("--hand-reach"), std::string("--path-gate"), std::string("--return-gate")}) {
       const Result refused = run("train --out " + dir.file("x") + " --epochs 1 --preset tiny " +
                                  companion + " " + options);
       INFO(companion << " " << options);
