@@ -119,7 +119,7 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       .add_option("--motion-gate", o.motion_gate_lead,
                   "B moves from its start only as far as A has moved from its own (a learnt "
                   "scale from 3 cm), seeing A this many frames ahead, so that B stands still "
-                  "while A does (default 0; a causal model: at most its lookahead; off with "
+                  "while A does (default 2, or a causal model's lookahead if less; off with "
                   "--paper, --condition none or --no-motion-gate)")
       ->check(CLI::Range(0, 1000));
   command.add_flag("--no-motion-gate", o.no_motion_gate,
@@ -294,7 +294,12 @@ void apply_motion_gate(const ModelOptions& o, ModelConfig& config) {
       throw InputError("--motion-gate gates B's motion from its start: it needs --condition start");
     return;
   }
-  const int lead = asked ? o.motion_gate_lead : 0;
+  // Two frames ahead (133 ms at SBU's 15 fps) lowers the held-out AFD of every class on
+  // two seeds (docs/evaluation.md); a causal model sees at most its lookahead.
+  constexpr int kDefaultLead = 2;
+  const int lead = asked           ? o.motion_gate_lead
+                   : config.causal ? std::min(kDefaultLead, config.lookahead)
+                                   : kDefaultLead;
   if (config.causal && lead > config.lookahead)
     throw InputError("--motion-gate " + std::to_string(lead) + ": a causal model sees A only " +
                      std::to_string(config.lookahead) + " frames ahead; give at most that");

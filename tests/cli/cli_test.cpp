@@ -209,12 +209,12 @@ TEST_CASE("train --decoder-frame b with the reach loss trains a model that react
   CHECK(config["decoder_frame"] == "b");
   CHECK(config["reach_loss"] == true);
   CHECK(config["reach_weight"] == 5.0);
-  // The default gates B's motion by A's, from the frame A moves (a lead of 0), and B's way
-  // over the floor by A's torso's.
+  // The default gates B's motion by A's, seeing A two frames ahead, and B's way over the
+  // floor by A's torso's.
   CHECK(config["motion_gate"] == true);
-  CHECK(config["motion_gate_lead"] == 0);
+  CHECK(config["motion_gate_lead"] == 2);
   CHECK(config["path_gate"] == true);
-  CHECK(config["return_gate"] == true);
+  CHECK(config["return_gate"] == false);
   REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes shake").status == 0);
   const Result react =
       run("react --model " + model + " --input " + dir.file("d/s01s02/05/001/skeleton_pos.txt") +
@@ -1286,6 +1286,7 @@ TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each 
   CHECK(config["motion_gate"] == true);
   CHECK(config["structure_learning_rate"] == Approx(0.02));
   CHECK(config["path_gate"] == true);
+  CHECK(config["return_gate"] == true);
   REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --no-path-gate "
               "--out " +
               dir.file("ungated"))
