@@ -82,14 +82,14 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--timing-weight", o.timing_weight,
-                  "weight of --losses ...,timing (1; one minus the correlation of B's movement "
+                  "weight of --losses ...,timing (5; one minus the correlation of B's movement "
                   "curve with the recording's)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--timing-of", o.timing_of,
-                  "whose movement curve --losses ...,timing shapes: body (B's joints, path "
-                  "and pose; default) or pose (B's pose about its torso, leaving B's path to "
-                  "the other terms)")
+                  "whose movement curve --losses ...,timing shapes: pose (B's pose about its "
+                  "torso, leaving B's path to the other terms; default) or body (B's joints, "
+                  "path and pose)")
       ->check(CLI::IsMember({"body", "pose"}));
   command
       .add_option("--timing-classes", o.timing_classes,
@@ -263,12 +263,19 @@ namespace {
 // --timing-weight, --timing-of and --timing-classes shape the timing term; the last two
 // are refused without it, and an unknown class is refused by name.
 void apply_timing_options(const ModelOptions& o, ModelConfig& config) {
-  if (o.timing_weight >= 0) config.timing_weight = o.timing_weight;
+  // Weight 5 on B's pose about its torso: with the gates' two frames' lead it lowers the
+  // held-out AFD on two seeds, B moving more, sooner and faster, no class above "still"
+  // (docs/evaluation.md, "The timing term with the lead").
+  constexpr float kDefaultTimingWeight = 5.0f;
+  if (o.timing_weight >= 0)
+    config.timing_weight = o.timing_weight;
+  else if (config.timing_loss)
+    config.timing_weight = kDefaultTimingWeight;
   if (!o.timing_of.empty() && !config.timing_loss)
     throw InputError("--timing-of " + o.timing_of +
                      " shapes the timing term: add timing to --losses (e.g. --losses "
                      "adv,dm,skl,con,l1,articulation,reach,timing)");
-  config.timing_about_torso = o.timing_of == "pose";
+  config.timing_about_torso = config.timing_loss && o.timing_of != "body";
   if (!o.timing_classes.empty() && !config.timing_loss)
     throw InputError(
         "--timing-classes chooses the clips of the timing term: add timing to --losses");

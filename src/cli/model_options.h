@@ -18,7 +18,8 @@ struct ModelOptions {
   std::string generator = "part_attentive";
   // The paper's five and the pose about the torso: on SBU's leave-one-subject-out units,
   // 0.0625 -> 0.0621 (seed 1) and 0.0633 -> 0.0617 (seed 2), B's pose closer on every class.
-  std::vector<std::string> losses = {"adv", "dm", "skl", "con", "l1", "articulation", "reach"};
+  std::vector<std::string> losses = {"adv", "dm",           "skl",   "con",
+                                     "l1",  "articulation", "reach", "timing"};
   std::string condition = "start", decode = "residual";
   bool paper = false;  // the paper's own mode: no start state, absolute poses, its five losses
   bool no_dm = false;

@@ -243,9 +243,33 @@ TEST_CASE("train --nproc 2 gives the weights of one process on the same global b
   // Windows of equal length: every loss is then a mean over equally many frames, so the
   // mean of the two workers' gradients (weighted by their share) is the batch's gradient.
   // The default reach term is a mean over the clips whose hands meet: the whole batch's.
+  // The timing term (a mean over clips too) divides by each clip's spread of movement,
+  // which carries rounding on: the exact comparison leaves it out, a looser one has it.
   const std::string settings =
       "train --preset tiny --per-class 1 --classes kick,punch --windows --window 10 "
-      "--batch-size 8 --checkpoint-every 1 --out ";
+      "--batch-size 8 --checkpoint-every 1 --losses adv,dm,skl,con,l1,articulation,reach --out ";
+  const std::string with_timing =
+      "train --preset tiny --per-class 1 --classes kick,punch --windows --window 10 "
+      "--batch-size 8 --out ";
+  // The largest difference between two models' weights, and their largest weight.
+  auto compare = [&](const std::string& first, const std::string& second) {
+    const reactgan::SafetensorsFile a =
+        reactgan::read_safetensors(first + "/generator.safetensors");
+    const reactgan::SafetensorsFile b =
+        reactgan::read_safetensors(second + "/generator.safetensors");
+    REQUIRE(a.tensors.size() == b.tensors.size());
+    double worst = 0, largest = 0;
+    for (const auto& [name, tensor] : a.tensors) {
+      const auto other = b.tensors.find(name);
+      REQUIRE(other != b.tensors.end());
+      REQUIRE(other->second.values.size() == tensor.values.size());
+      for (size_t i = 0; i < tensor.values.size(); ++i) {
+        worst = std::max<double>(worst, std::abs(tensor.values[i] - other->second.values[i]));
+        largest = std::max<double>(largest, std::abs(tensor.values[i]));
+      }
+    }
+    return std::pair{worst, largest};
+  };
   const Result one = run(settings + dir.file("one") + " --epochs 2");
   INFO(one.output);
   REQUIRE(one.status == 0);
@@ -254,25 +278,15 @@ TEST_CASE("train --nproc 2 gives the weights of one process on the same global b
   REQUIRE(two.status == 0);
   CHECK_THAT(two.output,
              Catch::Contains("data-parallel: 2 processes") && Catch::Contains("epoch 2/2"));
-  const reactgan::SafetensorsFile a =
-      reactgan::read_safetensors(dir.file("one/generator.safetensors"));
-  const reactgan::SafetensorsFile b =
-      reactgan::read_safetensors(dir.file("two/generator.safetensors"));
-  REQUIRE(a.tensors.size() == b.tensors.size());
-  double worst = 0, largest = 0;
-  for (const auto& [name, tensor] : a.tensors) {
-    const auto other = b.tensors.find(name);
-    REQUIRE(other != b.tensors.end());
-    REQUIRE(other->second.values.size() == tensor.values.size());
-    for (size_t i = 0; i < tensor.values.size(); ++i) {
-      worst = std::max<double>(worst, std::abs(tensor.values[i] - other->second.values[i]));
-      largest = std::max<double>(largest, std::abs(tensor.values[i]));
-    }
-  }
+  const auto [worst, largest] = compare(dir.file("one"), dir.file("two"));
   CHECK(largest > 0.01);  // trained weights, not zeros
   // The same maths in another float order: 2e-6 apart with the paper's attention, 1.1e-5
   // with the prior on time (its sharper softmax passes rounding on a little more).
   CHECK(worst < 3e-5);
+  // With the default's timing term: 9e-5 apart after two epochs.
+  REQUIRE(run(with_timing + dir.file("timed-one") + " --epochs 2").status == 0);
+  REQUIRE(run(with_timing + dir.file("timed-two") + " --epochs 2 --nproc 2").status == 0);
+  CHECK(compare(dir.file("timed-one"), dir.file("timed-two")).first < 3e-4);
   // The job resumes like one process: both workers read rank 0's checkpoint.
   const Result resumed = run(settings + dir.file("two") + " --nproc 2 --resume --epochs 3");
   INFO(resumed.output);
@@ -1251,10 +1265,25 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
   CHECK(config["timing_weight"] == 5.0);
   CHECK(config["timing_about_torso"] == true);
   CHECK(config["timing_classes"] == std::vector<int>{3, 8});  // SBU's ids of kick and punch
+  // The default trains with the term, at weight 5 on B's pose about its torso; the paper's
+  // mode without it.
+  for (const bool paper : {false, true}) {
+    const std::string out = dir.file(paper ? "paper" : "default");
+    REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --out " + out +
+                (paper ? " --paper" : ""))
+                .status == 0);
+    const nlohmann::json trained_config =
+        nlohmann::json::parse(std::ifstream(out + "/config.json"));
+    INFO((paper ? "--paper" : "the default"));
+    CHECK(trained_config["timing_loss"] == !paper);
+    CHECK(trained_config["timing_weight"] == (paper ? 1.0 : 5.0));
+    CHECK(trained_config["timing_about_torso"] == !paper);
+  }
   // Without the term there is nothing to shape, and an unknown curve or class is refused by
   // name.
   for (const std::string& options :
-       {std::string("--timing-of pose"), std::string("--timing-classes kick"),
+       {std::string("--losses adv,dm,skl,con,l1 --timing-of pose"),
+        std::string("--losses adv,dm,skl,con,l1 --timing-classes kick"),
         std::string("--losses adv,l1,timing --timing-of feet"),
         std::string("--losses adv,l1,timing --timing-classes kick,dance")}) {
     const Result refused =
@@ -1264,7 +1293,7 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
     const std::string option =
         options.find("timing-of") != std::string::npos ? "--timing-of" : "--timing-classes";
     CHECK_THAT(refused.output, Catch::Contains(option));
-    if (options.find("--losses") == std::string::npos)
+    if (options.find(",timing") == std::string::npos)
       CHECK_THAT(refused.output, Catch::Contains("add timing to --losses"));
     if (options.find("dance") != std::string::npos)
       CHECK_THAT(refused.output, Catch::Contains("'dance'"));
