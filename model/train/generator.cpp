@@ -83,6 +83,14 @@ std::vector<torch::Tensor> ReactionGeneratorImpl::structural_parameters() const 
 
 namespace {
 
+// The mean distance of A's joints [B, T, J*3] from A's first frame [B, T]
+// (runtime::distance_from_first).
+torch::Tensor body_away(const torch::Tensor& a) {
+  const int64_t batch = a.size(0), frames = a.size(1);
+  const torch::Tensor joints = a.view({batch, frames, -1, 3});
+  return (joints - joints.narrow(1, 0, 1)).norm(2, 3).mean(2);
+}
+
 // g_t = m_t^2 / (m_t^2 + s^2) [B, T, 1] from away [B, T], A's distance from its first frame
 // by some measure: m_t is its largest up to frame t + lead (runtime::MotionGate).
 torch::Tensor gate_of(const torch::Tensor& away, const torch::Tensor& mask, int lead,
@@ -127,11 +135,8 @@ torch::Tensor return_pose(const torch::Tensor& poses, const torch::Tensor& origi
 
 }  // namespace
 
-torch::Tensor ReactionGeneratorImpl::motion_gate(const torch::Tensor& a,
+torch::Tensor ReactionGeneratorImpl::motion_gate(const torch::Tensor& away,
                                                  const torch::Tensor& mask) const {
-  const int64_t batch = a.size(0), frames = a.size(1);
-  const torch::Tensor joints = a.view({batch, frames, -1, 3});
-  const torch::Tensor away = (joints - joints.narrow(1, 0, 1)).norm(2, 3).mean(2);
   return gate_of(away, mask, config.motion_gate_lead, motion_gate_log_scale);
 }
 
@@ -146,14 +151,13 @@ torch::Tensor ReactionGeneratorImpl::path_gate(const torch::Tensor& a,
   return gate_of(away, mask, config.motion_gate_lead, path_gate_log_scale);
 }
 
-torch::Tensor ReactionGeneratorImpl::held_share(const torch::Tensor& a,
+torch::Tensor ReactionGeneratorImpl::held_share(const torch::Tensor& body_away,
                                                 const torch::Tensor& mask) const {
-  const int64_t batch = a.size(0), frames = a.size(1);
-  const torch::Tensor joints = a.view({batch, frames, -1, 3});
-  const torch::Tensor away = (joints - joints.narrow(1, 0, 1)).norm(2, 3).mean(2) * mask;
+  const int64_t frames = body_away.size(1);
+  const torch::Tensor away = body_away * mask;
   const torch::Tensor farthest = std::get<0>(away.cummax(1));  // [B, T]
   // Frame t + lead, but no later than each clip's last real frame, where the runtime's A ends.
-  const auto long_options = torch::TensorOptions().dtype(torch::kLong).device(a.device());
+  const auto long_options = torch::TensorOptions().dtype(torch::kLong).device(away.device());
   const torch::Tensor last = mask.sum(1, true).to(torch::kLong).sub(1).clamp_min(0);  // [B, 1]
   const torch::Tensor seen = torch::min(
       torch::arange(frames, long_options).add(config.motion_gate_lead).view({1, -1}), last);
@@ -266,10 +270,11 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   GeneratorOutput out = forward_ungated(a, mask, lengths, start, noise);
   if (!config.motion_gate) return out;
   const torch::Tensor origin = initial_pose(a, start).unsqueeze(1);  // [B, 1, J*3]
-  const torch::Tensor gate = motion_gate(a, mask);
+  const torch::Tensor away = body_away(a);  // shared by the motion and the return gate
+  const torch::Tensor gate = motion_gate(away, mask);
   out.poses = origin + gate * (out.poses - origin);
   if (config.path_gate) out.poses = gate_path(out.poses, origin, path_gate(a, mask));
-  if (config.return_gate) out.poses = return_pose(out.poses, origin, held_share(a, mask));
+  if (config.return_gate) out.poses = return_pose(out.poses, origin, held_share(away, mask));
   if (config.hand_reach) out.poses = reach_hands(out.poses, a, gate);
   return out;
 }

@@ -32,13 +32,14 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   GeneratorOutput forward_ungated(const torch::Tensor& a, const torch::Tensor& mask,
                                   const torch::Tensor& lengths, const torch::Tensor& start,
                                   const torch::Tensor& noise);
-  // The motion gate g_t [B, T, 1] from A [B, T, J*3] (runtime/motion_gate.h).
-  torch::Tensor motion_gate(const torch::Tensor& a, const torch::Tensor& mask) const;
+  // The motion gate g_t [B, T, 1] from away [B, T], the mean distance of A's joints from
+  // A's first frame (runtime/motion_gate.h).
+  torch::Tensor motion_gate(const torch::Tensor& away, const torch::Tensor& mask) const;
   // The path gate [B, T, 1] from A's torso's way over the floor (config.path_gate).
   torch::Tensor path_gate(const torch::Tensor& a, const torch::Tensor& mask) const;
   // The return gate's h_t [B, T, 1]: the share of its farthest distance A holds at frame
-  // t + lead (config.return_gate; runtime::MotionGate::held).
-  torch::Tensor held_share(const torch::Tensor& a, const torch::Tensor& mask) const;
+  // t + lead (config.return_gate; runtime::MotionGate::held), from away as motion_gate's.
+  torch::Tensor held_share(const torch::Tensor& away, const torch::Tensor& mask) const;
   // B's hands [B, T, J*3] moved towards A's [B, T, J*3] by the learnt reach, as strong as
   // the motion gate [B, T, 1] (runtime/hand_reach.h).
   torch::Tensor reach_hands(const torch::Tensor& b, const torch::Tensor& a,
