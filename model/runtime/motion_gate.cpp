@@ -34,17 +34,21 @@ void MotionGate::push(const float* a_frame, int dims) {
   farthest_.push_back(farthest_.empty() ? distance : std::max(farthest_.back(), distance));
 }
 
+size_t MotionGate::seen(int t) const {
+  return std::min(static_cast<size_t>(t + lead_), farthest_.size() - 1);
+}
+
 float MotionGate::held(int t) const {
   if (farthest_.empty()) return 1.0f;
-  const size_t seen = std::min(static_cast<size_t>(t + lead_), farthest_.size() - 1);
+  const size_t frame = seen(t);
   // As LibTorch's: under a millimetre's jitter A has not moved and B is held by the gate.
-  return farthest_[seen] > kHeldFloor ? distances_[seen] / farthest_[seen] : 1.0f;
+  return farthest_[frame] > kHeldFloor ? distances_[frame] / farthest_[frame] : 1.0f;
 }
 
 float MotionGate::at(int t) const {
   if (farthest_.empty()) return 0.0f;
-  const size_t seen = std::min(static_cast<size_t>(t + lead_), farthest_.size() - 1);
-  const float m2 = farthest_[seen] * farthest_[seen];
+  const float farthest = farthest_[seen(t)];
+  const float m2 = farthest * farthest;
   const float s2 = scale_ * scale_;
   return m2 / std::max(m2 + s2, 1e-20f);  // as LibTorch's: a still A under no scale holds B
 }

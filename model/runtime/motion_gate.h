@@ -4,6 +4,7 @@
 // joint distance of A from its first frame up to frame t + lead. So B stands still while A does and
 // may move only as far ahead of A's motion as the lead. The LibTorch generator computes the same in
 // tensor expressions (its scale is learnt); the runtime and the streaming reactor use these.
+#include <cstddef>
 #include <vector>
 
 namespace reactgan::runtime {
@@ -34,6 +35,9 @@ class MotionGate {
   float held(int t) const;
 
  private:
+  // The frame of A that decoded frame t sees: t + lead, or A's last frame pushed (non-empty).
+  size_t seen(int t) const;
+
   int lead_;
   float scale_;
   GateMeasure measure_;
