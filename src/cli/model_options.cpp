@@ -264,8 +264,8 @@ namespace {
 // are refused without it, and an unknown class is refused by name.
 void apply_timing_options(const ModelOptions& o, ModelConfig& config) {
   // Weight 5 on B's pose about its torso: with the gates' two frames' lead it lowers the
-  // held-out AFD on two seeds, B moving more, sooner and faster, no class above "still"
-  // (docs/evaluation.md, "The timing term with the lead").
+  // held-out AFD on three seeds, B moving more, sooner and faster; exchanging stays below
+  // "still" on two seeds of three (docs/evaluation.md, "The timing term with the lead").
   constexpr float kDefaultTimingWeight = 5.0f;
   if (o.timing_weight >= 0)
     config.timing_weight = o.timing_weight;
