@@ -24,7 +24,8 @@ void LiveReactor::reset() {
   reactor_.reset();
   keeper_.reset();
   frames_kept_ = frames_pushed_ = 0;
-  first_a_.clear(), unseen_a_.clear(), ready_.clear(), wait_pose_.clear();
+  first_a_.clear(), unseen_a_.clear(), ready_.clear();
+  wait_.reset(), standing_.reset(), last_b_.clear(), before_b_.clear();
   waited_frames_ = 0;
   const GeneratorShape& shape = generator_.shape();
   // As react_in_world: B waits at its start, or at the model's default start without one.
@@ -49,14 +50,35 @@ std::optional<std::vector<float>> LiveReactor::step(const float* a_world) {
 }
 
 void LiveReactor::through(const float* a_world) {
-  if (std::optional<std::vector<float>> pose = reactor_.push(a_world)) ready_.push_back(*pose);
+  if (std::optional<std::vector<float>> pose = reactor_.push(a_world)) made(std::move(*pose));
+  // Only a start-conditioned model can go on from where B settles.
+  if (!generator_.shape().conditioned) return;
+  standing_.push(a_world, generator_.shape().dims());
+  if (standing_.stood()) settle();
+}
+
+void LiveReactor::made(std::vector<float> pose) {
+  before_b_ = std::move(last_b_);
+  last_b_ = pose;
+  ready_.push_back(std::move(pose));
+}
+
+void LiveReactor::settle() {
+  // The model's frames up to A's latest, as offline the stretch ends here.
+  for (std::vector<float>& pose : reactor_.finish()) made(std::move(pose));
+  wait_ = WaitingB{last_b_, before_b_.empty() ? last_b_ : before_b_};
+  waiting_ = true;
+  waited_frames_ = 0;
+  first_a_.clear();
+  standing_.reset();
 }
 
 void LiveReactor::while_waiting(const float* a_world) {
   const int dims = generator_.shape().dims();
   if (first_a_.empty()) {
     first_a_.assign(a_world, a_world + dims);
-    wait_pose_ = start_world_.empty() ? default_start_in_world() : start_world_;
+    if (!wait_)
+      wait_ = WaitingB{start_world_.empty() ? default_start_in_world() : start_world_, {}};
   }
   unseen_a_.emplace_back(a_world, a_world + dims);
   if (distance_from_first(first_a_.data(), a_world, dims) >= kIdleDistance) {
@@ -69,8 +91,7 @@ void LiveReactor::while_waiting(const float* a_world) {
   }
   // A has stood kIdleLead frames past the oldest unseen one: B waits at that frame.
   if (static_cast<int>(unseen_a_.size()) > kIdleLead) {
-    ready_.push_back(wait_pose_);
-    ++waited_frames_;
+    ready_.push_back(wait_->at(waited_frames_++));
     unseen_a_.pop_front();
   }
 }
@@ -85,9 +106,15 @@ std::vector<float> LiveReactor::default_start_in_world() const {
 }
 
 void LiveReactor::start_model_where_b_waited() {
-  // Without a start the model places B itself, unless B has waited: then it goes on from
-  // where B stood, as react_after_idle does offline.
-  if (start_world_.empty() && waited_frames_ > 0) reactor_.set_start(wait_pose_.data());
+  // Once B has settled the model starts afresh from where B stands now, as react_take does
+  // offline; at the opening idle too when B waited without a start (otherwise the model
+  // has B's start already, or places B itself).
+  if (wait_->settled()) {
+    reactor_.reset();
+    reactor_.set_start(wait_->at(waited_frames_).data());
+  } else if (start_world_.empty() && waited_frames_ > 0) {
+    reactor_.set_start(wait_->last.data());
+  }
 }
 
 std::optional<std::vector<float>> LiveReactor::next_ready() {
@@ -101,8 +128,9 @@ std::optional<std::vector<float>> LiveReactor::next_ready() {
 std::vector<std::vector<float>> LiveReactor::finish() {
   if (waiting_ && !unseen_a_.empty()) {
     // A never moved: B waits to the end, the last frame the model's (as offline).
-    for (size_t k = 0; k + 1 < unseen_a_.size(); ++k) ready_.push_back(wait_pose_);
-    waited_frames_ += static_cast<int>(unseen_a_.size());  // offline waits out every frame
+    for (size_t k = 0; k + 1 < unseen_a_.size(); ++k) ready_.push_back(wait_->at(waited_frames_++));
+    // Offline waits out every frame: the model starts at the last, from the pose B has there.
+    if (!wait_->settled()) ++waited_frames_;
     start_model_where_b_waited();
     through(unseen_a_.back().data());
     unseen_a_.clear();

@@ -10,6 +10,7 @@
 
 #include "core/body_size.h"
 #include "core/motion.h"
+#include "model/runtime/settle.h"
 #include "model/runtime/streaming_reactor.h"
 
 namespace reactgan::runtime {
@@ -29,6 +30,9 @@ class LiveReactor {
   // model's default start placed by A's first frame), those frames coming kIdleLead frames
   // behind A, and the model reacts from kIdleLead frames before A moved.
   std::optional<std::vector<float>> step(const float* a_world);
+  // Once A has stood after moving (settle.h), B's frames up to then come at once, then B
+  // eases to rest and waits, kIdleLead frames behind A again, and reacts afresh from where it
+  // stands when A moves, as react does.
   // B's remaining frames once A has ended.
   std::vector<std::vector<float>> finish();
   // A new clip from the same start pose.
@@ -43,6 +47,10 @@ class LiveReactor {
   void through(const float* a_world);
   // While A stands: the waiting frame now known, or the model started once A moves.
   void while_waiting(const float* a_world);
+  // A frame of B from the model, ready to go out.
+  void made(std::vector<float> pose);
+  // A has stood after moving: B's frames up to now, then the wait from where B settles.
+  void settle();
   // The model's default start placed by A's first frame, as react_in_world places it.
   std::vector<float> default_start_in_world() const;
   // Gives the model B's waiting pose as its start when B waited without one.
@@ -61,9 +69,13 @@ class LiveReactor {
   // last kIdleLead + 1 frames of A not yet given to the model.
   bool waiting_ = false;
   std::vector<float> first_a_;
-  std::vector<float> wait_pose_;
+  std::optional<WaitingB> wait_;  // where B waits; set at A's first frame, or as B settles
   int waited_frames_ = 0;
   std::deque<std::vector<float>> unseen_a_;
+  // A's stillness while the model reacts (settle.h), and B's last two frames from it
+  // (before the body is kept), to settle from.
+  StandingWatch standing_;
+  std::vector<float> last_b_, before_b_;
   std::deque<std::vector<float>> ready_;  // B's frames made, not yet returned
 };
 

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/body_size.h"
 #include "core/normalisation.h"
 #include "model/runtime/motion_gate.h"
 #include "model/runtime/runtime_generator.h"
+#include "model/runtime/settle.h"
 
 namespace reactgan::runtime {
 
@@ -48,32 +50,68 @@ Motion react_at_model_rate(const ForwardPass& forward, const ReactionModelInfo& 
   return react_whole(forward, a, start, attention);
 }
 
-// B for a clip whose first `idle` frames A stands still: B holds its start through them,
-// and the model reacts to the rest,
-// normalised on its own first frame as a cut clip is. The attention map, when asked for,
-// is the rest's, placed at its frames (the idle rows and columns are 0).
-Motion react_after_idle(const ForwardPass& forward, const ReactionModelInfo& model, const Motion& a,
-                        const Motion& start, int idle, std::vector<float>* attention) {
-  const int rest_frames = std::max(a.frames - idle, 1);
-  const Motion rest = a.slice(a.frames - rest_frames, rest_frames);
-  const NormalisingTransform local = normalising_transform(rest);
-  std::vector<float> rest_attention;
-  const Motion moved =
-      invert_transform(local, react_at_model_rate(forward, model, apply_transform(local, rest),
-                                                  apply_transform(local, start),
-                                                  attention ? &rest_attention : nullptr));
-  const size_t pose = static_cast<size_t>(a.joints) * 3;
+void copy_frames(const Motion& from, Motion& to, int at) {
+  std::copy(from.positions.begin(), from.positions.end(),
+            to.positions.begin() + static_cast<size_t>(at) * to.joints * 3);
+}
+
+// piece's attention map (frames x frames) placed at frames [at, at + frames) of the take's.
+void place_attention(const std::vector<float>& piece, int frames, int at, int take_frames,
+                     std::vector<float>& attention) {
+  for (int t = 0; t < frames; ++t)
+    std::copy(piece.begin() + static_cast<size_t>(t) * frames,
+              piece.begin() + static_cast<size_t>(t + 1) * frames,
+              attention.begin() + static_cast<size_t>(t + at) * take_frames + at);
+}
+
+// B for A's frames [from, end) of a, started at start (empty: the model's default). A's
+// first stretch is in its own frame already; a later one is normalised on its first frame,
+// as SBU's clips are cut. Fills attention (the stretch's frames squared) when not null.
+Motion react_stretch(const ForwardPass& forward, const ReactionModelInfo& model, const Motion& a,
+                     int from, int end, const Motion& start, std::vector<float>* attention) {
+  const Motion stretch = a.slice(from, end - from);
+  const NormalisingTransform local =
+      from > 0 ? normalising_transform(stretch) : NormalisingTransform{};
+  return invert_transform(
+      local,
+      react_at_model_rate(forward, model, apply_transform(local, stretch),
+                          start.empty() ? Motion() : apply_transform(local, start), attention));
+}
+
+// B for a take at the model's rate, a start-conditioned model's: the model reacts to each
+// stretch of A's motion. While A stands first, B waits at wait_at (when given) and the
+// model reacts from kIdleLead frames before A moves (A's last frame when it never does);
+// once A has stood after moving (settle.h), B eases to rest and waits there until A moves
+// again. The attention map, when asked for, holds each stretch's at its frames (the
+// waiting rows are 0).
+Motion react_take(const ForwardPass& forward, const ReactionModelInfo& model, const Motion& a,
+                  const Motion& start, const Motion& wait_at, std::vector<float>* attention) {
   Motion b(a.frames, a.joints, a.fps);
-  const int held = a.frames - rest_frames;
-  for (int f = 0; f < held; ++f)
-    std::copy(start.positions.begin(), start.positions.end(), b.positions.begin() + f * pose);
-  std::copy(moved.positions.begin(), moved.positions.end(), b.positions.begin() + held * pose);
-  if (attention) {
-    attention->assign(static_cast<size_t>(a.frames) * a.frames, 0.0f);
-    for (int t = 0; t < rest_frames; ++t)
-      for (int s = 0; s < rest_frames; ++s)
-        (*attention)[static_cast<size_t>(t + held) * a.frames + s + held] =
-            rest_attention[static_cast<size_t>(t) * rest_frames + s];
+  if (attention) attention->assign(static_cast<size_t>(a.frames) * a.frames, 0.0f);
+  std::optional<WaitingB> waiting;
+  if (!wait_at.empty()) waiting = WaitingB{wait_at.positions, {}};
+  const auto pose = [&a](const std::vector<float>& p) {
+    return pose_motion(p.data(), a.joints, a.fps);
+  };
+  for (int begin = 0; begin < a.frames;) {
+    const int idle = waiting ? std::min(opening_idle_frames(a.slice(begin, a.frames - begin)),
+                                        a.frames - begin - 1)
+                             : 0;
+    for (int f = 0; f < idle; ++f) copy_frames(pose(waiting->at(f)), b, begin + f);
+    // The model starts where B stands: its start, or its waiting pose once it has waited.
+    const bool from_waiting = waiting && (idle > 0 || waiting->settled());
+    const int from = begin + idle;
+    const int stood = settle_frame(a, from);
+    const int end = stood < 0 ? a.frames : stood + 1;
+    std::vector<float> stretch_attention;
+    copy_frames(
+        react_stretch(forward, model, a, from, end, from_waiting ? pose(waiting->at(idle)) : start,
+                      attention ? &stretch_attention : nullptr),
+        b, from);
+    if (attention) place_attention(stretch_attention, end - from, from, a.frames, *attention);
+    if (stood < 0) break;
+    waiting = WaitingB{b.slice(stood, 1).positions, b.slice(stood - 1, 1).positions};
+    begin = end;
   }
   return b;
 }
@@ -113,9 +151,8 @@ WorldReaction react_in_world(const ForwardPass& forward, const ReactionModelInfo
   std::vector<float>* attention_map = attention ? &reaction.attention : nullptr;
   // B waits at its start, or without one where the model places B by A's first frame.
   const Motion wait_at = start.empty() ? default_start_motion(model) : start;
-  const int idle = model.conditioned && !wait_at.empty() ? opening_idle_frames(a_model) : 0;
-  Motion b = idle > 0 ? react_after_idle(forward, model, a_model, wait_at, idle, attention_map)
-                      : react_at_model_rate(forward, model, a_model, start, attention_map);
+  Motion b = model.conditioned ? react_take(forward, model, a_model, start, wait_at, attention_map)
+                               : react_at_model_rate(forward, model, a_model, start, attention_map);
   if (attention) reaction.attention_frames = a_model.frames;
   if (reaction.resampled) b = resample_motion(b, a.fps, a.frames);
   // B starts as it stands and keeps its body: the start pose's bone lengths throughout

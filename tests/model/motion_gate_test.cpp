@@ -10,6 +10,7 @@
 #include "model/runtime/live_reactor.h"
 #include "model/runtime/reaction_pipeline.h"
 #include "model/runtime/runtime_generator.h"
+#include "model/runtime/settle.h"
 #include "model/runtime/streaming_reactor.h"
 #include "model/train/batch.h"
 #include "model/train/generator_io.h"
@@ -49,6 +50,18 @@ Interaction late_a() {
 std::vector<float> away_from_start(const torch::Tensor& poses, const torch::Tensor& start) {
   const torch::Tensor away = (poses - start.view({1, -1})).abs().amax(1);
   return std::vector<float>(away.data_ptr<float>(), away.data_ptr<float>() + away.numel());
+}
+
+// An untrained gated causal model, as the runtime loads it. Without a start, B waits where
+// the model places it: its default start, here the recorded B's first frame in A's
+// normalised frame, so that B waits at one pose with a start or without.
+runtime::RuntimeGenerator waiting_model(const Interaction& world, const std::string& path) {
+  ModelConfig config = gated_config(true);
+  config.default_start =
+      apply_transform(normalising_transform(world.a), world.b.slice(0, 1)).positions;
+  ReactionGenerator generator(config);
+  save_generator_safetensors(generator, path);
+  return runtime::RuntimeGenerator::load(path);
 }
 
 }  // namespace
@@ -95,15 +108,7 @@ TEST_CASE("a live reactor waits out A's opening idle as react does, with a start
   TempDir dir;
   torch::manual_seed(23);
   const Interaction world = late_a();
-  ModelConfig config = gated_config(true);
-  // Without a start, B waits where the model places it: its default start, here the
-  // recorded B's first frame in A's normalised frame, so that both cases wait at one pose.
-  config.default_start =
-      apply_transform(normalising_transform(world.a), world.b.slice(0, 1)).positions;
-  ReactionGenerator generator(config);
-  save_generator_safetensors(generator, dir.file("live.safetensors"));
-  const runtime::RuntimeGenerator runtime =
-      runtime::RuntimeGenerator::load(dir.file("live.safetensors"));
+  const runtime::RuntimeGenerator runtime = waiting_model(world, dir.file("live.safetensors"));
   const Motion start = world.b.slice(0, 1);
   const int idle = runtime::opening_idle_frames(world.a);
   REQUIRE(idle == kStillFrames - runtime::kIdleLead);
@@ -277,4 +282,46 @@ TEST_CASE("a path gate with no finite scale is refused, and the gate needs the m
   config.motion_gate = false;
   CHECK_THROWS_WITH(ModelConfig::from_json(config.to_json(), "m.json"),
                     Catch::Contains("m.json") && Catch::Contains("'path_gate'"));
+}
+
+TEST_CASE("a live reactor settles B once A stands and reacts afresh when A moves, as react does",
+          "[runtime][motion_gate]") {
+  TempDir dir;
+  torch::manual_seed(29);
+  const Interaction world = late_a();
+  const runtime::RuntimeGenerator runtime = waiting_model(world, dir.file("settle.safetensors"));
+  // A stands, moves, stands 20 frames, and goes back the way it came.
+  const int moved = world.a.frames;
+  const int stand = 20;
+  Motion take(moved + stand + (moved - kStillFrames), world.a.joints, world.a.fps);
+  for (int f = 0; f < take.frames; ++f) {
+    const int source = f < moved ? f : f < moved + stand ? moved - 1 : 2 * moved + stand - 1 - f;
+    for (int j = 0; j < take.joints; ++j) take.at(f, j) = world.a.at(source, j);
+  }
+  const int stood = runtime::settle_frame(take, runtime::opening_idle_frames(take));
+  REQUIRE(stood == moved - 1 + runtime::kSettleFrames);
+  const Motion start = world.b.slice(0, 1);
+  for (const bool given_start : {true, false}) {
+    INFO((given_start ? "with a start" : "without a start"));
+    const Motion offline = runtime::react_in_world(runtime, take, given_start ? &start : nullptr).b;
+    // B rests from kSettleEaseFrames after it settles until the model takes it on again.
+    const int rested = stood + runtime::kSettleEaseFrames;
+    const int again = moved + stand - runtime::kIdleLead;
+    for (int f = rested + 1; f <= again; ++f)
+      CHECK((offline.at(f, sbu::kTorso) - offline.at(rested, sbu::kTorso)).norm() < 1e-4f);
+    CHECK((offline.at(take.frames - 1, sbu::kTorso) - offline.at(again, sbu::kTorso)).norm() >
+          1e-3f);
+    runtime::LiveReactor live(runtime, given_start ? start.positions.data() : nullptr,
+                              /*start_as_posed=*/true);
+    std::vector<std::vector<float>> streamed;
+    for (int f = 0; f < take.frames; ++f)
+      if (auto b = live.step(&take.positions[static_cast<size_t>(f) * 45])) streamed.push_back(*b);
+    for (auto& b : live.finish()) streamed.push_back(b);
+    REQUIRE(streamed.size() == static_cast<size_t>(take.frames));
+    float worst = 0;
+    for (int f = 0; f < take.frames; ++f)
+      for (int i = 0; i < 45; ++i)
+        worst = std::max(worst, std::abs(streamed[f][i] - offline.positions[f * 45 + i]));
+    CHECK(worst <= 1e-4f);
+  }
 }

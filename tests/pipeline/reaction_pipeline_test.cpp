@@ -2,11 +2,14 @@
 // the start, denormalise), driven by generators whose answer is known by hand.
 #include "model/runtime/reaction_pipeline.h"
 
+#include <cmath>
+
 #include <catch2/catch.hpp>
 
 #include "core/normalisation.h"
 #include "core/skeleton.h"
 #include "datasets/synthetic.h"
+#include "model/runtime/settle.h"
 
 using namespace reactgan;
 
@@ -176,4 +179,76 @@ TEST_CASE("react_in_world: B waits out A's opening idle and the model reacts fro
     for (int j = 0; j < start.joints; ++j)
       CHECK((unstarted.b.at(f, j) - start.at(0, j)).norm() < 1e-4f);
   CHECK(worst_distance(unstarted.b, reaction.b) < 1e-4);  // as if that start were given
+}
+
+TEST_CASE(
+    "react_in_world: once A has stood after moving B eases to rest, and reacts afresh "
+    "when A moves again",
+    "[pipeline]") {
+  const Interaction shake = synthesise_interaction(SynthOptions{}, "s01s02", 5, 0);
+  // A walks 20 frames, stands 30 (2 s at 15 fps), then walks on for 20.
+  const Motion walk = walking_pose(70, 15.0f, shake);
+  Motion a = walk;
+  for (int f = 0; f < 70; ++f) {
+    const int walked = f < 20 ? f : f < 50 ? 19 : f - 30;
+    for (int j = 0; j < a.joints; ++j) a.at(f, j) = walk.at(walked, j);
+  }
+  // A model whose B goes along with A's pelvis from its start and drifts 1 cm a frame
+  // besides, as a decoder's ramp runs on.
+  std::vector<int> frames_seen;
+  const runtime::ForwardPass ramp = [&](const float* a_in, int frames, std::vector<float>*,
+                                        const float* start) {
+    frames_seen.push_back(frames);
+    std::vector<float> b(static_cast<size_t>(frames) * sbu::kJointCount * 3);
+    for (int t = 0; t < frames; ++t)
+      for (int j = 0; j < sbu::kJointCount; ++j)
+        for (int axis = 0; axis < 3; ++axis) {
+          const size_t pelvis = static_cast<size_t>(t) * 45 + 3 * sbu::kLeftHip + axis;
+          b[static_cast<size_t>(t) * 45 + 3 * j + axis] = start[3 * j + axis] + a_in[pelvis] -
+                                                          a_in[3 * sbu::kLeftHip + axis] +
+                                                          (axis == 0 ? 0.01f * t : 0.0f);
+        }
+    return b;
+  };
+  const Motion start = shake.b.slice(0, 1);
+  const runtime::WorldReaction reaction =
+      runtime::react_in_world(ramp, {15.0f, true, false, {}}, a, &start);
+  const Motion& b = reaction.b_normalised;
+  // A has stood kSettleFrames frames by frame 31: the model saw A to there, then from
+  // kIdleLead frames before A walks on (frame 50).
+  const int settled = 19 + runtime::kSettleFrames;
+  const int again = 50 - runtime::kIdleLead;
+  REQUIRE(frames_seen == std::vector<int>{settled + 1, 70 - again});
+  const auto step = [&b](int f) { return (b.at(f, 0) - b.at(f - 1, 0)).norm(); };
+  REQUIRE(step(settled) == Approx(0.01f).margin(1e-5));  // the ramp's step, A standing
+  // B eases out of that step: half of it, a quarter, an eighth, a sixteenth, then rests.
+  for (int k = 1; k <= runtime::kSettleEaseFrames; ++k)
+    CHECK(step(settled + k) == Approx(0.01f * std::pow(0.5f, k)).margin(1e-5));
+  for (int f = settled + runtime::kSettleEaseFrames + 1; f <= again; ++f)
+    CHECK(step(f) < 1e-5f);  // and waits where it stopped, into A's next move
+  // Without the settle it would have drifted 0.18 m through the stand; it goes 0.94 cm.
+  CHECK((b.at(again, 0) - b.at(settled, 0)).norm() == Approx(0.009375f).margin(1e-5));
+  // The model goes on from where B stands: B walks on with A.
+  CHECK((b.at(69, 0) - b.at(again, 0)).norm() > 0.5f);
+  // A that stands only at its very end, or not long enough, is one stretch.
+  frames_seen.clear();
+  runtime::react_in_world(ramp, {15.0f, true, false, {}}, a.slice(0, settled), &start);
+  CHECK(frames_seen == std::vector<int>{settled});
+  // An unconditioned model places B itself throughout: nothing settles.
+  frames_seen.clear();
+  runtime::react_in_world(ramp, {15.0f, false, false, {}}, a, &start);
+  CHECK(frames_seen == std::vector<int>{70});
+  // Nor does A's opening idle count as standing, B waiting or not (here it does not: no
+  // start and no default start to wait at).
+  frames_seen.clear();
+  Motion late = a;
+  for (int f = 0; f < 70; ++f)
+    for (int j = 0; j < a.joints; ++j) late.at(f, j) = a.at(std::max(f - 20, 0), j);
+  const runtime::ForwardPass copying = [&](const float* a_in, int frames,
+                                           std::vector<float>* attention, const float* start) {
+    frames_seen.push_back(frames);
+    return copy_of_a(a_in, frames, attention, start);
+  };
+  runtime::react_in_world(copying, {15.0f, true, false, {}}, late.slice(0, 40), nullptr);
+  CHECK(frames_seen == std::vector<int>{40});
 }
