@@ -150,6 +150,7 @@ void add_crossval_command(CLI::App& app) {
                    "classes to use, e.g. kick,push,punch (default: as far as the data holds "
                    "the paper's six)")
       ->delimiter(',');
+  add_validation_option(*command, options->split);
   command->add_option("--epochs", options->epochs, "epochs per unit")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

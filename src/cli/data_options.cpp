@@ -33,6 +33,24 @@ void add_split_options(CLI::App& command, SplitOptions& split) {
                   "hands, exchange, "
                   "as far as the data holds them)")
       ->delimiter(',');
+  add_validation_option(command, split);
+}
+
+void add_validation_option(CLI::App& command, SplitOptions& split) {
+  command
+      .add_option("--validation-every", split.validation_every,
+                  "every Nth training clip of each class validates (it chooses the epoch "
+                  "saved) instead of training; 0: every training clip trains and the epoch "
+                  "with the lowest training L1 is saved")
+      ->check(CLI::Range(0, 1000))
+      ->check(CLI::Validator(
+          [](const std::string& value) -> std::string {
+            return value == "1" ? "1 would leave nothing to train: give 0 (no validation) or 2 "
+                                  "or more"
+                                : "";
+          },
+          "", "not 1"))
+      ->capture_default_str();
 }
 
 ExperimentData load_experiment(const DataSource& source, const SplitOptions& split) {

@@ -1,6 +1,6 @@
 #pragma once
 // --data, --seed, --per-class, --fps (where the interactions come from) and --fold, --loso,
-// --classes (the split), shared by info, train, eval, crossval and demo.
+// --classes, --validation-every (the split), shared by info, train, eval, crossval and demo.
 #include "datasets/data_source.h"
 #include "datasets/experiment_data.h"
 
@@ -12,6 +12,8 @@ namespace reactgan::cli {
 
 void add_data_source_options(CLI::App& command, DataSource& source);
 void add_split_options(CLI::App& command, SplitOptions& split);
+// --validation-every alone (crossval has its own unit options beside it).
+void add_validation_option(CLI::App& command, SplitOptions& split);
 // prepare_experiment, with the files it skipped said on stderr.
 ExperimentData load_experiment(const DataSource& source, const SplitOptions& split);
 

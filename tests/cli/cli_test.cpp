@@ -1343,8 +1343,10 @@ TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each 
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
-TEST_CASE("train --fold 0 trains on every clip (the model users get) - eval then says no test set",
-          "[cli]") {
+TEST_CASE(
+    "train --fold 0 trains on every clip, --validation-every 0 on its validation clips too - eval "
+    "then says no test set",
+    "[cli]") {
   TempDir dir;
   const Result trained =
       run("train --out " + dir.file("m") + " --fold 0 --epochs 1 --preset tiny --threads 1");
@@ -1355,6 +1357,18 @@ TEST_CASE("train --fold 0 trains on every clip (the model users get) - eval then
   const Result evaluated = run("eval --model " + dir.file("m") + " --fold 0");
   CHECK(evaluated.status == 1);
   CHECK_THAT(evaluated.output, Catch::Contains("held-out sequences"));
+  // --validation-every 0: the validation clips train too, the epoch chosen by training L1.
+  const Result all = run("train --out " + dir.file("all") +
+                         " --fold 0 --validation-every 0 --epochs 1 --preset tiny --threads 1");
+  INFO(all.output);
+  REQUIRE(all.status == 0);
+  CHECK_THAT(all.output, Catch::Contains(" 0 validation") &&
+                             Catch::Contains("training L1 (no validation sequences)"));
+  const Result none = run("train --out " + dir.file("none") + " --fold 0 --validation-every 1");
+  CHECK(none.status != 0);
+  CHECK_THAT(none.output,
+             Catch::Contains("--validation-every") && Catch::Contains("nothing to train"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("none")));
 }
 
 TEST_CASE("a FIFO as a .csv, .json or .bvh input, as --start, the weights or a map is refused",
