@@ -128,7 +128,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_flag("--hand-reach", o.hand_reach,
                    "each of B's hands closes its gap to A's nearer hand once within a learnt "
                    "reach (from 30 cm to a learnt 10 cm), as a hand finishes the handshake it "
-                   "has begun; as strong as the motion gate (needs it; not with --paper)");
+                   "has begun; as strong as the motion gate (the default wherever the motion "
+                   "gate is on; not with --paper)");
+  command.add_flag("--no-hand-reach", o.no_hand_reach,
+                   "B's hands go where the decoder puts them (the default models before "
+                   "2026-12-21's second session)");
   command.add_flag("--path-gate", o.path_gate,
                    "B steps over the floor only as far as A's torso has (a learnt scale from "
                    "3 cm), its pose about the torso left to the motion gate: a handover's B "
@@ -332,9 +336,14 @@ void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
   }
   if (o.path_gate && o.no_path_gate)
     throw InputError("--path-gate and --no-path-gate: give one of them");
-  // On SBU's held-out people the path gate lowers the mean AFD on two seeds
-  // (docs/evaluation.md): it is on wherever the motion gate is.
-  if (config.motion_gate && !o.no_path_gate && config.joints == 15) config.path_gate = true;
+  if (o.hand_reach && o.no_hand_reach)
+    throw InputError("--hand-reach and --no-hand-reach: give one of them");
+  // On SBU's held-out people the path gate lowers the mean AFD on two seeds, and the hand
+  // reach brings the hands 3 cm closer at the same AFD on three, the handover further below
+  // "still" (docs/evaluation.md): both are on wherever the motion gate is.
+  const bool sbu_joints = config.motion_gate && config.joints == 15;
+  if (sbu_joints && !o.no_path_gate) config.path_gate = true;
+  if (sbu_joints && !o.no_hand_reach) config.hand_reach = true;
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ struct ModelOptions {
   bool hand_reach = false;                     // --hand-reach
   bool path_gate = false;                      // --path-gate (the default with the motion gate)
   bool no_path_gate = false;                   // --no-path-gate
+  bool no_hand_reach = false;                  // --no-hand-reach
   bool return_gate = false;                    // --return-gate
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation

@@ -1316,19 +1316,30 @@ TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each 
   CHECK(config["structure_learning_rate"] == Approx(0.02));
   CHECK(config["path_gate"] == true);
   CHECK(config["return_gate"] == true);
+  REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --out " +
+              dir.file("default"))
+              .status == 0);
+  const nlohmann::json by_default =
+      nlohmann::json::parse(std::ifstream(dir.file("default/config.json")));
+  CHECK(by_default["path_gate"] == true);
+  CHECK(by_default["hand_reach"] == true);
+  CHECK(by_default["return_gate"] == false);  // opt-in
   REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --no-path-gate "
-              "--out " +
+              "--no-hand-reach --out " +
               dir.file("ungated"))
               .status == 0);
   const nlohmann::json ungated =
       nlohmann::json::parse(std::ifstream(dir.file("ungated/config.json")));
   CHECK(ungated["path_gate"] == false);
-  CHECK(ungated["return_gate"] == false);  // opt-in
+  CHECK(ungated["hand_reach"] == false);
+  CHECK(ungated["return_gate"] == false);
   CHECK(ungated["motion_gate"] == true);
-  const Result both =
-      run("train --out " + dir.file("x") + " --epochs 1 --preset tiny --path-gate --no-path-gate");
-  CHECK(both.status != 0);
-  CHECK_THAT(both.output, Catch::Contains("--no-path-gate"));
+  for (const std::string& gate : {std::string("path-gate"), std::string("hand-reach")}) {
+    const Result both = run("train --out " + dir.file("x") + " --epochs 1 --preset tiny --" + gate +
+                            " --no-" + gate);
+    CHECK(both.status != 0);
+    CHECK_THAT(both.output, Catch::Contains("--no-" + gate));
+  }
   for (const std::string& options :
        {std::string("--paper"), std::string("--no-motion-gate"), std::string("--condition none")}) {
     for (const std::string& companion :
