@@ -14,6 +14,12 @@ namespace reactgan::runtime {
 
 namespace {
 
+// from's frames written into to from frame at on.
+void copy_frames(const Motion& from, Motion& to, int at) {
+  std::copy(from.positions.begin(), from.positions.end(),
+            to.positions.begin() + static_cast<size_t>(at) * to.joints * 3);
+}
+
 // B for a normalised clip in one generator call.
 Motion react_whole(const ForwardPass& forward, const Motion& a, const Motion& start,
                    std::vector<float>* attention) {
@@ -35,8 +41,7 @@ Motion react_in_windows(const ForwardPass& forward, const Motion& a, const Motio
     const Motion local_start = from.empty() ? Motion() : apply_transform(local, from);
     const Motion piece = invert_transform(
         local, react_whole(forward, apply_transform(local, window), local_start, nullptr));
-    std::copy(piece.positions.begin(), piece.positions.end(),
-              b.positions.begin() + static_cast<size_t>(begin) * a.joints * 3);
+    copy_frames(piece, b, begin);
     from = piece.slice(count - 1, 1);
   }
   return b;
@@ -48,11 +53,6 @@ Motion react_at_model_rate(const ForwardPass& forward, const ReactionModelInfo& 
   if (model.conditioned && !attention && a.frames > kReactWindow)
     return react_in_windows(forward, a, start);
   return react_whole(forward, a, start, attention);
-}
-
-void copy_frames(const Motion& from, Motion& to, int at) {
-  std::copy(from.positions.begin(), from.positions.end(),
-            to.positions.begin() + static_cast<size_t>(at) * to.joints * 3);
 }
 
 // piece's attention map (frames x frames) placed at frames [at, at + frames) of the take's.
