@@ -94,9 +94,7 @@ Motion react_take(const ForwardPass& forward, const ReactionModelInfo& model, co
     return pose_motion(p.data(), a.joints, a.fps);
   };
   for (int begin = 0; begin < a.frames;) {
-    const int idle = waiting ? std::min(opening_idle_frames(a.slice(begin, a.frames - begin)),
-                                        a.frames - begin - 1)
-                             : 0;
+    const int idle = waiting ? std::min(opening_idle_frames(a, begin), a.frames - begin - 1) : 0;
     for (int f = 0; f < idle; ++f) copy_frames(pose(waiting->at(f)), b, begin + f);
     // The model starts where B stands: its start, or its waiting pose once it has waited.
     const bool from_waiting = waiting && (idle > 0 || waiting->settled());
@@ -125,13 +123,14 @@ Motion default_start_motion(const ReactionModelInfo& model) {
   return start;
 }
 
-int opening_idle_frames(const Motion& a) {
+int opening_idle_frames(const Motion& a, int from) {
   const size_t pose = static_cast<size_t>(a.joints) * 3;
-  for (int f = 0; f < a.frames; ++f)
-    if (distance_from_first(a.positions.data(), a.positions.data() + f * pose,
-                            static_cast<int>(pose)) >= kIdleDistance)
-      return std::max(f - kIdleLead, 0);
-  return a.frames;
+  const float* first = a.positions.data() + from * pose;
+  for (int f = from; f < a.frames; ++f)
+    if (distance_from_first(first, a.positions.data() + f * pose, static_cast<int>(pose)) >=
+        kIdleDistance)
+      return std::max(f - from - kIdleLead, 0);
+  return a.frames - from;
 }
 
 WorldReaction react_in_world(const ForwardPass& forward, const ReactionModelInfo& model,

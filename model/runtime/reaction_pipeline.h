@@ -53,9 +53,10 @@ inline constexpr int kReactWindow = 128;
 // where A starts: otherwise its clock runs through the idle and B lags or jumps.
 inline constexpr float kIdleDistance = 0.02f;
 inline constexpr int kIdleLead = 2;
-// The frames of a's (model rate) opening idle that B waits out: 0 when A moves at once, all
-// of them when A never moves.
-int opening_idle_frames(const Motion& a);
+// The frames of a's (model rate) opening idle from frame `from` on that B waits out (A's
+// motion measured from its frame `from`): 0 when A moves at once, all of them when A never
+// moves.
+int opening_idle_frames(const Motion& a, int from = 0);
 // The model's default start as a one-frame motion in A's normalised frame; empty for a
 // model without one.
 Motion default_start_motion(const ReactionModelInfo& model);
