@@ -8,25 +8,29 @@
 namespace reactgan::runtime {
 
 void StandingWatch::push(const float* a_frame, int dims) {
-  if (first_.empty()) first_.assign(a_frame, a_frame + dims);
+  if (first_.empty()) {
+    dims_ = dims;
+    first_.assign(a_frame, a_frame + dims);
+    kept_.resize(static_cast<size_t>(kept_frames_) * dims);
+  }
   moved_ = moved_ || distance_from_first(first_.data(), a_frame, dims) >= kIdleDistance;
-  frames_.emplace_back(a_frame, a_frame + dims);
-  if (static_cast<int>(frames_.size()) > kSettleFrames + 1) frames_.pop_front();
+  std::copy(a_frame, a_frame + dims,
+            kept_.begin() + static_cast<size_t>(pushed_ % kept_frames_) * dims);
+  ++pushed_;
 }
 
 void StandingWatch::reset() {
   first_.clear();
   moved_ = false;
-  frames_.clear();
+  pushed_ = 0;
 }
 
 bool StandingWatch::stood() const {
-  if (!moved_ || static_cast<int>(frames_.size()) <= kSettleFrames) return false;
-  const std::vector<float>& oldest = frames_.front();
-  const int dims = static_cast<int>(oldest.size());
-  return std::all_of(frames_.begin(), frames_.end(), [&](const std::vector<float>& frame) {
-    return distance_from_first(oldest.data(), frame.data(), dims) < kIdleDistance;
-  });
+  if (!moved_ || pushed_ < kept_frames_) return false;
+  const float* oldest = kept(pushed_ % kept_frames_);
+  for (int slot = 0; slot < kept_frames_; ++slot)
+    if (distance_from_first(oldest, kept(slot), dims_) >= kIdleDistance) return false;
+  return true;
 }
 
 int settle_frame(const Motion& a, int from) {

@@ -5,7 +5,6 @@
 // model's rate), B eases to rest over kSettleEaseFrames frames and waits there, and reacts
 // afresh when A moves again (reaction_pipeline.h's opening idle, from where B stands).
 // react_in_world and LiveReactor decide it with the same StandingWatch.
-#include <deque>
 #include <vector>
 
 #include "core/motion.h"
@@ -21,18 +20,25 @@ inline constexpr int kSettleEaseFrames = 4;
 inline constexpr float kSettleDecay = 0.5f;
 
 // Watches A frame by frame: it has stood once it has moved kIdleDistance (mean over the
-// joints) from the first frame watched and its last kSettleFrames + 1 frames all lie within
+// joints) from the first frame watched and its last settle_frames + 1 frames all lie within
 // kIdleDistance of the oldest of them. (A that has not moved yet is in its opening idle.)
+// The frames are kept in a ring, so that a live reactor's step allocates nothing.
 class StandingWatch {
  public:
+  explicit StandingWatch(int settle_frames = kSettleFrames) : kept_frames_(settle_frames + 1) {}
   void push(const float* a_frame, int dims);
   bool stood() const;
   void reset();
 
  private:
+  const float* kept(int slot) const { return kept_.data() + static_cast<size_t>(slot) * dims_; }
+
+  int kept_frames_;
+  int dims_ = 0;
   std::vector<float> first_;
   bool moved_ = false;
-  std::deque<std::vector<float>> frames_;
+  std::vector<float> kept_;  // the last kept_frames_ frames, frame pushed_ % kept_frames_ oldest
+  int pushed_ = 0;           // frames pushed since the last reset
 };
 
 // The first frame of a, from frame `from` on, by which A has stood (StandingWatch fed from
