@@ -52,16 +52,60 @@ std::vector<float> away_from_start(const torch::Tensor& poses, const torch::Tens
   return std::vector<float>(away.data_ptr<float>(), away.data_ptr<float>() + away.numel());
 }
 
-// An untrained gated causal model, as the runtime loads it. Without a start, B waits where
-// the model places it: its default start, here the recorded B's first frame in A's
-// normalised frame, so that B waits at one pose with a start or without.
-runtime::RuntimeGenerator waiting_model(const Interaction& world, const std::string& path) {
+// An untrained gated causal model (weights from seed), as the runtime loads it. Without a
+// start, B waits where the model places it: its default start, here the recorded B's first
+// frame in A's normalised frame, so that B waits at one pose with a start or without.
+runtime::RuntimeGenerator waiting_model(const Interaction& world, const std::string& path,
+                                        uint64_t seed) {
   ModelConfig config = gated_config(true);
   config.default_start =
       apply_transform(normalising_transform(world.a), world.b.slice(0, 1)).positions;
+  torch::manual_seed(seed);
   ReactionGenerator generator(config);
   save_generator_safetensors(generator, path);
   return runtime::RuntimeGenerator::load(path);
+}
+
+// What the live tests share: late_a()'s pair, B's recorded start, and a waiting model.
+struct LiveSetup {
+  explicit LiveSetup(uint64_t seed)
+      : runtime(waiting_model(world, dir.file("waiting.safetensors"), seed)) {}
+  TempDir dir;
+  Interaction world = late_a();
+  Motion start = world.b.slice(0, 1);
+  runtime::RuntimeGenerator runtime;
+};
+
+// B's frames from a live reactor fed a frame by frame (from start, or none), those it gives
+// while A comes and then at finish; ready_from: the first frame of A that gave one.
+struct Streamed {
+  std::vector<std::vector<float>> frames;
+  int ready_from = -1;
+  int pending_at_end = 0;
+};
+Streamed stream_live(const runtime::RuntimeGenerator& runtime, const Motion& a,
+                     const Motion* start) {
+  runtime::LiveReactor live(runtime, start ? start->positions.data() : nullptr,
+                            /*start_as_posed=*/true);
+  Streamed streamed;
+  for (int f = 0; f < a.frames; ++f)
+    if (auto b = live.step(&a.positions[static_cast<size_t>(f) * a.joints * 3])) {
+      if (streamed.ready_from < 0) streamed.ready_from = f;
+      streamed.frames.push_back(*b);
+    }
+  streamed.pending_at_end = live.frames_pending();
+  for (auto& b : live.finish()) streamed.frames.push_back(b);
+  return streamed;
+}
+
+// The largest difference of any value of the streamed frames from offline's.
+float worst_difference(const std::vector<std::vector<float>>& streamed, const Motion& offline) {
+  float worst = 0;
+  for (size_t f = 0; f < streamed.size(); ++f)
+    for (size_t i = 0; i < streamed[f].size(); ++i)
+      worst =
+          std::max(worst, std::abs(streamed[f][i] - offline.positions[f * streamed[f].size() + i]));
+  return worst;
 }
 
 }  // namespace
@@ -105,37 +149,26 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
 
 TEST_CASE("a live reactor waits out A's opening idle as react does, with a start or without",
           "[runtime][motion_gate]") {
-  TempDir dir;
-  torch::manual_seed(23);
-  const Interaction world = late_a();
-  const runtime::RuntimeGenerator runtime = waiting_model(world, dir.file("live.safetensors"));
-  const Motion start = world.b.slice(0, 1);
-  const int idle = runtime::opening_idle_frames(world.a);
+  const LiveSetup setup(23);
+  const int idle = runtime::opening_idle_frames(setup.world.a);
   REQUIRE(idle == kStillFrames - runtime::kIdleLead);
   // A that stands, then moves; and A that never moves; each with B's start and without.
   for (const bool given_start : {true, false})
-    for (const Motion& a : {world.a, world.a.held_first_frame()}) {
+    for (const Motion& a : {setup.world.a, setup.world.a.held_first_frame()}) {
       INFO((given_start ? "with a start" : "without a start"));
-      const Motion offline = runtime::react_in_world(runtime, a, given_start ? &start : nullptr).b;
-      runtime::LiveReactor live(runtime, given_start ? start.positions.data() : nullptr,
-                                /*start_as_posed=*/true);
-      std::vector<std::vector<float>> streamed;
-      for (int f = 0; f < a.frames; ++f)
-        if (auto b = live.step(&a.positions[static_cast<size_t>(f) * 45])) {
-          CHECK(f >= runtime::kIdleLead);  // B's frames come kIdleLead (= lookahead) behind A
-          streamed.push_back(*b);
-        }
-      CHECK(live.frames_pending() == runtime::kIdleLead);
-      for (auto& b : live.finish()) streamed.push_back(b);
-      REQUIRE(streamed.size() == static_cast<size_t>(a.frames));
-      float worst = 0, waiting = 0;
-      for (int f = 0; f < a.frames; ++f)
-        for (int i = 0; i < 45; ++i) {
-          worst = std::max(worst, std::abs(streamed[f][i] - offline.positions[f * 45 + i]));
-          if (f < idle) waiting = std::max(waiting, std::abs(streamed[f][i] - start.positions[i]));
-        }
-      CHECK(worst <= 1e-4f);
-      CHECK(waiting <= 1e-4f);  // B stands at its start (or the default, placed there) while A does
+      const Motion* start = given_start ? &setup.start : nullptr;
+      const Motion offline = runtime::react_in_world(setup.runtime, a, start).b;
+      const Streamed streamed = stream_live(setup.runtime, a, start);
+      CHECK(streamed.ready_from == runtime::kIdleLead);  // B comes kIdleLead (= lookahead) behind A
+      CHECK(streamed.pending_at_end == runtime::kIdleLead);
+      REQUIRE(streamed.frames.size() == static_cast<size_t>(a.frames));
+      CHECK(worst_difference(streamed.frames, offline) <= 1e-4f);
+      // B stands at its start (or the default, placed there) while A does.
+      float waiting = 0;
+      for (int f = 0; f < idle; ++f)
+        for (int i = 0; i < 45; ++i)
+          waiting = std::max(waiting, std::abs(streamed.frames[f][i] - setup.start.positions[i]));
+      CHECK(waiting <= 1e-4f);
     }
 }
 
@@ -286,24 +319,22 @@ TEST_CASE("a path gate with no finite scale is refused, and the gate needs the m
 
 TEST_CASE("a live reactor settles B once A stands and reacts afresh when A moves, as react does",
           "[runtime][motion_gate]") {
-  TempDir dir;
-  torch::manual_seed(29);
-  const Interaction world = late_a();
-  const runtime::RuntimeGenerator runtime = waiting_model(world, dir.file("settle.safetensors"));
+  const LiveSetup setup(29);
+  const Motion& a = setup.world.a;
   // A stands, moves, stands 20 frames, and goes back the way it came.
-  const int moved = world.a.frames;
+  const int moved = a.frames;
   const int stand = 20;
-  Motion take(moved + stand + (moved - kStillFrames), world.a.joints, world.a.fps);
+  Motion take(moved + stand + (moved - kStillFrames), a.joints, a.fps);
   for (int f = 0; f < take.frames; ++f) {
     const int source = f < moved ? f : f < moved + stand ? moved - 1 : 2 * moved + stand - 1 - f;
-    for (int j = 0; j < take.joints; ++j) take.at(f, j) = world.a.at(source, j);
+    for (int j = 0; j < take.joints; ++j) take.at(f, j) = a.at(source, j);
   }
   const int stood = runtime::settle_frame(take, runtime::opening_idle_frames(take));
   REQUIRE(stood == moved - 1 + runtime::kSettleFrames);
-  const Motion start = world.b.slice(0, 1);
   for (const bool given_start : {true, false}) {
     INFO((given_start ? "with a start" : "without a start"));
-    const Motion offline = runtime::react_in_world(runtime, take, given_start ? &start : nullptr).b;
+    const Motion* start = given_start ? &setup.start : nullptr;
+    const Motion offline = runtime::react_in_world(setup.runtime, take, start).b;
     // B rests from kSettleEaseFrames after it settles until the model takes it on again.
     const int rested = stood + runtime::kSettleEaseFrames;
     const int again = moved + stand - runtime::kIdleLead;
@@ -311,17 +342,8 @@ TEST_CASE("a live reactor settles B once A stands and reacts afresh when A moves
       CHECK((offline.at(f, sbu::kTorso) - offline.at(rested, sbu::kTorso)).norm() < 1e-4f);
     CHECK((offline.at(take.frames - 1, sbu::kTorso) - offline.at(again, sbu::kTorso)).norm() >
           1e-3f);
-    runtime::LiveReactor live(runtime, given_start ? start.positions.data() : nullptr,
-                              /*start_as_posed=*/true);
-    std::vector<std::vector<float>> streamed;
-    for (int f = 0; f < take.frames; ++f)
-      if (auto b = live.step(&take.positions[static_cast<size_t>(f) * 45])) streamed.push_back(*b);
-    for (auto& b : live.finish()) streamed.push_back(b);
-    REQUIRE(streamed.size() == static_cast<size_t>(take.frames));
-    float worst = 0;
-    for (int f = 0; f < take.frames; ++f)
-      for (int i = 0; i < 45; ++i)
-        worst = std::max(worst, std::abs(streamed[f][i] - offline.positions[f * 45 + i]));
-    CHECK(worst <= 1e-4f);
+    const Streamed streamed = stream_live(setup.runtime, take, start);
+    REQUIRE(streamed.frames.size() == static_cast<size_t>(take.frames));
+    CHECK(worst_difference(streamed.frames, offline) <= 1e-4f);
   }
 }
