@@ -9,7 +9,10 @@ namespace reactgan::runtime {
 
 LiveReactor::LiveReactor(const RuntimeGenerator& generator, const float* start_world,
                          bool start_as_posed)
-    : generator_(generator), reactor_(generator) {
+    : generator_(generator),
+      reactor_(generator),
+      idle_lead_(idle_lead_frames(generator.shape().fps)),
+      standing_(settle_frames(generator.shape().fps)) {
   const GeneratorShape& shape = generator.shape();
   if (start_world) start_world_.assign(start_world, start_world + shape.dims());
   if (start_world && shape.conditioned && !start_as_posed) {
@@ -66,7 +69,7 @@ void LiveReactor::made(std::vector<float> pose) {
 void LiveReactor::settle() {
   // The model's frames up to A's latest, as offline the stretch ends here.
   for (std::vector<float>& pose : reactor_.finish()) made(std::move(pose));
-  wait_ = WaitingB{last_b_, before_b_.empty() ? last_b_ : before_b_};
+  wait_ = WaitingB{last_b_, before_b_.empty() ? last_b_ : before_b_, generator_.shape().fps};
   waiting_ = true;
   waited_frames_ = 0;
   first_a_.clear();
@@ -78,19 +81,21 @@ void LiveReactor::while_waiting(const float* a_world) {
   if (first_a_.empty()) {
     first_a_.assign(a_world, a_world + dims);
     if (!wait_)
-      wait_ = WaitingB{start_world_.empty() ? default_start_in_world() : start_world_, {}};
+      wait_ = WaitingB{start_world_.empty() ? default_start_in_world() : start_world_,
+                       {},
+                       generator_.shape().fps};
   }
   unseen_a_.emplace_back(a_world, a_world + dims);
   if (distance_from_first(first_a_.data(), a_world, dims) >= kIdleDistance) {
-    // A moves: the model starts kIdleLead frames back (or at A's first frame), as offline.
+    // A moves: the model starts the idle lead's frames back (or at A's first frame), as offline.
     waiting_ = false;
     start_model_where_b_waited();
     for (const std::vector<float>& frame : unseen_a_) through(frame.data());
     unseen_a_.clear();
     return;
   }
-  // A has stood kIdleLead frames past the oldest unseen one: B waits at that frame.
-  if (static_cast<int>(unseen_a_.size()) > kIdleLead) {
+  // A has stood the idle lead's frames past the oldest unseen one: B waits at that frame.
+  if (static_cast<int>(unseen_a_.size()) > idle_lead_) {
     ready_.push_back(wait_->at(waited_frames_++));
     unseen_a_.pop_front();
   }

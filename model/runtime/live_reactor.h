@@ -27,11 +27,12 @@ class LiveReactor {
   // A's next frame (joints x 3, world space). B's frame once one is ready (from the
   // look-ahead-th frame on), in world space. B waits out A's opening idle as react does
   // (reaction_pipeline.h's kIdleDistance): it stands at its start (without one, at the
-  // model's default start placed by A's first frame), those frames coming kIdleLead frames
-  // behind A, and the model reacts from kIdleLead frames before A moved.
+  // model's default start placed by A's first frame), those frames coming the idle lead's
+  // frames (reaction_pipeline.h) behind A, and the model reacts from that lead before A
+  // moved.
   std::optional<std::vector<float>> step(const float* a_world);
   // Once A has stood after moving (settle.h), B's frames up to then come at once, then B
-  // eases to rest and waits, kIdleLead frames behind A again, and reacts afresh from where it
+  // eases to rest and waits, the idle lead behind A again, and reacts afresh from where it
   // stands when A moves, as react does.
   // B's remaining frames once A has ended.
   std::vector<std::vector<float>> finish();
@@ -59,6 +60,7 @@ class LiveReactor {
 
   const RuntimeGenerator& generator_;
   StreamingReactor reactor_;
+  int idle_lead_;                      // idle_lead_frames at the model's rate
   std::vector<float> start_world_;     // empty: none given
   std::optional<StartKeeper> keeper_;  // a start-conditioned model
   Motion rest_pose_;                   // the start as given, when a rest pose to ease out of
@@ -66,7 +68,7 @@ class LiveReactor {
   int frames_pushed_ = 0;
   // A's opening idle: still waiting for A to move, A's first frame, where B waits (its
   // start, or the model's default by A's first frame), the frames B has waited, and the
-  // last kIdleLead + 1 frames of A not yet given to the model.
+  // last idle_lead_ + 1 frames of A not yet given to the model.
   bool waiting_ = false;
   std::vector<float> first_a_;
   std::optional<WaitingB> wait_;  // where B waits; set at A's first frame, or as B settles

@@ -80,7 +80,7 @@ Motion react_stretch(const ForwardPass& forward, const ReactionModelInfo& model,
 
 // B for a take at the model's rate, a start-conditioned model's: the model reacts to each
 // stretch of A's motion. While A stands first, B waits at wait_at (when given) and the
-// model reacts from kIdleLead frames before A moves (A's last frame when it never does);
+// model reacts from kIdleLeadSeconds before A moves (A's last frame when it never does);
 // once A has stood after moving (settle.h), B eases to rest and waits there until A moves
 // again. The attention map, when asked for, holds each stretch's at its frames (the
 // waiting rows are 0).
@@ -89,7 +89,7 @@ Motion react_take(const ForwardPass& forward, const ReactionModelInfo& model, co
   Motion b(a.frames, a.joints, a.fps);
   if (attention) attention->assign(static_cast<size_t>(a.frames) * a.frames, 0.0f);
   std::optional<WaitingB> waiting;
-  if (!wait_at.empty()) waiting = WaitingB{wait_at.positions, {}};
+  if (!wait_at.empty()) waiting = WaitingB{wait_at.positions, {}, a.fps};
   const auto pose = [&a](const std::vector<float>& p) {
     return pose_motion(p.data(), a.joints, a.fps);
   };
@@ -108,7 +108,7 @@ Motion react_take(const ForwardPass& forward, const ReactionModelInfo& model, co
         b, from);
     if (attention) place_attention(stretch_attention, end - from, from, a.frames, *attention);
     if (stood < 0) break;
-    waiting = WaitingB{b.slice(stood, 1).positions, b.slice(stood - 1, 1).positions};
+    waiting = WaitingB{b.slice(stood, 1).positions, b.slice(stood - 1, 1).positions, a.fps};
     begin = end;
   }
   return b;
@@ -129,7 +129,7 @@ int opening_idle_frames(const Motion& a, int from) {
   for (int f = from; f < a.frames; ++f)
     if (distance_from_first(first, a.positions.data() + f * pose, static_cast<int>(pose)) >=
         kIdleDistance)
-      return std::max(f - from - kIdleLead, 0);
+      return std::max(f - from - idle_lead_frames(a.fps), 0);
   return a.frames - from;
 }
 

@@ -8,6 +8,7 @@
 //     -> the generator (long clips in windows)
 //     -> A's frame rate and length -> B eased into its start pose, keeping its bone lengths
 //     -> the world
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -49,10 +50,17 @@ inline constexpr int kReactWindow = 128;
 // A take that opens with idle: a start-conditioned B stands at its start (without one, at
 // the model's default start placed by A's first frame) until A's joints have moved
 // kIdleDistance (mean over the joints, metres) from A's first frame, and the generator
-// reacts from kIdleLead frames (at the model's rate) before that, as SBU's clips are cut
-// where A starts: otherwise its clock runs through the idle and B lags or jumps.
+// reacts from kIdleLeadSeconds before that, as SBU's clips are cut where A starts:
+// otherwise its clock runs through the idle and B lags or jumps.
 inline constexpr float kIdleDistance = 0.02f;
-inline constexpr int kIdleLead = 2;
+// 133 ms: 2 frames at SBU's 15 fps.
+inline constexpr float kIdleLeadSeconds = 2.0f / 15.0f;
+// A time in frames at fps, rounded (at least one): a model trained at 30 fps waits as long
+// as one trained at 15.
+inline int frames_at_rate(float seconds, float fps) {
+  return std::max(1, static_cast<int>(seconds * fps + 0.5f));
+}
+inline int idle_lead_frames(float fps) { return frames_at_rate(kIdleLeadSeconds, fps); }
 // The frames of a's (model rate) opening idle from frame `from` on that B waits out (A's
 // motion measured from its frame `from`): 0 when A moves at once, all of them when A never
 // moves.

@@ -1,6 +1,7 @@
 #include "model/runtime/settle.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "model/runtime/motion_gate.h"
 #include "model/runtime/reaction_pipeline.h"
@@ -35,7 +36,7 @@ bool StandingWatch::stood() const {
 
 int settle_frame(const Motion& a, int from) {
   const int dims = a.joints * 3;
-  StandingWatch watch;
+  StandingWatch watch(settle_frames(a.fps));
   for (int f = from; f < a.frames; ++f) {
     watch.push(a.positions.data() + static_cast<size_t>(f) * dims, dims);
     if (watch.stood()) return f;
@@ -43,10 +44,13 @@ int settle_frame(const Motion& a, int from) {
   return -1;
 }
 
+float settle_decay(float fps) { return std::pow(kSettleDecay, 15.0f / fps); }
+
 std::vector<float> settled_pose(const std::vector<float>& last, const std::vector<float>& before,
-                                int k) {
+                                int k, float fps) {
+  const float decay = settle_decay(fps);
   float carried = 0, step = 1;
-  for (int i = 0; i < std::min(k, kSettleEaseFrames); ++i) carried += (step *= kSettleDecay);
+  for (int i = 0; i < std::min(k, settle_ease_frames(fps)); ++i) carried += (step *= decay);
   std::vector<float> pose(last.size());
   for (size_t i = 0; i < last.size(); ++i) pose[i] = last[i] + carried * (last[i] - before[i]);
   return pose;

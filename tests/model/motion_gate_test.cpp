@@ -58,6 +58,7 @@ std::vector<float> away_from_start(const torch::Tensor& poses, const torch::Tens
 runtime::RuntimeGenerator waiting_model(const Interaction& world, const std::string& path,
                                         uint64_t seed) {
   ModelConfig config = gated_config(true);
+  config.fps = world.a.fps;
   config.default_start =
       apply_transform(normalising_transform(world.a), world.b.slice(0, 1)).positions;
   torch::manual_seed(seed);
@@ -66,12 +67,23 @@ runtime::RuntimeGenerator waiting_model(const Interaction& world, const std::str
   return runtime::RuntimeGenerator::load(path);
 }
 
-// What the live tests share: late_a()'s pair, B's recorded start, and a waiting model.
+// late_a()'s pair at fps (resampled from 15).
+Interaction late_a_at(float fps) {
+  Interaction pair = late_a();
+  if (fps == pair.a.fps) return pair;
+  pair.a = resample_motion(pair.a, fps);
+  pair.b = resample_motion(pair.b, fps);
+  return pair;
+}
+
+// What the live tests share: late_a()'s pair at the model's rate, B's recorded start, and
+// a waiting model.
 struct LiveSetup {
-  explicit LiveSetup(uint64_t seed)
-      : runtime(waiting_model(world, dir.file("waiting.safetensors"), seed)) {}
+  explicit LiveSetup(uint64_t seed, float fps = 15.0f)
+      : world(late_a_at(fps)),
+        runtime(waiting_model(world, dir.file("waiting.safetensors"), seed)) {}
   TempDir dir;
-  Interaction world = late_a();
+  Interaction world;
   Motion start = world.b.slice(0, 1);
   runtime::RuntimeGenerator runtime;
 };
@@ -150,8 +162,9 @@ TEST_CASE("the motion gate holds B at its start until A moves and runtime and st
 TEST_CASE("a live reactor waits out A's opening idle as react does, with a start or without",
           "[runtime][motion_gate]") {
   const LiveSetup setup(23);
+  const int lead = runtime::idle_lead_frames(setup.runtime.shape().fps);
   const int idle = runtime::opening_idle_frames(setup.world.a);
-  REQUIRE(idle == kStillFrames - runtime::kIdleLead);
+  REQUIRE(idle == kStillFrames - lead);
   // A that stands, then moves; and A that never moves; each with B's start and without.
   for (const bool given_start : {true, false})
     for (const Motion& a : {setup.world.a, setup.world.a.held_first_frame()}) {
@@ -159,8 +172,8 @@ TEST_CASE("a live reactor waits out A's opening idle as react does, with a start
       const Motion* start = given_start ? &setup.start : nullptr;
       const Motion offline = runtime::react_in_world(setup.runtime, a, start).b;
       const Streamed streamed = stream_live(setup.runtime, a, start);
-      CHECK(streamed.ready_from == runtime::kIdleLead);  // B comes kIdleLead (= lookahead) behind A
-      CHECK(streamed.pending_at_end == runtime::kIdleLead);
+      CHECK(streamed.ready_from == lead);  // B comes the idle lead (= lookahead) behind A
+      CHECK(streamed.pending_at_end == lead);
       REQUIRE(streamed.frames.size() == static_cast<size_t>(a.frames));
       CHECK(worst_difference(streamed.frames, offline) <= 1e-4f);
       // B stands at its start (or the default, placed there) while A does.
@@ -319,31 +332,40 @@ TEST_CASE("a path gate with no finite scale is refused, and the gate needs the m
 
 TEST_CASE("a live reactor settles B once A stands and reacts afresh when A moves, as react does",
           "[runtime][motion_gate]") {
-  const LiveSetup setup(29);
-  const Motion& a = setup.world.a;
-  // A stands, moves, stands 20 frames, and goes back the way it came.
-  const int moved = a.frames;
-  const int stand = 20;
-  Motion take(moved + stand + (moved - kStillFrames), a.joints, a.fps);
-  for (int f = 0; f < take.frames; ++f) {
-    const int source = f < moved ? f : f < moved + stand ? moved - 1 : 2 * moved + stand - 1 - f;
-    for (int j = 0; j < take.joints; ++j) take.at(f, j) = a.at(source, j);
-  }
-  const int stood = runtime::settle_frame(take, runtime::opening_idle_frames(take));
-  REQUIRE(stood == moved - 1 + runtime::kSettleFrames);
-  for (const bool given_start : {true, false}) {
-    INFO((given_start ? "with a start" : "without a start"));
-    const Motion* start = given_start ? &setup.start : nullptr;
-    const Motion offline = runtime::react_in_world(setup.runtime, take, start).b;
-    // B rests from kSettleEaseFrames after it settles until the model takes it on again.
-    const int rested = stood + runtime::kSettleEaseFrames;
-    const int again = moved + stand - runtime::kIdleLead;
-    for (int f = rested + 1; f <= again; ++f)
-      CHECK((offline.at(f, sbu::kTorso) - offline.at(rested, sbu::kTorso)).norm() < 1e-4f);
-    CHECK((offline.at(take.frames - 1, sbu::kTorso) - offline.at(again, sbu::kTorso)).norm() >
-          1e-3f);
-    const Streamed streamed = stream_live(setup.runtime, take, start);
-    REQUIRE(streamed.frames.size() == static_cast<size_t>(take.frames));
-    CHECK(worst_difference(streamed.frames, offline) <= 1e-4f);
+  // At SBU's rate, and for a model trained at 30 fps (its waits twice the frames).
+  for (const float fps : {15.0f, 30.0f}) {
+    INFO("a model at " << fps << " fps");
+    const LiveSetup setup(29, fps);
+    const Motion& a = setup.world.a;
+    const int per_15 = static_cast<int>(fps / 15);  // frames per frame at 15 fps
+    // A stands, moves, stands 1.3 s, and goes back the way it came.
+    const int moved = a.frames;
+    const int stand = 20 * per_15;
+    Motion take(moved + stand + (moved - kStillFrames * per_15), a.joints, a.fps);
+    for (int f = 0; f < take.frames; ++f) {
+      const int source = f < moved ? f : f < moved + stand ? moved - 1 : 2 * moved + stand - 1 - f;
+      for (int j = 0; j < take.joints; ++j) take.at(f, j) = a.at(source, j);
+    }
+    // A has stood 0.8 s after its last step (at 30 fps that step may lie within the 2 cm).
+    const int stood = runtime::settle_frame(take, runtime::opening_idle_frames(take));
+    const int settle = runtime::settle_frames(fps);
+    REQUIRE(settle == 12 * per_15);
+    REQUIRE(stood <= moved - 1 + settle);
+    REQUIRE(stood >= moved - per_15 + settle);
+    for (const bool given_start : {true, false}) {
+      INFO((given_start ? "with a start" : "without a start"));
+      const Motion* start = given_start ? &setup.start : nullptr;
+      const Motion offline = runtime::react_in_world(setup.runtime, take, start).b;
+      // B rests from the ease's end after it settles until the model takes it on again.
+      const int rested = stood + runtime::settle_ease_frames(fps);
+      const int again = moved + stand - runtime::idle_lead_frames(fps);
+      for (int f = rested + 1; f <= again; ++f)
+        CHECK((offline.at(f, sbu::kTorso) - offline.at(rested, sbu::kTorso)).norm() < 1e-4f);
+      CHECK((offline.at(take.frames - 1, sbu::kTorso) - offline.at(again, sbu::kTorso)).norm() >
+            1e-3f);
+      const Streamed streamed = stream_live(setup.runtime, take, start);
+      REQUIRE(streamed.frames.size() == static_cast<size_t>(take.frames));
+      CHECK(worst_difference(streamed.frames, offline) <= 1e-4f);
+    }
   }
 }

@@ -40,6 +40,36 @@ Motion walking_pose(int frames, float fps, const Interaction& source) {
   return walk;
 }
 
+// A model whose B goes along with A's pelvis from its start and drifts 1 cm a frame
+// besides, as a decoder's ramp runs on; each call's frame count into frames_seen.
+runtime::ForwardPass ramp_model(std::vector<int>& frames_seen) {
+  return [&frames_seen](const float* a_in, int frames, std::vector<float>*, const float* start) {
+    frames_seen.push_back(frames);
+    std::vector<float> b(static_cast<size_t>(frames) * sbu::kJointCount * 3);
+    for (int t = 0; t < frames; ++t)
+      for (int j = 0; j < sbu::kJointCount; ++j)
+        for (int axis = 0; axis < 3; ++axis) {
+          const size_t pelvis = static_cast<size_t>(t) * 45 + 3 * sbu::kLeftHip + axis;
+          b[static_cast<size_t>(t) * 45 + 3 * j + axis] = start[3 * j + axis] + a_in[pelvis] -
+                                                          a_in[3 * sbu::kLeftHip + axis] +
+                                                          (axis == 0 ? 0.01f * t : 0.0f);
+        }
+    return b;
+  };
+}
+
+// A that walks `walking` frames, stands `standing`, then walks on for `walking` more.
+Motion walk_stand_walk(int walking, int standing, float fps, const Interaction& source) {
+  const int frames = 2 * walking + standing;
+  const Motion walk = walking_pose(frames, fps, source);
+  Motion a = walk;
+  for (int f = 0; f < frames; ++f) {
+    const int walked = f < walking ? f : f < walking + standing ? walking - 1 : f - standing;
+    for (int j = 0; j < a.joints; ++j) a.at(f, j) = walk.at(walked, j);
+  }
+  return a;
+}
+
 }  // namespace
 
 TEST_CASE("react_in_world: a generator that answers A gives back A in the world", "[pipeline]") {
@@ -123,8 +153,9 @@ TEST_CASE("react_in_world: B waits out A's opening idle and the model reacts fro
   Motion a = walking_pose(60, 15.0f, shake);
   for (int f = 59; f >= 0; --f)
     for (int j = 0; j < a.joints; ++j) a.at(f, j) = a.at(std::max(f - 19, 0), j);
-  REQUIRE(runtime::opening_idle_frames(a) == 20 - runtime::kIdleLead);
-  const int idle = 20 - runtime::kIdleLead;
+  const int idle = 20 - 2;  // the idle lead: 2 frames at 15 fps
+  REQUIRE(runtime::idle_lead_frames(15.0f) == 2);
+  REQUIRE(runtime::opening_idle_frames(a) == idle);
   std::vector<int> frames_seen;
   std::vector<Eigen::Vector3f> first_pelvis;
   const runtime::ForwardPass recording = [&](const float* a_in, int frames,
@@ -187,44 +218,26 @@ TEST_CASE(
     "[pipeline]") {
   const Interaction shake = synthesise_interaction(SynthOptions{}, "s01s02", 5, 0);
   // A walks 20 frames, stands 30 (2 s at 15 fps), then walks on for 20.
-  const Motion walk = walking_pose(70, 15.0f, shake);
-  Motion a = walk;
-  for (int f = 0; f < 70; ++f) {
-    const int walked = f < 20 ? f : f < 50 ? 19 : f - 30;
-    for (int j = 0; j < a.joints; ++j) a.at(f, j) = walk.at(walked, j);
-  }
-  // A model whose B goes along with A's pelvis from its start and drifts 1 cm a frame
-  // besides, as a decoder's ramp runs on.
+  const Motion a = walk_stand_walk(20, 30, 15.0f, shake);
   std::vector<int> frames_seen;
-  const runtime::ForwardPass ramp = [&](const float* a_in, int frames, std::vector<float>*,
-                                        const float* start) {
-    frames_seen.push_back(frames);
-    std::vector<float> b(static_cast<size_t>(frames) * sbu::kJointCount * 3);
-    for (int t = 0; t < frames; ++t)
-      for (int j = 0; j < sbu::kJointCount; ++j)
-        for (int axis = 0; axis < 3; ++axis) {
-          const size_t pelvis = static_cast<size_t>(t) * 45 + 3 * sbu::kLeftHip + axis;
-          b[static_cast<size_t>(t) * 45 + 3 * j + axis] = start[3 * j + axis] + a_in[pelvis] -
-                                                          a_in[3 * sbu::kLeftHip + axis] +
-                                                          (axis == 0 ? 0.01f * t : 0.0f);
-        }
-    return b;
-  };
+  const runtime::ForwardPass ramp = ramp_model(frames_seen);
   const Motion start = shake.b.slice(0, 1);
   const runtime::WorldReaction reaction =
       runtime::react_in_world(ramp, {15.0f, true, false, {}}, a, &start);
   const Motion& b = reaction.b_normalised;
-  // A has stood kSettleFrames frames by frame 31: the model saw A to there, then from
-  // kIdleLead frames before A walks on (frame 50).
-  const int settled = 19 + runtime::kSettleFrames;
-  const int again = 50 - runtime::kIdleLead;
+  // A has stood 12 frames (0.8 s) by frame 31: the model saw A to there, then from the
+  // idle lead's 2 frames before A walks on (frame 50).
+  REQUIRE(runtime::settle_frames(15.0f) == 12);
+  const int settled = 19 + 12;
+  const int again = 50 - 2;
   REQUIRE(frames_seen == std::vector<int>{settled + 1, 70 - again});
   const auto step = [&b](int f) { return (b.at(f, 0) - b.at(f - 1, 0)).norm(); };
   REQUIRE(step(settled) == Approx(0.01f).margin(1e-5));  // the ramp's step, A standing
   // B eases out of that step: half of it, a quarter, an eighth, a sixteenth, then rests.
-  for (int k = 1; k <= runtime::kSettleEaseFrames; ++k)
+  REQUIRE(runtime::settle_ease_frames(15.0f) == 4);
+  for (int k = 1; k <= 4; ++k)
     CHECK(step(settled + k) == Approx(0.01f * std::pow(0.5f, k)).margin(1e-5));
-  for (int f = settled + runtime::kSettleEaseFrames + 1; f <= again; ++f)
+  for (int f = settled + 4 + 1; f <= again; ++f)
     CHECK(step(f) < 1e-5f);  // and waits where it stopped, into A's next move
   // Without the settle it would have drifted 0.18 m through the stand; it goes 0.94 cm.
   CHECK((b.at(again, 0) - b.at(settled, 0)).norm() == Approx(0.009375f).margin(1e-5));
@@ -251,4 +264,32 @@ TEST_CASE(
   };
   runtime::react_in_world(copying, {15.0f, true, false, {}}, late.slice(0, 40), nullptr);
   CHECK(frames_seen == std::vector<int>{40});
+}
+
+TEST_CASE("react_in_world: a model at 30 fps waits and settles as long in seconds as at 15",
+          "[pipeline]") {
+  const Interaction shake = synthesise_interaction(SynthOptions{}, "s01s02", 5, 0);
+  // The 15 fps test's take at 30 fps: A walks 40 frames, stands 60, walks on for 40.
+  const Motion a = walk_stand_walk(40, 60, 30.0f, shake);
+  std::vector<int> frames_seen;
+  const runtime::ForwardPass ramp = ramp_model(frames_seen);
+  const Motion start = shake.b.slice(0, 1);
+  const Motion b = runtime::react_in_world(ramp, {30.0f, true, false, {}}, a, &start).b_normalised;
+  // 0.8 s is 24 frames: A has stood by frame 38 + 24 (at 1.8 cm a frame, its last step
+  // lies within the 2 cm too); the model takes A on again 4 frames (133 ms) before A is
+  // 2 cm on (frame 101).
+  const int settled = 38 + 24;
+  const int again = 101 - 4;
+  REQUIRE(frames_seen == std::vector<int>{settled + 1, 140 - again});
+  // B eases over 8 frames (267 ms), its step shrinking by half every two frames.
+  const auto step = [&b](int f) { return (b.at(f, 0) - b.at(f - 1, 0)).norm(); };
+  REQUIRE(step(settled) == Approx(0.01f).margin(1e-5));
+  for (int k = 1; k <= 8; ++k)
+    CHECK(step(settled + k) == Approx(0.01f * std::pow(0.5f, 0.5f * k)).margin(1e-5));
+  for (int f = settled + 9; f <= again; ++f) CHECK(step(f) < 1e-5f);
+  // And B waits out an opening idle of 1 s until 4 frames before A is 2 cm on (frame 32).
+  Motion late = a;
+  for (int f = 0; f < a.frames; ++f)
+    for (int j = 0; j < a.joints; ++j) late.at(f, j) = a.at(std::max(f - 30, 0), j);
+  CHECK(runtime::opening_idle_frames(late) == 32 - 4);
 }
