@@ -2,8 +2,8 @@
 // A take whose A stands after it has moved: B's reaction would otherwise run on through
 // the idle at the rate the decoder last moved it (SBU's clips are cut where A stops, so the
 // model never saw A stand for long). Once A has stood for kSettleSeconds, B eases to rest
-// over kSettleEaseSeconds and waits there, and reacts
-// afresh when A moves again (reaction_pipeline.h's opening idle, from where B stands).
+// over kSettleEaseSeconds and waits there, and reacts afresh when A moves again
+// (reaction_pipeline.h's opening idle, from where B stands).
 // react_in_world and LiveReactor decide it with the same StandingWatch.
 #include <vector>
 
