@@ -30,6 +30,7 @@ add_executable(reactgan_tests
   exporters/plot_test.cpp
   exporters/threejs_bvh_test.cpp
   pipeline/reaction_pipeline_test.cpp
+  pipeline/stream_resampler_test.cpp
   cli/cli_test.cpp)
 target_link_libraries(reactgan_tests PRIVATE reactgan_cli_training reactgan_datasets reactgan_retarget reactgan_exporters TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_tests PRIVATE REACTGAN_BINARY="$<TARGET_FILE:reactgan>"

@@ -163,14 +163,23 @@ reactgan_status reactgan_react(const reactgan_model* model, const float* a, int 
 
 reactgan_status reactgan_reactor_create(const reactgan_model* model, const float* b_start,
                                         reactgan_reactor** reactor) {
+  return reactgan_reactor_create_at_rate(model, b_start, 0.0f, reactor);
+}
+
+reactgan_status reactgan_reactor_create_at_rate(const reactgan_model* model, const float* b_start,
+                                                float fps, reactgan_reactor** reactor) {
   return guarded([&] {
     require(reactor != nullptr, "the reactor's out-pointer is null");
     *reactor = nullptr;
     require(model != nullptr, "the model is null");
+    require(fps == 0 || reactgan::plausible_frame_rate(fps),
+            "fps must be 0 (the model's) or 0.1 to 10000 (it is " + std::to_string(fps) + ")");
     if (b_start) require_poses(b_start, 1, "b_start");
     auto handle = std::make_unique<reactgan_reactor>();
     handle->generator = model->generator;
-    handle->reactor = std::make_unique<reactgan::runtime::LiveReactor>(*handle->generator, b_start);
+    handle->reactor =
+        std::make_unique<reactgan::runtime::LiveReactor>(*handle->generator, b_start,
+                                                         /*start_as_posed=*/false, fps);
     *reactor = handle.release();
   });
 }
@@ -219,6 +228,10 @@ reactgan_status reactgan_reactor_reset(reactgan_reactor* reactor) {
 
 int reactgan_reactor_frames(const reactgan_reactor* reactor) {
   return reactor ? reactor->reactor->frames_pushed() : 0;
+}
+
+int reactgan_reactor_pending(const reactgan_reactor* reactor) {
+  return reactor ? reactor->reactor->frames_pending() : 0;
 }
 
 void reactgan_reactor_free(reactgan_reactor* reactor) { delete reactor; }

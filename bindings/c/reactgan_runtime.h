@@ -64,22 +64,32 @@ REACTGAN_API int reactgan_model_lookahead(const reactgan_model* model);
 REACTGAN_API reactgan_status reactgan_react(const reactgan_model* model, const float* a, int frames,
                                             float fps, const float* b_start, float* b);
 
-/* A streaming reaction from a model that can stream; b_start as for reactgan_react. */
+/* A streaming reaction from a model that can stream; b_start as for reactgan_react. A's
+ * poses come at the model's frame rate (reactgan_model_fps). */
 REACTGAN_API reactgan_status reactgan_reactor_create(const reactgan_model* model,
                                                      const float* b_start,
                                                      reactgan_reactor** reactor);
+/* The same with A's poses coming, and B's going out, at fps (a game's tick rate, e.g. 60):
+ * A is resampled to the model's rate as it comes and B back, exactly as reactgan_react
+ * resamples a whole clip at fps. B then comes about 210 ms behind A (at the model's rate:
+ * the look-ahead's 133 ms), reactgan_reactor_pending's worth. fps 0 is the model's rate. */
+REACTGAN_API reactgan_status reactgan_reactor_create_at_rate(const reactgan_model* model,
+                                                             const float* b_start, float fps,
+                                                             reactgan_reactor** reactor);
 /* A's next pose. When B's pose for an earlier frame became ready (from the lookahead-th
  * call on: frame calls - 1 - lookahead), writes it to b and sets *b_ready to 1, else 0. */
 REACTGAN_API reactgan_status reactgan_reactor_step(reactgan_reactor* reactor, const float* a,
                                                    float* b, int* b_ready);
-/* Once A has ended: B's remaining poses (at most the lookahead's worth) into b, which has
- * room for capacity poses; *b_count receives how many. */
+/* Once A has ended: B's remaining poses into b, which has room for capacity poses (at least
+ * reactgan_reactor_pending's); *b_count receives how many. */
 REACTGAN_API reactgan_status reactgan_reactor_finish(reactgan_reactor* reactor, float* b,
                                                      int capacity, int* b_count);
 /* Starts over, from the same start pose, as for a new clip. */
 REACTGAN_API reactgan_status reactgan_reactor_reset(reactgan_reactor* reactor);
 /* Frames of A given since the start or the last reset. */
 REACTGAN_API int reactgan_reactor_frames(const reactgan_reactor* reactor);
+/* B's poses reactgan_reactor_finish would return now: the room it needs. */
+REACTGAN_API int reactgan_reactor_pending(const reactgan_reactor* reactor);
 /* Frees a reactor; null is allowed. */
 REACTGAN_API void reactgan_reactor_free(reactgan_reactor* reactor);
 

@@ -49,6 +49,9 @@ namespace Reactgan
         public static extern Status reactgan_reactor_create(IntPtr model, float[] bStart,
                                                             out IntPtr reactor);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern Status reactgan_reactor_create_at_rate(IntPtr model, float[] bStart,
+                                                                    float fps, out IntPtr reactor);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern Status reactgan_reactor_step(IntPtr reactor, float[] a,
                                                           [Out] float[] b, out int bReady);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
@@ -58,6 +61,8 @@ namespace Reactgan
         public static extern Status reactgan_reactor_reset(IntPtr reactor);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern int reactgan_reactor_frames(IntPtr reactor);
+        [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
+        public static extern int reactgan_reactor_pending(IntPtr reactor);
         [DllImport(Library, CallingConvention = CallingConvention.Cdecl)]
         public static extern void reactgan_reactor_free(IntPtr reactor);
 
@@ -105,7 +110,11 @@ namespace Reactgan
             return b;
         }
 
-        public Reactor Stream(float[] bStart = null) { return new Reactor(this, bStart); }
+        // fps: the rate Step is called at (a game's tick rate; 0: the model's).
+        public Reactor Stream(float[] bStart = null, float fps = 0)
+        {
+            return new Reactor(this, bStart, fps);
+        }
 
         public void Dispose()
         {
@@ -114,17 +123,15 @@ namespace Reactgan
         }
     }
 
-    // B frame by frame: Step(A's pose) each tick, at the model's frame rate.
+    // B frame by frame: Step(A's pose) each tick, at the rate given to Model.Stream.
     public sealed class Reactor : IDisposable
     {
         IntPtr handle;
-        readonly int lookahead;
 
-        internal Reactor(Model model, float[] bStart)
+        internal Reactor(Model model, float[] bStart, float fps)
         {
             ReactganException.ThrowIfFailed(
-                Native.reactgan_reactor_create(model.Handle, bStart, out handle));
-            lookahead = model.Lookahead;
+                Native.reactgan_reactor_create_at_rate(model.Handle, bStart, fps, out handle));
         }
 
         // A's next pose; true with B's pose in b once the look-ahead has filled.
@@ -137,9 +144,10 @@ namespace Reactgan
         // B's remaining poses once A has ended.
         public float[] Finish()
         {
-            var rest = new float[(lookahead + 1) * Model.PoseFloats];
+            int pending = Native.reactgan_reactor_pending(handle);
+            var rest = new float[pending * Model.PoseFloats];
             ReactganException.ThrowIfFailed(
-                Native.reactgan_reactor_finish(handle, rest, lookahead + 1, out int count));
+                Native.reactgan_reactor_finish(handle, rest, pending, out int count));
             Array.Resize(ref rest, count * Model.PoseFloats);
             return rest;
         }

@@ -33,11 +33,12 @@ std::string installed_models_dir() {
 
 class Reactor {
  public:
-  Reactor(Generator generator, const std::optional<FloatArray>& start)
+  Reactor(Generator generator, const std::optional<FloatArray>& start, std::optional<float> fps)
       : generator_(std::move(generator)) {
     const Motion pose = start ? pose_from_array(*start, "start") : Motion();
     reactor_ = std::make_unique<runtime::LiveReactor>(
-        *generator_, pose.empty() ? nullptr : pose.positions.data());
+        *generator_, pose.empty() ? nullptr : pose.positions.data(), /*start_as_posed=*/false,
+        fps.value_or(0.0f));
   }
 
   py::object step(const FloatArray& a_frame) {
@@ -64,6 +65,7 @@ class Reactor {
   int frames() const { return reactor_->frames_pushed(); }
   int pending() const { return reactor_->frames_pending(); }
   int lookahead() const { return generator_->shape().lookahead; }
+  float fps() const { return reactor_->fps(); }
 
  private:
   Generator generator_;  // outlives reactor_, which refers to it
@@ -105,8 +107,8 @@ class Model {
     return array_from_motions(reactions);
   }
 
-  Reactor stream(const std::optional<FloatArray>& start) const {
-    return Reactor(generator_, start);
+  Reactor stream(const std::optional<FloatArray>& start, std::optional<float> fps) const {
+    return Reactor(generator_, start, fps);
   }
 
   const std::string& path() const { return dir_; }
@@ -123,19 +125,21 @@ void bind_model(py::module_& module) {
   py::class_<Reactor>(module, "Reactor",
                       R"(B's reaction frame by frame, from a streaming model (Model.stream).
 
-Give A's frames in order, at the model's frame rate (Model.fps), each a (15, 3) array in
-metres in A's world space. B's frame for A's frame t comes back from the step that gives
-A's frame t + lookahead; finish() returns the rest once A has ended.)")
+Give A's frames in order, at the reactor's frame rate (Reactor.fps: the model's, or the one
+Model.stream was given), each a (15, 3) array in metres in A's world space. B's frame for
+A's frame t comes back a few steps later (the look-ahead's, at the model's rate);
+finish() returns the rest once A has ended.)")
       .def("step", &Reactor::step, py::arg("a_frame"),
            R"(A's next frame, (15, 3) or (45,). Returns B's next frame as a (15, 3) float32 array
 in world space, or None while the model's look-ahead is filling.)")
       .def("finish", &Reactor::finish,
-           "B's remaining frames once A has ended, as (n, 15, 3) (n: the look-ahead's worth).")
+           "B's remaining frames once A has ended, as (n, 15, 3) (n: pending).")
       .def("reset", &Reactor::reset, "Start over, from the same start pose, as for a new clip.")
       .def_property_readonly("frames", &Reactor::frames, "A's frames given since the start.")
       .def_property_readonly("pending", &Reactor::pending, "B's frames finish() would return now.")
       .def_property_readonly("lookahead", &Reactor::lookahead,
-                             "How many frames of A the model waits for before B's frame.");
+                             "How many frames of A the model waits for before B's frame.")
+      .def_property_readonly("fps", &Reactor::fps, "The rate A's frames come and B's go at.");
 
   py::class_<Model>(module, "Model", R"(A trained reactgan model: B's reaction to A's motion.
 
@@ -154,9 +158,12 @@ samples: K > 0 gives K different reactions (a model trained with --noise), as
   (K, frames, 15, 3); seed picks which. 0 gives the one typical reaction.
 Returns B as (frames, 15, 3) float32 in A's world space. Raises InputError for a wrong shape,
 a value that is not finite, or samples from a model without a sampler.)")
-      .def("stream", &Model::stream, py::arg("start") = py::none(),
+      .def("stream", &Model::stream, py::arg("start") = py::none(), py::arg("fps") = py::none(),
            R"(A Reactor giving B frame by frame (a model trained with --preset sbu_streaming, such
-as models/sbu-streaming). start as for react. Raises InputError when the model cannot stream.)")
+as models/sbu-streaming). start as for react. fps: the rate A's frames come at and B's go
+out at (a game's 60, say; None: the model's). A is resampled to the model's rate as it
+comes and B back, as react resamples a clip at fps. Raises InputError when the model
+cannot stream or fps is no frame rate.)")
       .def_property_readonly("path", &Model::path, "The model folder (or weights) loaded.")
       .def_property_readonly(
           "fps", [](const Model& m) { return m.shape().fps; },

@@ -30,6 +30,8 @@ class Reactor:
     @property
     def pending(self) -> int: ...
     @property
+    def fps(self) -> float: ...
+    @property
     def lookahead(self) -> int: ...
 
 class Model:
@@ -44,8 +46,8 @@ class Model:
         seed: int = 1,
     ) -> FloatArray:
         """B's reaction to A: (frames, 15, 3), or (samples, frames, 15, 3) when samples > 0."""
-    def stream(self, start: Optional[ArrayLike] = None) -> Reactor:
-        """A Reactor for a streaming model (causal attention)."""
+    def stream(self, start: Optional[ArrayLike] = None, fps: Optional[float] = None) -> Reactor:
+        """A Reactor for a streaming model (causal attention); fps: A's and B's rate (None: the model's)."""
     @property
     def path(self) -> str: ...
     @property

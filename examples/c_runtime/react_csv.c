@@ -72,19 +72,22 @@ static void print_pose(const float* pose) {
 static reactgan_status stream(const reactgan_model* model, const float* a, int frames,
                               const float* b_start) {
   reactgan_reactor* reactor = NULL;
-  const int lookahead = reactgan_model_lookahead(model);
-  float* b = malloc((size_t)(lookahead + 1) * kValues * sizeof(float));
-  int t, ready, count = 0;
-  reactgan_status status =
-      b ? reactgan_reactor_create(model, b_start, &reactor) : REACTGAN_ERROR_OUT_OF_MEMORY;
+  float pose[kValues];
+  float* rest = NULL;
+  int t, ready, pending, count = 0;
+  reactgan_status status = reactgan_reactor_create(model, b_start, &reactor);
   for (t = 0; status == REACTGAN_OK && t < frames; ++t) {
-    status = reactgan_reactor_step(reactor, a + (size_t)t * kValues, b, &ready);
-    if (status == REACTGAN_OK && ready) print_pose(b);
+    status = reactgan_reactor_step(reactor, a + (size_t)t * kValues, pose, &ready);
+    if (status == REACTGAN_OK && ready) print_pose(pose);
   }
-  if (status == REACTGAN_OK) status = reactgan_reactor_finish(reactor, b, lookahead + 1, &count);
-  for (t = 0; status == REACTGAN_OK && t < count; ++t) print_pose(b + (size_t)t * kValues);
+  /* The room finish needs: B's frames still to come. */
+  pending = status == REACTGAN_OK ? reactgan_reactor_pending(reactor) : 0;
+  rest = malloc((size_t)(pending > 0 ? pending : 1) * kValues * sizeof(float));
+  if (status == REACTGAN_OK && !rest) status = REACTGAN_ERROR_OUT_OF_MEMORY;
+  if (status == REACTGAN_OK) status = reactgan_reactor_finish(reactor, rest, pending, &count);
+  for (t = 0; status == REACTGAN_OK && t < count; ++t) print_pose(rest + (size_t)t * kValues);
   reactgan_reactor_free(reactor);
-  free(b);
+  free(rest);
   return status;
 }
 

@@ -1,5 +1,9 @@
 #include "model/runtime/live_reactor.h"
 
+#include <cmath>
+#include <string>
+
+#include "core/error.h"
 #include "core/normalisation.h"
 #include "core/rest_pose_start.h"
 #include "model/runtime/motion_gate.h"
@@ -7,13 +11,31 @@
 
 namespace reactgan::runtime {
 
+namespace {
+
+float caller_rate(float a_fps, float model_fps) {
+  if (a_fps == 0) return model_fps;
+  if (!std::isfinite(a_fps) || !plausible_frame_rate(a_fps))
+    throw InputError("the live reactor's frame rate " + std::to_string(a_fps) +
+                     " is no frame rate reactgan accepts (0.1 to 10,000 fps; 0: the model's)");
+  return a_fps;
+}
+
+}  // namespace
+
 LiveReactor::LiveReactor(const RuntimeGenerator& generator, const float* start_world,
-                         bool start_as_posed)
+                         bool start_as_posed, float a_fps)
     : generator_(generator),
+      a_fps_(caller_rate(a_fps, generator.shape().fps)),
       reactor_(generator),
       idle_lead_(idle_lead_frames(generator.shape().fps)),
       standing_(settle_frames(generator.shape().fps)) {
   const GeneratorShape& shape = generator.shape();
+  // As react_in_world: A within 1% of the model's rate is taken as at it.
+  if (std::abs(a_fps_ - shape.fps) > 0.01f * shape.fps) {
+    a_to_model_.emplace(a_fps_, shape.fps, shape.dims());
+    b_to_caller_.emplace(shape.fps, a_fps_, shape.dims());
+  }
   if (start_world) start_world_.assign(start_world, start_world + shape.dims());
   if (start_world && shape.conditioned && !start_as_posed) {
     Motion start = pose_motion(start_world, shape.joints, shape.fps);
@@ -28,6 +50,7 @@ void LiveReactor::reset() {
   keeper_.reset();
   frames_kept_ = frames_pushed_ = 0;
   first_a_.clear(), unseen_a_.clear(), ready_.clear();
+  if (a_to_model_) a_to_model_->reset(), b_to_caller_->reset();
   wait_.reset(), standing_.reset(), last_b_.clear(), before_b_.clear();
   waited_frames_ = 0;
   const GeneratorShape& shape = generator_.shape();
@@ -36,20 +59,30 @@ void LiveReactor::reset() {
   // As react_in_world: only a start-conditioned model starts from B's pose and keeps its
   // body (without a start, its first frame's); another places B itself.
   if (start_world_.empty()) {
-    if (shape.conditioned) keeper_.emplace(shape.joints, shape.fps);
+    if (shape.conditioned) keeper_.emplace(shape.joints, a_fps_);
     return;
   }
   reactor_.set_start(start_world_.data());
-  if (shape.conditioned) keeper_.emplace(pose_motion(start_world_.data(), shape.joints, shape.fps));
+  if (shape.conditioned) keeper_.emplace(pose_motion(start_world_.data(), shape.joints, a_fps_));
 }
 
 std::optional<std::vector<float>> LiveReactor::step(const float* a_world) {
   ++frames_pushed_;
+  if (!a_to_model_) {
+    model_step(a_world);
+  } else {
+    a_to_model_->push(a_world);
+    while (std::optional<std::vector<float>> a_model = a_to_model_->pop())
+      model_step(a_model->data());
+  }
+  return next_ready();
+}
+
+void LiveReactor::model_step(const float* a_world) {
   if (waiting_)
     while_waiting(a_world);
   else
     through(a_world);
-  return next_ready();
 }
 
 void LiveReactor::through(const float* a_world) {
@@ -123,14 +156,25 @@ void LiveReactor::start_model_where_b_waited() {
 }
 
 std::optional<std::vector<float>> LiveReactor::next_ready() {
-  if (ready_.empty()) return std::nullopt;
-  std::vector<float> pose = std::move(ready_.front());
-  ready_.pop_front();
-  keep(pose);
+  std::optional<std::vector<float>> pose;
+  if (b_to_caller_) {
+    for (const std::vector<float>& made : ready_) b_to_caller_->push(made.data());
+    ready_.clear();
+    pose = b_to_caller_->pop();
+  } else if (!ready_.empty()) {
+    pose = std::move(ready_.front());
+    ready_.pop_front();
+  }
+  if (pose) keep(*pose);
   return pose;
 }
 
 std::vector<std::vector<float>> LiveReactor::finish() {
+  // A's last frames at the model's rate, as many as cover A's frames (as resample_motion).
+  if (a_to_model_)
+    for (const std::vector<float>& a_model :
+         a_to_model_->finish(a_to_model_->frames_out(frames_pushed_)))
+      model_step(a_model.data());
   if (waiting_ && !unseen_a_.empty()) {
     // A never moved: B waits to the end, the last frame the model's (as offline).
     for (size_t k = 0; k + 1 < unseen_a_.size(); ++k) ready_.push_back(wait_->at(waited_frames_++));
@@ -144,6 +188,12 @@ std::vector<std::vector<float>> LiveReactor::finish() {
   for (std::vector<float>& pose : reactor_.finish()) ready_.push_back(std::move(pose));
   std::vector<std::vector<float>> poses;
   while (std::optional<std::vector<float>> pose = next_ready()) poses.push_back(std::move(*pose));
+  // B back at the caller's rate: as many frames as A gave, the last held past the model's.
+  if (b_to_caller_)
+    for (std::vector<float>& pose : b_to_caller_->finish(frames_pushed_)) {
+      keep(pose);
+      poses.push_back(std::move(pose));
+    }
   return poses;
 }
 
@@ -151,7 +201,7 @@ void LiveReactor::keep(std::vector<float>& pose) {
   if (keeper_) keeper_->keep(pose.data());
   if (!rest_pose_.empty())
     ease_frame_out_of_rest_pose(pose.data(), rest_pose_, frames_kept_,
-                                rest_pose_ease_frames(generator_.shape().fps));
+                                rest_pose_ease_frames(a_fps_));
   ++frames_kept_;
 }
 

@@ -3,7 +3,8 @@
 // frames (streaming_reactor.h), each started at B's start pose and kept on B's body as
 // react_in_world keeps a clip's (core/body_size.h's from_start). What a game, the C API,
 // the Python module and the Blender add-on's Live mode step. A arrives at the model's frame
-// rate (there is no resampling frame by frame).
+// rate, or at the caller's (a game's 60 fps): then A is resampled to the model's as it
+// comes and B back, exactly as react_in_world resamples a whole clip.
 #include <deque>
 #include <optional>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "core/body_size.h"
 #include "core/motion.h"
 #include "model/runtime/settle.h"
+#include "model/runtime/stream_resampler.h"
 #include "model/runtime/streaming_reactor.h"
 
 namespace reactgan::runtime {
@@ -20,9 +22,10 @@ class LiveReactor {
   // start_world: B's start pose (joints x 3 floats, world space), or null for where the
   // model places B. A start in a rest pose (arms out) starts B from a natural standing pose
   // and eases out of it, as react does (core/rest_pose_start.h), unless start_as_posed.
-  // Throws InputError when the model cannot stream.
+  // a_fps: the rate A's frames come at and B's go out at (0: the model's). Throws
+  // InputError when the model cannot stream or a_fps is no plausible frame rate.
   LiveReactor(const RuntimeGenerator& generator, const float* start_world,
-              bool start_as_posed = false);
+              bool start_as_posed = false, float a_fps = 0);
 
   // A's next frame (joints x 3, world space). B's frame once one is ready (from the
   // look-ahead-th frame on), in world space. B waits out A's opening idle as react does
@@ -40,9 +43,12 @@ class LiveReactor {
   void reset();
   int frames_pushed() const { return frames_pushed_; }
   int frames_pending() const { return frames_pushed_ - frames_kept_; }
+  float fps() const { return a_fps_; }  // A's and B's rate here
   const RuntimeGenerator& generator() const { return generator_; }
 
  private:
+  // A's next frame at the model's rate: waiting, or through the model.
+  void model_step(const float* a_world);
   void keep(std::vector<float>& pose);
   // Through the streaming model: B's frame for A's frame, when one is ready, into ready_.
   void through(const float* a_world);
@@ -59,6 +65,9 @@ class LiveReactor {
   std::optional<std::vector<float>> next_ready();
 
   const RuntimeGenerator& generator_;
+  float a_fps_;  // the caller's rate (the model's when not given)
+  // A to the model's rate and B back, when the caller's differs (as react_in_world's).
+  std::optional<StreamResampler> a_to_model_, b_to_caller_;
   StreamingReactor reactor_;
   int idle_lead_;                      // idle_lead_frames at the model's rate
   std::vector<float> start_world_;     // empty: none given
@@ -78,7 +87,7 @@ class LiveReactor {
   // (before the body is kept), to settle from.
   StandingWatch standing_;
   std::vector<float> last_b_, before_b_;
-  std::deque<std::vector<float>> ready_;  // B's frames made, not yet returned
+  std::deque<std::vector<float>> ready_;  // B's frames made at the model's rate, not yet out
 };
 
 }  // namespace reactgan::runtime

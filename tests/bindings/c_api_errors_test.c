@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
     produced += ready;
   }
   CHECK(reactgan_reactor_frames(reactor) == 20);
+  CHECK(reactgan_reactor_pending(reactor) == 2);
   CHECK(reactgan_reactor_finish(reactor, pose, 1, &count) == REACTGAN_ERROR_ARGUMENT);
   CHECK(error_mentions("no room for the 2 poses left"));
   CHECK(reactgan_reactor_finish(reactor, first + 45 * produced, 2, &count) == REACTGAN_OK);
@@ -102,6 +103,29 @@ int main(int argc, char** argv) {
   CHECK(reactgan_reactor_reset(NULL) == REACTGAN_ERROR_ARGUMENT);
   reactgan_reactor_free(reactor);
   reactgan_reactor_free(NULL);
+  CHECK(reactgan_reactor_pending(NULL) == 0);
+
+  /* At a game's 60 fps: as many poses of B as of A, the rest as pending says; a rate that
+   * is none is refused. */
+  snprintf(path, sizeof path, "%s/sbu-streaming", argv[1]);
+  CHECK(reactgan_model_load(path, &streaming) == REACTGAN_OK);
+  CHECK(reactgan_reactor_create_at_rate(streaming, a, -60.0f, &reactor) == REACTGAN_ERROR_ARGUMENT);
+  CHECK(!reactor && error_mentions("fps must be 0"));
+  CHECK(reactgan_reactor_create_at_rate(streaming, a, (float)NAN, &reactor) ==
+        REACTGAN_ERROR_ARGUMENT);
+  CHECK(reactgan_reactor_create_at_rate(streaming, a, 60.0f, &reactor) == REACTGAN_OK);
+  produced = 0;
+  for (f = 0; f < 20; ++f) {
+    CHECK(reactgan_reactor_step(reactor, a + 45 * f, first + 45 * produced, &ready) == REACTGAN_OK);
+    produced += ready;
+  }
+  CHECK(produced > 0 && reactgan_reactor_pending(reactor) == 20 - produced);
+  CHECK(reactgan_reactor_finish(reactor, first + 45 * produced, 20 - produced, &count) ==
+        REACTGAN_OK);
+  CHECK(produced + count == 20);
+  for (f = 0; f < 20 * 45; ++f) CHECK(isfinite(first[f]));
+  reactgan_reactor_free(reactor);
+  reactgan_model_free(streaming);
   reactgan_model_free(model);
   reactgan_model_free(NULL);
   printf("%s\n", failures ? "C API: FAILED" : "C API errors: all checks passed");

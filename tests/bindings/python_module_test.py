@@ -121,6 +121,26 @@ class ModuleTest(unittest.TestCase):
         again = [b for b in map(reactor.step, self.clip.a) if b is not None]
         np.testing.assert_array_equal(np.array(again), streamed[:len(again)])
 
+    def test_streaming_at_a_games_rate_equals_the_offline_reaction_at_it(self):
+        model = reactgan.Model(str(MODELS / "sbu-streaming"))
+        # The clip at 60 fps, as a game ticks (linear, as reactgan resamples).
+        times = np.arange(4 * (len(self.clip.a) - 1) + 1) / 4.0
+        before = np.floor(times).astype(int)
+        after = np.minimum(before + 1, len(self.clip.a) - 1)
+        weight = (times - before)[:, None, None]
+        a_60 = ((1 - weight) * self.clip.a[before] + weight * self.clip.a[after]).astype(np.float32)
+        reactor = model.stream(start=self.clip.b, fps=60)
+        self.assertEqual(reactor.fps, 60)
+        streamed = [b for b in map(reactor.step, a_60) if b is not None]
+        self.assertGreater(len(streamed), len(a_60) - 20)  # at most 20 frames (333 ms) behind
+        self.assertEqual(reactor.pending, len(a_60) - len(streamed))
+        streamed = np.array(streamed + list(reactor.finish()))
+        self.assertEqual(streamed.shape, a_60.shape)
+        offline = model.react(a_60, fps=60, start=self.clip.b)
+        self.assertLessEqual(np.abs(streamed - offline).max(), 1e-4)
+        with self.assertRaisesRegex(reactgan.InputError, "frame rate"):
+            model.stream(fps=-1)
+
     def test_write_goes_through_the_command_lines_code(self):
         run_cli("react", "--input", self.clip_path, "--out", self.work / "cli.glb")
         b = reactgan.Model().react(self.clip.a, start=self.clip.b)

@@ -95,10 +95,10 @@ struct Streamed {
   int ready_from = -1;
   int pending_at_end = 0;
 };
-Streamed stream_live(const runtime::RuntimeGenerator& runtime, const Motion& a,
-                     const Motion* start) {
+Streamed stream_live(const runtime::RuntimeGenerator& runtime, const Motion& a, const Motion* start,
+                     float a_fps = 0) {
   runtime::LiveReactor live(runtime, start ? start->positions.data() : nullptr,
-                            /*start_as_posed=*/true);
+                            /*start_as_posed=*/true, a_fps);
   Streamed streamed;
   for (int f = 0; f < a.frames; ++f)
     if (auto b = live.step(&a.positions[static_cast<size_t>(f) * a.joints * 3])) {
@@ -368,4 +368,38 @@ TEST_CASE("a live reactor settles B once A stands and reacts afresh when A moves
       CHECK(worst_difference(streamed.frames, offline) <= 1e-4f);
     }
   }
+}
+
+TEST_CASE("a live reactor at the caller's frame rate gives what react gives a clip at it",
+          "[runtime][motion_gate][live]") {
+  const LiveSetup setup(31);  // a model at 15 fps
+  // A stands, moves, stands 2 s (so that B settles) and goes back: at SBU's 15 fps...
+  const Motion& a = setup.world.a;
+  Motion take(2 * a.frames + 30, a.joints, a.fps);
+  for (int f = 0; f < take.frames; ++f) {
+    const int source = f < a.frames ? f : f < a.frames + 30 ? a.frames - 1 : take.frames - 1 - f;
+    for (int j = 0; j < take.joints; ++j) take.at(f, j) = a.at(source, j);
+  }
+  // ...and as a game or a mocap take gives it.
+  for (const float fps : {24.0f, 30.0f, 60.0f, 120.0f}) {
+    const Motion at_rate = resample_motion(take, fps);
+    for (const bool given_start : {true, false}) {
+      INFO(fps << " fps, " << (given_start ? "with a start" : "without a start"));
+      const Motion* start = given_start ? &setup.start : nullptr;
+      const Motion offline = runtime::react_in_world(setup.runtime, at_rate, start).b;
+      const Streamed streamed = stream_live(setup.runtime, at_rate, start, fps);
+      REQUIRE(streamed.frames.size() == static_cast<size_t>(at_rate.frames));
+      CHECK(worst_difference(streamed.frames, offline) <= 1e-4f);
+      // B comes no more than 4 model frames (267 ms) behind A: the look-ahead's 2, and at
+      // most one more for each blend (about 200 ms, measured with the shipped model).
+      const int behind = static_cast<int>(std::ceil(4 * fps / 15)) + 1;
+      CHECK(streamed.ready_from <= behind);
+      CHECK(streamed.pending_at_end <= behind);
+    }
+  }
+  // A frame rate that is none is refused by name.
+  CHECK_THROWS_WITH(runtime::LiveReactor(setup.runtime, nullptr, false, -30.0f),
+                    Catch::Contains("frame rate") && Catch::Contains("-30"));
+  CHECK_THROWS_WITH(runtime::LiveReactor(setup.runtime, nullptr, false, std::nanf("")),
+                    Catch::Contains("frame rate"));
 }
