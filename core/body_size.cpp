@@ -68,6 +68,14 @@ Motion from_start(const Motion& generated, const Motion& start, int ease_frames)
   return kept;
 }
 
+int start_ease_frames(float fps) {
+  return std::max(1, static_cast<int>(kStartEaseSeconds * fps + 0.5f));
+}
+
+Motion from_start(const Motion& generated, const Motion& start) {
+  return from_start(generated, start, start_ease_frames(generated.fps));
+}
+
 Motion on_own_first_body(const Motion& generated) {
   return generated.empty() ? generated : from_start(generated, generated.slice(0, 1));
 }
@@ -79,8 +87,13 @@ StartKeeper::StartKeeper(const Motion& start, int ease_frames)
       fps_(start.fps),
       ease_frames_(ease_frames) {}
 
+StartKeeper::StartKeeper(const Motion& start) : StartKeeper(start, start_ease_frames(start.fps)) {}
+
 StartKeeper::StartKeeper(int joints, float fps)
-    : joints_(joints), fps_(fps), starts_at_first_pose_(true), ease_frames_(kStartEaseFrames) {}
+    : joints_(joints),
+      fps_(fps),
+      starts_at_first_pose_(true),
+      ease_frames_(start_ease_frames(fps)) {}
 
 void StartKeeper::reset() {
   frame_ = 0;

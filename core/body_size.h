@@ -22,8 +22,12 @@ Motion pose_motion(const float* pose, int joints, float fps);
 // taken out, fading to nothing over `ease_frames` (the model's first step may land a few cm
 // off, which an animator sees as a jump from the pose the character stood in), then every
 // frame put onto the start pose's bone lengths.
-inline constexpr int kStartEaseFrames = 4;
-Motion from_start(const Motion& generated, const Motion& start, int ease_frames = kStartEaseFrames);
+Motion from_start(const Motion& generated, const Motion& start, int ease_frames);
+// The same over kStartEaseSeconds at the generated motion's rate: 4 frames at SBU's 15 fps,
+// 16 at 60, so that the offset fades as slowly at every rate.
+inline constexpr float kStartEaseSeconds = 4.0f / 15.0f;
+int start_ease_frames(float fps);
+Motion from_start(const Motion& generated, const Motion& start);
 
 // A B generated without a start pose (where the model places it) kept on the body of its
 // own first frame, as from_start keeps a start's: without it the bones drift by a few cm
@@ -34,7 +38,10 @@ Motion on_own_first_body(const Motion& generated);
 // give from_start's frames, each as soon as it is generated.
 class StartKeeper {
  public:
-  explicit StartKeeper(const Motion& start, int ease_frames = kStartEaseFrames);
+  // The offset eases out over start_ease_frames at start's rate (its fps: the frames'),
+  // as from_start's.
+  explicit StartKeeper(const Motion& start);
+  StartKeeper(const Motion& start, int ease_frames);
   // on_own_first_body one frame at a time: the first pose kept is the start.
   StartKeeper(int joints, float fps);
   // The generated pose of the next frame (joints x 3 floats), changed in place.

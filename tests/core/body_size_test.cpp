@@ -21,7 +21,8 @@ TEST_CASE("from_start begins exactly at the start pose and fades the offset out"
   for (int j = 0; j < eased.joints; ++j) CHECK((eased.at(0, j) - start.at(0, j)).norm() < 1e-4f);
   // Halfway through the ease half the offset is left; after it, the model's motion as is.
   CHECK((eased.at(2, sbu::kTorso) - shake.b.at(2, sbu::kTorso)).x() == Approx(0.03f).margin(2e-3));
-  for (int f = kStartEaseFrames; f < eased.frames; ++f)
+  REQUIRE(start_ease_frames(generated.fps) == 4);  // 267 ms at 15 fps
+  for (int f = 4; f < eased.frames; ++f)
     CHECK((eased.at(f, sbu::kTorso) - generated.at(f, sbu::kTorso)).norm() < 1e-4f);
   // And the start's bones throughout.
   const std::vector<float> bones = bone_lengths_at(start, 0);
@@ -29,6 +30,33 @@ TEST_CASE("from_start begins exactly at the start pose and fades the offset out"
     const std::vector<float> now = bone_lengths_at(eased, f);
     for (size_t k = 0; k < bones.size(); ++k) CHECK(now[k] == Approx(bones[k]).margin(1e-4));
   }
+}
+
+TEST_CASE("from_start fades the offset out over the same time at any frame rate",
+          "[core][condition]") {
+  SynthOptions options;
+  const Interaction shake = synthesise_interaction(options, "s01s02", 5, 0);
+  const Motion start = shake.b.slice(0, 1);
+  // The 15 fps test's B at 60 fps: 16 frames of ease, half the offset left at frame 8.
+  Motion generated = resample_motion(shake.b, 60.0f);
+  const Motion recorded = generated;
+  for (int f = 0; f < generated.frames; ++f)
+    for (int j = 0; j < generated.joints; ++j) generated.at(f, j).x() += 0.06f;
+  REQUIRE(start_ease_frames(60.0f) == 16);
+  const Motion eased = from_start(generated, start);
+  CHECK((eased.at(0, sbu::kTorso) - start.at(0, sbu::kTorso)).norm() < 1e-4f);
+  CHECK((eased.at(8, sbu::kTorso) - recorded.at(8, sbu::kTorso)).x() == Approx(0.03f).margin(2e-3));
+  CHECK((eased.at(16, sbu::kTorso) - generated.at(16, sbu::kTorso)).norm() < 1e-4f);
+  // Streamed, frame by frame, the same.
+  StartKeeper keeper(pose_motion(start.positions.data(), start.joints, 60.0f));
+  float worst = 0;
+  for (int f = 0; f < generated.frames; ++f) {
+    Motion frame = generated.slice(f, 1);
+    keeper.keep(frame.positions.data());
+    for (int j = 0; j < frame.joints; ++j)
+      worst = std::max(worst, (frame.at(0, j) - eased.at(f, j)).norm());
+  }
+  CHECK(worst < 1e-6f);
 }
 
 TEST_CASE("without a start B keeps the body of its own first frame, whole or streamed",
