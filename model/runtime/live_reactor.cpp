@@ -50,7 +50,10 @@ void LiveReactor::reset() {
   keeper_.reset();
   frames_kept_ = frames_pushed_ = 0;
   first_a_.clear(), unseen_a_.clear(), ready_.clear();
-  if (a_to_model_) a_to_model_->reset(), b_to_caller_->reset();
+  if (a_to_model_) {
+    a_to_model_->reset();
+    b_to_caller_->reset();
+  }
   wait_.reset(), standing_.reset(), last_b_.clear(), before_b_.clear();
   waited_frames_ = 0;
   const GeneratorShape& shape = generator_.shape();

@@ -28,7 +28,8 @@ class LiveReactor {
               bool start_as_posed = false, float a_fps = 0);
 
   // A's next frame (joints x 3, world space). B's frame once one is ready (from the
-  // look-ahead-th frame on), in world space. B waits out A's opening idle as react does
+  // look-ahead-th frame on at the model's rate; about 200 ms behind A at another), in world
+  // space. B waits out A's opening idle as react does
   // (reaction_pipeline.h's kIdleDistance): it stands at its start (without one, at the
   // model's default start placed by A's first frame), those frames coming the idle lead's
   // frames (reaction_pipeline.h) behind A, and the model reacts from that lead before A
@@ -37,7 +38,7 @@ class LiveReactor {
   // Once A has stood after moving (settle.h), B's frames up to then come at once, then B
   // eases to rest and waits, the idle lead behind A again, and reacts afresh from where it
   // stands when A moves, as react does.
-  // B's remaining frames once A has ended.
+  // B's remaining frames once A has ended (frames_pending of them).
   std::vector<std::vector<float>> finish();
   // A new clip from the same start pose.
   void reset();
