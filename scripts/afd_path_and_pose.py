@@ -88,6 +88,16 @@ def learnt_clips(data, unit, subject):
             yield label, np.asarray(clip.a), np.asarray(clip.b), clip.fps
 
 
+def held_out_reactions(data, crossval):
+    """(model, label, A, B, fps, generated B) for every held-out clip of the seven units, B
+    generated as `reactgan react` would, from the clip's recorded B as the start."""
+    for subject in range(1, 8):
+        unit = unit_folder(crossval, subject)
+        model = reactgan.Model(unit)
+        for label, a, b, fps in learnt_clips(data, unit, subject):
+            yield model, label, a, b, fps, np.asarray(model.react(a, start=b))
+
+
 def main():
     parser = script_parser(__doc__)
     parser.add_argument("data", help="the SBU copy crossval ran on")
@@ -96,11 +106,8 @@ def main():
     if arguments_only(args):
         return
     per_class = {}
-    for subject in range(1, 8):
-        unit = unit_folder(args.crossval, subject)
-        model = reactgan.Model(unit)
-        for label, a, b, _fps in learnt_clips(args.data, unit, subject):
-            per_class.setdefault(label, []).append(scores(b, np.asarray(model.react(a, start=b))))
+    for _model, label, _a, b, _fps, g in held_out_reactions(args.data, args.crossval):
+        per_class.setdefault(label, []).append(scores(b, g))
     print("SBU class folders: 03 kicking, 04 pushing, 05 shaking hands, 07 exchanging, 08 punching")
     print("class  clips   AFD   still   pose error (generated / still)   path error (generated / still)")
     for label, rows in sorted(per_class.items()):

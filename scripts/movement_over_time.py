@@ -27,8 +27,7 @@ import sys
 import numpy as np
 
 import reactgan
-from afd_path_and_pose import (afd, arguments_only, learnt_clips, script_parser,
-                               unit_folder)
+from afd_path_and_pose import afd, arguments_only, held_out_reactions, script_parser
 
 TORSO = reactgan.joint_names.index("torso")
 POINTS = np.linspace(0.0, 1.0, 11)
@@ -65,22 +64,18 @@ def main():
         return
     curves = {}  # label -> [[pose, path] x (recorded, generated, A)] per clip
     idles = {}  # label -> [B moves before A (m), after A (m), AFD during the clip, without]
-    for subject in range(1, 8):
-        unit = unit_folder(args.crossval, subject)
-        model = reactgan.Model(unit)
-        for label, a, b, fps in learnt_clips(args.data, unit, subject):
-            g = np.asarray(model.react(a, start=b))
-            curves.setdefault(label, []).append(
-                [[sampled(part(m)) for part in (pose_movement, path_movement)] for m in (b, g, a)])
-            if args.idle > 0:
-                pad = int(round(args.idle * fps))
-                held = np.concatenate([np.repeat(a[:1], pad, 0), a, np.repeat(a[-1:], pad, 0)])
-                idle = np.asarray(model.react(held, start=b))
-                stop = pad + len(a) - 1  # A's last moving frame
-                moved = lambda m, at: np.linalg.norm(m - m[at:at + 1], axis=2).mean(1).max()
-                idles.setdefault(label, []).append(
-                    [moved(idle[:pad + 1], 0), moved(idle[stop:], 0),
-                     afd(idle[pad:pad + len(a)], b), afd(g, b)])
+    for model, label, a, b, fps, g in held_out_reactions(args.data, args.crossval):
+        curves.setdefault(label, []).append(
+            [[sampled(part(m)) for part in (pose_movement, path_movement)] for m in (b, g, a)])
+        if args.idle > 0:
+            pad = int(round(args.idle * fps))
+            held = np.concatenate([np.repeat(a[:1], pad, 0), a, np.repeat(a[-1:], pad, 0)])
+            idle = np.asarray(model.react(held, start=b))
+            stop = pad + len(a) - 1  # A's last moving frame
+            moved = lambda m, at: np.linalg.norm(m - m[at:at + 1], axis=2).mean(1).max()
+            idles.setdefault(label, []).append(
+                [moved(idle[:pad + 1], 0), moved(idle[stop:], 0),
+                 afd(idle[pad:pad + len(a)], b), afd(g, b)])
     print("SBU class folders: 03 kicking, 04 pushing, 05 shaking hands, 07 exchanging, 08 punching")
     print("movement (cm) at 0, 0.1, ..., 1 of the clip; half: where the curve reaches half its peak")
     for label, clips in sorted(curves.items()):
