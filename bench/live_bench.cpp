@@ -53,6 +53,19 @@ void BM_LiveFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_LiveFrame)->Unit(benchmark::kMicrosecond);
 
+// One tick of a game at 60 fps: A resampled to the model's 15 fps as it comes and B back,
+// the model stepping on every fourth tick.
+void BM_LiveFrameAt60(benchmark::State& state) {
+  const Motion a = resample_motion(clip().a, 60.0f);
+  runtime::LiveReactor reactor(shipped("sbu-streaming"), clip().b.positions.data(), false, 60.0f);
+  int frame = 0;
+  for (auto _ : state) {
+    if (frame == a.frames) reactor.reset(), frame = 0;
+    benchmark::DoNotOptimize(reactor.step(&a.positions[static_cast<size_t>(frame++) * 45]));
+  }
+}
+BENCHMARK(BM_LiveFrameAt60)->Unit(benchmark::kMicrosecond);
+
 // One frame of B with its start pose (two frames: what Live fits per frame change).
 void BM_LiveFitFrame(benchmark::State& state) {
   const Interaction& shake = clip();
