@@ -46,6 +46,16 @@ Result run_program(const std::string& program, const std::string& arguments) {
 
 Result run(const std::string& arguments) { return run_program(REACTGAN_BINARY, arguments); }
 
+// The config.json of a tiny model trained one epoch on one shaking-hands clip per set with
+// options into out; the training must succeed.
+nlohmann::json tiny_trained_config(const std::string& options, const std::string& out) {
+  const Result trained = run("train --preset tiny --epochs 1 --per-class 1 --classes shake " +
+                             options + " --out " + out);
+  INFO(trained.output);
+  REQUIRE(trained.status == 0);
+  return nlohmann::json::parse(std::ifstream(out + "/config.json"));
+}
+
 std::string file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -1253,14 +1263,10 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
           "[cli]") {
   TempDir dir;
   // Shaking hands only, the term on kicks and punches: it trains, shaping no clip.
-  const Result trained =
-      run("train --preset tiny --epochs 1 --per-class 1 --classes shake --losses "
-          "adv,dm,skl,con,l1,articulation,reach,timing --timing-weight 5 --timing-of pose "
-          "--timing-classes kick,punch --out " +
-          dir.file("m"));
-  INFO(trained.output);
-  REQUIRE(trained.status == 0);
-  const nlohmann::json config = nlohmann::json::parse(std::ifstream(dir.file("m/config.json")));
+  const nlohmann::json config = tiny_trained_config(
+      "--losses adv,dm,skl,con,l1,articulation,reach,timing --timing-weight 5 --timing-of pose "
+      "--timing-classes kick,punch",
+      dir.file("m"));
   CHECK(config["timing_loss"] == true);
   CHECK(config["timing_weight"] == 5.0);
   CHECK(config["timing_about_torso"] == true);
@@ -1268,13 +1274,9 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
   // The default trains with the term, at weight 5 on B's pose about its torso; the paper's
   // mode without it.
   for (const bool paper : {false, true}) {
-    const std::string out = dir.file(paper ? "paper" : "default");
-    REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --out " + out +
-                (paper ? " --paper" : ""))
-                .status == 0);
-    const nlohmann::json trained_config =
-        nlohmann::json::parse(std::ifstream(out + "/config.json"));
     INFO((paper ? "--paper" : "the default"));
+    const nlohmann::json trained_config =
+        tiny_trained_config(paper ? "--paper" : "", dir.file(paper ? "paper" : "default"));
     CHECK(trained_config["timing_loss"] == !paper);
     CHECK(trained_config["timing_weight"] == (paper ? 1.0 : 5.0));
     CHECK(trained_config["timing_about_torso"] == !paper);
@@ -1304,32 +1306,19 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
 TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each needs the gate",
           "[cli]") {
   TempDir dir;
-  const Result trained =
-      run("train --preset tiny --epochs 1 --per-class 1 --classes shake "
-          "--hand-reach --path-gate --return-gate --structure-lr 0.02 --out " +
-          dir.file("m"));
-  INFO(trained.output);
-  REQUIRE(trained.status == 0);
-  const nlohmann::json config = nlohmann::json::parse(std::ifstream(dir.file("m/config.json")));
+  const nlohmann::json config = tiny_trained_config(
+      "--hand-reach --path-gate --return-gate --structure-lr 0.02", dir.file("m"));
   CHECK(config["hand_reach"] == true);
   CHECK(config["motion_gate"] == true);
   CHECK(config["structure_learning_rate"] == Approx(0.02));
   CHECK(config["path_gate"] == true);
   CHECK(config["return_gate"] == true);
-  REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --out " +
-              dir.file("default"))
-              .status == 0);
-  const nlohmann::json by_default =
-      nlohmann::json::parse(std::ifstream(dir.file("default/config.json")));
+  const nlohmann::json by_default = tiny_trained_config("", dir.file("default"));
   CHECK(by_default["path_gate"] == true);
   CHECK(by_default["hand_reach"] == true);
   CHECK(by_default["return_gate"] == false);  // opt-in
-  REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --no-path-gate "
-              "--no-hand-reach --out " +
-              dir.file("ungated"))
-              .status == 0);
   const nlohmann::json ungated =
-      nlohmann::json::parse(std::ifstream(dir.file("ungated/config.json")));
+      tiny_trained_config("--no-path-gate --no-hand-reach", dir.file("ungated"));
   CHECK(ungated["path_gate"] == false);
   CHECK(ungated["hand_reach"] == false);
   CHECK(ungated["return_gate"] == false);
