@@ -6,7 +6,6 @@
 # another Python than reactgan was built for), Live says so and Generate still works through
 # the reactgan binary.
 import contextlib
-import math
 import os
 import sys
 import tempfile
@@ -68,19 +67,6 @@ def read_sample(module, path, sample):
     return clip.a, clip.fps
 
 
-def resample(frames, fps, target_fps):
-    """frames (n, 15, 3) at fps as many frames at target_fps as cover them (linear)."""
-    import numpy as np
-
-    n = len(frames)
-    count = max(1, int(math.floor((n - 1) / fps * target_fps + 1e-6)) + 1)
-    times = np.minimum(np.arange(count) * fps / target_fps, n - 1)
-    low = np.floor(times).astype(int)
-    high = np.minimum(low + 1, n - 1)
-    weight = (times - low)[:, None, None]
-    return ((1 - weight) * frames[low] + weight * frames[high]).astype(np.float32)
-
-
 class Session:
     """One Live run: A sampled once, the streaming reactor, the reactor's rig."""
 
@@ -98,7 +84,6 @@ class Session:
         with paused():
             self.a, self.fps = read_sample(self.module, os.path.join(self.work.name, "actor.json"),
                                            sampling.sample_armature(scene, actor, self.start, self.end))
-        self.a_model = resample(self.a, self.fps, self.model.fps)
         reactor = scene.reactgan_reactor
         if reactor is not None and reactor == actor:
             raise importer.ReactganError("the reactor must be another armature than the actor")
@@ -117,7 +102,7 @@ class Session:
                                           reactor_rig.start_sample(context.scene, reactor, self.start))[0][0]
             rig_file = os.path.join(self.work.name, "reactor.fbx")
             reactor_rig.export_rig(context, reactor, rig_file)
-        self.stream = self.model.stream(start=self.start_pose)
+        self.stream = self.model.stream(start=self.start_pose, fps=self.fps)
         self.body_pose = self.start_pose  # the rig's proportions: B's first frame, as Generate's
         self.rig = self.module.Rig(rig_file)
         self.target_name, self.prefix = reactor.name, ""
@@ -132,10 +117,10 @@ class Session:
         """No reactor: B as reactgan's humanoid with a stickman, placed by the model (as
         Generate places it), its body that of B's first frame (as Generate's rig takes it)."""
         self.start_pose = None
-        self.stream = self.model.stream()
+        self.stream = self.model.stream(fps=self.fps)
         self.body_pose = self.reaction_at(self.start)
         path = os.path.join(self.work.name, "stickman.glb")
-        self.module.write(path, self.a_model[:1], self.body_pose[None], fps=self.model.fps)
+        self.module.write(path, self.a[:1], self.body_pose[None], fps=self.fps)
         before = set(bpy.data.objects)
         scene_fps, fps_base = context.scene.render.fps, context.scene.render.fps_base
         armatures = importer.import_gltf(context, path)
@@ -154,33 +139,30 @@ class Session:
         return bpy.data.objects.get(self.target_name)
 
     def reaction_at(self, frame):
-        """B's joints (15, 3) at a Blender frame: the streaming reaction at the model's rate,
-        interpolated; a jump back re-reacts from the start frame."""
+        """B's joints (15, 3) at a Blender frame: the streaming reaction at the scene's rate,
+        the reactor resampling A to the model's rate and B back as Generate does; a jump back
+        re-reacts from the start frame."""
         if self.last_frame is not None and frame < self.last_frame:
             self.stream.reset()
             self.b, self.pushed = [], 0
         self.last_frame = frame
-        time = (min(max(frame, self.start), self.end) - self.start) / self.fps
-        u = min(time * self.model.fps, len(self.a_model) - 1)
-        low = int(math.floor(u))
-        high = min(low + 1, len(self.a_model) - 1)
-        while len(self.b) <= high:
-            if self.pushed < len(self.a_model):
-                b = self.stream.step(self.a_model[self.pushed])
+        index = min(max(frame, self.start), self.end) - self.start
+        while len(self.b) <= index:
+            if self.pushed < len(self.a):
+                b = self.stream.step(self.a[self.pushed])
                 self.pushed += 1
                 if b is not None:
                     self.b.append(b)
             else:
                 self.b.extend(self.stream.finish())
-        weight = u - low
-        return (1 - weight) * self.b[low] + weight * self.b[high]
+        return self.b[index]
 
     def show(self, frame):
         """Poses the reactor as B stands at frame."""
         armature = self.target()
         if armature is None:
             return
-        fit = self.rig.fit(self.reaction_at(frame)[None], fps=self.model.fps, start=self.body_pose)
+        fit = self.rig.fit(self.reaction_at(frame)[None], fps=self.fps, start=self.body_pose)
         pose_armature(armature, fit, self.prefix)
 
     def close(self):

@@ -1,9 +1,9 @@
 # Live in real Blender, headless: the add-on installed from its zip, reactgan's Python module
 # found beside the binary. With Live on and the timeline set frame by frame, the reactor's bones
-# follow the streaming reaction (computed here independently through the module); scrubbing
-# back re-reacts from the start frame; Bake gives Generate's action within 1 mm; without a
-# reactor a stickman follows, and goes with Live; a module that cannot load is reported and
-# Generate still works.
+# follow the streaming reaction (computed here independently through the module), at 15 and at
+# 30 fps; scrubbing back re-reacts from the start frame; Bake gives Generate's action within
+# 1 mm; without a reactor a stickman follows, and goes with Live; a module that cannot load is
+# reported and Generate still works.
 # blender -b --factory-startup -noaudio --python test_live.py -- \
 #   --zip io_reactgan.zip --binary reactgan --work DIR --shake_glb X.glb --module_dir BUILD/python
 import argparse
@@ -82,8 +82,9 @@ def streaming_reference(start_pose):
     path = os.path.join(args.work, "reference.json")
     actor = bpy.data.objects["A"]
     sampling.write_sample(path, sampling.sample_armature(bpy.context.scene, actor, first, last))
-    stream = model.stream(start=start_pose)
-    b = [frame for frame in map(stream.step, reactgan.read_motion(path).a) if frame is not None]
+    clip = reactgan.read_motion(path)
+    stream = model.stream(start=start_pose, fps=clip.fps)  # at the scene's rate
+    b = [frame for frame in map(stream.step, clip.a) if frame is not None]
     return b + list(stream.finish())
 
 
@@ -113,7 +114,7 @@ def follow(armature, reference, start_pose):
         followed[frame] = hands(armature)
         expected = [Vector(reference[frame - first][j]) for j in (5, 8)]  # SBU's hands
         from_b.append(max((p - q).length for p, q in zip(followed[frame], expected)))
-        fit = session.rig.fit(reference[frame - first][None], fps=session.model.fps, start=start_pose)
+        fit = session.rig.fit(reference[frame - first][None], fps=session.fps, start=start_pose)
         names = list(fit.joint_names)  # the rig's (B_left_hand), or the humanoid's (left_hand)
         joints = [names.index(("B_" + n)[len(session.prefix):]) for n in ("left_hand", "right_hand")]
         from_fit.append(max((p - Vector(fit.positions[0, j])).length for p, j in zip(followed[frame], joints)))
@@ -159,6 +160,28 @@ def bone_heads(action):
 difference = max((p - q).length for a, b in zip(bone_heads(baked), bone_heads(generated)) for p, q in zip(a, b))
 check(generated != baked and difference < 0.001,
       f"Bake's action equals Generate's within 1 mm ({difference * 1000:.4f} mm, every bone, every frame)")
+
+# --- A scene at 30 fps (the actor's keys played twice as fast): Live steps the reactor at the
+# scene's rate, which resamples A to the model's and B back, so it shows what Bake (and
+# Generate) give at that rate.
+scene = reset()
+scene.render.fps, scene.render.fps_base = 30, 1.0
+actor, reactor = bpy.data.objects["A"], bpy.data.objects["B"]
+reference = streaming_reference(start_pose)
+sampling.write_sample(os.path.join(args.work, "a30.json"), sampling.sample_armature(scene, actor, first, last))
+a_30 = reactgan.read_motion(os.path.join(args.work, "a30.json"))
+offline = model.react(a_30.a, fps=a_30.fps, start=start_pose)
+check(abs(a_30.fps - 30) < 1e-6 and len(reference) == last - first + 1,
+      f"at 30 fps the reference covers the clip ({len(reference)} frames at {a_30.fps} fps)")
+check(max(abs(p - q).max() for p, q in zip(reference, offline)) < 1e-4,
+      "and streamed at 30 fps it is the offline reaction at 30 fps")
+scene.reactgan_reactor = reactor
+scene.reactgan_live = True
+check(live.running() and abs(live._session.fps - 30) < 1e-6, f"Live turns on at 30 fps ({bpy.context.window_manager.reactgan_status})")
+_followed, from_b, from_fit, _seconds = follow(reactor, reference, start_pose)
+check(from_fit < 1e-3, f"at 30 fps the reactor's hands are where the IK of that reaction puts them ({from_fit * 1000:.3f} mm)")
+check(from_b < 0.05, f"which is the 30 fps reaction's, within the IK's error ({from_b * 100:.1f} cm)")
+scene.reactgan_live = False
 
 # --- No reactor: a stickman follows (B placed by the model), and goes when Live does.
 scene = reset()
