@@ -51,6 +51,7 @@ add_executable(reactgan_model_tests
   model/conditioning_test.cpp
   model/motion_gate_test.cpp
   model/hand_reach_test.cpp
+  model/class_head_test.cpp
   model/return_gate_test.cpp
   model/decoder_frame_test.cpp
   model/hostile_model_test.cpp

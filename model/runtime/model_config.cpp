@@ -77,6 +77,8 @@ namespace reactgan {
   X(timing_classes) \
   X(articulation_loss) \
   X(articulation_weight) \
+  X(class_loss) \
+  X(class_weight) \
   X(reach_loss) \
   X(reach_weight) \
   X(learning_rate) \
@@ -174,10 +176,10 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   require(c.structure_learning_rate >= 0 && c.structure_learning_rate <= 1,
           "field 'structure_learning_rate' must be from 0 (learning_rate) to 1");
   require(c.real_label > 0 && c.real_label <= 1, "field 'real_label' must be in (0, 1]");
-  for (float weight :
-       {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight, c.interaction_weight,
-        c.interaction_reach, c.ground_weight, c.motion_weight, c.velocity_weight, c.timing_weight,
-        c.articulation_weight, c.reach_weight, c.diversity_weight, c.diversity_target})
+  for (float weight : {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight,
+                       c.interaction_weight, c.interaction_reach, c.ground_weight, c.motion_weight,
+                       c.velocity_weight, c.timing_weight, c.articulation_weight, c.reach_weight,
+                       c.class_weight, c.diversity_weight, c.diversity_target})
     require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
   require(c.continuity_k >= 1 && c.continuity_dt >= 1 && c.window >= 0 && c.window_stride >= 1,
           "fields 'continuity_k', 'continuity_dt', 'window_stride' must be at least 1 and "

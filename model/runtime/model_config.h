@@ -163,6 +163,12 @@ struct ModelConfig {
   // come within interaction_reach (train/losses.h's reach_loss).
   bool reach_loss = false;
   float reach_weight = 1.0f;
+  // A's class told from each frame's encoder state, by a linear head trained beside the
+  // generator (cross-entropy, clips of a model class only; train/losses.h's class_loss).
+  // The generator is never told the class; the head makes the states the decoder attends
+  // carry it. Training only: the runtime does not read the head.
+  bool class_loss = false;
+  float class_weight = 0.1f;
 
   // Optimisation.
   // RMSprop. The paper's 0.01 diverges here (SBU fold 1, sbu preset: validation AFD

@@ -53,6 +53,10 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
     output->weight.mul_(0.1);
     output->bias.zero_();
   }
+  if (config.class_loss)
+    class_head = register_module(
+        "class_head",
+        torch::nn::Linear(encoder_dim, static_cast<int64_t>(config.class_ids.size())));
   // From 3 cm: about Kinect's jitter on a standing person, so a still A holds B still.
   if (config.motion_gate)
     motion_gate_log_scale =
@@ -70,6 +74,10 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
     hand_reach_log_softness =
         register_parameter("hand_reach_log_softness", torch::full({1}, std::log(reach.softness)));
   }
+}
+
+torch::Tensor ReactionGeneratorImpl::class_logits(const torch::Tensor& encoded) {
+  return class_head->forward(encoded);
 }
 
 std::vector<torch::Tensor> ReactionGeneratorImpl::structural_parameters() const {
@@ -297,6 +305,15 @@ GeneratorOutput ReactionGeneratorImpl::forward_ungated(const torch::Tensor& a,
     fixed_context = last_valid(states, lengths);
 
   torch::Tensor previous = initial_pose(a, start);  // x_hat(-1)
+  GeneratorOutput out = decode_in_frame(a, mask, keys, states, fixed_context, z, previous);
+  out.encoded = states;
+  return out;
+}
+
+GeneratorOutput ReactionGeneratorImpl::decode_in_frame(
+    const torch::Tensor& a, const torch::Tensor& mask, const torch::Tensor& keys,
+    const torch::Tensor& states, const torch::Tensor& fixed_context, const torch::Tensor& z,
+    const torch::Tensor& previous) {
   if (!config.b_frame()) return decode(a, mask, keys, states, fixed_context, z, previous);
   // The decoder works in B's frame, its constant input also holding where A stands, and
   // its poses come back to A's frame for the losses.
@@ -330,7 +347,7 @@ GeneratorOutput ReactionGeneratorImpl::decode(const torch::Tensor& a, const torc
         fused_decoder_inputs_of(*this, keys, states, mask, previous, a, z);
     if (fused_decoder_applies(in)) {
       const FusedDecoderOutputs out = fused_attentive_decoder(in);
-      return {out.poses, out.attention};
+      return {out.poses, out.attention, {}};
     }
   }
   return decode_stepwise(a, mask, keys, states, fixed_context, z, previous);

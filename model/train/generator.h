@@ -16,6 +16,7 @@ namespace reactgan {
 struct GeneratorOutput {
   torch::Tensor poses;      // [B, T, J*3], normalised space
   torch::Tensor attention;  // [B, T, T] (decoder step x encoder step); empty without attention
+  torch::Tensor encoded;    // [B, T, E]: the encoder's states h_s, which the decoder attends
 };
 
 struct ReactionGeneratorImpl : torch::nn::Module {
@@ -51,6 +52,9 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   torch::Tensor initial_pose(const torch::Tensor& a, const torch::Tensor& start) const;
   // Per-frame encoder states h_s [B, T, E].
   torch::Tensor encode(const torch::Tensor& a);
+  // The class head's logits [B, T, classes] from each frame's encoder state (config.class_loss;
+  // training only: the runtime never reads the head).
+  torch::Tensor class_logits(const torch::Tensor& encoded);
   // What the encoder reads of A [B, T, J*3]: its first pose plus config.encoder_motion_gain
   // times its motion since.
   torch::Tensor encoder_view(const torch::Tensor& a) const;
@@ -61,6 +65,12 @@ struct ReactionGeneratorImpl : torch::nn::Module {
                          const torch::Tensor& keys, const torch::Tensor& states,
                          const torch::Tensor& fixed_context, const torch::Tensor& z,
                          const torch::Tensor& previous);
+  // decode in the config's decoder frame: A's, or B's (config.decoder_frame), the poses
+  // coming back to A's frame.
+  GeneratorOutput decode_in_frame(const torch::Tensor& a, const torch::Tensor& mask,
+                                  const torch::Tensor& keys, const torch::Tensor& states,
+                                  const torch::Tensor& fixed_context, const torch::Tensor& z,
+                                  const torch::Tensor& previous);
   // The decoder's loop frame by frame in LibTorch's expressions (the unfused path; dropout).
   // context: the seq2seq's fixed context, or undefined with attention; z: undefined or
   // [B, noise_dims]; previous: x_hat(-1).
@@ -75,8 +85,9 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   BahdanauAttention attention{nullptr};
   torch::nn::LSTMCell decoder{nullptr};
   torch::nn::Linear output{nullptr};
-  torch::Tensor motion_gate_log_scale;  // [1], log metres; with config.motion_gate
-  torch::Tensor path_gate_log_scale;    // [1], log metres; with config.path_gate
+  torch::nn::Linear class_head{nullptr};  // with config.class_loss
+  torch::Tensor motion_gate_log_scale;    // [1], log metres; with config.motion_gate
+  torch::Tensor path_gate_log_scale;      // [1], log metres; with config.path_gate
   // [1] each, log metres; with config.hand_reach (runtime/hand_reach.h)
   torch::Tensor hand_reach_log_radius, hand_reach_log_contact, hand_reach_log_softness;
   int64_t encoder_dim = 0;

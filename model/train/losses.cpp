@@ -48,6 +48,20 @@ torch::Tensor articulation_loss(const torch::Tensor& predicted, const torch::Ten
   return frame_mean((about_torso(predicted) - about_torso(truth)).abs().sum({2, 3}), mask);
 }
 
+torch::Tensor class_loss(const torch::Tensor& logits, const torch::Tensor& labels,
+                         const torch::Tensor& mask) {
+  const int64_t frames = logits.size(1), classes = logits.size(2);
+  const torch::Tensor labelled = (labels >= 0).to(mask.dtype()).unsqueeze(1) * mask;  // [B, T]
+  const torch::Tensor targets =
+      labels.clamp_min(0).to(torch::kLong).unsqueeze(1).expand({-1, frames}).reshape({-1});
+  const torch::Tensor per_frame =
+      torch::nn::functional::cross_entropy(
+          logits.reshape({-1, classes}), targets,
+          torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone))
+          .view_as(labelled);
+  return frame_mean(per_frame, labelled);
+}
+
 torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                             const torch::Tensor& mask) {
   const int64_t steps = predicted.size(1) - 1;

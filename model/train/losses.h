@@ -57,6 +57,14 @@ torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& t
                           const torch::Tensor& mask, bool about_torso = false,
                           const torch::Tensor& clip_weights = {});
 
+// L_class = the cross-entropy of logits [B, T, classes] against each clip's labels [B] (-1:
+// not a model class, left out), per real frame of mask [B, T]: A's class told from every
+// frame's encoder state, so that the states the decoder attends carry it (the generator is
+// never told the class; a per-class template of B's pose beats its pose on kicking and
+// shaking hands). 0 for a batch without a labelled clip.
+torch::Tensor class_loss(const torch::Tensor& logits, const torch::Tensor& labels,
+                         const torch::Tensor& mask);
+
 // Bone lengths [..., bones] of poses [..., J*3].
 torch::Tensor bone_lengths(const torch::Tensor& poses,
                            const std::vector<std::pair<int, int>>& bones);

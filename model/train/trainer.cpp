@@ -474,9 +474,10 @@ torch::Tensor timing_clip_weights(const ModelConfig& config, const torch::Tensor
 // terms; the reach term's parts beside them. The terms against the recording count the
 // frames of fit_mask (the batch's mask, or under the variety loss the closer samples' rows).
 GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config,
-                                 const Batch& batch, const torch::Tensor& fake,
+                                 const Batch& batch, const GeneratorOutput& generated,
                                  const torch::Tensor& fit_mask,
                                  const torch::Tensor& reference_bones, bool adversarial) {
+  const torch::Tensor& fake = generated.poses;
   static const auto bones = skeleton_bones();
   GeneratorLosses losses;
   torch::Tensor g_loss = torch::zeros({}, fake.options());
@@ -512,6 +513,10 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
                                                          timing_clip_weights(config, batch.labels));
   if (config.articulation_loss)
     g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, fit_mask);
+  if (config.class_loss)
+    g_loss =
+        g_loss + config.class_weight * class_loss(state.generator->class_logits(generated.encoded),
+                                                  batch.labels, batch.mask);
   if (config.reach_loss)
     losses.reach = reach_term(batch.a, fake, batch.b, fit_mask, config.interaction_reach);
   losses.total = g_loss;
@@ -595,13 +600,14 @@ void train_step(TrainingState& state, const ModelConfig& config,
   const bool adversarial = config.adversarial || config.multiclass;
   const Shard shard = shard_of(items, group);
   std::optional<StepInput> in;
-  torch::Tensor fake;
+  GeneratorOutput generated;
   if (!shard.items.empty()) {
     in = step_input(shard.items, config, state.device);
     const Batch& batch = in->batch;
-    fake =
-        state.generator->forward(batch.a, batch.mask, batch.lengths, batch.start, in->noise).poses;
+    generated =
+        state.generator->forward(batch.a, batch.mask, batch.lengths, batch.start, in->noise);
   }
+  const torch::Tensor& fake = generated.poses;
   // generator, discriminator, L1, bone, continuity, diversity
   std::vector<double> losses(6, 0.0);
   if (adversarial)
@@ -610,7 +616,7 @@ void train_step(TrainingState& state, const ModelConfig& config,
   state.generator_optimizer.zero_grad();
   std::optional<GeneratorLosses> g;
   if (in)
-    g = generator_losses(state, config, in->batch, fake, fit_mask(config, *in, fake),
+    g = generator_losses(state, config, in->batch, generated, fit_mask(config, *in, fake),
                          reference_bones, adversarial);
   const torch::Tensor reach = config.reach_loss
                                   ? reach_of_batch(config, g ? &*g : nullptr, group, shard.weight)

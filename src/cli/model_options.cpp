@@ -37,12 +37,13 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
           "from B's first frame against the recording's), velocity (frame-to-frame "
           "steps against the recording's), timing (the shape of B's movement over the clip "
           "against the recording's, whatever its size), articulation (the pose about B's torso "
-          "against the recording's, apart from B's path) and reach (B's closest hand "
-          "approach to A's hands against the recording's, where those meet); e.g. "
-          "--losses l1")
+          "against the recording's, apart from B's path), reach (B's closest hand "
+          "approach to A's hands against the recording's, where those meet) and class (A's "
+          "class told from each frame's encoder state by a head used only in training); "
+          "e.g. --losses l1")
       ->delimiter(',')
       ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground", "motion",
-                             "velocity", "timing", "articulation", "reach"}))
+                             "velocity", "timing", "articulation", "reach", "class"}))
       ->capture_default_str();
   command
       .add_option("--condition", o.condition,
@@ -99,6 +100,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command
       .add_option("--articulation-weight", o.articulation_weight,
                   "weight of --losses ...,articulation (1)")
+      ->check(CLI::Range(0.0f, 1000.0f));
+  command.add_option("--class-weight", o.class_weight, "weight of --losses ...,class (0.1)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--reach-weight", o.reach_weight,
@@ -367,6 +370,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.timing_loss = has("timing");
   config.articulation_loss = has("articulation");
   config.reach_loss = has("reach");
+  config.class_loss = has("class");
   config.condition = o.condition;
   config.decode = o.decode;
   if (o.paper) {
@@ -374,7 +378,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
     config.interaction_loss = config.ground_loss = config.l2_loss = false;
     config.motion_loss = config.velocity_loss = config.articulation_loss = false;
     config.timing_loss = false;
-    config.reach_loss = false;
+    config.reach_loss = config.class_loss = false;
   }
   if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
       !config.l1_loss && !has("l2"))
@@ -412,6 +416,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   apply_timing_options(o, config);
   if (o.articulation_weight >= 0) config.articulation_weight = o.articulation_weight;
   if (o.reach_weight >= 0) config.reach_weight = o.reach_weight;
+  if (o.class_weight >= 0) config.class_weight = o.class_weight;
   config.attention_prior = o.paper ? 0.0f : o.attention_prior;
   config.noise_dims = o.paper ? 0 : o.noise;
   if (o.diversity_weight >= 0) config.diversity_weight = o.diversity_weight;

@@ -206,12 +206,15 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   CHECK(std::filesystem::exists(dir.file("r.json")));
 }
 
-TEST_CASE("train --decoder-frame b with the reach loss trains a model that reacts", "[cli]") {
+TEST_CASE(
+    "train --decoder-frame b with the reach loss and the class head trains a model that reacts",
+    "[cli]") {
   TempDir dir;
   const std::string model = dir.file("model");
   const Result train =
       run("train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
-          "--losses adv,dm,skl,con,l1,articulation,reach --reach-weight 5 --out " +
+          "--losses adv,dm,skl,con,l1,articulation,reach,class --reach-weight 5 "
+          "--class-weight 0.3 --out " +
           model);
   INFO(train.output);
   REQUIRE(train.status == 0);
@@ -219,6 +222,8 @@ TEST_CASE("train --decoder-frame b with the reach loss trains a model that react
   CHECK(config["decoder_frame"] == "b");
   CHECK(config["reach_loss"] == true);
   CHECK(config["reach_weight"] == 5.0);
+  CHECK(config["class_loss"] == true);
+  CHECK(config["class_weight"] == Approx(0.3));
   // The default gates B's motion by A's, seeing A two frames ahead, and B's way over the
   // floor by A's torso's.
   CHECK(config["motion_gate"] == true);
@@ -235,13 +240,14 @@ TEST_CASE("train --decoder-frame b with the reach loss trains a model that react
 
   // The paper's mode keeps the paper's frame; an unknown frame is refused by name.
   REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --paper "
-              "--decoder-frame b --out " +
+              "--decoder-frame b --losses adv,dm,skl,con,l1,class --out " +
               dir.file("paper"))
               .status == 0);
   const nlohmann::json paper = nlohmann::json::parse(std::ifstream(dir.file("paper/config.json")));
   CHECK(paper["decoder_frame"] == "a");
   CHECK(paper["motion_gate"] == false);
   CHECK(paper["path_gate"] == false);
+  CHECK(paper["class_loss"] == false);
   const Result bad = run("train --preset tiny --epochs 1 --decoder-frame c --out " + dir.file("x"));
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Catch::Contains("--decoder-frame"));
