@@ -68,9 +68,7 @@ Motion from_start(const Motion& generated, const Motion& start, int ease_frames)
   return kept;
 }
 
-int start_ease_frames(float fps) {
-  return std::max(1, static_cast<int>(kStartEaseSeconds * fps + 0.5f));
-}
+int start_ease_frames(float fps) { return frames_in(kStartEaseSeconds, fps); }
 
 Motion from_start(const Motion& generated, const Motion& start) {
   return from_start(generated, start, start_ease_frames(generated.fps));

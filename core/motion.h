@@ -1,6 +1,7 @@
 #pragma once
 // A motion: frames x joints x 3 floats (metres, +Y up) sampled at fps.
 #include <Eigen/Core>
+#include <algorithm>
 #include <vector>
 
 namespace reactgan {
@@ -45,6 +46,12 @@ struct Motion {
 // these, resampling would make billions of frames or none.
 inline constexpr float kMinFrameRate = 0.1f, kMaxFrameRate = 10000.0f;
 inline bool plausible_frame_rate(float fps) { return fps >= kMinFrameRate && fps <= kMaxFrameRate; }
+
+// A time in frames at fps, rounded, at least one: the waits and eases that are times, not
+// frames (a model trained at 30 fps waits as long as one trained at 15).
+inline int frames_in(float seconds, float fps) {
+  return std::max(1, static_cast<int>(seconds * fps + 0.5f));
+}
 
 // The motion at another frame rate: `frames` samples at t = i / fps, linearly interpolated
 // (the last frame held past the end). A model trained at 15 fps must see A at 15 fps.

@@ -5,7 +5,6 @@
 // replaced by a natural standing pose of the character's own proportions (arms hanging as
 // in the data's typical start), and the reaction eases out of the rest pose over its first
 // frames, so the character still starts exactly as the animator left it.
-#include <algorithm>
 #include <vector>
 
 #include "core/motion.h"
@@ -34,8 +33,6 @@ void ease_out_of_rest_pose(Motion& b, const Motion& rest, int frames);
 void ease_frame_out_of_rest_pose(float* pose, const Motion& rest, int frame, int frames);
 
 // How long the ease lasts: 0.6 s at the motion's rate.
-inline int rest_pose_ease_frames(float fps) {
-  return std::max(1, static_cast<int>(0.6f * fps + 0.5f));
-}
+inline int rest_pose_ease_frames(float fps) { return frames_in(0.6f, fps); }
 
 }  // namespace reactgan

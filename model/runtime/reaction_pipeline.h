@@ -55,12 +55,7 @@ inline constexpr int kReactWindow = 128;
 inline constexpr float kIdleDistance = 0.02f;
 // 133 ms: 2 frames at SBU's 15 fps.
 inline constexpr float kIdleLeadSeconds = 2.0f / 15.0f;
-// A time in frames at fps, rounded (at least one): a model trained at 30 fps waits as long
-// as one trained at 15.
-inline int frames_at_rate(float seconds, float fps) {
-  return std::max(1, static_cast<int>(seconds * fps + 0.5f));
-}
-inline int idle_lead_frames(float fps) { return frames_at_rate(kIdleLeadSeconds, fps); }
+inline int idle_lead_frames(float fps) { return frames_in(kIdleLeadSeconds, fps); }
 // The frames of a's (model rate) opening idle from frame `from` on that B waits out (A's
 // motion measured from its frame `from`): 0 when A moves at once, all of them when A never
 // moves.

@@ -21,9 +21,9 @@ inline constexpr float kSettleEaseSeconds = 4.0f / 15.0f;
 // B's step shrinks by this factor each eased frame at 15 fps (it goes on about one more step
 // in all), and with the same half-life at any rate.
 inline constexpr float kSettleDecay = 0.5f;
-// Those at a model's rate (frames_at_rate).
-inline int settle_frames(float fps) { return frames_at_rate(kSettleSeconds, fps); }
-inline int settle_ease_frames(float fps) { return frames_at_rate(kSettleEaseSeconds, fps); }
+// Those at a model's rate (core/motion.h's frames_in).
+inline int settle_frames(float fps) { return frames_in(kSettleSeconds, fps); }
+inline int settle_ease_frames(float fps) { return frames_in(kSettleEaseSeconds, fps); }
 float settle_decay(float fps);
 
 // Watches A frame by frame: it has stood once it has moved kIdleDistance (mean over the

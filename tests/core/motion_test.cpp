@@ -26,3 +26,12 @@ TEST_CASE("resampling interpolates linearly in time and round-trips", "[core][mo
   CHECK(longer.at(19, 0).x() == Approx(motion.at(15, 0).x()));
   CHECK_THROWS(resample_motion(Motion(), 15.0f));
 }
+
+TEST_CASE("a time in frames is rounded at the rate, and never none", "[core][motion]") {
+  CHECK(frames_in(4.0f / 15.0f, 15.0f) == 4);  // SBU's start ease: 267 ms
+  CHECK(frames_in(4.0f / 15.0f, 60.0f) == 16);
+  CHECK(frames_in(0.8f, 30.0f) == 24);  // the settle wait of a model trained at 30 fps
+  CHECK(frames_in(0.6f, 24.0f) == 14);  // 14.4 rounds down
+  CHECK(frames_in(0.6f, 27.5f) == 17);  // 16.5 rounds up
+  CHECK(frames_in(0.01f, 15.0f) == 1);  // a wait shorter than a frame still lasts one
+}
