@@ -35,6 +35,7 @@ LiveReactor::LiveReactor(const RuntimeGenerator& generator, const float* start_w
   if (std::abs(a_fps_ - shape.fps) > 0.01f * shape.fps) {
     a_to_model_.emplace(a_fps_, shape.fps, shape.dims());
     b_to_caller_.emplace(shape.fps, a_fps_, shape.dims());
+    a_model_frame_.resize(static_cast<size_t>(shape.dims()));
   }
   if (start_world) start_world_.assign(start_world, start_world + shape.dims());
   if (start_world && shape.conditioned && !start_as_posed) {
@@ -75,8 +76,7 @@ std::optional<std::vector<float>> LiveReactor::step(const float* a_world) {
     model_step(a_world);
   } else {
     a_to_model_->push(a_world);
-    while (std::optional<std::vector<float>> a_model = a_to_model_->pop())
-      model_step(a_model->data());
+    while (a_to_model_->pop_into(a_model_frame_.data())) model_step(a_model_frame_.data());
   }
   return next_ready();
 }
@@ -161,7 +161,7 @@ void LiveReactor::start_model_where_b_waited() {
 std::optional<std::vector<float>> LiveReactor::next_ready() {
   std::optional<std::vector<float>> pose;
   if (b_to_caller_) {
-    for (const std::vector<float>& made : ready_) b_to_caller_->push(made.data());
+    for (std::vector<float>& made : ready_) b_to_caller_->push(std::move(made));
     ready_.clear();
     pose = b_to_caller_->pop();
   } else if (!ready_.empty()) {

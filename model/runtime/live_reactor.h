@@ -69,6 +69,7 @@ class LiveReactor {
   float a_fps_;  // the caller's rate (the model's when not given)
   // A to the model's rate and B back, when the caller's differs (as react_in_world's).
   std::optional<StreamResampler> a_to_model_, b_to_caller_;
+  std::vector<float> a_model_frame_;  // a_to_model_'s frame out, reused: a tick allocates none
   StreamingReactor reactor_;
   int idle_lead_;                      // idle_lead_frames at the model's rate
   std::vector<float> start_world_;     // empty: none given

@@ -24,15 +24,19 @@ int StreamResampler::last_needed(int out) const {
   return source > before ? before + 1 : before;  // on a frame in, that frame alone
 }
 
-std::vector<float> StreamResampler::frame_out(int out, int last_in) const {
+void StreamResampler::frame_out(int out, int last_in, float* frame) const {
   const double source = source_of(out);
   const int before = std::min(static_cast<int>(source), last_in);
   const int after = std::min(before + 1, last_in);
   const float weight = static_cast<float>(std::min(source - before, 1.0));
   const std::vector<float>& from = kept(before);
   const std::vector<float>& to = kept(after);
-  std::vector<float> frame(values_);
   for (int i = 0; i < values_; ++i) frame[i] = (1 - weight) * from[i] + weight * to[i];
+}
+
+std::vector<float> StreamResampler::frame_out(int out, int last_in) const {
+  std::vector<float> frame(values_);
+  frame_out(out, last_in, frame.data());
   return frame;
 }
 
@@ -41,16 +45,31 @@ void StreamResampler::push(const float* frame) {
   ++pushed_;
 }
 
+void StreamResampler::push(std::vector<float>&& frame) {
+  kept_.push_back(std::move(frame));
+  ++pushed_;
+}
+
+bool StreamResampler::pop_into(float* out) {
+  if (last_needed(given_) >= pushed_) return false;
+  frame_out(given_++, pushed_ - 1, out);
+  forget_done();
+  return true;
+}
+
 std::optional<std::vector<float>> StreamResampler::pop() {
-  if (last_needed(given_) >= pushed_) return std::nullopt;
-  std::vector<float> frame = frame_out(given_++, pushed_ - 1);
+  std::vector<float> frame(values_);
+  if (!pop_into(frame.data())) return std::nullopt;
+  return frame;
+}
+
+void StreamResampler::forget_done() {
   // The frames in before the next frame out's are done with (the last stays, for finish).
   const int next_before = std::min(static_cast<int>(source_of(given_)), pushed_ - 1);
   while (first_kept_ < next_before) {
     kept_.pop_front();
     ++first_kept_;
   }
-  return frame;
 }
 
 std::vector<std::vector<float>> StreamResampler::finish(int total) {

@@ -15,9 +15,12 @@ class StreamResampler {
   // Frames of `values` floats, from from_fps to to_fps.
   StreamResampler(float from_fps, float to_fps, int values);
 
-  // The next frame in.
+  // The next frame in: copied, or taken (`values` floats).
   void push(const float* frame);
-  // The next frame out, once the frames in that it blends have come.
+  void push(std::vector<float>&& frame);
+  // The next frame out, once the frames in that it blends have come: into `out` (`values`
+  // floats; false, and `out` untouched, while it has not), or as a new vector.
+  bool pop_into(float* out);
   std::optional<std::vector<float>> pop();
   // Once the input has ended: the frames out still to come, `total` frames out in all (the
   // last frame in held past its end, as resample_motion does).
@@ -31,7 +34,9 @@ class StreamResampler {
   // the frames in end at last_in.
   double source_of(int out) const;
   int last_needed(int out) const;
+  void frame_out(int out, int last_in, float* frame) const;
   std::vector<float> frame_out(int out, int last_in) const;
+  void forget_done();
   const std::vector<float>& kept(int in) const { return kept_[in - first_kept_]; }
 
   float from_fps_, to_fps_;

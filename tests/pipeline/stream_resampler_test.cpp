@@ -78,3 +78,26 @@ TEST_CASE("a stream resampler starts over on reset", "[pipeline][live]") {
   REQUIRE(first);
   CHECK((*first)[0] == in.at(5, 0).x());
 }
+
+TEST_CASE("a stream resampler pops into the caller's buffer and takes frames given to it",
+          "[pipeline][live]") {
+  const Motion in = wavy_motion(30, 24);
+  runtime::StreamResampler copied(24, 15, 3), taken(24, 15, 3);
+  float frame[3] = {-7, -7, -7};
+  int popped = 0;
+  for (int f = 0; f < in.frames; ++f) {
+    copied.push(in.positions.data() + 3 * f);
+    taken.push(std::vector<float>(in.positions.begin() + 3 * f, in.positions.begin() + 3 * f + 3));
+    while (const auto expected = copied.pop()) {
+      REQUIRE(taken.pop_into(frame));
+      CHECK(std::vector<float>(frame, frame + 3) == *expected);
+      ++popped;
+    }
+    // Nothing more is ready: pop_into says so and leaves the buffer as it was.
+    const std::vector<float> before(frame, frame + 3);
+    CHECK_FALSE(taken.pop_into(frame));
+    CHECK(std::vector<float>(frame, frame + 3) == before);
+  }
+  CHECK(popped + static_cast<int>(taken.finish(taken.frames_out(in.frames)).size()) ==
+        taken.frames_out(in.frames));
+}
