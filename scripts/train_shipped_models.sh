@@ -7,8 +7,8 @@
 #
 #   scripts/train_shipped_models.sh [SBU_DIR] [MODELS_DIR]
 #
-# EPOCHS (environment) changes the run; about 2 minutes for the default model and 4 for the
-# sampler on two cores.
+# EPOCHS (environment, 150 as train's default) changes the run; about 3 minutes for the
+# default model and 6 for the sampler on two cores.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 reactgan=${REACTGAN:-$here/build/bin/reactgan}
@@ -20,7 +20,7 @@ train() {
   local out=$1
   shift
   rm -rf "$out.tmp"
-  "$reactgan" train --data "$data" --fold 0 --epochs "${EPOCHS:-100}" --out "$out.tmp" "$@"
+  "$reactgan" train --data "$data" --fold 0 --epochs "${EPOCHS:-150}" --out "$out.tmp" "$@"
   rm -f "$out.tmp/checkpoint.pt" "$out.tmp/training_log.csv"  # weights and config are what ships
   rm -rf "$out" && mv "$out.tmp" "$out"
 }

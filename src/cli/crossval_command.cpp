@@ -34,7 +34,7 @@ struct CrossvalOptions {
   ClassifierOptions classifier;
   std::string out, split_kind = "folds";
   std::vector<int> only;
-  int epochs = 100;
+  int epochs = kDefaultEpochs;
 };
 
 // A unit's evaluation, written last: its presence says the unit is finished.

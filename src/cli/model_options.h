@@ -13,6 +13,12 @@ class App;
 
 namespace reactgan::cli {
 
+// The epochs train and crossval run by default, and the shipped models' (scripts/
+// train_shipped_models.sh). On SBU's held-out people (leave-one-subject-out, three seeds)
+// 150 score the AFD of 100 with B moving more, faster and sooner; 200 lost AFD
+// (docs/evaluation.md).
+inline constexpr int kDefaultEpochs = 150;
+
 struct ModelOptions {
   std::string preset = "sbu";
   std::string generator = "part_attentive";

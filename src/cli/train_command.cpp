@@ -23,7 +23,7 @@ struct TrainOptions {
   SplitOptions split;
   ModelOptions model;
   std::string out;
-  int epochs = 200;
+  int epochs = kDefaultEpochs;
   int checkpoint_every = 10;
   bool resume = false, force = false;
   int nproc = 1;
