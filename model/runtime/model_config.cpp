@@ -56,6 +56,7 @@ namespace reactgan {
   X(alpha) \
   X(beta) \
   X(gamma) \
+  X(l1_shift) \
   X(real_label) \
   X(continuity_k) \
   X(continuity_dt) \
@@ -154,7 +155,10 @@ double parameter_count(const ModelConfig& c) {
   const double attention = d * parts + d * d;
   const double discriminator = 8.0 * c.discriminator_units *
                                ((c.discriminator_sees_a ? 3 : 2) * dims + c.discriminator_units);
-  return encoder + decoder + attention + discriminator;
+  // The class head (class_loss): a linear map from each frame's encoder state to the classes.
+  const double class_head =
+      c.class_loss ? (parts + 1) * static_cast<double>(c.class_ids.size()) : 0;
+  return encoder + decoder + attention + discriminator + class_head;
 }
 
 // Ranges of the numbers that train and react use: past them, training diverges or a model
@@ -181,6 +185,7 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
                        c.velocity_weight, c.timing_weight, c.articulation_weight, c.reach_weight,
                        c.class_weight, c.diversity_weight, c.diversity_target})
     require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
+  require(c.l1_shift >= 0 && c.l1_shift <= 30, "field 'l1_shift' must be from 0 to 30 frames");
   require(c.continuity_k >= 1 && c.continuity_dt >= 1 && c.window >= 0 && c.window_stride >= 1,
           "fields 'continuity_k', 'continuity_dt', 'window_stride' must be at least 1 and "
           "'window' at least 0");

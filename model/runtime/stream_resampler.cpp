@@ -50,16 +50,19 @@ void StreamResampler::push(std::vector<float>&& frame) {
   ++pushed_;
 }
 
+bool StreamResampler::ready() const { return last_needed(given_) < pushed_; }
+
 bool StreamResampler::pop_into(float* out) {
-  if (last_needed(given_) >= pushed_) return false;
+  if (!ready()) return false;
   frame_out(given_++, pushed_ - 1, out);
   forget_done();
   return true;
 }
 
 std::optional<std::vector<float>> StreamResampler::pop() {
+  if (!ready()) return std::nullopt;  // before allocating: a caller may poll every tick
   std::vector<float> frame(values_);
-  if (!pop_into(frame.data())) return std::nullopt;
+  pop_into(frame.data());
   return frame;
 }
 

@@ -34,6 +34,7 @@ class StreamResampler {
   // the frames in end at last_in.
   double source_of(int out) const;
   int last_needed(int out) const;
+  bool ready() const;  // the next frame out's frames in have all come
   void frame_out(int out, int last_in, float* frame) const;
   std::vector<float> frame_out(int out, int last_in) const;
   void forget_done();

@@ -29,6 +29,25 @@ torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth
   return frame_mean((predicted - truth).abs().sum(2), mask);
 }
 
+torch::Tensor shift_tolerant_l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                                     const torch::Tensor& mask, int max_shift) {
+  if (max_shift <= 0) return l1_loss(predicted, truth, mask);
+  const int64_t frames = truth.size(1);
+  const auto index_options = torch::TensorOptions().dtype(torch::kLong).device(truth.device());
+  const torch::Tensor last_real =
+      (mask.sum(1) - 1).clamp_min(0).to(torch::kLong).unsqueeze(1);               // [B, 1]
+  const torch::Tensor frame = torch::arange(frames, index_options).unsqueeze(0);  // [1, T]
+  std::vector<torch::Tensor> per_shift;  // each [B]: the clip's L1 summed over its frames
+  for (int shift = -max_shift; shift <= max_shift; ++shift) {
+    const torch::Tensor source = torch::minimum((frame + shift).clamp_min(0), last_real);
+    const torch::Tensor shifted =
+        truth.gather(1, source.unsqueeze(2).expand({-1, -1, truth.size(2)}));
+    per_shift.push_back(((predicted - shifted).abs().sum(2) * mask).sum(1));
+  }
+  const torch::Tensor best = std::get<0>(torch::stack(per_shift).min(0));
+  return best.sum() / mask.sum().clamp_min(1.0f);
+}
+
 torch::Tensor motion_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                           const torch::Tensor& mask) {
   // The norm's gradient is undefined at 0 (frame 0 itself): a small epsilon inside the root.

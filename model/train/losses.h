@@ -15,6 +15,14 @@ namespace reactgan {
 torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                       const torch::Tensor& mask);
 
+// L_1 against the recording shifted by s frames, s from -max_shift to max_shift, the best
+// s per clip: sum_t |x_hat_t - x_{t+s}|, x held at the clip's first and last real frames
+// beyond them; per real frame over the batch, as l1_loss (which it is at max_shift 0).
+// Frame by frame, a reaction whose timing differs from take to take is learnt as the blur of
+// those timings; within the shift, B may keep one take's sharper shape.
+torch::Tensor shift_tolerant_l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                                     const torch::Tensor& mask, int max_shift);
+
 // L_skl = sum_t sum_j |skl(x_hat_t, j) - skl_ref(j)|, per real frame. bones: (child,
 // parent) joint pairs; reference [bones] metres.
 torch::Tensor bone_loss(const torch::Tensor& predicted, const torch::Tensor& mask,

@@ -469,57 +469,86 @@ torch::Tensor timing_clip_weights(const ModelConfig& config, const torch::Tensor
   return torch::tensor(weights).to(labels.device());
 }
 
-// The generator's loss on the batch: the adversarial terms from the discriminators'
-// verdict on fake, and the config's reconstruction, bone, continuity, contact and ground
-// terms; the reach term's parts beside them. The terms against the recording count the
-// frames of fit_mask (the batch's mask, or under the variety loss the closer samples' rows).
+// The adversarial terms: the discriminators' verdict on the generated B.
+torch::Tensor adversarial_terms(TrainingState& state, const ModelConfig& config, const Batch& batch,
+                                const torch::Tensor& generated_b) {
+  torch::Tensor terms = torch::zeros({}, generated_b.options());
+  const DiscriminatorOutput judged = state.discriminator->forward(
+      judged_input(config, generated_b, batch.a), batch.mask, batch.lengths);
+  if (config.adversarial) terms = terms + generator_unsupervised_loss(judged);
+  if (config.multiclass) terms = terms + generator_supervised_loss(judged, batch.labels);
+  return terms;
+}
+
+// The paper's terms on B (L1 against the recording, bones, continuity), each kept in
+// `losses` for the log whether or not it weighs in.
+torch::Tensor paper_terms(const ModelConfig& config, const Batch& batch,
+                          const torch::Tensor& generated_b, const torch::Tensor& fit_mask,
+                          const torch::Tensor& reference_bones, GeneratorLosses& losses) {
+  static const auto bones = skeleton_bones();
+  losses.l1 = shift_tolerant_l1_loss(generated_b, batch.b, fit_mask, config.l1_shift);
+  // A start-conditioned B keeps its own body: the bones of its first pose.
+  const torch::Tensor bone_reference =
+      config.conditioned() ? bone_lengths(batch.start, bones).unsqueeze(1) : reference_bones;
+  losses.bone = bone_loss(generated_b, batch.mask, bones, bone_reference);
+  losses.continuity = continuity_loss(generated_b, batch.mask, config.continuity_k,
+                                      config.continuity_dt, config.continuity_lambda);
+  torch::Tensor terms = torch::zeros({}, generated_b.options());
+  if (config.l1_loss) terms = terms + config.gamma * losses.l1;
+  if (config.bone_loss) terms = terms + config.alpha * losses.bone;
+  if (config.continuity_loss) terms = terms + config.beta * losses.continuity;
+  return terms;
+}
+
+// The terms beyond the paper's that ask B to react as the recording does: contact,
+// squared error, ground, motion, velocity, timing, articulation and the class head.
+torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, const Batch& batch,
+                             const GeneratorOutput& generated, const torch::Tensor& fit_mask) {
+  const torch::Tensor& generated_b = generated.poses;
+  torch::Tensor terms = torch::zeros({}, generated_b.options());
+  if (config.interaction_loss)
+    terms =
+        terms + config.interaction_weight * interaction_loss(batch.a, generated_b, batch.b,
+                                                             fit_mask, config.interaction_reach);
+  if (config.l2_loss) terms = terms + config.l2_weight * l2_loss(generated_b, batch.b, fit_mask);
+  if (config.ground_loss)
+    terms = terms + config.ground_weight * ground_loss(batch.a, generated_b, batch.b, fit_mask);
+  if (config.motion_loss)
+    terms = terms + config.motion_weight * motion_loss(generated_b, batch.b, fit_mask);
+  if (config.velocity_loss)
+    terms = terms + config.velocity_weight * velocity_loss(generated_b, batch.b, fit_mask);
+  if (config.timing_loss)
+    terms = terms + config.timing_weight * timing_loss(generated_b, batch.b, fit_mask,
+                                                       config.timing_about_torso,
+                                                       timing_clip_weights(config, batch.labels));
+  if (config.articulation_loss)
+    terms = terms + config.articulation_weight * articulation_loss(generated_b, batch.b, fit_mask);
+  if (config.class_loss)
+    terms =
+        terms + config.class_weight * class_loss(state.generator->class_logits(generated.encoded),
+                                                 batch.labels, batch.mask);
+  return terms;
+}
+
+// The generator's loss on the batch: the adversarial terms, the paper's and the reaction
+// terms; the reach term's parts beside them, which the step weighs itself. The terms
+// against the recording count the frames of fit_mask (the batch's mask, or under the
+// variety loss the closer samples' rows).
 GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config,
                                  const Batch& batch, const GeneratorOutput& generated,
                                  const torch::Tensor& fit_mask,
                                  const torch::Tensor& reference_bones, bool adversarial) {
-  const torch::Tensor& fake = generated.poses;
-  static const auto bones = skeleton_bones();
+  const torch::Tensor& generated_b = generated.poses;
   GeneratorLosses losses;
-  torch::Tensor g_loss = torch::zeros({}, fake.options());
-  if (adversarial) {
-    const DiscriminatorOutput judged = state.discriminator->forward(
-        judged_input(config, fake, batch.a), batch.mask, batch.lengths);
-    if (config.adversarial) g_loss = g_loss + generator_unsupervised_loss(judged);
-    if (config.multiclass) g_loss = g_loss + generator_supervised_loss(judged, batch.labels);
-  }
-  losses.l1 = l1_loss(fake, batch.b, fit_mask);
-  // A start-conditioned B keeps its own body: the bones of its first pose.
-  const torch::Tensor bone_reference =
-      config.conditioned() ? bone_lengths(batch.start, bones).unsqueeze(1) : reference_bones;
-  losses.bone = bone_loss(fake, batch.mask, bones, bone_reference);
-  losses.continuity = continuity_loss(fake, batch.mask, config.continuity_k, config.continuity_dt,
-                                      config.continuity_lambda);
-  if (config.l1_loss) g_loss = g_loss + config.gamma * losses.l1;
-  if (config.bone_loss) g_loss = g_loss + config.alpha * losses.bone;
-  if (config.continuity_loss) g_loss = g_loss + config.beta * losses.continuity;
-  if (config.interaction_loss)
-    g_loss = g_loss + config.interaction_weight * interaction_loss(batch.a, fake, batch.b, fit_mask,
-                                                                   config.interaction_reach);
-  if (config.l2_loss) g_loss = g_loss + config.l2_weight * l2_loss(fake, batch.b, fit_mask);
-  if (config.ground_loss)
-    g_loss = g_loss + config.ground_weight * ground_loss(batch.a, fake, batch.b, fit_mask);
-  if (config.motion_loss)
-    g_loss = g_loss + config.motion_weight * motion_loss(fake, batch.b, fit_mask);
-  if (config.velocity_loss)
-    g_loss = g_loss + config.velocity_weight * velocity_loss(fake, batch.b, fit_mask);
-  if (config.timing_loss)
-    g_loss = g_loss + config.timing_weight * timing_loss(fake, batch.b, fit_mask,
-                                                         config.timing_about_torso,
-                                                         timing_clip_weights(config, batch.labels));
-  if (config.articulation_loss)
-    g_loss = g_loss + config.articulation_weight * articulation_loss(fake, batch.b, fit_mask);
-  if (config.class_loss)
-    g_loss =
-        g_loss + config.class_weight * class_loss(state.generator->class_logits(generated.encoded),
-                                                  batch.labels, batch.mask);
+  // In this order, the one the terms were built in before they had names, so that the
+  // gradients sum in the same order and a run's weights stay bit for bit.
+  losses.total = adversarial ? adversarial_terms(state, config, batch, generated_b)
+                             : torch::zeros({}, generated_b.options());
+  losses.total =
+      losses.total + paper_terms(config, batch, generated_b, fit_mask, reference_bones, losses);
+  losses.total = losses.total + reaction_terms(state, config, batch, generated, fit_mask);
   if (config.reach_loss)
-    losses.reach = reach_term(batch.a, fake, batch.b, fit_mask, config.interaction_reach);
-  losses.total = g_loss;
+    losses.reach = reach_term(batch.a, generated_b, batch.b, fit_mask, config.interaction_reach);
   return losses;
 }
 

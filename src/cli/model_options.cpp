@@ -77,6 +77,13 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--batch-size", o.batch_size, "sequences per batch")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command
+      .add_option("--l1-shift", o.l1_shift,
+                  "L1 against the recording shifted up to this many frames (at the model's "
+                  "rate) either way, the best shift per clip, so that a reaction whose timing "
+                  "differs from take to take is not learnt as their blur (0: frame by frame, "
+                  "the paper's)")
+      ->check(CLI::Range(0, 30));
   command.add_option("--motion-weight", o.motion_weight, "weight of --losses ...,motion (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command.add_option("--velocity-weight", o.velocity_weight, "weight of --losses ...,velocity (1)")
@@ -404,6 +411,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.alpha >= 0) config.alpha = o.alpha;
   if (o.beta >= 0) config.beta = o.beta;
   if (o.gamma >= 0) config.gamma = o.gamma;
+  config.l1_shift = o.paper ? 0 : o.l1_shift;
   if (o.dropout >= 0 && !o.paper) config.dropout = o.dropout;
   // Measured on SBU fold 1 (README): 0.99 lowers the mean AFD from 0.068 to 0.065.
   config.ema_decay = o.paper ? 0.0f : o.ema >= 0 ? o.ema : 0.99f;

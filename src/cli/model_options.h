@@ -53,6 +53,7 @@ struct ModelOptions {
   int window = 40, stride = 5;
   int continuity_k = -1, continuity_dt = -1;
   float continuity_lambda = -1, alpha = -1, beta = -1, gamma = -1;
+  int l1_shift = 0;  // --l1-shift FRAMES: L1 against the recording at its best shift per clip
   float dropout = -1;
   float ema = -1;
   int average_from = 0;

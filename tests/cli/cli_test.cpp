@@ -207,14 +207,15 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
 }
 
 TEST_CASE(
-    "train --decoder-frame b with the reach loss and the class head trains a model that reacts",
+    "train --decoder-frame b with the reach loss, the class head and a shift-tolerant L1 trains "
+    "a model that reacts",
     "[cli]") {
   TempDir dir;
   const std::string model = dir.file("model");
   const Result train =
       run("train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
           "--losses adv,dm,skl,con,l1,articulation,reach,class --reach-weight 5 "
-          "--class-weight 0.3 --out " +
+          "--class-weight 0.3 --l1-shift 2 --out " +
           model);
   INFO(train.output);
   REQUIRE(train.status == 0);
@@ -224,6 +225,7 @@ TEST_CASE(
   CHECK(config["reach_weight"] == 5.0);
   CHECK(config["class_loss"] == true);
   CHECK(config["class_weight"] == Approx(0.3));
+  CHECK(config["l1_shift"] == 2);
   // The default gates B's motion by A's, seeing A two frames ahead, and B's way over the
   // floor by A's torso's.
   CHECK(config["motion_gate"] == true);
@@ -240,7 +242,7 @@ TEST_CASE(
 
   // The paper's mode keeps the paper's frame; an unknown frame is refused by name.
   REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --paper "
-              "--decoder-frame b --losses adv,dm,skl,con,l1,class --out " +
+              "--decoder-frame b --losses adv,dm,skl,con,l1,class --l1-shift 2 --out " +
               dir.file("paper"))
               .status == 0);
   const nlohmann::json paper = nlohmann::json::parse(std::ifstream(dir.file("paper/config.json")));
@@ -248,6 +250,7 @@ TEST_CASE(
   CHECK(paper["motion_gate"] == false);
   CHECK(paper["path_gate"] == false);
   CHECK(paper["class_loss"] == false);
+  CHECK(paper["l1_shift"] == 0);
   const Result bad = run("train --preset tiny --epochs 1 --decoder-frame c --out " + dir.file("x"));
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Catch::Contains("--decoder-frame"));

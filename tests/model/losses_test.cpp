@@ -31,6 +31,47 @@ TEST_CASE("L1 loss by hand, padding ignored", "[model][losses]") {
   CHECK(l1_loss(predicted, truth, mask).item<float>() == Approx(0.3f));  // (0.4 + 0.2) / 2
 }
 
+TEST_CASE("shift-tolerant L1 forgives a reaction a frame early or late, per clip",
+          "[model][losses]") {
+  // B's right hand moves 0.1 m per step of `hand`; the recording's rises at frame 3.
+  auto moving = [](std::vector<float> hand) {
+    return poses(static_cast<int>(hand.size()), [=](int t, int j) {
+      return std::tuple{j == sbu::kRightHand ? 0.1f * hand[t] : 0.0f, 0.0f, 0.0f};
+    });
+  };
+  const torch::Tensor mask = torch::ones({1, 6});
+  const torch::Tensor recorded = moving({0, 0, 0, 1, 2, 2});
+  const torch::Tensor early = moving({0, 0, 1, 2, 2, 2});      // a frame early
+  const torch::Tensor two_early = moving({0, 1, 2, 2, 2, 2});  // two frames early
+  // At shift 0 it is L1 itself: (0.1 + 0.1) / 6 frames.
+  CHECK(shift_tolerant_l1_loss(early, recorded, mask, 0).item<float>() ==
+        Approx(l1_loss(early, recorded, mask).item<float>()));
+  CHECK(l1_loss(early, recorded, mask).item<float>() == Approx(0.2f / 6));
+  // Within the shift the timing is free; beyond it the nearest shift counts: two frames
+  // early against one frame's shift leaves (0.1 + 0.1) / 6, against frame by frame's 0.4 / 6.
+  CHECK(shift_tolerant_l1_loss(early, recorded, mask, 1).item<float>() == Approx(0.0).margin(1e-6));
+  CHECK(shift_tolerant_l1_loss(two_early, recorded, mask, 1).item<float>() == Approx(0.2f / 6));
+  CHECK(l1_loss(two_early, recorded, mask).item<float>() == Approx(0.4f / 6));
+  CHECK(shift_tolerant_l1_loss(two_early, recorded, mask, 2).item<float>() ==
+        Approx(0.0).margin(1e-6));
+  // Each clip takes its own shift: one early and one late B both cost nothing.
+  const torch::Tensor late = moving({0, 0, 0, 0, 1, 2});
+  CHECK(shift_tolerant_l1_loss(torch::cat({early, late}), torch::cat({recorded, recorded}),
+                               torch::ones({2, 6}), 1)
+            .item<float>() == Approx(0.0).margin(1e-6));
+  // The recording is held at its last real frame, never read from the padding: a clip of
+  // four real frames (then 9 m of padding) against a B a frame early.
+  const torch::Tensor padded = moving({0, 0, 0, 1, 90, 90});
+  const torch::Tensor four = torch::tensor({{1.f, 1.f, 1.f, 1.f, 0.f, 0.f}});
+  CHECK(shift_tolerant_l1_loss(moving({0, 0, 1, 1, 0, 0}), padded, four, 1).item<float>() ==
+        Approx(0.0).margin(1e-6));
+  // Its gradient is finite and reaches B.
+  torch::Tensor b = two_early.clone().requires_grad_(true);
+  shift_tolerant_l1_loss(b, recorded, mask, 1).backward();
+  CHECK(torch::isfinite(b.grad()).all().item<bool>());
+  CHECK(b.grad().abs().sum().item<float>() > 0);
+}
+
 TEST_CASE("bone loss against one uniform reference skeleton", "[model][losses]") {
   const auto bones = skeleton_bones();
   REQUIRE(bones.size() == 14);
