@@ -126,11 +126,11 @@ struct ModelConfig {
   int continuity_k = 2;     // k = 1 makes the loss constant (the two norms coincide)
   int continuity_dt = 1;
   float continuity_lambda = 0.001f;
-  // L1 against the recording shifted in time by up to this many frames either way, the
-  // best shift per clip (not in the paper; 0: frame by frame). A person's reaction comes a
-  // frame or two sooner or later from take to take; frame by frame, L1 pulls B to the
-  // blur of those timings, a ramp slower and smaller than any of them
-  // (train/losses.h's shift_tolerant_l1_loss). The timing term keeps B's timing.
+  // L1 and the articulation term against the recording shifted in time by up to this many
+  // frames either way, the best shift per clip and term (not in the paper; 0: frame by
+  // frame). A person's reaction comes a frame or two sooner or later from take to take;
+  // frame by frame, L1 pulls B to the blur of those timings, a ramp slower and smaller than
+  // any of them (train/losses.h's shift_tolerant_l1_loss). The timing term keeps B's timing.
   int l1_shift = 0;
   // Contact and ground (not in the paper; off in its mode). Interaction: generated vs real
   // A-B joint distances, weighted where the real ones are below interaction_reach

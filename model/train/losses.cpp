@@ -14,6 +14,27 @@ torch::Tensor frame_mean(const torch::Tensor& per_frame, const torch::Tensor& ma
 torch::Tensor joints_of(const torch::Tensor& poses) {  // [B, T, J*3] -> [B, T, J, 3]
   return poses.view({poses.size(0), poses.size(1), -1, 3});
 }
+
+// The recording `shift` frames on, held at each clip's first and last real frames.
+torch::Tensor shifted_in_time(const torch::Tensor& truth, const torch::Tensor& mask, int shift) {
+  const auto index_options = torch::TensorOptions().dtype(torch::kLong).device(truth.device());
+  const torch::Tensor last_real = (mask.sum(1) - 1).clamp_min(0).to(torch::kLong).unsqueeze(1);
+  const torch::Tensor frame = torch::arange(truth.size(1), index_options).unsqueeze(0);
+  const torch::Tensor source = torch::minimum((frame + shift).clamp_min(0), last_real);  // [B, T]
+  return truth.gather(1, source.unsqueeze(2).expand({-1, -1, truth.size(2)}));
+}
+
+// frame_mean of per_frame(predicted, recording) [B, T] with the recording at each clip's
+// best shift from -max_shift to max_shift: frame_mean itself at max_shift 0.
+template <typename PerFrame>
+torch::Tensor best_shift_frame_mean(const torch::Tensor& predicted, const torch::Tensor& truth,
+                                    const torch::Tensor& mask, int max_shift, PerFrame per_frame) {
+  if (max_shift <= 0) return frame_mean(per_frame(predicted, truth), mask);
+  std::vector<torch::Tensor> per_shift;  // each [B]: the clip's sum over its real frames
+  for (int shift = -max_shift; shift <= max_shift; ++shift)
+    per_shift.push_back((per_frame(predicted, shifted_in_time(truth, mask, shift)) * mask).sum(1));
+  return std::get<0>(torch::stack(per_shift).min(0)).sum() / mask.sum().clamp_min(1.0f);
+}
 }  // namespace
 
 std::vector<std::pair<int, int>> skeleton_bones() {
@@ -31,21 +52,9 @@ torch::Tensor l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth
 
 torch::Tensor shift_tolerant_l1_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                                      const torch::Tensor& mask, int max_shift) {
-  if (max_shift <= 0) return l1_loss(predicted, truth, mask);
-  const int64_t frames = truth.size(1);
-  const auto index_options = torch::TensorOptions().dtype(torch::kLong).device(truth.device());
-  const torch::Tensor last_real =
-      (mask.sum(1) - 1).clamp_min(0).to(torch::kLong).unsqueeze(1);               // [B, 1]
-  const torch::Tensor frame = torch::arange(frames, index_options).unsqueeze(0);  // [1, T]
-  std::vector<torch::Tensor> per_shift;  // each [B]: the clip's L1 summed over its frames
-  for (int shift = -max_shift; shift <= max_shift; ++shift) {
-    const torch::Tensor source = torch::minimum((frame + shift).clamp_min(0), last_real);
-    const torch::Tensor shifted =
-        truth.gather(1, source.unsqueeze(2).expand({-1, -1, truth.size(2)}));
-    per_shift.push_back(((predicted - shifted).abs().sum(2) * mask).sum(1));
-  }
-  const torch::Tensor best = std::get<0>(torch::stack(per_shift).min(0));
-  return best.sum() / mask.sum().clamp_min(1.0f);
+  return best_shift_frame_mean(
+      predicted, truth, mask, max_shift,
+      [](const torch::Tensor& p, const torch::Tensor& t) { return (p - t).abs().sum(2); });
 }
 
 torch::Tensor motion_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
@@ -59,12 +68,15 @@ torch::Tensor motion_loss(const torch::Tensor& predicted, const torch::Tensor& t
 }
 
 torch::Tensor articulation_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                                const torch::Tensor& mask) {
+                                const torch::Tensor& mask, int max_shift) {
   auto about_torso = [](const torch::Tensor& poses) {
     const torch::Tensor joints = joints_of(poses);
     return joints - joints.narrow(2, sbu::kTorso, 1);  // [B, T, J, 3]
   };
-  return frame_mean((about_torso(predicted) - about_torso(truth)).abs().sum({2, 3}), mask);
+  return best_shift_frame_mean(predicted, truth, mask, max_shift,
+                               [&](const torch::Tensor& p, const torch::Tensor& t) {
+                                 return (about_torso(p) - about_torso(t)).abs().sum({2, 3});
+                               });
 }
 
 torch::Tensor class_loss(const torch::Tensor& logits, const torch::Tensor& labels,

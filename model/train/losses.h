@@ -44,8 +44,9 @@ torch::Tensor motion_loss(const torch::Tensor& predicted, const torch::Tensor& t
 // pose about B's torso, apart from where B stands. L1 on the joints alone takes the sign of
 // each joint's whole error, which the torso's path dominates (on SBU's held-out people the
 // network's pose about the torso was no closer to the recording than B's start pose).
+// max_shift: at each clip's best shift of the recording, as shift_tolerant_l1_loss.
 torch::Tensor articulation_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                                const torch::Tensor& mask);
+                                const torch::Tensor& mask, int max_shift = 0);
 
 // L_vel = sum_t |(x_hat_t - x_hat_t-1) - (x_t - x_t-1)| (all coordinates), per real pair of
 // frames: B's speed and timing against the recording's.

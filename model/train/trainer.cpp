@@ -522,7 +522,8 @@ torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, co
                                                        config.timing_about_torso,
                                                        timing_clip_weights(config, batch.labels));
   if (config.articulation_loss)
-    terms = terms + config.articulation_weight * articulation_loss(generated_b, batch.b, fit_mask);
+    terms = terms + config.articulation_weight *
+                        articulation_loss(generated_b, batch.b, fit_mask, config.l1_shift);
   if (config.class_loss)
     terms =
         terms + config.class_weight * class_loss(state.generator->class_logits(generated.encoded),

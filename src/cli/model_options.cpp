@@ -79,8 +79,9 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->capture_default_str();
   command
       .add_option("--l1-shift", o.l1_shift,
-                  "L1 against the recording shifted up to this many frames (at the model's "
-                  "rate) either way, the best shift per clip, so that a reaction whose timing "
+                  "L1 and the articulation term against the recording shifted up to this "
+                  "many frames (at the model's rate) either way, the best shift per clip, so "
+                  "that a reaction whose timing "
                   "differs from take to take is not learnt as their blur (0: frame by frame, "
                   "the paper's)")
       ->check(CLI::Range(0, 30));

@@ -31,7 +31,7 @@ TEST_CASE("L1 loss by hand, padding ignored", "[model][losses]") {
   CHECK(l1_loss(predicted, truth, mask).item<float>() == Approx(0.3f));  // (0.4 + 0.2) / 2
 }
 
-TEST_CASE("shift-tolerant L1 forgives a reaction a frame early or late, per clip",
+TEST_CASE("shift-tolerant L1 and articulation forgive a reaction a frame early or late, per clip",
           "[model][losses]") {
   // B's right hand moves 0.1 m per step of `hand`; the recording's rises at frame 3.
   auto moving = [](std::vector<float> hand) {
@@ -65,6 +65,9 @@ TEST_CASE("shift-tolerant L1 forgives a reaction a frame early or late, per clip
   const torch::Tensor four = torch::tensor({{1.f, 1.f, 1.f, 1.f, 0.f, 0.f}});
   CHECK(shift_tolerant_l1_loss(moving({0, 0, 1, 1, 0, 0}), padded, four, 1).item<float>() ==
         Approx(0.0).margin(1e-6));
+  // The articulation term (the pose about the torso) takes the same shift.
+  CHECK(articulation_loss(early, recorded, mask).item<float>() == Approx(0.2f / 6));
+  CHECK(articulation_loss(early, recorded, mask, 1).item<float>() == Approx(0.0).margin(1e-6));
   // Its gradient is finite and reaches B.
   torch::Tensor b = two_early.clone().requires_grad_(true);
   shift_tolerant_l1_loss(b, recorded, mask, 1).backward();
