@@ -69,8 +69,8 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
     const runtime::HandReach reach;
     hand_reach_log_radius =
         register_parameter("hand_reach_log_radius", torch::full({1}, std::log(reach.radius)));
-    hand_reach_log_contact =
-        register_parameter("hand_reach_log_contact", torch::full({1}, std::log(reach.contact)));
+    hand_reach_log_contact = register_parameter(
+        "hand_reach_log_contact", torch::full({1}, std::log(config.hand_reach_start_contact)));
     hand_reach_log_softness =
         register_parameter("hand_reach_log_softness", torch::full({1}, std::log(reach.softness)));
   }

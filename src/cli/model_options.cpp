@@ -141,6 +141,12 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                    "reach (from 30 cm to a learnt 10 cm), as a hand finishes the handshake it "
                    "has begun; as strong as the motion gate (the default wherever the motion "
                    "gate is on; not with --paper)");
+  command
+      .add_option("--hand-contact", o.hand_contact,
+                  "where training starts the hand reach's learnt contact distance, in metres "
+                  "(0.1; at 0.05 the handshake's hands come 1-1.5 cm closer on SBU's held-out "
+                  "people at an AFD 0.0001-0.0004 higher)")
+      ->check(CLI::Range(0.005f, 0.5f));
   command.add_flag("--no-hand-reach", o.no_hand_reach,
                    "B's hands go where the decoder puts them (the default models before "
                    "2026-12-21's second session)");
@@ -355,6 +361,11 @@ void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
   const bool sbu_joints = config.motion_gate && config.joints == 15;
   if (sbu_joints && !o.no_path_gate) config.path_gate = true;
   if (sbu_joints && !o.no_hand_reach) config.hand_reach = true;
+  if (o.hand_contact > 0 && !config.hand_reach)
+    throw InputError(
+        "--hand-contact: this model has no hand reach (it needs the motion gate "
+        "and SBU's 15 joints; drop --no-hand-reach)");
+  if (o.hand_contact > 0) config.hand_reach_start_contact = o.hand_contact;
 }
 
 }  // namespace

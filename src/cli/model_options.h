@@ -43,6 +43,7 @@ struct ModelOptions {
   bool path_gate = false;                      // --path-gate (the default with the motion gate)
   bool no_path_gate = false;                   // --no-path-gate
   bool no_hand_reach = false;                  // --no-hand-reach
+  float hand_contact = -1;                     // --hand-contact METRES (-1: the config's)
   bool return_gate = false;                    // --return-gate
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation

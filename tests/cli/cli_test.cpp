@@ -207,15 +207,15 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
 }
 
 TEST_CASE(
-    "train --decoder-frame b with the reach loss, the class head and a shift-tolerant L1 trains "
-    "a model that reacts",
+    "train --decoder-frame b with the reach loss, the class head, a shift-tolerant L1 and the "
+    "hand reach's contact trains a model that reacts",
     "[cli]") {
   TempDir dir;
   const std::string model = dir.file("model");
   const Result train =
       run("train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
           "--losses adv,dm,skl,con,l1,articulation,reach,class --reach-weight 5 "
-          "--class-weight 0.3 --l1-shift 2 --out " +
+          "--class-weight 0.3 --l1-shift 2 --hand-contact 0.05 --out " +
           model);
   INFO(train.output);
   REQUIRE(train.status == 0);
@@ -226,6 +226,8 @@ TEST_CASE(
   CHECK(config["class_loss"] == true);
   CHECK(config["class_weight"] == Approx(0.3));
   CHECK(config["l1_shift"] == 2);
+  CHECK(config["hand_reach"] == true);
+  CHECK(config["hand_reach_start_contact"] == Approx(0.05));
   // The default gates B's motion by A's, seeing A two frames ahead, and B's way over the
   // floor by A's torso's.
   CHECK(config["motion_gate"] == true);
@@ -251,6 +253,13 @@ TEST_CASE(
   CHECK(paper["path_gate"] == false);
   CHECK(paper["class_loss"] == false);
   CHECK(paper["l1_shift"] == 0);
+  // A contact for a model without the hand reach is refused by name.
+  const Result no_reach =
+      run("train --preset tiny --epochs 1 --no-hand-reach --hand-contact 0.05 "
+          "--out " +
+          dir.file("y"));
+  CHECK(no_reach.status != 0);
+  CHECK_THAT(no_reach.output, Catch::Contains("--hand-contact"));
   const Result bad = run("train --preset tiny --epochs 1 --decoder-frame c --out " + dir.file("x"));
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Catch::Contains("--decoder-frame"));
