@@ -15,11 +15,10 @@ torch::Tensor joints_of(const torch::Tensor& poses) {  // [B, T, J*3] -> [B, T, 
   return poses.view({poses.size(0), poses.size(1), -1, 3});
 }
 
-// The recording `shift` frames on, held at each clip's first and last real frames.
-torch::Tensor shifted_in_time(const torch::Tensor& truth, const torch::Tensor& mask, int shift) {
-  const auto index_options = torch::TensorOptions().dtype(torch::kLong).device(truth.device());
-  const torch::Tensor last_real = (mask.sum(1) - 1).clamp_min(0).to(torch::kLong).unsqueeze(1);
-  const torch::Tensor frame = torch::arange(truth.size(1), index_options).unsqueeze(0);
+// The recording `shift` frames on, held at each clip's first and last real frames; frame
+// [1, T] and last_real [B, 1] are the frame indices and each clip's last real one.
+torch::Tensor shifted_in_time(const torch::Tensor& truth, const torch::Tensor& frame,
+                              const torch::Tensor& last_real, int shift) {
   const torch::Tensor source = torch::minimum((frame + shift).clamp_min(0), last_real);  // [B, T]
   return truth.gather(1, source.unsqueeze(2).expand({-1, -1, truth.size(2)}));
 }
@@ -30,9 +29,14 @@ template <typename PerFrame>
 torch::Tensor best_shift_frame_mean(const torch::Tensor& predicted, const torch::Tensor& truth,
                                     const torch::Tensor& mask, int max_shift, PerFrame per_frame) {
   if (max_shift <= 0) return frame_mean(per_frame(predicted, truth), mask);
+  const auto index_options = torch::TensorOptions().dtype(torch::kLong).device(truth.device());
+  const torch::Tensor frame = torch::arange(truth.size(1), index_options).unsqueeze(0);
+  const torch::Tensor last_real = (mask.sum(1) - 1).clamp_min(0).to(torch::kLong).unsqueeze(1);
   std::vector<torch::Tensor> per_shift;  // each [B]: the clip's sum over its real frames
-  for (int shift = -max_shift; shift <= max_shift; ++shift)
-    per_shift.push_back((per_frame(predicted, shifted_in_time(truth, mask, shift)) * mask).sum(1));
+  for (int shift = -max_shift; shift <= max_shift; ++shift) {
+    const torch::Tensor recording = shifted_in_time(truth, frame, last_real, shift);
+    per_shift.push_back((per_frame(predicted, recording) * mask).sum(1));
+  }
   return std::get<0>(torch::stack(per_shift).min(0)).sum() / mask.sum().clamp_min(1.0f);
 }
 }  // namespace

@@ -81,9 +81,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       .add_option("--l1-shift", o.l1_shift,
                   "L1 and the articulation term against the recording shifted up to this "
                   "many frames (at the model's rate) either way, the best shift per clip, so "
-                  "that a reaction whose timing "
-                  "differs from take to take is not learnt as their blur (0: frame by frame, "
-                  "the paper's)")
+                  "that a reaction whose timing differs from take to take is not learnt as "
+                  "their blur (0: frame by frame, the paper's)")
       ->check(CLI::Range(0, 30));
   command.add_option("--motion-weight", o.motion_weight, "weight of --losses ...,motion (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
@@ -361,11 +360,13 @@ void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
   const bool sbu_joints = config.motion_gate && config.joints == 15;
   if (sbu_joints && !o.no_path_gate) config.path_gate = true;
   if (sbu_joints && !o.no_hand_reach) config.hand_reach = true;
-  if (o.hand_contact > 0 && !config.hand_reach)
-    throw InputError(
-        "--hand-contact: this model has no hand reach (it needs the motion gate "
-        "and SBU's 15 joints; drop --no-hand-reach)");
-  if (o.hand_contact > 0) config.hand_reach_start_contact = o.hand_contact;
+  if (o.hand_contact > 0) {
+    if (!config.hand_reach)
+      throw InputError(
+          "--hand-contact: this model has no hand reach (it needs the motion gate and SBU's 15 "
+          "joints; drop --no-hand-reach)");
+    config.hand_reach_start_contact = o.hand_contact;
+  }
 }
 
 }  // namespace
