@@ -228,3 +228,74 @@ TEST_CASE("a hand reach with no finite length is refused, and it needs the gate 
   CHECK_THROWS_WITH(ModelConfig::from_json(other_joints.to_json(), "m.json"),
                     Catch::Contains("'hand_reach'") && Catch::Contains("'joints' 15"));
 }
+
+TEST_CASE(
+    "the readout sets the reach's strength from A's encoder state, alike in LibTorch, the "
+    "runtime and the streaming reactor",
+    "[model][runtime][hand_reach]") {
+  TempDir dir;
+  const Interaction world = hands_near();
+  const testing::NormalisedClip clip = testing::normalised_clip(world);
+  torch::NoGradGuard no_grad;
+  torch::manual_seed(37);
+  ModelConfig config = reaching_config();
+  config.hand_reach_readout = true;
+  ReactionGenerator generator(config);
+  generator->eval();
+  // It starts at sigmoid(3) for every state, the reach 0.95 as strong as without it.
+  CHECK(generator->hand_reach_readout->weight.abs().max().item<float>() == 0.0f);
+  CHECK(generator->hand_reach_readout->bias.item<float>() == Approx(3.0f));
+  generator->motion_gate_log_scale.fill_(std::log(0.3f));
+  generator->hand_reach_log_radius.fill_(std::log(1.5f));
+  generator->hand_reach_log_softness.fill_(std::log(0.3f));
+  generator->config.hand_reach = false;
+  const torch::Tensor unreached = testing::generated_poses(generator, clip);
+  generator->config.hand_reach = true;
+  // A readout that shuts the reach leaves B where the decoder put it.
+  generator->hand_reach_readout->bias.fill_(-30.0f);
+  CHECK((testing::generated_poses(generator, clip) - unreached).abs().max().item<float>() < 1e-6f);
+  // One that varies with A's state moves B's hands by a share that differs from frame to frame.
+  generator->hand_reach_readout->weight.normal_(0.0f, 3.0f);
+  generator->hand_reach_readout->bias.fill_(0.0f);
+  const torch::Tensor poses = testing::generated_poses(generator, clip);
+  CHECK((poses - unreached).abs().max().item<float>() > 0.01f);
+
+  const std::string path = dir.file("readout.safetensors");
+  save_generator_safetensors(generator, path);
+  const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
+  REQUIRE(runtime.shape().hand_reach_readout);
+  CHECK(runtime.weights().hand_reach.readout.size() ==
+        static_cast<size_t>(generator->hand_reach_readout->weight.numel()));
+  testing::check_runtime_agreement(poses, runtime, world, clip);
+}
+
+TEST_CASE("training learns the readout and the reach's radius from where the config starts it",
+          "[model][training][hand_reach]") {
+  const std::vector<Interaction> data = testing::synthetic(1, {5, 7}, {"s01s02", "s02s03"});
+  TempDir dir;
+  TrainRequest request = testing::tiny_gated_request(dir.path().string());
+  request.config.hand_reach = true;
+  request.config.hand_reach_readout = true;
+  request.config.hand_reach_start_radius = 0.6f;
+  REQUIRE(train_reaction_gan(request, data, data).epochs_done == 3);
+  const runtime::HandReach learnt =
+      runtime::RuntimeGenerator::load(dir.file("generator.safetensors")).weights().hand_reach;
+  float largest = 0;
+  for (float w : learnt.readout) largest = std::max(largest, std::abs(w));
+  INFO("radius " << learnt.radius << ", readout bias " << learnt.readout_bias << ", largest weight "
+                 << largest);
+  CHECK(largest > 0.0f);  // from 0
+  CHECK(std::isfinite(largest * learnt.readout_bias));
+  CHECK(learnt.radius == Approx(0.6f).epsilon(0.2));  // from 0.6, not from the default's 0.3
+  CHECK(learnt.radius != Approx(0.6f).epsilon(1e-6));
+  // Without the reach the readout is refused by name; so is a radius out of range.
+  ModelConfig alone = testing::causal_gated_config(2);
+  alone.hand_reach_readout = true;
+  CHECK_THROWS_WITH(ModelConfig::from_json(alone.to_json(), "m.json"),
+                    Catch::Contains("m.json") && Catch::Contains("'hand_reach_readout'") &&
+                        Catch::Contains("'hand_reach'"));
+  ModelConfig wide = reaching_config();
+  wide.hand_reach_start_radius = 3.0f;
+  CHECK_THROWS_WITH(ModelConfig::from_json(wide.to_json(), "m.json"),
+                    Catch::Contains("'hand_reach_start_radius'"));
+}
