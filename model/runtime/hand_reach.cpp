@@ -29,13 +29,6 @@ void nearer_hand(const float* a_pose, const float* hand, float* target) {
 
 }  // namespace
 
-float HandReach::strength(float gate, const float* encoder_state) const {
-  if (readout.empty()) return gate;
-  float logit = readout_bias;
-  for (size_t i = 0; i < readout.size(); ++i) logit += readout[i] * encoder_state[i];
-  return gate / (1.0f + std::exp(-logit));
-}
-
 void HandReach::apply(float strength, const float* a_pose, float* b_pose) const {
   const int hands[2][2] = {{sbu::kLeftHand, sbu::kLeftElbow}, {sbu::kRightHand, sbu::kRightElbow}};
   float steps[2][3];

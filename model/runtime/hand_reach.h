@@ -8,13 +8,9 @@
 //   h <- h + g max(0, 1 - contact / d) (target - h),
 // with the elbow moved by kElbowShare of the hand's step, so that the forearm follows.
 // radius, contact and softness are learnt (metres); strength is the motion gate's g_t
-// (runtime/motion_gate.h), so that B's hands too hold still for an A that stands still,
-// and with ModelConfig::hand_reach_readout g_t sigmoid(w . h_t + b), h_t the encoder's
-// state at frame t, so that the network can reach for a handshake and not for a punch.
+// (runtime/motion_gate.h), so that B's hands too hold still for an A that stands still.
 // The LibTorch generator computes the same in tensor expressions; the runtime and the
 // streaming reactor use this.
-
-#include <vector>
 
 namespace reactgan::runtime {
 
@@ -23,12 +19,6 @@ struct HandReach {
   static constexpr float kNearness = 0.05f;  // metres: the soft minimum's temperature
   static constexpr float kEpsilon = 1e-12f;  // under the square roots, as LibTorch's
   float radius = 0.3f, contact = 0.1f, softness = 0.05f;
-  std::vector<float> readout;  // w, one per encoder unit; empty without the readout
-  float readout_bias = 0;      // b
-
-  // The reach's strength at a frame: the motion gate's, times the readout's share of the
-  // encoder's state there (encoder_state holds readout.size() values) where there is one.
-  float strength(float gate, const float* encoder_state) const;
 
   // One pose of B (SBU's 15 joints x 3, A's normalised frame) beside A's pose at the same
   // frame, in place.

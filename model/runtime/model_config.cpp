@@ -47,8 +47,6 @@ namespace reactgan {
   X(motion_gate_lead) \
   X(hand_reach) \
   X(hand_reach_start_contact) \
-  X(hand_reach_start_radius) \
-  X(hand_reach_readout) \
   X(path_gate) \
   X(return_gate) \
   X(adversarial) \
@@ -161,8 +159,7 @@ double parameter_count(const ModelConfig& c) {
   // The class head (class_loss): a linear map from each frame's encoder state to the classes.
   const double class_head =
       c.class_loss ? (parts + 1) * static_cast<double>(c.class_ids.size()) : 0;
-  const double reach_readout = c.hand_reach_readout ? parts + 1 : 0;  // one unit's linear map
-  return encoder + decoder + attention + discriminator + class_head + reach_readout;
+  return encoder + decoder + attention + discriminator + class_head;
 }
 
 // Ranges of the numbers that train and react use: past them, training diverges or a model
@@ -191,8 +188,6 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
     require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
   require(c.hand_reach_start_contact >= 0.005f && c.hand_reach_start_contact <= 0.5f,
           "field 'hand_reach_start_contact' must be from 0.005 to 0.5 (metres)");
-  require(c.hand_reach_start_radius >= 0.05f && c.hand_reach_start_radius <= 1.5f,
-          "field 'hand_reach_start_radius' must be from 0.05 to 1.5 (metres)");
   require(c.l1_shift >= 0 && c.l1_shift <= 30, "field 'l1_shift' must be from 0 to 30 frames");
   require(c.continuity_k >= 1 && c.continuity_dt >= 1 && c.window >= 0 && c.window_stride >= 1,
           "fields 'continuity_k', 'continuity_dt', 'window_stride' must be at least 1 and "
@@ -291,10 +286,6 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
     throw InputError(at_place(source, 0,
                               "field 'hand_reach' moves SBU's hands (15 joints) as far as the "
                               "motion gate lets B move: it needs 'joints' 15 and 'motion_gate'"));
-  if (config.hand_reach_readout && !config.hand_reach)
-    throw InputError(at_place(source, 0,
-                              "field 'hand_reach_readout' sets the hand reach's strength: it "
-                              "needs 'hand_reach'"));
   if (config.path_gate && (!config.motion_gate || config.joints != 15))
     throw InputError(at_place(source, 0,
                               "field 'path_gate' gates the way of SBU's torso (15 joints) "

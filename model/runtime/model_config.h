@@ -101,14 +101,6 @@ struct ModelConfig {
   // above the 2-4 cm a recorded handshake's hands come to; from 0.05 at 5-6 cm
   // (docs/evaluation.md, "The hand reach's contact").
   float hand_reach_start_contact = 0.1f;
-  // Where training starts the hand reach's learnt radius (metres), within which a hand is
-  // pulled; the runtime reads the learnt one from the weights.
-  float hand_reach_start_radius = 0.3f;
-  // The hand reach's strength at frame t also read from what the encoder has seen of A by
-  // then: the motion gate's g_t times sigmoid(w . h_t + b), h_t the encoder's state at frame
-  // t (w from 0, b from 3), so that B's hands can reach for a handshake's and not for a
-  // punch's. Needs 'hand_reach'; the weights hold w and b ("hand_reach_readout.*").
-  bool hand_reach_readout = false;
   // B's way over the floor gated by A's (a motion-gated model): B's torso's horizontal
   // displacement since its start is kept by g_t = p_t^2 / (p_t^2 + s^2), where p_t is the
   // farthest A's torso has gone over the floor from its first frame up to frame t +

@@ -82,7 +82,6 @@ GeneratorShape read_shape(const std::string& json, const std::string& path) {
   shape.motion_gate = config.motion_gate;
   shape.motion_gate_lead = config.motion_gate_lead;
   shape.hand_reach = config.hand_reach;
-  shape.hand_reach_readout = config.hand_reach_readout;
   shape.path_gate = config.path_gate;
   shape.return_gate = config.return_gate;
   shape.fps = config.fps;
@@ -149,10 +148,6 @@ RuntimeGenerator RuntimeGenerator::load(const std::string& path) {
     w.hand_reach.radius = length("hand_reach_log_radius");
     w.hand_reach.contact = length("hand_reach_log_contact");
     w.hand_reach.softness = length("hand_reach_log_softness");
-  }
-  if (s.hand_reach_readout) {
-    w.hand_reach.readout = tensor(file, path, "hand_reach_readout.weight", {1, encoder}).values;
-    w.hand_reach.readout_bias = tensor(file, path, "hand_reach_readout.bias", {1}).values[0];
   }
   pack_transposes(w);
   return g;
@@ -420,13 +415,12 @@ std::vector<std::vector<float>> RuntimeGenerator::forward(
       out[k] = std::move(poses);
     }
   }
-  if (shape_.motion_gate) gate_motion(a, frames, starts, states, out);
+  if (shape_.motion_gate) gate_motion(a, frames, starts, out);
   return out;
 }
 
 void RuntimeGenerator::gate_motion(const std::vector<const float*>& a, int frames,
                                    const std::vector<const float*>& starts,
-                                   const Eigen::MatrixXf& states,
                                    std::vector<std::vector<float>>& out) const {
   const int dims = shape_.dims();
   for (size_t k = 0; k < out.size(); ++k) {
@@ -443,11 +437,8 @@ void RuntimeGenerator::gate_motion(const std::vector<const float*>& a, int frame
       gate_pose(gate.at(t), start.data(), dims, pose);
       if (shape_.path_gate) gate_path(path_gate.at(t), start.data(), dims, pose);
       if (shape_.return_gate) return_pose(gate.held(t), start.data(), dims, pose);
-      if (shape_.hand_reach) {
-        const float* state = states.col(static_cast<Eigen::Index>(k) * frames + t).data();
-        weights_.hand_reach.apply(weights_.hand_reach.strength(gate.at(t), state),
-                                  a[k] + static_cast<size_t>(t) * dims, pose);
-      }
+      if (shape_.hand_reach)
+        weights_.hand_reach.apply(gate.at(t), a[k] + static_cast<size_t>(t) * dims, pose);
     }
   }
 }

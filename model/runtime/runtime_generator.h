@@ -32,7 +32,6 @@ struct GeneratorShape {
   bool motion_gate = false;          // B's motion gated by A's (runtime/motion_gate.h)
   int motion_gate_lead = 0;          // frames
   bool hand_reach = false;           // B's hands reach A's (runtime/hand_reach.h)
-  bool hand_reach_readout = false;   // its strength also read from the encoder's state
   bool path_gate = false;            // B's path gated by A's torso's (runtime/motion_gate.h)
   bool return_gate = false;          // B's pose eases back as A's does (runtime/motion_gate.h)
   float fps = 15.0f;                 // the frame rate it was trained at (SBU's without one)
@@ -121,7 +120,7 @@ class RuntimeGenerator {
   // (shape().return_gate), and B's hands reach A's as far as the motion gate lets B move
   // (shape().hand_reach).
   void gate_motion(const std::vector<const float*>& a, int frames,
-                   const std::vector<const float*>& starts, const Eigen::MatrixXf& states,
+                   const std::vector<const float*>& starts,
                    std::vector<std::vector<float>>& out) const;
   // The decoder's input before step 0: [x_hat(-1) ; context ; (a_t) ; (z) ; (placement)]
   // per sequence; b_frames[k] receives sequence k's frame for a b_frame model.

@@ -118,9 +118,7 @@ std::vector<float> StreamingReactor::decode_step(int visible) {
   if (s.motion_gate) gate_pose(gate_.at(decoded_), start_.data(), s.dims(), pose.data());
   if (s.path_gate) gate_path(path_gate_.at(decoded_), start_.data(), s.dims(), pose.data());
   if (s.return_gate) return_pose(gate_.held(decoded_), start_.data(), s.dims(), pose.data());
-  if (s.hand_reach)
-    w.hand_reach.apply(w.hand_reach.strength(gate_.at(decoded_), states_.col(decoded_).data()),
-                       a_.col(decoded_).data(), pose.data());
+  if (s.hand_reach) w.hand_reach.apply(gate_.at(decoded_), a_.col(decoded_).data(), pose.data());
   ++decoded_;
   std::vector<float> world(s.dims());
   for (int j = 0; j < s.joints; ++j) {

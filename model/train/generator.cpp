@@ -64,22 +64,15 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.path_gate)
     path_gate_log_scale =
         register_parameter("path_gate_log_scale", torch::full({1}, std::log(0.03f)));
-  // From the config's starts: a hand within 30 cm of A's closes to 10 cm.
+  // From runtime::HandReach's defaults: a hand within 30 cm of A's closes to 10 cm.
   if (config.hand_reach) {
     const runtime::HandReach reach;
-    hand_reach_log_radius = register_parameter(
-        "hand_reach_log_radius", torch::full({1}, std::log(config.hand_reach_start_radius)));
+    hand_reach_log_radius =
+        register_parameter("hand_reach_log_radius", torch::full({1}, std::log(reach.radius)));
     hand_reach_log_contact = register_parameter(
         "hand_reach_log_contact", torch::full({1}, std::log(config.hand_reach_start_contact)));
     hand_reach_log_softness =
         register_parameter("hand_reach_log_softness", torch::full({1}, std::log(reach.softness)));
-  }
-  // From sigmoid(3) = 0.95 for every state: the reach starts as it is without the readout.
-  if (config.hand_reach_readout) {
-    hand_reach_readout = register_module("hand_reach_readout", torch::nn::Linear(encoder_dim, 1));
-    torch::NoGradGuard no_grad;
-    hand_reach_readout->weight.zero_();
-    hand_reach_readout->bias.fill_(3.0f);
   }
 }
 
@@ -180,13 +173,6 @@ torch::Tensor ReactionGeneratorImpl::held_share(const torch::Tensor& body_away,
   const float floor = runtime::MotionGate::kHeldFloor;
   return torch::where(most > floor, now / most.clamp_min(floor), torch::ones_like(most))
       .unsqueeze(2);
-}
-
-torch::Tensor ReactionGeneratorImpl::reach_strength(const torch::Tensor& gate,
-                                                    const torch::Tensor& encoded) const {
-  if (!hand_reach_readout) return gate;
-  return gate * torch::sigmoid(
-                    torch::linear(encoded, hand_reach_readout->weight, hand_reach_readout->bias));
 }
 
 torch::Tensor ReactionGeneratorImpl::reach_hands(const torch::Tensor& b, const torch::Tensor& a,
@@ -297,7 +283,7 @@ GeneratorOutput ReactionGeneratorImpl::forward(const torch::Tensor& a, const tor
   out.poses = origin + gate * (out.poses - origin);
   if (config.path_gate) out.poses = gate_path(out.poses, origin, path_gate(a, mask));
   if (config.return_gate) out.poses = return_pose(out.poses, origin, held_share(away, mask));
-  if (config.hand_reach) out.poses = reach_hands(out.poses, a, reach_strength(gate, out.encoded));
+  if (config.hand_reach) out.poses = reach_hands(out.poses, a, gate);
   return out;
 }
 

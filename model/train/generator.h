@@ -45,9 +45,6 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   // the motion gate [B, T, 1] (runtime/hand_reach.h).
   torch::Tensor reach_hands(const torch::Tensor& b, const torch::Tensor& a,
                             const torch::Tensor& gate) const;
-  // The reach's strength [B, T, 1]: the motion gate's, times the readout's share of the
-  // encoder's states [B, T, E] with config.hand_reach_readout (runtime::HandReach::strength).
-  torch::Tensor reach_strength(const torch::Tensor& gate, const torch::Tensor& encoded) const;
   // The learnt lengths (the gates' scales, the hand reach's), those of the above the config
   // has; the rest of parameters() is the network's weights (config.structure_learning_rate).
   std::vector<torch::Tensor> structural_parameters() const;
@@ -93,8 +90,6 @@ struct ReactionGeneratorImpl : torch::nn::Module {
   torch::Tensor path_gate_log_scale;      // [1], log metres; with config.path_gate
   // [1] each, log metres; with config.hand_reach (runtime/hand_reach.h)
   torch::Tensor hand_reach_log_radius, hand_reach_log_contact, hand_reach_log_softness;
-  // The reach's strength from the encoder's state; with config.hand_reach_readout.
-  torch::nn::Linear hand_reach_readout{nullptr};
   int64_t encoder_dim = 0;
   // The part encoders and the attentive decoder loop each run as one operation with a
   // hand-written backward pass (train/internal/fused_encoder.h, fused_decoder.h); false:

@@ -146,15 +146,6 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "(0.1; at 0.05 the handshake's hands come 1-1.5 cm closer on SBU's held-out "
                   "people at an AFD 0.0001-0.0004 higher)")
       ->check(CLI::Range(0.005f, 0.5f));
-  command
-      .add_option("--hand-radius", o.hand_radius,
-                  "where training starts the hand reach's learnt radius, in metres (0.3): "
-                  "how far from A's hand B's hand is still pulled")
-      ->check(CLI::Range(0.05f, 1.5f));
-  command.add_flag("--hand-readout", o.hand_readout,
-                   "the hand reach's strength at each frame also read from what the encoder "
-                   "has seen of A by then, so that B's hands can reach for a handshake's and "
-                   "not for a punch's");
   command.add_flag("--no-hand-reach", o.no_hand_reach,
                    "B's hands go where the decoder puts them (the default models before "
                    "2026-12-21's second session)");
@@ -369,16 +360,13 @@ void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
   const bool sbu_joints = config.motion_gate && config.joints == 15;
   if (sbu_joints && !o.no_path_gate) config.path_gate = true;
   if (sbu_joints && !o.no_hand_reach) config.hand_reach = true;
-  for (const auto& [asked, option] :
-       {std::pair{o.hand_contact > 0, "--hand-contact"},
-        std::pair{o.hand_radius > 0, "--hand-radius"}, std::pair{o.hand_readout, "--hand-readout"}})
-    if (asked && !config.hand_reach)
-      throw InputError(std::string(option) +
-                       ": this model has no hand reach (it needs the motion gate and SBU's 15 "
-                       "joints; drop --no-hand-reach)");
-  if (o.hand_contact > 0) config.hand_reach_start_contact = o.hand_contact;
-  if (o.hand_radius > 0) config.hand_reach_start_radius = o.hand_radius;
-  if (o.hand_readout) config.hand_reach_readout = true;
+  if (o.hand_contact > 0) {
+    if (!config.hand_reach)
+      throw InputError(
+          "--hand-contact: this model has no hand reach (it needs the motion gate and SBU's 15 "
+          "joints; drop --no-hand-reach)");
+    config.hand_reach_start_contact = o.hand_contact;
+  }
 }
 
 }  // namespace

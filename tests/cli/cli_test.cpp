@@ -208,15 +208,14 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
 
 TEST_CASE(
     "train --decoder-frame b with the reach loss, the class head, a shift-tolerant L1 and the "
-    "hand reach's contact, radius and readout trains a model that reacts",
+    "hand reach's contact trains a model that reacts",
     "[cli]") {
   TempDir dir;
   const std::string model = dir.file("model");
   const Result train =
       run("train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
           "--losses adv,dm,skl,con,l1,articulation,reach,class --reach-weight 5 "
-          "--class-weight 0.3 --l1-shift 2 --hand-contact 0.05 --hand-radius 0.5 --hand-readout "
-          "--out " +
+          "--class-weight 0.3 --l1-shift 2 --hand-contact 0.05 --out " +
           model);
   INFO(train.output);
   REQUIRE(train.status == 0);
@@ -229,8 +228,6 @@ TEST_CASE(
   CHECK(config["l1_shift"] == 2);
   CHECK(config["hand_reach"] == true);
   CHECK(config["hand_reach_start_contact"] == Approx(0.05));
-  CHECK(config["hand_reach_start_radius"] == Approx(0.5));
-  CHECK(config["hand_reach_readout"] == true);
   // The default gates B's motion by A's, seeing A two frames ahead, and B's way over the
   // floor by A's torso's.
   CHECK(config["motion_gate"] == true);
@@ -263,10 +260,6 @@ TEST_CASE(
           dir.file("y"));
   CHECK(no_reach.status != 0);
   CHECK_THAT(no_reach.output, Catch::Contains("--hand-contact"));
-  const Result no_readout =
-      run("train --preset tiny --epochs 1 --no-hand-reach --hand-readout --out " + dir.file("z"));
-  CHECK(no_readout.status != 0);
-  CHECK_THAT(no_readout.output, Catch::Contains("--hand-readout"));
   const Result bad = run("train --preset tiny --epochs 1 --decoder-frame c --out " + dir.file("x"));
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Catch::Contains("--decoder-frame"));
