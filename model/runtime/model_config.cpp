@@ -71,6 +71,8 @@ namespace reactgan {
   X(ground_weight) \
   X(motion_loss) \
   X(motion_weight) \
+  X(peak_speed_loss) \
+  X(peak_speed_weight) \
   X(velocity_loss) \
   X(velocity_weight) \
   X(timing_loss) \
@@ -181,10 +183,11 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   require(c.structure_learning_rate >= 0 && c.structure_learning_rate <= 1,
           "field 'structure_learning_rate' must be from 0 (learning_rate) to 1");
   require(c.real_label > 0 && c.real_label <= 1, "field 'real_label' must be in (0, 1]");
-  for (float weight : {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight,
-                       c.interaction_weight, c.interaction_reach, c.ground_weight, c.motion_weight,
-                       c.velocity_weight, c.timing_weight, c.articulation_weight, c.reach_weight,
-                       c.class_weight, c.diversity_weight, c.diversity_target})
+  for (float weight :
+       {c.alpha, c.beta, c.gamma, c.continuity_lambda, c.l2_weight, c.interaction_weight,
+        c.interaction_reach, c.ground_weight, c.motion_weight, c.peak_speed_weight,
+        c.velocity_weight, c.timing_weight, c.articulation_weight, c.reach_weight, c.class_weight,
+        c.diversity_weight, c.diversity_target})
     require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
   require(c.hand_reach_start_contact >= 0.005f && c.hand_reach_start_contact <= 0.5f,
           "field 'hand_reach_start_contact' must be from 0.005 to 0.5 (metres)");

@@ -153,6 +153,9 @@ struct ModelConfig {
   // train/losses.h's motion_loss and velocity_loss.
   bool motion_loss = false;
   float motion_weight = 1.0f;
+  // train/losses.h's peak_speed_loss: B's fastest moment as fast as the recording's.
+  bool peak_speed_loss = false;
+  float peak_speed_weight = 1.0f;
   bool velocity_loss = false;
   float velocity_weight = 1.0f;
   // The shape of B's movement over the clip against the recording's, whatever its size

@@ -108,6 +108,41 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
   return frame_mean((step(predicted) - step(truth)).abs().sum(2), both_real);
 }
 
+namespace {
+
+constexpr int kSpeedWindow = 5;  // frames: core/reaction_metrics.h's smoothing
+
+// Poses [B, T, D] averaged over each full window of kSpeedWindow frames [B, T - 4, D].
+torch::Tensor window_mean(const torch::Tensor& x) {
+  const int64_t windows = x.size(1) - kSpeedWindow + 1;
+  torch::Tensor sum = x.narrow(1, 0, windows);
+  for (int k = 1; k < kSpeedWindow; ++k) sum = sum + x.narrow(1, k, windows);
+  return sum / static_cast<float>(kSpeedWindow);
+}
+
+}  // namespace
+
+torch::Tensor peak_speed_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                              const torch::Tensor& mask) {
+  const int64_t steps = predicted.size(1) - kSpeedWindow;
+  if (steps < 1) return torch::zeros({}, predicted.options());
+  // A smoothed frame is real where its whole window is; a step where both its frames are.
+  const torch::Tensor real_window = window_mean(mask.unsqueeze(2)).squeeze(2).eq(1.0f);
+  const torch::Tensor real_step =
+      (real_window.narrow(1, 1, steps) & real_window.narrow(1, 0, steps)).to(predicted.dtype());
+  const double joints = static_cast<double>(predicted.size(2)) / 3.0;
+  auto peak = [&](const torch::Tensor& poses) {  // [B]
+    const torch::Tensor smooth = joints_of(window_mean(poses));
+    const torch::Tensor step = smooth.narrow(1, 1, steps) - smooth.narrow(1, 0, steps);
+    // The epsilon inside the root: a B that stands still has a finite gradient.
+    const torch::Tensor speed = (step.pow(2).sum(3) + 1e-10).sqrt().mean(2);  // [B, steps]
+    return std::get<0>((speed * real_step).max(1));
+  };
+  const torch::Tensor clips = (real_step.sum(1) > 0).to(predicted.dtype());  // [B]
+  const torch::Tensor per_clip = joints * (peak(predicted) - peak(truth)).abs();
+  return (per_clip * clips).sum() / clips.sum().clamp_min(1.0f);
+}
+
 torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                           const torch::Tensor& mask, bool about_torso,
                           const torch::Tensor& clip_weights) {

@@ -53,6 +53,15 @@ torch::Tensor articulation_loss(const torch::Tensor& predicted, const torch::Ten
 torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                             const torch::Tensor& mask);
 
+// L_peak = J |s_hat - s|, per clip over the batch's clips that have a real step after the
+// smoothing: s is the clip's peak speed, the largest mean joint step (metres per frame) of B
+// averaged over 5 frames (core/reaction_metrics.h's peak speed, with only full windows).
+// Timing-free and direction-free: L1 frame by frame rewards a B whose uncertain step is
+// spread over the clip, a slow drift at half the recording's peak speed; this asks only
+// that B's fastest moment is as fast as the person's, whenever it comes.
+torch::Tensor peak_speed_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
+                              const torch::Tensor& mask);
+
 // L_time = 1 - corr(m_hat, m), per clip over its real frames, averaged over the batch; m_t is
 // the mean distance of B's joints from B's first frame at t. The shape of B's movement over
 // the clip, whatever its size: L1 is lowest for a B that drifts at an even rate whatever A

@@ -501,7 +501,8 @@ torch::Tensor paper_terms(const ModelConfig& config, const Batch& batch,
 }
 
 // The terms beyond the paper's that ask B to react as the recording does: contact,
-// squared error, ground, motion, velocity, timing, articulation and the class head.
+// squared error, ground, motion, velocity, timing, articulation, the class head and the
+// peak speed.
 torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, const Batch& batch,
                              const GeneratorOutput& generated, const torch::Tensor& fit_mask) {
   const torch::Tensor& generated_b = generated.poses;
@@ -528,6 +529,8 @@ torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, co
     terms =
         terms + config.class_weight * class_loss(state.generator->class_logits(generated.encoded),
                                                  batch.labels, batch.mask);
+  if (config.peak_speed_loss)
+    terms = terms + config.peak_speed_weight * peak_speed_loss(generated_b, batch.b, fit_mask);
   return terms;
 }
 

@@ -38,12 +38,14 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
           "steps against the recording's), timing (the shape of B's movement over the clip "
           "against the recording's, whatever its size), articulation (the pose about B's torso "
           "against the recording's, apart from B's path), reach (B's closest hand "
-          "approach to A's hands against the recording's, where those meet) and class (A's "
-          "class told from each frame's encoder state by a head used only in training); "
+          "approach to A's hands against the recording's, where those meet), class (A's "
+          "class told from each frame's encoder state by a head used only in training) and "
+          "peak (B's fastest moment, over 5 frames, as fast as the recording's, whenever it "
+          "comes); "
           "e.g. --losses l1")
       ->delimiter(',')
       ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground", "motion",
-                             "velocity", "timing", "articulation", "reach", "class"}))
+                             "velocity", "timing", "articulation", "reach", "class", "peak"}))
       ->capture_default_str();
   command
       .add_option("--condition", o.condition,
@@ -87,6 +89,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--motion-weight", o.motion_weight, "weight of --losses ...,motion (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command.add_option("--velocity-weight", o.velocity_weight, "weight of --losses ...,velocity (1)")
+      ->check(CLI::Range(0.0f, 1000.0f));
+  command.add_option("--peak-weight", o.peak_weight, "weight of --losses ...,peak (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--timing-weight", o.timing_weight,
@@ -391,6 +395,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.articulation_loss = has("articulation");
   config.reach_loss = has("reach");
   config.class_loss = has("class");
+  config.peak_speed_loss = has("peak");
   config.condition = o.condition;
   config.decode = o.decode;
   if (o.paper) {
@@ -398,7 +403,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
     config.interaction_loss = config.ground_loss = config.l2_loss = false;
     config.motion_loss = config.velocity_loss = config.articulation_loss = false;
     config.timing_loss = false;
-    config.reach_loss = config.class_loss = false;
+    config.reach_loss = config.class_loss = config.peak_speed_loss = false;
   }
   if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
       !config.l1_loss && !has("l2"))
@@ -434,6 +439,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;
   if (o.motion_weight >= 0) config.motion_weight = o.motion_weight;
   if (o.velocity_weight >= 0) config.velocity_weight = o.velocity_weight;
+  if (o.peak_weight >= 0) config.peak_speed_weight = o.peak_weight;
   apply_timing_options(o, config);
   if (o.articulation_weight >= 0) config.articulation_weight = o.articulation_weight;
   if (o.reach_weight >= 0) config.reach_weight = o.reach_weight;

@@ -64,7 +64,7 @@ struct ModelOptions {
   bool variety = false;     // --variety: the sampler's recording terms on the closer sample
   int variety_samples = 2;  // --variety-samples: samples per clip under --variety
   float motion_weight = -1, velocity_weight = -1, timing_weight = -1, articulation_weight = -1,
-        class_weight = -1, reach_weight = -1;
+        class_weight = -1, reach_weight = -1, peak_weight = -1;
   std::string timing_of;  // --timing-of body|pose: the timing term's movement curve
   std::vector<std::string> timing_classes;  // --timing-classes: the clips it shapes
   // --attention-prior SIGMA (frames); 0: the paper's attention. 2 (0.13 s at 15 fps): on SBU's

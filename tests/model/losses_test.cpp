@@ -173,6 +173,43 @@ TEST_CASE("velocity loss compares frame-to-frame steps, padding ignored", "[mode
   CHECK(velocity_loss(standing, walk, one_pair).item<float>() == Approx(15 * 0.1).epsilon(1e-4));
 }
 
+TEST_CASE("peak speed loss compares B's fastest moment over 5 frames, whenever it comes",
+          "[model][losses]") {
+  // Every joint holds, steps 0.1 m a frame along +x for frames 4-8, then holds (12 frames).
+  auto burst = [](int from) {
+    return poses(12, [from](int t, int j) {
+      return std::tuple{0.1f * std::clamp(t - from, 0, 4) + j, 0.0f, 0.0f};
+    });
+  };
+  const torch::Tensor person = burst(4), later = burst(6);
+  const torch::Tensor standing = poses(12, [](int, int j) {
+    return std::tuple{float(j), 0.0f, 0.0f};
+  });
+  const torch::Tensor mask = torch::ones({1, 12});
+  // The same burst two frames later costs nothing: the term does not ask when.
+  CHECK(peak_speed_loss(later, person, mask).item<float>() == Approx(0.0).margin(1e-5));
+  // Averaged over 5 frames the burst's positions are 0, 0.02, 0.06, 0.12, 0.2, 0.28, 0.34
+  // and 0.38 m: its fastest smoothed step is 0.08 m, which standing still misses at each
+  // of the 15 joints.
+  CHECK(peak_speed_loss(standing, person, mask).item<float>() == Approx(15 * 0.08).epsilon(1e-3));
+  // Padding does not count: with only frames 0-5 real, the step from the window of frames
+  // 0-4 to that of 1-5 (0 to 0.02 m) is all there is.
+  const torch::Tensor short_mask = torch::cat({torch::ones({1, 6}), torch::zeros({1, 6})}, 1);
+  CHECK(peak_speed_loss(standing, person, short_mask).item<float>() ==
+        Approx(15 * 0.02).epsilon(1e-3));
+  // A clip too short for a full step scores 0; a still B has a finite gradient.
+  CHECK(
+      peak_speed_loss(standing, person, torch::cat({torch::ones({1, 5}), torch::zeros({1, 7})}, 1))
+          .item<float>() == 0.0f);
+  const torch::Tensor leaf = standing.clone().requires_grad_(true);
+  peak_speed_loss(leaf, person, mask).backward();
+  CHECK(torch::isfinite(leaf.grad()).all().item<bool>());
+  // A B that moves a little is pulled towards the person's peak.
+  const torch::Tensor slow = (burst(4) * 0.5f + standing * 0.5f).clone().requires_grad_(true);
+  peak_speed_loss(slow, person, mask).backward();
+  CHECK(slow.grad().abs().sum().item<float>() > 0.0f);
+}
+
 TEST_CASE("timing loss compares when B moves and not how far", "[model][losses]") {
   // B's right hand rises and falls back over six frames (movement 0 1 2 2 1 0 x 0.1 m / 15).
   const std::vector<float> bump = {0, 1, 2, 2, 1, 0};
