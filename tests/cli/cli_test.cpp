@@ -207,16 +207,16 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
 }
 
 TEST_CASE(
-    "train --decoder-frame b with the reach loss, the class head, a shift-tolerant L1 and the "
-    "hand reach's contact trains a model that reacts",
+    "train --decoder-frame b with the reach loss, the class head, a shift-tolerant L1, the "
+    "hand reach's contact and the peak speed term trains a model that reacts",
     "[cli]") {
   TempDir dir;
   const std::string model = dir.file("model");
-  const Result train =
-      run("train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
-          "--losses adv,dm,skl,con,l1,articulation,reach,class --reach-weight 5 "
-          "--class-weight 0.3 --l1-shift 2 --hand-contact 0.05 --out " +
-          model);
+  const Result train = run(
+      "train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
+      "--losses adv,dm,skl,con,l1,articulation,reach,class,peak --reach-weight 5 --peak-weight 2 "
+      "--class-weight 0.3 --l1-shift 2 --hand-contact 0.05 --out " +
+      model);
   INFO(train.output);
   REQUIRE(train.status == 0);
   const nlohmann::json config = nlohmann::json::parse(std::ifstream(model + "/config.json"));
@@ -226,6 +226,8 @@ TEST_CASE(
   CHECK(config["class_loss"] == true);
   CHECK(config["class_weight"] == Approx(0.3));
   CHECK(config["l1_shift"] == 2);
+  CHECK(config["peak_speed_loss"] == true);
+  CHECK(config["peak_speed_weight"] == Approx(2.0));
   CHECK(config["hand_reach"] == true);
   CHECK(config["hand_reach_start_contact"] == Approx(0.05));
   // The default gates B's motion by A's, seeing A two frames ahead, and B's way over the
@@ -244,7 +246,7 @@ TEST_CASE(
 
   // The paper's mode keeps the paper's frame; an unknown frame is refused by name.
   REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --paper "
-              "--decoder-frame b --losses adv,dm,skl,con,l1,class --l1-shift 2 --out " +
+              "--decoder-frame b --losses adv,dm,skl,con,l1,class,peak --l1-shift 2 --out " +
               dir.file("paper"))
               .status == 0);
   const nlohmann::json paper = nlohmann::json::parse(std::ifstream(dir.file("paper/config.json")));
@@ -253,6 +255,7 @@ TEST_CASE(
   CHECK(paper["path_gate"] == false);
   CHECK(paper["class_loss"] == false);
   CHECK(paper["l1_shift"] == 0);
+  CHECK(paper["peak_speed_loss"] == false);
   // A contact for a model without the hand reach is refused by name.
   const Result no_reach =
       run("train --preset tiny --epochs 1 --no-hand-reach --hand-contact 0.05 "
