@@ -73,6 +73,7 @@ namespace reactgan {
   X(motion_weight) \
   X(peak_speed_loss) \
   X(peak_speed_weight) \
+  X(peak_classes) \
   X(velocity_loss) \
   X(velocity_weight) \
   X(timing_loss) \
@@ -202,6 +203,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
   for (int id : c.class_ids) require(id >= 0 && id <= 1000, "field 'class_ids' holds a bad id");
   for (int id : c.timing_classes)
     require(id >= 0 && id <= 1000, "field 'timing_classes' holds a bad id");
+  for (int id : c.peak_classes)
+    require(id >= 0 && id <= 1000, "field 'peak_classes' holds a bad id");
   for (float warp : c.time_warps)
     require(warp >= 0.25f && warp <= 4, "field 'time_warps' holds a factor outside 0.25-4");
   require(c.sensor_noise >= 0 && c.sensor_noise <= 0.5f,

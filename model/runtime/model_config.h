@@ -156,6 +156,8 @@ struct ModelConfig {
   // train/losses.h's peak_speed_loss: B's fastest moment as fast as the recording's.
   bool peak_speed_loss = false;
   float peak_speed_weight = 1.0f;
+  // The classes (SBU ids) whose clips the peak speed term asks to be fast; empty: every class.
+  std::vector<int> peak_classes;
   bool velocity_loss = false;
   float velocity_weight = 1.0f;
   // The shape of B's movement over the clip against the recording's, whatever its size

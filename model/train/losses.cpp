@@ -123,7 +123,7 @@ torch::Tensor window_mean(const torch::Tensor& x) {
 }  // namespace
 
 torch::Tensor peak_speed_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                              const torch::Tensor& mask) {
+                              const torch::Tensor& mask, const torch::Tensor& clip_weights) {
   const int64_t steps = predicted.size(1) - kSpeedWindow;
   if (steps < 1) return torch::zeros({}, predicted.options());
   // A smoothed frame is real where its whole window is; a step where both its frames are.
@@ -138,7 +138,8 @@ torch::Tensor peak_speed_loss(const torch::Tensor& predicted, const torch::Tenso
     const torch::Tensor speed = (step.pow(2).sum(3) + 1e-10).sqrt().mean(2);  // [B, steps]
     return std::get<0>((speed * real_step).max(1));
   };
-  const torch::Tensor clips = (real_step.sum(1) > 0).to(predicted.dtype());  // [B]
+  torch::Tensor clips = (real_step.sum(1) > 0).to(predicted.dtype());  // [B]
+  if (clip_weights.defined()) clips = clips * clip_weights;
   const torch::Tensor per_clip = joints * (peak(predicted) - peak(truth)).abs();
   return (per_clip * clips).sum() / clips.sum().clamp_min(1.0f);
 }

@@ -58,9 +58,10 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
 // averaged over 5 frames (core/reaction_metrics.h's peak speed, with only full windows).
 // Timing-free and direction-free: L1 frame by frame rewards a B whose uncertain step is
 // spread over the clip, a slow drift at half the recording's peak speed; this asks only
-// that B's fastest moment is as fast as the person's, whenever it comes.
+// that B's fastest moment is as fast as the person's, whenever it comes. clip_weights [B]
+// (optional) weigh the clips, as timing_loss's (ModelConfig::peak_classes).
 torch::Tensor peak_speed_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                              const torch::Tensor& mask);
+                              const torch::Tensor& mask, const torch::Tensor& clip_weights = {});
 
 // L_time = 1 - corr(m_hat, m), per clip over its real frames, averaged over the batch; m_t is
 // the mean distance of B's joints from B's first frame at t. The shape of B's movement over

@@ -453,18 +453,19 @@ struct GeneratorLosses {
   ReachTerm reach;  // not in total: its mean is over the whole batch (reach_of_batch)
 };
 
-// Each clip's weight in the timing term: 1 for a clip of config.timing_classes (every clip
-// when it is empty: undefined, the plain mean), else 0.
-torch::Tensor timing_clip_weights(const ModelConfig& config, const torch::Tensor& labels) {
-  if (config.timing_classes.empty()) return {};
+// Each clip's weight in a term that classes choose (config.timing_classes, peak_classes): 1
+// for a clip of those classes (every clip when there are none: undefined, the plain mean),
+// else 0.
+torch::Tensor class_clip_weights(const ModelConfig& config, const std::vector<int>& classes,
+                                 const torch::Tensor& labels) {
+  if (classes.empty()) return {};
   const torch::Tensor index = labels.to(torch::kCPU).to(torch::kLong).contiguous();
   std::vector<float> weights(static_cast<size_t>(index.numel()), 0.0f);
   for (int64_t i = 0; i < index.numel(); ++i) {
     const int64_t label = index.data_ptr<int64_t>()[i];
     if (label < 0 || label >= static_cast<int64_t>(config.class_ids.size())) continue;
     const int id = config.class_ids[static_cast<size_t>(label)];
-    weights[static_cast<size_t>(i)] =
-        std::count(config.timing_classes.begin(), config.timing_classes.end(), id) ? 1.0f : 0.0f;
+    weights[static_cast<size_t>(i)] = std::count(classes.begin(), classes.end(), id) ? 1.0f : 0.0f;
   }
   return torch::tensor(weights).to(labels.device());
 }
@@ -519,9 +520,10 @@ torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, co
   if (config.velocity_loss)
     terms = terms + config.velocity_weight * velocity_loss(generated_b, batch.b, fit_mask);
   if (config.timing_loss)
-    terms = terms + config.timing_weight * timing_loss(generated_b, batch.b, fit_mask,
-                                                       config.timing_about_torso,
-                                                       timing_clip_weights(config, batch.labels));
+    terms =
+        terms + config.timing_weight *
+                    timing_loss(generated_b, batch.b, fit_mask, config.timing_about_torso,
+                                class_clip_weights(config, config.timing_classes, batch.labels));
   if (config.articulation_loss)
     terms = terms + config.articulation_weight *
                         articulation_loss(generated_b, batch.b, fit_mask, config.l1_shift);
@@ -530,7 +532,10 @@ torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, co
         terms + config.class_weight * class_loss(state.generator->class_logits(generated.encoded),
                                                  batch.labels, batch.mask);
   if (config.peak_speed_loss)
-    terms = terms + config.peak_speed_weight * peak_speed_loss(generated_b, batch.b, fit_mask);
+    terms =
+        terms + config.peak_speed_weight *
+                    peak_speed_loss(generated_b, batch.b, fit_mask,
+                                    class_clip_weights(config, config.peak_classes, batch.labels));
   return terms;
 }
 

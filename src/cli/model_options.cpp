@@ -93,6 +93,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--peak-weight", o.peak_weight, "weight of --losses ...,peak (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
+      .add_option("--peak-classes", o.peak_classes,
+                  "the classes whose clips --losses ...,peak asks to be fast, e.g. "
+                  "kick,push,punch (default: every class)")
+      ->delimiter(',');
+  command
       .add_option("--timing-weight", o.timing_weight,
                   "weight of --losses ...,timing (5; one minus the correlation of B's movement "
                   "curve with the recording's)")
@@ -284,6 +289,19 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
 
 namespace {
 
+// SBU's ids of the classes an option names; an unknown name is refused by the option's name.
+std::vector<int> class_ids_of(const std::vector<std::string>& names, const std::string& option) {
+  std::vector<int> ids;
+  for (const std::string& name : names) {
+    const int id = sbu_format::class_id_from_name(name);
+    if (id == 0)
+      throw InputError(option + ": unknown class '" + name +
+                       "' (give names such as kick, push, punch, or SBU ids)");
+    ids.push_back(id);
+  }
+  return ids;
+}
+
 // --timing-weight, --timing-of and --timing-classes shape the timing term; the last two
 // are refused without it, and an unknown class is refused by name.
 void apply_timing_options(const ModelOptions& o, ModelConfig& config) {
@@ -303,13 +321,18 @@ void apply_timing_options(const ModelOptions& o, ModelConfig& config) {
   if (!o.timing_classes.empty() && !config.timing_loss)
     throw InputError(
         "--timing-classes chooses the clips of the timing term: add timing to --losses");
-  for (const std::string& name : o.timing_classes) {
-    const int id = sbu_format::class_id_from_name(name);
-    if (id == 0)
-      throw InputError("--timing-classes: unknown class '" + name +
-                       "' (give names such as kick, push, punch, or SBU ids)");
-    config.timing_classes.push_back(id);
-  }
+  config.timing_classes = class_ids_of(o.timing_classes, "--timing-classes");
+}
+
+// --peak-weight and --peak-classes shape the peak speed term; the classes are refused
+// without it, and an unknown class by name.
+void apply_peak_options(const ModelOptions& o, ModelConfig& config) {
+  if (o.peak_weight >= 0) config.peak_speed_weight = o.peak_weight;
+  if (!o.peak_classes.empty() && !config.peak_speed_loss)
+    throw InputError(
+        "--peak-classes chooses the clips of the peak speed term: add peak to "
+        "--losses");
+  config.peak_classes = class_ids_of(o.peak_classes, "--peak-classes");
 }
 
 // The motion gate is on for every model with B's start (measured on SBU's held-out people,
@@ -439,8 +462,8 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   if (o.ground_weight >= 0) config.ground_weight = o.ground_weight;
   if (o.motion_weight >= 0) config.motion_weight = o.motion_weight;
   if (o.velocity_weight >= 0) config.velocity_weight = o.velocity_weight;
-  if (o.peak_weight >= 0) config.peak_speed_weight = o.peak_weight;
   apply_timing_options(o, config);
+  apply_peak_options(o, config);
   if (o.articulation_weight >= 0) config.articulation_weight = o.articulation_weight;
   if (o.reach_weight >= 0) config.reach_weight = o.reach_weight;
   if (o.class_weight >= 0) config.class_weight = o.class_weight;

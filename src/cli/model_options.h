@@ -67,6 +67,7 @@ struct ModelOptions {
         class_weight = -1, reach_weight = -1, peak_weight = -1;
   std::string timing_of;  // --timing-of body|pose: the timing term's movement curve
   std::vector<std::string> timing_classes;  // --timing-classes: the clips it shapes
+  std::vector<std::string> peak_classes;    // --peak-classes: the clips the peak term asks
   // --attention-prior SIGMA (frames); 0: the paper's attention. 2 (0.13 s at 15 fps): on SBU's
   // seven leave-one-subject-out units, the same mean AFD as none, every unit below "still"
   // (none: one above), attention following A in time (docs/evaluation.md).

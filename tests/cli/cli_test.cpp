@@ -1324,6 +1324,29 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
+TEST_CASE("train --peak-classes chooses the clips of the peak speed term", "[cli]") {
+  TempDir dir;
+  const nlohmann::json config = tiny_trained_config(
+      "--losses adv,dm,skl,con,l1,peak --peak-weight 3 --peak-classes kick,push,punch",
+      dir.file("m"));
+  CHECK(config["peak_speed_loss"] == true);
+  CHECK(config["peak_speed_weight"] == 3.0);
+  CHECK(config["peak_classes"] == std::vector<int>{3, 4, 8});  // SBU's ids
+  for (const std::string& options :
+       {std::string("--losses adv,dm,skl,con,l1 --peak-classes kick"),
+        std::string("--losses adv,l1,peak --peak-classes kick,dance")}) {
+    const Result refused =
+        run("train --out " + dir.file("x") + " --epochs 1 --preset tiny " + options);
+    INFO(options);
+    CHECK(refused.status != 0);
+    CHECK_THAT(refused.output, Catch::Contains("--peak-classes"));
+    CHECK_THAT(refused.output, Catch::Contains(options.find("dance") != std::string::npos
+                                                   ? "'dance'"
+                                                   : "add peak to --losses"));
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
+}
+
 TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each needs the gate",
           "[cli]") {
   TempDir dir;

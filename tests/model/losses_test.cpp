@@ -201,6 +201,16 @@ TEST_CASE("peak speed loss compares B's fastest moment over 5 frames, whenever i
   CHECK(
       peak_speed_loss(standing, person, torch::cat({torch::ones({1, 5}), torch::zeros({1, 7})}, 1))
           .item<float>() == 0.0f);
+  // Weighed per clip (train --peak-classes): a clip of weight 0 does not count.
+  const torch::Tensor two_b = torch::cat({standing, person}),
+                      two_truth = torch::cat({person, person});
+  const torch::Tensor two_masks = torch::ones({2, 12});
+  CHECK(peak_speed_loss(two_b, two_truth, two_masks).item<float>() ==
+        Approx(15 * 0.08 / 2).epsilon(1e-3));
+  CHECK(peak_speed_loss(two_b, two_truth, two_masks, torch::tensor({1.0f, 0.0f})).item<float>() ==
+        Approx(15 * 0.08).epsilon(1e-3));
+  CHECK(peak_speed_loss(two_b, two_truth, two_masks, torch::tensor({0.0f, 1.0f})).item<float>() ==
+        Approx(0.0).margin(1e-5));
   const torch::Tensor leaf = standing.clone().requires_grad_(true);
   peak_speed_loss(leaf, person, mask).backward();
   CHECK(torch::isfinite(leaf.grad()).all().item<bool>());
