@@ -74,8 +74,6 @@ namespace reactgan {
   X(peak_speed_loss) \
   X(peak_speed_weight) \
   X(peak_classes) \
-  X(pace_loss) \
-  X(pace_weight) \
   X(velocity_loss) \
   X(velocity_weight) \
   X(timing_loss) \

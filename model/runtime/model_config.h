@@ -158,9 +158,6 @@ struct ModelConfig {
   float peak_speed_weight = 1.0f;
   // The classes (SBU ids) whose clips the peak speed term asks to be fast; empty: every class.
   std::vector<int> peak_classes;
-  // train/losses.h's pace_loss: when B moves fast and when it holds, as the recording.
-  bool pace_loss = false;
-  float pace_weight = 1.0f;
   bool velocity_loss = false;
   float velocity_weight = 1.0f;
   // The shape of B's movement over the clip against the recording's, whatever its size

@@ -120,64 +120,28 @@ torch::Tensor window_mean(const torch::Tensor& x) {
   return sum / static_cast<float>(kSpeedWindow);
 }
 
-// Which steps between smoothed frames are real [B, steps]: both windows wholly real.
-torch::Tensor real_smoothed_steps(const torch::Tensor& mask, int64_t steps) {
-  const torch::Tensor real_window = window_mean(mask.unsqueeze(2)).squeeze(2).eq(1.0f);
-  return (real_window.narrow(1, 1, steps) & real_window.narrow(1, 0, steps)).to(mask.dtype());
-}
-
-// B's mean joint step between smoothed frames [B, steps] (metres per frame).
-torch::Tensor smoothed_speed(const torch::Tensor& poses, int64_t steps) {
-  const torch::Tensor smooth = joints_of(window_mean(poses));
-  const torch::Tensor step = smooth.narrow(1, 1, steps) - smooth.narrow(1, 0, steps);
-  // The epsilon inside the root: a B that stands still has a finite gradient.
-  return (step.pow(2).sum(3) + 1e-10).sqrt().mean(2);
-}
-
-// The correlation [B] of two curves [B, T] over each clip's real frames of mask [B, T].
-torch::Tensor curve_correlation(const torch::Tensor& predicted, const torch::Tensor& truth,
-                                const torch::Tensor& mask) {
-  const torch::Tensor frames = mask.sum(1).clamp_min(1.0f);  // [B]
-  auto centred = [&](const torch::Tensor& curve) {
-    return (curve - ((curve * mask).sum(1) / frames).unsqueeze(1)) * mask;
-  };
-  const torch::Tensor p = centred(predicted), r = centred(truth);
-  // The epsilon inside the root keeps a B that stands still (no spread) at correlation 0
-  // with a finite gradient.
-  return (p * r).sum(1) / (p.pow(2).sum(1) * r.pow(2).sum(1) + 1e-12f).sqrt();
-}
-
-// The mean over the batch of per_clip [B], weighed by clip_weights [B] where defined.
-torch::Tensor weighed_clip_mean(const torch::Tensor& per_clip, const torch::Tensor& clip_weights) {
-  if (!clip_weights.defined()) return per_clip.mean();
-  return (per_clip * clip_weights).sum() / clip_weights.sum().clamp_min(1e-12f);
-}
-
 }  // namespace
 
 torch::Tensor peak_speed_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                               const torch::Tensor& mask, const torch::Tensor& clip_weights) {
   const int64_t steps = predicted.size(1) - kSpeedWindow;
   if (steps < 1) return torch::zeros({}, predicted.options());
-  const torch::Tensor real_step = real_smoothed_steps(mask, steps);
+  // A smoothed frame is real where its whole window is; a step where both its frames are.
+  const torch::Tensor real_window = window_mean(mask.unsqueeze(2)).squeeze(2).eq(1.0f);
+  const torch::Tensor real_step =
+      (real_window.narrow(1, 1, steps) & real_window.narrow(1, 0, steps)).to(predicted.dtype());
   const double joints = static_cast<double>(predicted.size(2)) / 3.0;
   auto peak = [&](const torch::Tensor& poses) {  // [B]
-    return std::get<0>((smoothed_speed(poses, steps) * real_step).max(1));
+    const torch::Tensor smooth = joints_of(window_mean(poses));
+    const torch::Tensor step = smooth.narrow(1, 1, steps) - smooth.narrow(1, 0, steps);
+    // The epsilon inside the root: a B that stands still has a finite gradient.
+    const torch::Tensor speed = (step.pow(2).sum(3) + 1e-10).sqrt().mean(2);  // [B, steps]
+    return std::get<0>((speed * real_step).max(1));
   };
   torch::Tensor clips = (real_step.sum(1) > 0).to(predicted.dtype());  // [B]
   if (clip_weights.defined()) clips = clips * clip_weights;
   const torch::Tensor per_clip = joints * (peak(predicted) - peak(truth)).abs();
   return (per_clip * clips).sum() / clips.sum().clamp_min(1.0f);
-}
-
-torch::Tensor pace_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                        const torch::Tensor& mask, const torch::Tensor& clip_weights) {
-  const int64_t steps = predicted.size(1) - kSpeedWindow;
-  if (steps < 1) return torch::zeros({}, predicted.options());
-  const torch::Tensor real_step = real_smoothed_steps(mask, steps);
-  const torch::Tensor corr =
-      curve_correlation(smoothed_speed(predicted, steps), smoothed_speed(truth, steps), real_step);
-  return weighed_clip_mean(1.0f - corr, clip_weights);
 }
 
 torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
@@ -188,8 +152,16 @@ torch::Tensor timing_loss(const torch::Tensor& predicted, const torch::Tensor& t
     if (about_torso) joints = joints - joints.narrow(2, sbu::kTorso, 1);
     return ((joints - joints.narrow(1, 0, 1)).pow(2).sum(3) + 1e-8).sqrt().mean(2);
   };
-  const torch::Tensor corr = curve_correlation(movement(predicted), movement(truth), mask);
-  return weighed_clip_mean(1.0f - corr, clip_weights);
+  const torch::Tensor frames = mask.sum(1).clamp_min(1.0f);  // [B]
+  auto centred = [&](const torch::Tensor& curve) {
+    return (curve - ((curve * mask).sum(1) / frames).unsqueeze(1)) * mask;
+  };
+  const torch::Tensor p = centred(movement(predicted)), r = centred(movement(truth));
+  // The epsilon inside the root keeps a B that stands still (no spread) at correlation 0
+  // with a finite gradient.
+  const torch::Tensor corr = (p * r).sum(1) / (p.pow(2).sum(1) * r.pow(2).sum(1) + 1e-12f).sqrt();
+  if (!clip_weights.defined()) return (1.0f - corr).mean();
+  return ((1.0f - corr) * clip_weights).sum() / clip_weights.sum().clamp_min(1e-12f);
 }
 
 torch::Tensor l2_loss(const torch::Tensor& predicted, const torch::Tensor& truth,

@@ -63,13 +63,6 @@ torch::Tensor velocity_loss(const torch::Tensor& predicted, const torch::Tensor&
 torch::Tensor peak_speed_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
                               const torch::Tensor& mask, const torch::Tensor& clip_weights = {});
 
-// L_pace = 1 - corr(s_hat, s), per clip over its real steps after the smoothing, averaged
-// over the batch (weighed by clip_weights [B] where defined): s_t is B's mean joint step
-// between frames averaged over 5 (peak_speed_loss's). When B moves fast and when it holds,
-// as the recording does: a burst at the person's moment, not only as fast.
-torch::Tensor pace_loss(const torch::Tensor& predicted, const torch::Tensor& truth,
-                        const torch::Tensor& mask, const torch::Tensor& clip_weights = {});
-
 // L_time = 1 - corr(m_hat, m), per clip over its real frames, averaged over the batch; m_t is
 // the mean distance of B's joints from B's first frame at t. The shape of B's movement over
 // the clip, whatever its size: L1 is lowest for a B that drifts at an even rate whatever A

@@ -502,8 +502,8 @@ torch::Tensor paper_terms(const ModelConfig& config, const Batch& batch,
 }
 
 // The terms beyond the paper's that ask B to react as the recording does: contact,
-// squared error, ground, motion, velocity, timing, articulation, the class head, the peak
-// speed and the pace.
+// squared error, ground, motion, velocity, timing, articulation, the class head and the
+// peak speed.
 torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, const Batch& batch,
                              const GeneratorOutput& generated, const torch::Tensor& fit_mask) {
   const torch::Tensor& generated_b = generated.poses;
@@ -536,8 +536,6 @@ torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, co
         terms + config.peak_speed_weight *
                     peak_speed_loss(generated_b, batch.b, fit_mask,
                                     class_clip_weights(config, config.peak_classes, batch.labels));
-  if (config.pace_loss)
-    terms = terms + config.pace_weight * pace_loss(generated_b, batch.b, fit_mask);
   return terms;
 }
 

@@ -39,15 +39,13 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
           "against the recording's, whatever its size), articulation (the pose about B's torso "
           "against the recording's, apart from B's path), reach (B's closest hand "
           "approach to A's hands against the recording's, where those meet), class (A's "
-          "class told from each frame's encoder state by a head used only in training), "
+          "class told from each frame's encoder state by a head used only in training) and "
           "peak (B's fastest moment, over 5 frames, as fast as the recording's, whenever it "
-          "comes) and pace (when B moves fast and when it holds, over 5 frames, against the "
-          "recording's); "
+          "comes); "
           "e.g. --losses l1")
       ->delimiter(',')
-      ->check(
-          CLI::IsMember({"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground", "motion",
-                         "velocity", "timing", "articulation", "reach", "class", "peak", "pace"}))
+      ->check(CLI::IsMember({"adv", "dm", "skl", "con", "l1", "l2", "contact", "ground", "motion",
+                             "velocity", "timing", "articulation", "reach", "class", "peak"}))
       ->capture_default_str();
   command
       .add_option("--condition", o.condition,
@@ -93,8 +91,6 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command.add_option("--velocity-weight", o.velocity_weight, "weight of --losses ...,velocity (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command.add_option("--peak-weight", o.peak_weight, "weight of --losses ...,peak (1)")
-      ->check(CLI::Range(0.0f, 1000.0f));
-  command.add_option("--pace-weight", o.pace_weight, "weight of --losses ...,pace (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--peak-classes", o.peak_classes,
@@ -332,7 +328,6 @@ void apply_timing_options(const ModelOptions& o, ModelConfig& config) {
 // without it, and an unknown class by name.
 void apply_peak_options(const ModelOptions& o, ModelConfig& config) {
   if (o.peak_weight >= 0) config.peak_speed_weight = o.peak_weight;
-  if (o.pace_weight >= 0) config.pace_weight = o.pace_weight;
   if (!o.peak_classes.empty() && !config.peak_speed_loss)
     throw InputError(
         "--peak-classes chooses the clips of the peak speed term: add peak to "
@@ -424,7 +419,6 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.reach_loss = has("reach");
   config.class_loss = has("class");
   config.peak_speed_loss = has("peak");
-  config.pace_loss = has("pace");
   config.condition = o.condition;
   config.decode = o.decode;
   if (o.paper) {
@@ -433,7 +427,6 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
     config.motion_loss = config.velocity_loss = config.articulation_loss = false;
     config.timing_loss = false;
     config.reach_loss = config.class_loss = config.peak_speed_loss = false;
-    config.pace_loss = false;
   }
   if (!config.adversarial && !config.multiclass && !config.bone_loss && !config.continuity_loss &&
       !config.l1_loss && !has("l2"))

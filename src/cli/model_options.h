@@ -64,7 +64,7 @@ struct ModelOptions {
   bool variety = false;     // --variety: the sampler's recording terms on the closer sample
   int variety_samples = 2;  // --variety-samples: samples per clip under --variety
   float motion_weight = -1, velocity_weight = -1, timing_weight = -1, articulation_weight = -1,
-        class_weight = -1, reach_weight = -1, peak_weight = -1, pace_weight = -1;
+        class_weight = -1, reach_weight = -1, peak_weight = -1;
   std::string timing_of;  // --timing-of body|pose: the timing term's movement curve
   std::vector<std::string> timing_classes;  // --timing-classes: the clips it shapes
   std::vector<std::string> peak_classes;    // --peak-classes: the clips the peak term asks

@@ -246,7 +246,7 @@ TEST_CASE(
 
   // The paper's mode keeps the paper's frame; an unknown frame is refused by name.
   REQUIRE(run("train --preset tiny --epochs 1 --per-class 1 --classes shake --paper "
-              "--decoder-frame b --losses adv,dm,skl,con,l1,class,peak,pace --l1-shift 2 --out " +
+              "--decoder-frame b --losses adv,dm,skl,con,l1,class,peak --l1-shift 2 --out " +
               dir.file("paper"))
               .status == 0);
   const nlohmann::json paper = nlohmann::json::parse(std::ifstream(dir.file("paper/config.json")));
@@ -256,7 +256,6 @@ TEST_CASE(
   CHECK(paper["class_loss"] == false);
   CHECK(paper["l1_shift"] == 0);
   CHECK(paper["peak_speed_loss"] == false);
-  CHECK(paper["pace_loss"] == false);
   // A contact for a model without the hand reach is refused by name.
   const Result no_reach =
       run("train --preset tiny --epochs 1 --no-hand-reach --hand-contact 0.05 "
@@ -1325,18 +1324,14 @@ TEST_CASE("train --timing-of pose and --timing-classes choose what the timing te
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
-TEST_CASE("train --peak-classes chooses the clips of the peak speed term, beside the pace",
-          "[cli]") {
+TEST_CASE("train --peak-classes chooses the clips of the peak speed term", "[cli]") {
   TempDir dir;
   const nlohmann::json config = tiny_trained_config(
-      "--losses adv,dm,skl,con,l1,peak,pace --peak-weight 3 --peak-classes kick,push,punch "
-      "--pace-weight 4",
+      "--losses adv,dm,skl,con,l1,peak --peak-weight 3 --peak-classes kick,push,punch",
       dir.file("m"));
   CHECK(config["peak_speed_loss"] == true);
   CHECK(config["peak_speed_weight"] == 3.0);
   CHECK(config["peak_classes"] == std::vector<int>{3, 4, 8});  // SBU's ids
-  CHECK(config["pace_loss"] == true);
-  CHECK(config["pace_weight"] == 4.0);
   for (const std::string& options :
        {std::string("--losses adv,dm,skl,con,l1 --peak-classes kick"),
         std::string("--losses adv,l1,peak --peak-classes kick,dance")}) {

@@ -220,30 +220,6 @@ TEST_CASE("peak speed loss compares B's fastest moment over 5 frames, whenever i
   CHECK(slow.grad().abs().sum().item<float>() > 0.0f);
 }
 
-TEST_CASE("pace loss compares when B moves fast, not how fast", "[model][losses]") {
-  auto burst = [](int from, float step) {
-    return poses(14, [=](int t, int j) {
-      return std::tuple{step * std::clamp(t - from, 0, 4) + j, 0.0f, 0.0f};
-    });
-  };
-  const torch::Tensor person = burst(4, 0.1f), mask = torch::ones({1, 14});
-  // Half as fast at the person's moment: the same curve, up to its size.
-  CHECK(pace_loss(burst(4, 0.05f), person, mask).item<float>() == Approx(0.0).margin(1e-4));
-  // As fast but four frames late: the bursts barely overlap.
-  const float late = pace_loss(burst(8, 0.1f), person, mask).item<float>();
-  CHECK(late > 0.8f);
-  // A clip of weight 0 does not count.
-  const torch::Tensor two_b = torch::cat({burst(4, 0.05f), burst(8, 0.1f)});
-  const torch::Tensor two_truth = torch::cat({person, person}), two_masks = torch::ones({2, 14});
-  CHECK(pace_loss(two_b, two_truth, two_masks, torch::tensor({1.0f, 0.0f})).item<float>() ==
-        Approx(0.0).margin(1e-4));
-  CHECK(pace_loss(two_b, two_truth, two_masks).item<float>() == Approx(late / 2).epsilon(1e-3));
-  // A still B has a finite gradient.
-  const torch::Tensor leaf = burst(0, 0.0f).clone().requires_grad_(true);
-  pace_loss(leaf, person, mask).backward();
-  CHECK(torch::isfinite(leaf.grad()).all().item<bool>());
-}
-
 TEST_CASE("timing loss compares when B moves and not how far", "[model][losses]") {
   // B's right hand rises and falls back over six frames (movement 0 1 2 2 1 0 x 0.1 m / 15).
   const std::vector<float> bump = {0, 1, 2, 2, 1, 0};
