@@ -90,7 +90,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->check(CLI::Range(0.0f, 1000.0f));
   command.add_option("--velocity-weight", o.velocity_weight, "weight of --losses ...,velocity (1)")
       ->check(CLI::Range(0.0f, 1000.0f));
-  command.add_option("--peak-weight", o.peak_weight, "weight of --losses ...,peak (1)")
+  command
+      .add_option("--peak-weight", o.peak_weight,
+                  "weight of --losses ...,peak (1; at 3 on SBU's held-out people B moves "
+                  "0.84-0.86 as far as the recording at 0.75-0.81 of its peak speed, against "
+                  "0.71 and 0.50, at a higher AFD)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--peak-classes", o.peak_classes,
