@@ -1,5 +1,6 @@
 #include "pipeline/model_location.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
@@ -54,12 +55,46 @@ std::string shipped_model_dir(const std::string& name,
                    "scripts/train_shipped_models.sh");
 }
 
+std::string model_dir_named(const std::string& model,
+                            const std::vector<std::string>& extra_places) {
+  std::error_code error;
+  const bool plain_name = !model.empty() && fs::path(model).filename() == model;
+  if (fs::is_directory(model, error) || !plain_name) return model;
+  const std::string found = find_model(model_places(extra_places), {model});
+  return found.empty() ? model : fs::absolute(found).lexically_normal().string();
+}
+
+std::vector<std::string> shipped_model_names(const std::vector<std::string>& extra_places) {
+  for (const fs::path& place : model_places(extra_places)) {
+    std::vector<std::string> names;
+    std::error_code error;
+    for (const fs::directory_entry& entry : fs::directory_iterator(place, error))
+      if (fs::exists(entry.path() / "generator.safetensors"))
+        names.push_back(entry.path().filename().string());
+    if (!names.empty()) {
+      std::sort(names.begin(), names.end());
+      return names;
+    }
+  }
+  return {};
+}
+
 std::string generator_weights(const std::string& model_dir) {
   const fs::path weights = fs::path(model_dir) / "generator.safetensors";
-  if (!fs::exists(weights))
-    throw InputError(weights.string() + ": no generator weights; train a model into " + model_dir +
-                     " first");
-  return weights.string();
+  if (fs::exists(weights)) return weights.string();
+  std::string shipped;
+  for (const std::string& name : shipped_model_names())
+    shipped += (shipped.empty() ? "" : ", ") + name;
+  const std::string or_shipped =
+      shipped.empty() ? std::string() : ", or name a shipped model: " + shipped;
+  std::error_code error;
+  if (!fs::exists(model_dir, error))
+    throw InputError(model_dir +
+                     ": no such model folder, nor a shipped model of that name; "
+                     "train one with reactgan train --out " +
+                     model_dir + or_shipped);
+  throw InputError(weights.string() + ": no generator weights; train a model into " + model_dir +
+                   " first" + or_shipped);
 }
 
 }  // namespace reactgan::pipeline

@@ -18,7 +18,18 @@ std::string default_model_dir(const std::vector<std::string>& extra_places = {})
 std::string shipped_model_dir(const std::string& name,
                               const std::vector<std::string>& extra_places = {});
 
-// MODEL/generator.safetensors, or an InputError saying to train a model into MODEL.
+// The model folder --model names: the folder itself when there is one, else the shipped
+// model of that name ("sbu-lively" for models/sbu-lively, wherever shipped_model_dir finds
+// it), else model as given (generator_weights then says what is missing).
+std::string model_dir_named(const std::string& model,
+                            const std::vector<std::string>& extra_places = {});
+
+// The names of the shipped models in the first place that holds any ("sbu", "sbu-lively",
+// ...), sorted; empty when there are none.
+std::vector<std::string> shipped_model_names(const std::vector<std::string>& extra_places = {});
+
+// MODEL/generator.safetensors, or an InputError saying to train a model into MODEL (and
+// which shipped models there are to name instead).
 std::string generator_weights(const std::string& model_dir);
 
 }  // namespace reactgan::pipeline

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# Trains the models reactgan ships for users: the default model, the sampler and the
-# streaming model (live use: the C API, the Python module, Blender's Live), each on every
+# Trains the models reactgan ships for users: the default model, the lively model (the peak
+# speed term: B moves further and faster, nearer a person, at a larger AFD), the sampler
+# and the streaming model (live use: the C API, the Python module, Blender's Live), each on every
 # clip of the real SBU copy (train --fold 0: nothing held out, so their held-out scores come
 # from crossval; see docs/evaluation.md). The fold-1 models (models/sbu-fold1*) stay for the
 # paper's comparison.
 #
 #   scripts/train_shipped_models.sh [SBU_DIR] [MODELS_DIR]
 #
-# EPOCHS (environment, 150 as train's default) changes the run; about 3 minutes for the
-# default model and 6 for the sampler on two cores.
+# EPOCHS (environment, 150 as train's default) changes the run; ONLY=NAME (e.g. sbu-lively)
+# trains that model alone. About 3 minutes for the default model and 6 for the sampler on
+# two cores.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 reactgan=${REACTGAN:-$here/build/bin/reactgan}
@@ -19,11 +21,13 @@ models=${2:-$here/models}
 train() {
   local out=$1
   shift
+  [ -z "${ONLY:-}" ] || [ "$(basename "$out")" = "$ONLY" ] || return 0
   rm -rf "$out.tmp"
   "$reactgan" train --data "$data" --fold 0 --epochs "${EPOCHS:-150}" --out "$out.tmp" "$@"
   rm -f "$out.tmp/checkpoint.pt" "$out.tmp/training_log.csv"  # weights and config are what ships
   rm -rf "$out" && mv "$out.tmp" "$out"
 }
 train "$models/sbu"
+train "$models/sbu-lively" --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3
 train "$models/sbu-sampler" --noise 16
 train "$models/sbu-streaming" --preset sbu_streaming  # Live: causal, 2 frames of look-ahead

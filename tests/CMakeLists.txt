@@ -66,7 +66,7 @@ catch_discover_tests(reactgan_model_tests)
 # Tests on the real SBU copy. When the data is absent the binary says so and exits 77,
 # which ctest shows as skipped.
 add_executable(reactgan_sbu_tests sbu_main.cpp datasets/sbu_real_data_test.cpp retarget/sbu_retarget_test.cpp
-  pipeline/sbu_frame_rate_test.cpp)
+  pipeline/sbu_frame_rate_test.cpp pipeline/sbu_shipped_models_test.cpp)
 target_link_libraries(reactgan_sbu_tests PRIVATE reactgan_datasets reactgan_runtime reactgan_retarget reactgan_exporters Catch2::Catch2 reactgan_warnings)
 target_compile_definitions(reactgan_sbu_tests PRIVATE
   REACTGAN_DEFAULT_SBU_DIR="${PROJECT_SOURCE_DIR}/../shared/data/sbu" REACTGAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

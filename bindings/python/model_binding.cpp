@@ -75,7 +75,8 @@ class Reactor {
 class Model {
  public:
   explicit Model(const std::optional<std::string>& path)
-      : dir_(path ? *path : pipeline::default_model_dir({installed_models_dir()})) {
+      : dir_(path ? pipeline::model_dir_named(*path, {installed_models_dir()})
+                  : pipeline::default_model_dir({installed_models_dir()})) {
     const std::filesystem::path given(dir_);
     const std::string weights =
         given.extension() == ".safetensors" ? dir_ : pipeline::generator_weights(dir_);
@@ -144,7 +145,8 @@ in world space, or None while the model's look-ahead is filling.)")
   py::class_<Model>(module, "Model", R"(A trained reactgan model: B's reaction to A's motion.
 
 Model() loads the default model, where `reactgan react` finds it ($REACTGAN_MODEL, else the
-shipped models/sbu); Model(path) a model folder or its generator.safetensors.
+shipped models/sbu); Model(path) a model folder or its generator.safetensors, or a shipped
+model's name: Model("sbu-lively") moves further and faster, nearer a person.
 No LibTorch: the generator runs in Eigen, as the command line's `react` does.)")
       .def(py::init<const std::optional<std::string>&>(), py::arg("path") = py::none())
       .def("react", &Model::react, py::arg("a"), py::arg("fps") = 15.0f,
@@ -190,7 +192,8 @@ cannot stream or fps is no frame rate.)")
         return pipeline::shipped_model_dir(name, {installed_models_dir()});
       },
       py::arg("name"),
-      R"(The folder of a model reactgan ships: "sbu" (the default), "sbu-sampler" (variations),
+      R"(The folder of a model reactgan ships: "sbu" (the default: the closest to the recorded
+person), "sbu-lively" (moves further and faster, nearer a person), "sbu-sampler" (variations),
 "sbu-streaming" (Live, Model.stream), "sbu-fold1-paper" (the paper's). Raises InputError when
 it is not installed.)");
 }

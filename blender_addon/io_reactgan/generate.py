@@ -7,13 +7,38 @@ import subprocess
 import tempfile
 
 import bpy
-from bpy.props import BoolProperty, IntProperty, PointerProperty, StringProperty
+from bpy.props import BoolProperty, EnumProperty, IntProperty, PointerProperty, StringProperty
 
 from . import importer, live, mapping, preferences, reactor as reactor_rig, sampling
 
 
 def _is_armature(_self, obj):
     return obj.type == "ARMATURE"
+
+
+# The shipped models Generate offers by name (react --model NAME); numbers from
+# crossval --split loso on SBU's held-out people (docs/evaluation.md).
+REACTIONS = [
+    ("CLOSE", "Close", "B as near the recorded person as reactgan gets (the least error; moves "
+     "about 0.7 as far and half as fast as a person): models/sbu"),
+    ("LIVELY", "Lively", "B moves further and faster, nearer a person (on held-out people 0.83 "
+     "of the movement and 0.72-0.76 of the peak speed) at a somewhat larger error: "
+     "models/sbu-lively"),
+]
+SHIPPED_MODEL = {"CLOSE": None, "LIVELY": "sbu-lively"}
+
+
+def chosen_model(context):
+    """--model for react: the scene's Model folder, else the preferences' default, else the
+    shipped sampler for Variations, else the Reaction's shipped model by name (None: react's
+    own default)."""
+    scene = context.scene
+    folder = scene.reactgan_model or preferences.get(context).default_model
+    if folder:
+        return bpy.path.abspath(folder)
+    if scene.reactgan_variations > 1:
+        return "sbu-sampler"
+    return SHIPPED_MODEL[scene.reactgan_reaction]
 
 
 def register_properties():
@@ -35,14 +60,18 @@ def register_properties():
     bpy.types.Scene.reactgan_variations = IntProperty(
         name="Variations", default=1, min=1, max=20,
         description="Different reactions to make (react --samples), each its own armature or "
-                    "action named ..._reaction_1, _2, ...; needs a model trained with --noise, such "
-                    "as models/sbu-fold1-sampler")
+                    "action named ..._reaction_1, _2, ...; from a model trained with --noise "
+                    "(with no Model folder, the shipped models/sbu-sampler)")
     bpy.types.Scene.reactgan_seed = IntProperty(
         name="Seed", default=1, min=0,
         description="Which variations: the same seed gives the same ones (react --seed)")
+    bpy.types.Scene.reactgan_reaction = EnumProperty(
+        name="Reaction", items=REACTIONS, default="CLOSE",
+        description="Which shipped model reacts when no Model folder is set")
     bpy.types.Scene.reactgan_model = StringProperty(
         name="Model", subtype="DIR_PATH",
-        description="Model folder (empty: the add-on preferences' default, else reactgan's own)")
+        description="Model folder (empty: the add-on preferences' default, else the Reaction's "
+                    "shipped model)")
     bpy.types.Scene.reactgan_live = BoolProperty(
         name="Live", default=False, update=lambda scene, context: live.on_toggle(scene, context),
         description="The reactor follows the actor as the timeline plays or is scrubbed, in Blender "
@@ -56,6 +85,7 @@ def unregister_properties():
     del bpy.types.WindowManager.reactgan_status
     del bpy.types.Scene.reactgan_live
     del bpy.types.Scene.reactgan_model
+    del bpy.types.Scene.reactgan_reaction
     del bpy.types.Scene.reactgan_seed
     del bpy.types.Scene.reactgan_variations
     del bpy.types.Scene.reactgan_every_action
@@ -187,7 +217,7 @@ class REACTGAN_OT_generate(bpy.types.Operator):
             reactor_rig.export_rig(context, reactor, rig_file)
             command += ["--start", start_file, "--rig", rig_file]
         self._reactor_name = reactor.name if reactor is not None else None
-        model = bpy.path.abspath(scene.reactgan_model or preferences.get(context).default_model)
+        model = chosen_model(context)
         if model:
             command += ["--model", model]
         self._actor_name = actor.name
@@ -362,6 +392,10 @@ class REACTGAN_PT_generate(bpy.types.Panel):
         sub = row.row(align=True)
         sub.enabled = context.scene.reactgan_variations > 1
         sub.prop(context.scene, "reactgan_seed")
+        row = layout.row()
+        row.enabled = not (context.scene.reactgan_model or preferences.get(context).default_model
+                           or context.scene.reactgan_variations > 1)
+        row.prop(context.scene, "reactgan_reaction", expand=True)
         layout.prop(context.scene, "reactgan_model")
         layout.operator(REACTGAN_OT_generate.bl_idname, icon="ARMATURE_DATA")
         row = layout.row(align=True)

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "model/train/evaluation.h"
+#include "pipeline/model_location.h"
 #include "retarget/contact_solver.h"
 #include "src/cli/commands.h"
 #include "src/cli/data_options.h"
@@ -34,6 +35,7 @@ struct EvalOptions {
 
 // The model scored on the held-out sets: the tables, and the JSON report when asked.
 void run_eval(EvalOptions& o) {
+  o.model = pipeline::model_dir_named(o.model);
   const ReactionModel model = ReactionModel::load(o.model);
   if (o.split.classes.empty())
     for (int id : model.config().class_ids) o.split.classes.push_back(std::to_string(id));
@@ -63,7 +65,10 @@ void run_eval(EvalOptions& o) {
 void add_eval_command(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* command = app.add_subcommand("eval", std::string(training_command_description("eval")));
-  command->add_option("--model", options->model, "model folder")->required();
+  command
+      ->add_option("--model", options->model,
+                   "model folder, or a shipped model's name (sbu, sbu-lively, sbu-fold1, ...)")
+      ->required();
   add_data_source_options(*command, options->source);
   add_split_options(*command, options->split);
   command->add_option("--report", options->report, "write the report as JSON here");

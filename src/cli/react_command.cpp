@@ -128,6 +128,7 @@ void react_many(const runtime::RuntimeGenerator& model, const ReactCommandOption
 
 // One input to files, or a batch: the runtime model loaded once, the rig once.
 void run_react(ReactCommandOptions& options) {
+  options.model = pipeline::model_dir_named(options.model);
   pipeline::load_export_rig(options.reacting.exporting);
   const bool single = is_single(options);
   // The Eigen runtime: no LibTorch is needed to react (it matches LibTorch to 1e-5 m).
@@ -151,9 +152,12 @@ void add_react_command(CLI::App& app) {
       "Synthesise B's reaction to A's motion with a trained model: one clip, or every motion "
       "under folders (batch: --input DIR... --out DIR --formats txt,glb)");
   command
-      ->add_option("--model", options->model,
-                   "model folder (default: the shipped models/sbu, trained on every SBU clip; "
-                   "models/sbu-sampler samples, models/sbu-fold1-paper is the paper's model)")
+      ->add_option(
+          "--model", options->model,
+          "model folder, or a shipped model's name: sbu (the default, trained on every SBU "
+          "clip: the closest to the recorded person), sbu-lively (moves further and "
+          "faster, nearer a person), sbu-sampler (variations: --samples), "
+          "sbu-fold1-paper (the paper's model)")
       ->capture_default_str();
   command
       ->add_option("--input", options->inputs,

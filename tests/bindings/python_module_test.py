@@ -95,6 +95,15 @@ class ModuleTest(unittest.TestCase):
         # B moved: this is a reaction, not the start pose held.
         self.assertGreater(np.abs(b - b[0]).max(), 0.02)
 
+    def test_a_shipped_model_by_its_name(self):
+        lively = reactgan.Model("sbu-lively")
+        self.assertEqual(lively.path, reactgan.shipped_model("sbu-lively"))
+        folder = reactgan.Model(str(MODELS / "sbu-lively"))
+        b = lively.react(self.clip.a, fps=self.clip.fps, start=self.clip.b)
+        np.testing.assert_array_equal(b, folder.react(self.clip.a, fps=self.clip.fps, start=self.clip.b))
+        with self.assertRaisesRegex(reactgan.InputError, "sbu-lively"):
+            reactgan.Model("sbu-livley")  # the error lists the shipped names
+
     def test_samples_equal_the_command_line(self):
         model = reactgan.Model(str(MODELS / "sbu-sampler"))
         run_cli("react", "--model", MODELS / "sbu-sampler", "--input", self.clip_path, "--out",

@@ -31,6 +31,8 @@ blender -b --factory-startup -noaudio --python "$source_dir/scripts/make_rigify_
 "$reactgan" export --input "$shake" --rig "$work/rigs/metarig.fbx" --out "$work/shake_rigify.glb" >/dev/null
 # What the CLI answers for A's BVH: Generate must give the same reaction.
 "$reactgan" react --input "$work/kick_A.bvh" --contacts --out "$work/reference.json" >/dev/null
+# The shipped lively model by its name, as Generate's Reaction "Lively" names it.
+"$reactgan" react --model sbu-lively --input "$work/kick_A.bvh" --contacts --out "$work/lively.json" >/dev/null
 # The CLI's sample 2 of 3 from the shipped sampler: Generate's variation 2 must be the same.
 sampler="$source_dir/models/sbu-fold1-sampler"
 "$reactgan" react --model "$sampler" --input "$work/kick_A.bvh" --contacts --samples 3 --seed 2 \
@@ -48,6 +50,7 @@ blender -b --factory-startup -noaudio --python-exit-code 1 \
   --bvh "$work/kick_A.bvh" --reference "$work/reference.json" --shake_glb "$work/shake.glb" \
   --shake_rigify_glb "$work/shake_rigify.glb" \
   --sampler_model "$sampler" --sampled_reference "$work/sampled_2.json" \
+  --lively_reference "$work/lively.json" \
   --frames "$frames" >"$work/blender.log" 2>&1 || status=$?
 grep -E "^(ok|FAIL) |failures|Error|Traceback|File \"|^  " "$work/blender.log" || true
 grep -qx "0 failures" "$work/blender.log" || status=${status/#0/1}

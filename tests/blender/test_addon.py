@@ -13,7 +13,7 @@ from mathutils import Vector
 
 parser = argparse.ArgumentParser()
 for name in ("zip", "binary", "work", "glb", "bvh", "reference", "shake_glb", "shake_rigify_glb",
-             "sampler_model", "sampled_reference"):
+             "sampler_model", "sampled_reference", "lively_reference"):
     parser.add_argument("--" + name, required=True)
 parser.add_argument("--frames", type=int, required=True)
 args = parser.parse_args(sys.argv[sys.argv.index("--") + 1:])
@@ -37,6 +37,28 @@ def reset():
 
 def armatures():
     return sorted((o for o in bpy.data.objects if o.type == "ARMATURE"), key=lambda o: o.name)
+
+
+def distance_to_cli(armature, reference, start):
+    """The mean distance (m) of the armature's B_ bone heads from a CLI reaction's B (SBU's
+    +Y up), frame by frame from start; and how many joints were compared."""
+    total, count = 0.0, 0
+    for frame, pose in enumerate(reference["b"]):
+        bpy.context.scene.frame_set(start + frame)
+        for j, name in enumerate(reference["joint_names"]):
+            p = armature.matrix_world @ armature.pose.bones["B_" + name].head
+            total += (Vector((p.x, p.z, -p.y)) - Vector(pose[3 * j:3 * j + 3])).length
+            count += 1
+    return total / max(count, 1), count
+
+
+def movement_cm(frames):
+    """How far B moves: the mean over frames and joints of each joint's distance from its
+    place in the first frame (eval's movement), in cm."""
+    first = frames[0]
+    total = sum(math.dist(frame[3 * j:3 * j + 3], first[3 * j:3 * j + 3])
+                for frame in frames for j in range(len(first) // 3))
+    return 100 * total / (len(frames) * (len(first) // 3))
 
 
 # Installed from the zip, like "Install add-on" in the preferences.
@@ -96,21 +118,36 @@ if reaction is not None:
     # Its motion is the reaction the CLI gives for the same input (react --input A.bvh).
     with open(args.reference) as f:
         reference = json.load(f)
-    names = reference["joint_names"]
     start = int(reaction.animation_data.action.frame_range[0])
     check(start == int(actor.animation_data.action.frame_range[0]), "the reaction starts with the actor")
-    total, count = 0.0, 0
-    for frame, pose in enumerate(reference["b"]):
-        bpy.context.scene.frame_set(start + frame)
-        for j, name in enumerate(names):
-            bone = reaction.pose.bones.get("B_" + name)
-            p = reaction.matrix_world @ bone.head
-            y_up = Vector((p.x, p.z, -p.y))
-            total += (y_up - Vector(pose[3 * j:3 * j + 3])).length
-            count += 1
-    mean = total / count
+    mean, count = distance_to_cli(reaction, reference, start)
     check(count == 15 * len(reference["b"]), f"all 15 joints compared over {len(reference['b'])} frames")
     check(mean < 0.03, f"mean joint distance to the CLI's reaction {mean * 1000:.1f} mm (< 30 mm: the IK's error)")
+
+# --- Reaction "Lively": the shipped models/sbu-lively, named as react --model sbu-lively
+# names it; its B moves further than the Close one's.
+reset()
+bpy.ops.import_scene.reactgan(filepath=args.bvh)
+actor = bpy.data.objects["A"]
+for obj in [bpy.data.objects["B"], *bpy.data.objects["B"].children]:
+    bpy.data.objects.remove(obj, do_unlink=True)
+bpy.context.scene.reactgan_actor = actor
+bpy.context.scene.reactgan_reaction = "LIVELY"
+result = bpy.ops.reactgan.generate()
+status = bpy.context.window_manager.reactgan_status
+lively = bpy.data.objects.get("A_reaction")
+check(result == {"FINISHED"} and lively is not None, f"Generate with Reaction Lively finishes ({status})")
+if lively is not None:
+    with open(args.lively_reference) as f:
+        lively_reference = json.load(f)
+    with open(args.reference) as f:
+        close_reference = json.load(f)
+    mean, _ = distance_to_cli(lively, lively_reference, int(lively.animation_data.action.frame_range[0]))
+    check(mean < 0.03, f"Lively is the CLI's react --model sbu-lively ({mean * 1000:.1f} mm apart)")
+    close_moves, lively_moves = movement_cm(close_reference["b"]), movement_cm(lively_reference["b"])
+    # On this kick (measured 2026-12-21) 25.3 cm against 23.1.
+    check(lively_moves > close_moves + 1.0,
+          f"Lively's B moves further than Close's ({lively_moves:.1f} cm against {close_moves:.1f})")
 
 # --- Generate for every action: one batch call, one reaction per action of the actor.
 reset()
@@ -184,16 +221,15 @@ if all(v is not None for v in variations):
     check(apart > 0.02, f"the variations differ from each other (every pair by up to {apart * 100:.1f} cm or more)")
     with open(args.sampled_reference) as f:
         reference = json.load(f)
-    total, count = 0.0, 0
-    for frame, pose in enumerate(reference["b"]):
-        scene.frame_set(start + frame)
-        for j, name in enumerate(reference["joint_names"]):
-            p = variations[1].matrix_world @ variations[1].pose.bones["B_" + name].head
-            total += (Vector((p.x, p.z, -p.y)) - Vector(pose[3 * j:3 * j + 3])).length
-            count += 1
-    check(total / count < 0.03, f"variation 2 is the CLI's sample 2 ({total / count * 1000:.1f} mm apart)")
-scene.reactgan_variations = 1
+    mean, _ = distance_to_cli(variations[1], reference, start)
+    check(mean < 0.03, f"variation 2 is the CLI's sample 2 ({mean * 1000:.1f} mm apart)")
+# With no Model folder, Variations take the shipped sampler (models/sbu-sampler).
 scene.reactgan_model = ""
+result = bpy.ops.reactgan.generate()
+status = bpy.context.window_manager.reactgan_status
+check(result == {"FINISHED"} and "3 reactions" in status,
+      f"Variations 3 with no Model folder uses the shipped sampler ({status})")
+scene.reactgan_variations = 1
 
 # --- Generate onto the reactor's own character: an imported SBU handshake, A acting and B
 # reacting on its own rig; then a Mixamo-named rig standing where B stood.

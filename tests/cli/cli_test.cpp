@@ -423,6 +423,35 @@ TEST_CASE("an installed or moved binary finds the model installed beside it", "[
   CHECK(nlohmann::json::parse(a)["b"] == nlohmann::json::parse(b)["b"]);
 }
 
+TEST_CASE("react and eval take a shipped model by its name", "[cli]") {
+  TempDir dir;
+  REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes kick").status == 0);
+  const std::string input = dir.file("d/s01s02/03/001/skeleton_pos.txt");
+  // From another folder: the name is found beside the binary, not in the working folder.
+  const Result named =
+      run_program("cd " + dir.path().string() + " && " + REACTGAN_BINARY,
+                  "react --model sbu-lively --input " + input + " --out " + dir.file("named.json"));
+  INFO(named.output);
+  REQUIRE(named.status == 0);
+  REQUIRE(run("react --model " + std::string(REACTGAN_SOURCE_DIR) + "/models/sbu-lively --input " +
+              input + " --out " + dir.file("folder.json"))
+              .status == 0);
+  REQUIRE(run("react --input " + input + " --out " + dir.file("default.json")).status == 0);
+  auto b_of = [&](const std::string& name) {
+    std::ifstream file(dir.file(name));
+    return nlohmann::json::parse(file)["b"];
+  };
+  CHECK(b_of("named.json") == b_of("folder.json"));
+  CHECK(b_of("named.json") != b_of("default.json"));  // another model answered
+  // A name that is no shipped model says which there are.
+  const Result unknown =
+      run("react --model sbu-livley --input " + input + " --out " + dir.file("x.json"));
+  CHECK(unknown.status == 1);
+  CHECK_THAT(unknown.output, Catch::Contains("sbu-livley") && Catch::Contains("sbu-lively") &&
+                                 Catch::Contains("sbu-sampler"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("x.json")));
+}
+
 TEST_CASE("the shipped model reacts out of the box, and the runtime example needs no LibTorch",
           "[cli][runtime]") {
   TempDir dir;

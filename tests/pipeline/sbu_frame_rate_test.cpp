@@ -1,7 +1,8 @@
 // The same real SBU clips at 15, 30, 60 and 120 fps react alike: a user's A comes at its own
 // frame rate (mocap at 120 fps, a keyed animation at 24), is resampled to the model's and B
 // comes back at A's rate. Each rate's class-mean AFD against the recording (resampled the
-// same way) stays within 5% of the 15 fps one, with the fold-1 and the shipped default model.
+// same way) stays within 5% of the 15 fps one, with the fold-1 and the shipped default and
+// lively models.
 #include <catch2/catch.hpp>
 #include <map>
 #include <set>
@@ -59,9 +60,9 @@ TEST_CASE("real SBU clips at 30, 60 and 120 fps react as at 15 fps (AFD within 5
     if (std::set<int>{3, 4, 5, 7, 8}.count(scan.interactions[i].label))  // the model's classes
       held_out.push_back(scan.interactions[i]);
   REQUIRE(held_out.size() >= 30);
-  // The fold-1 model, and the shipped default with its motion gate (which trained on these
-  // clips too: what matters here is that every rate gives the same B).
-  for (const char* name : {"sbu-fold1", "sbu"}) {
+  // The fold-1 model, and the shipped default and lively models with the motion gate (which trained
+  // on these clips too: what matters here is that every rate gives the same B).
+  for (const char* name : {"sbu-fold1", "sbu", "sbu-lively"}) {
     const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(
         std::string(REACTGAN_SOURCE_DIR) + "/models/" + name + "/generator.safetensors");
     const double at_15 = class_mean_afd(model, held_out, 1);

@@ -1,0 +1,94 @@
+// The two shipped reactions on real SBU clips, as a user gets them: models/sbu (the closest
+// to the recorded person) and models/sbu-lively (the peak speed term: B moves further and
+// faster, nearer a person). Both trained on every clip, so these are not held-out scores
+// (crossval gives those, docs/evaluation.md); they hold what each model is shipped for. On
+// these clips (measured 2026-12-21) the lively B moves 0.66-0.99 as far as the recorded one
+// at 0.62-0.97 of its peak speed, the default's 0.59-0.89 and 0.39-0.65.
+#include <catch2/catch.hpp>
+#include <map>
+#include <set>
+#include <string>
+
+#include "core/metrics.h"
+#include "core/reaction_metrics.h"
+#include "datasets/sbu_reader.h"
+#include "model/runtime/reaction_pipeline.h"
+#include "model/runtime/runtime_generator.h"
+#include "tests/sbu_location.h"
+
+using namespace reactgan;
+
+namespace {
+
+// Per class, summed over its clips: how far and how fast the generated and the recorded B
+// move, and the AFD of the reaction and of B standing still.
+struct ClassSums {
+  int clips = 0;
+  double movement = 0, movement_recorded = 0, speed = 0, speed_recorded = 0;
+  double afd = 0, afd_still = 0;
+};
+
+Motion held_still(const Motion& b) {
+  Motion still(b.frames, b.joints, b.fps);
+  for (int f = 0; f < b.frames; ++f)
+    for (int j = 0; j < b.joints; ++j) still.at(f, j) = b.at(0, j);
+  return still;
+}
+
+std::map<int, ClassSums> react_to_every_clip(const std::string& model_name,
+                                             const std::vector<Interaction>& clips) {
+  const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(
+      std::string(REACTGAN_SOURCE_DIR) + "/models/" + model_name + "/generator.safetensors");
+  std::map<int, ClassSums> by_class;
+  for (const Interaction& clip : clips) {
+    const Motion start = clip.b.slice(0, 1);
+    const Motion b = runtime::react_in_world(model, clip.a, &start).b;
+    const ReactionMeasures generated = measure_reaction(b), recorded = measure_reaction(clip.b);
+    ClassSums& sums = by_class[clip.label];
+    ++sums.clips;
+    sums.movement += generated.movement_cm;
+    sums.movement_recorded += recorded.movement_cm;
+    sums.speed += generated.peak_speed;
+    sums.speed_recorded += recorded.peak_speed;
+    sums.afd += average_frame_distance(b, clip.b);
+    sums.afd_still += average_frame_distance(held_still(clip.b), clip.b);
+  }
+  return by_class;
+}
+
+}  // namespace
+
+TEST_CASE("the lively shipped model moves further and faster than the default, nearer a person",
+          "[sbu][shipped]") {
+  const DatasetScan scan = scan_sbu_dataset(sbu_test_dir(), 15.0f);
+  std::vector<Interaction> clips;
+  for (const Interaction& clip : scan.interactions)
+    if (std::set<int>{3, 4, 5, 7, 8}.count(clip.label)) clips.push_back(clip);  // their classes
+  REQUIRE(clips.size() >= 150);
+  const std::map<int, ClassSums> closest = react_to_every_clip("sbu", clips);
+  const std::map<int, ClassSums> lively = react_to_every_clip("sbu-lively", clips);
+  double lively_movement = 0, lively_speed = 0;
+  for (const auto& [label, sums] : lively) {
+    const ClassSums& other = closest.at(label);
+    const double movement = sums.movement / sums.movement_recorded;
+    const double speed = sums.speed / sums.speed_recorded;
+    const double default_movement = other.movement / other.movement_recorded;
+    const double default_speed = other.speed / other.speed_recorded;
+    INFO("class " << label << ": lively movement " << movement << ", speed " << speed << ", AFD "
+                  << sums.afd / sums.clips << "; default movement " << default_movement
+                  << ", speed " << default_speed << ", AFD " << other.afd / other.clips
+                  << "; still " << sums.afd_still / sums.clips);
+    CHECK(movement >= 0.6);
+    CHECK(movement <= 1.2);
+    CHECK(speed >= 0.6);
+    CHECK(movement > default_movement + 0.02);
+    CHECK(speed > default_speed + 0.15);
+    // Both stay closer to the recorded B than B standing still.
+    CHECK(sums.afd < sums.afd_still);
+    CHECK(other.afd < other.afd_still);
+    lively_movement += movement / static_cast<double>(lively.size());
+    lively_speed += speed / static_cast<double>(lively.size());
+  }
+  CHECK(lively_movement >= 0.72);  // the default's: 0.67
+  CHECK(lively_speed >= 0.75);     // the default's: 0.50
+}
