@@ -90,9 +90,9 @@ std::string generator_weights(const std::string& model_dir) {
   std::error_code error;
   if (!fs::exists(model_dir, error))
     throw InputError(model_dir +
-                     ": no such model folder, nor a shipped model of that name; "
-                     "train one with reactgan train --out " +
-                     model_dir + or_shipped);
+                     ": no such model folder, nor a shipped model of that name; train a model "
+                     "into it (reactgan train --out " +
+                     model_dir + ")" + or_shipped);
   throw InputError(weights.string() + ": no generator weights; train a model into " + model_dir +
                    " first" + or_shipped);
 }

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -450,8 +451,39 @@ double discriminator_step(TrainingState& state, const ModelConfig& config, const
 
 struct GeneratorLosses {
   torch::Tensor total, l1, bone, continuity;
+  // The adversarial and reaction terms in total, each as it weighs in (weight x term), in
+  // the order of logged_term_names, for the training log.
+  std::vector<torch::Tensor> weighted_terms;
   ReachTerm reach;  // not in total: its mean is over the whole batch (reach_of_batch)
 };
+
+// Adds a weighted term to a running sum and keeps it for the log.
+void add_term(torch::Tensor& sum, GeneratorLosses& losses, const torch::Tensor& weighted) {
+  losses.weighted_terms.push_back(weighted);
+  sum = sum + weighted;
+}
+
+// The names of the terms GeneratorLosses::weighted_terms holds for config, in its order,
+// then the reach term's: the training log's columns beyond the paper's.
+std::vector<std::string> logged_term_names(const ModelConfig& config) {
+  std::vector<std::string> names;
+  const std::vector<std::pair<bool, const char*>> terms = {
+      {config.adversarial, "adversarial"},
+      {config.multiclass, "class_aware"},
+      {config.interaction_loss, "contact"},
+      {config.l2_loss, "l2"},
+      {config.ground_loss, "ground"},
+      {config.motion_loss, "motion"},
+      {config.velocity_loss, "velocity"},
+      {config.timing_loss, "timing"},
+      {config.articulation_loss, "articulation"},
+      {config.class_loss, "class"},
+      {config.peak_speed_loss, "peak"},
+      {config.reach_loss, "reach"}};
+  for (const auto& [on, name] : terms)
+    if (on) names.push_back(name);
+  return names;
+}
 
 // Each clip's weight in a term that classes choose (config.timing_classes, peak_classes): 1
 // for a clip of those classes (every clip when there are none: undefined, the plain mean),
@@ -472,12 +504,12 @@ torch::Tensor class_clip_weights(const ModelConfig& config, const std::vector<in
 
 // The adversarial terms: the discriminators' verdict on the generated B.
 torch::Tensor adversarial_terms(TrainingState& state, const ModelConfig& config, const Batch& batch,
-                                const torch::Tensor& generated_b) {
+                                const torch::Tensor& generated_b, GeneratorLosses& losses) {
   torch::Tensor terms = torch::zeros({}, generated_b.options());
   const DiscriminatorOutput judged = state.discriminator->forward(
       judged_input(config, generated_b, batch.a), batch.mask, batch.lengths);
-  if (config.adversarial) terms = terms + generator_unsupervised_loss(judged);
-  if (config.multiclass) terms = terms + generator_supervised_loss(judged, batch.labels);
+  if (config.adversarial) add_term(terms, losses, generator_unsupervised_loss(judged));
+  if (config.multiclass) add_term(terms, losses, generator_supervised_loss(judged, batch.labels));
   return terms;
 }
 
@@ -505,37 +537,41 @@ torch::Tensor paper_terms(const ModelConfig& config, const Batch& batch,
 // squared error, ground, motion, velocity, timing, articulation, the class head and the
 // peak speed.
 torch::Tensor reaction_terms(TrainingState& state, const ModelConfig& config, const Batch& batch,
-                             const GeneratorOutput& generated, const torch::Tensor& fit_mask) {
+                             const GeneratorOutput& generated, const torch::Tensor& fit_mask,
+                             GeneratorLosses& losses) {
   const torch::Tensor& generated_b = generated.poses;
   torch::Tensor terms = torch::zeros({}, generated_b.options());
   if (config.interaction_loss)
-    terms =
-        terms + config.interaction_weight * interaction_loss(batch.a, generated_b, batch.b,
-                                                             fit_mask, config.interaction_reach);
-  if (config.l2_loss) terms = terms + config.l2_weight * l2_loss(generated_b, batch.b, fit_mask);
+    add_term(terms, losses,
+             config.interaction_weight * interaction_loss(batch.a, generated_b, batch.b, fit_mask,
+                                                          config.interaction_reach));
+  if (config.l2_loss)
+    add_term(terms, losses, config.l2_weight * l2_loss(generated_b, batch.b, fit_mask));
   if (config.ground_loss)
-    terms = terms + config.ground_weight * ground_loss(batch.a, generated_b, batch.b, fit_mask);
+    add_term(terms, losses,
+             config.ground_weight * ground_loss(batch.a, generated_b, batch.b, fit_mask));
   if (config.motion_loss)
-    terms = terms + config.motion_weight * motion_loss(generated_b, batch.b, fit_mask);
+    add_term(terms, losses, config.motion_weight * motion_loss(generated_b, batch.b, fit_mask));
   if (config.velocity_loss)
-    terms = terms + config.velocity_weight * velocity_loss(generated_b, batch.b, fit_mask);
+    add_term(terms, losses, config.velocity_weight * velocity_loss(generated_b, batch.b, fit_mask));
   if (config.timing_loss)
-    terms =
-        terms + config.timing_weight *
-                    timing_loss(generated_b, batch.b, fit_mask, config.timing_about_torso,
-                                class_clip_weights(config, config.timing_classes, batch.labels));
+    add_term(terms, losses,
+             config.timing_weight *
+                 timing_loss(generated_b, batch.b, fit_mask, config.timing_about_torso,
+                             class_clip_weights(config, config.timing_classes, batch.labels)));
   if (config.articulation_loss)
-    terms = terms + config.articulation_weight *
-                        articulation_loss(generated_b, batch.b, fit_mask, config.l1_shift);
+    add_term(terms, losses,
+             config.articulation_weight *
+                 articulation_loss(generated_b, batch.b, fit_mask, config.l1_shift));
   if (config.class_loss)
-    terms =
-        terms + config.class_weight * class_loss(state.generator->class_logits(generated.encoded),
-                                                 batch.labels, batch.mask);
+    add_term(terms, losses,
+             config.class_weight * class_loss(state.generator->class_logits(generated.encoded),
+                                              batch.labels, batch.mask));
   if (config.peak_speed_loss)
-    terms =
-        terms + config.peak_speed_weight *
-                    peak_speed_loss(generated_b, batch.b, fit_mask,
-                                    class_clip_weights(config, config.peak_classes, batch.labels));
+    add_term(terms, losses,
+             config.peak_speed_weight *
+                 peak_speed_loss(generated_b, batch.b, fit_mask,
+                                 class_clip_weights(config, config.peak_classes, batch.labels)));
   return terms;
 }
 
@@ -551,11 +587,11 @@ GeneratorLosses generator_losses(TrainingState& state, const ModelConfig& config
   GeneratorLosses losses;
   // In this order, the one the terms were built in before they had names, so that the
   // gradients sum in the same order and a run's weights stay bit for bit.
-  losses.total = adversarial ? adversarial_terms(state, config, batch, generated_b)
+  losses.total = adversarial ? adversarial_terms(state, config, batch, generated_b, losses)
                              : torch::zeros({}, generated_b.options());
   losses.total =
       losses.total + paper_terms(config, batch, generated_b, fit_mask, reference_bones, losses);
-  losses.total = losses.total + reaction_terms(state, config, batch, generated, fit_mask);
+  losses.total = losses.total + reaction_terms(state, config, batch, generated, fit_mask, losses);
   if (config.reach_loss)
     losses.reach = reach_term(batch.a, generated_b, batch.b, fit_mask, config.interaction_reach);
   return losses;
@@ -646,8 +682,9 @@ void train_step(TrainingState& state, const ModelConfig& config,
         state.generator->forward(batch.a, batch.mask, batch.lengths, batch.start, in->noise);
   }
   const torch::Tensor& fake = generated.poses;
-  // generator, discriminator, L1, bone, continuity, diversity
-  std::vector<double> losses(6, 0.0);
+  const std::vector<std::string> term_names = logged_term_names(config);
+  // generator, discriminator, L1, bone, continuity, diversity, then the named terms
+  std::vector<double> losses(6 + term_names.size(), 0.0);
   if (adversarial)
     losses[1] =
         discriminator_step(state, config, in ? &in->batch : nullptr, fake, group, shard.weight);
@@ -669,6 +706,11 @@ void train_step(TrainingState& state, const ModelConfig& config,
     losses[3] = g->bone.item<double>();
     losses[4] = g->continuity.item<double>();
     losses[5] = diversity.item<double>();
+    std::vector<torch::Tensor> terms = g->weighted_terms;
+    if (reach.defined()) terms.push_back(reach);
+    if (terms.size() != term_names.size())
+      throw std::logic_error("train_step: the logged terms do not match logged_term_names");
+    for (size_t i = 0; i < terms.size(); ++i) losses[6 + i] = terms[i].item<double>();
   }
   step(state.generator_optimizer, state.generator->parameters(), group, shard.weight);
   state.update_saved_weights(config);
@@ -682,6 +724,9 @@ void train_step(TrainingState& state, const ModelConfig& config,
   report.bone += losses[3];
   report.continuity += losses[4];
   report.diversity += losses[5];
+  if (report.terms.empty())
+    for (const std::string& name : term_names) report.terms.emplace_back(name, 0.0);
+  for (size_t i = 0; i < term_names.size(); ++i) report.terms[i].second += losses[6 + i];
 }
 
 // After an epoch: the validation AFD (the training L1 without a validation split, said
@@ -765,6 +810,7 @@ EpochReport train_epoch(TrainingState& state, const ModelConfig& config,
   for (double* value : {&report.generator_loss, &report.discriminator_loss, &report.l1,
                         &report.bone, &report.continuity, &report.diversity})
     *value /= std::max(batches, 1);
+  for (auto& [name, value] : report.terms) value /= std::max(batches, 1);
   return report;
 }
 

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/interaction.h"
@@ -19,6 +20,10 @@ struct EpochReport {
   double generator_loss = 0, discriminator_loss = 0;
   double l1 = 0, bone = 0, continuity = 0;  // unweighted generator terms, epoch means
   double diversity = 0;  // the sampler's hinge (0 without one): 0 once samples differ enough
+  // The adversarial and reaction terms beyond the paper's L1, bone and continuity, each as it
+  // weighs in the generator's loss (weight x term), epoch means: "adversarial",
+  // "class_aware", "timing", "articulation", "reach", "peak", ... as the model's losses have.
+  std::vector<std::pair<std::string, double>> terms;
   // AFD on the validation split (m^2); without validation sequences the model is chosen by
   // the training L1 instead, and this says so: has_validation false, validation_afd = l1.
   double validation_afd = 0;

@@ -1,6 +1,7 @@
 #include "model/train/training_log.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +20,16 @@ constexpr const char* kHeader =
 std::string log_path(const std::string& model_dir) {
   return (std::filesystem::path(model_dir) / kTrainingLogFile).string();
 }
+
+// The header's or a row's comma-separated fields.
+std::vector<std::string> fields_of(const std::string& row) {
+  std::vector<std::string> fields;
+  std::stringstream in(row);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  return fields;
+}
+
+constexpr size_t kFixedColumns = 9;  // the columns of kHeader; the named terms follow
 
 }  // namespace
 
@@ -39,8 +50,14 @@ void TrainingLog::add(const EpochReport& report) {
                 report.generator_loss, report.discriminator_loss, report.l1, report.bone,
                 report.continuity, report.validation_afd, report.has_validation ? 1 : 0,
                 report.seconds);
-  rows_.push_back(row);
-  std::string text = std::string(kHeader) + "\n";
+  std::string header = kHeader, line = row;
+  for (const auto& [name, value] : report.terms) {
+    std::snprintf(row, sizeof row, ",%.6g", value);
+    header += "," + name;
+    line += row;
+  }
+  rows_.push_back(line);
+  std::string text = header + "\n";
   for (const std::string& each : rows_) text += each + "\n";
   write_file_atomically(path_, text);
 }
@@ -51,6 +68,7 @@ std::vector<LoggedEpoch> read_training_log(const std::string& model_dir) {
   std::vector<LoggedEpoch> epochs;
   std::string row;
   if (!std::getline(in, row)) return epochs;
+  const std::vector<std::string> header = fields_of(row);
   for (long line = 2; std::getline(in, row); ++line) {
     LoggedEpoch e;
     int has_validation = 1;
@@ -59,6 +77,14 @@ std::vector<LoggedEpoch> read_training_log(const std::string& model_dir) {
                     &has_validation, &e.seconds) != 9)
       throw InputError(at_place(path, line, "expected " + std::string(kHeader)));
     e.has_validation = has_validation != 0;
+    const std::vector<std::string> fields = fields_of(row);
+    for (size_t i = kFixedColumns; i < header.size() && i < fields.size(); ++i) {
+      char* end = nullptr;
+      const double value = std::strtod(fields[i].c_str(), &end);
+      if (end == fields[i].c_str())
+        throw InputError(at_place(path, line, header[i] + ": not a number ('" + fields[i] + "')"));
+      e.terms.emplace_back(header[i], value);
+    }
     epochs.push_back(e);
   }
   return epochs;

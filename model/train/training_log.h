@@ -1,9 +1,11 @@
 #pragma once
-// MODEL/training_log.csv: one row per finished epoch (losses, validation AFD, seconds),
+// MODEL/training_log.csv: one row per finished epoch (losses, validation AFD, seconds, then
+// each adversarial and reaction term as it weighs in the generator's loss, named),
 // rewritten atomically after each, so curves can be drawn from any run, interrupted or
 // not. On resume the rows past the checkpoint's epoch (run after it, then lost) are dropped.
 // No LibTorch here.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/train/trainer.h"
@@ -29,6 +31,9 @@ struct LoggedEpoch {
   double validation_afd = 0;
   bool has_validation = true;
   double seconds = 0;
+  // The columns after seconds: each adversarial and reaction term as it weighed in the
+  // generator's loss (EpochReport::terms), by its column's name.
+  std::vector<std::pair<std::string, double>> terms;
 };
 
 // The rows of MODEL/training_log.csv (empty when there is none). Throws InputError naming

@@ -174,6 +174,26 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
   for (int e = 0; e < 3; ++e) CHECK(log[e].epoch == e + 1);
   CHECK(log[2].validation_afd > 0);
   CHECK(log[2].validation_afd < log[0].validation_afd * 10);
+  // Each term beyond the paper's, as it weighs in G: with the paper's weighted terms they
+  // add up to G (the default's losses; no sampler, so no diversity term).
+  std::ifstream config_file(model + "/config.json");
+  const nlohmann::json config = nlohmann::json::parse(config_file);
+  for (const reactgan::LoggedEpoch& epoch : log) {
+    std::vector<std::string> names;
+    auto weighed = [&](const char* flag, const char* weight, double term) {
+      return config[flag].get<bool>() ? config[weight].get<double>() * term : 0.0;
+    };
+    double sum = weighed("l1_loss", "gamma", epoch.l1) + weighed("bone_loss", "alpha", epoch.bone) +
+                 weighed("continuity_loss", "beta", epoch.continuity);
+    for (const auto& [name, value] : epoch.terms) {
+      names.push_back(name);
+      sum += value;
+      CHECK(std::isfinite(value));
+    }
+    CHECK(names == std::vector<std::string>{"adversarial", "class_aware", "timing", "articulation",
+                                            "reach"});
+    CHECK(sum == Approx(epoch.generator_loss).epsilon(1e-4));
+  }
 
   REQUIRE(run("synth --out " + dir.file("d") + " --per-class 1 --classes punch").status == 0);
   const std::string input = dir.file("d/s01s02/08/001/skeleton_pos.txt");
