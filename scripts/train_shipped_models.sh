@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Trains the models reactgan ships for users: the default model, the lively model (the peak
 # speed term: B moves further and faster, nearer a person, at a larger AFD), the sampler
-# and the streaming model (live use: the C API, the Python module, Blender's Live), each on every
-# clip of the real SBU copy (train --fold 0: nothing held out, so their held-out scores come
-# from crossval; see docs/evaluation.md). The fold-1 models (models/sbu-fold1*) stay for the
+# and the streaming models for live use (the C API, the Python module, Blender's Live; the
+# default's and the lively one's), each on every clip of the real SBU copy (train --fold 0:
+# nothing held out, so their held-out scores come from crossval; see docs/evaluation.md). The fold-1 models (models/sbu-fold1*) stay for the
 # paper's comparison.
 #
 #   scripts/train_shipped_models.sh [SBU_DIR] [MODELS_DIR]
@@ -31,3 +31,5 @@ train "$models/sbu"
 train "$models/sbu-lively" --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3
 train "$models/sbu-sampler" --noise 16
 train "$models/sbu-streaming" --preset sbu_streaming  # Live: causal, 2 frames of look-ahead
+train "$models/sbu-streaming-lively" --preset sbu_streaming \
+  --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3  # Live, Lively

@@ -194,8 +194,8 @@ cannot stream or fps is no frame rate.)")
       py::arg("name"),
       R"(The folder of a model reactgan ships: "sbu" (the default: the closest to the recorded
 person), "sbu-lively" (moves further and faster, nearer a person), "sbu-sampler" (variations),
-"sbu-streaming" (Live, Model.stream), "sbu-fold1-paper" (the paper's). Raises InputError when
-it is not installed.)");
+"sbu-streaming" and "sbu-streaming-lively" (Live, Model.stream), "sbu-fold1-paper" (the
+paper's). Raises InputError when it is not installed.)");
 }
 
 }  // namespace reactgan::python

@@ -76,7 +76,8 @@ def register_properties():
         name="Live", default=False, update=lambda scene, context: live.on_toggle(scene, context),
         description="The reactor follows the actor as the timeline plays or is scrubbed, in Blender "
                     "(reactgan's Python module and a streaming model: the scene's Model when it "
-                    "streams, else models/sbu-streaming). Bake keeps what it shows as an action")
+                    "streams, else the Reaction's, models/sbu-streaming or "
+                    "models/sbu-streaming-lively). Bake keeps what it shows as an action")
     bpy.types.WindowManager.reactgan_status = StringProperty(name="Status")
 
 

@@ -50,14 +50,19 @@ def load_module(context):
     return reactgan
 
 
+# The shipped streaming model of each Reaction (generate.REACTIONS).
+STREAMING_MODEL = {"CLOSE": "sbu-streaming", "LIVELY": "sbu-streaming-lively"}
+
+
 def live_model(context, module):
-    """The scene's model when it streams, else the shipped streaming model."""
+    """The scene's model when it streams, else the shipped streaming model of the scene's
+    Reaction."""
     chosen = bpy.path.abspath(context.scene.reactgan_model or preferences.get(context).default_model)
     if chosen:
         model = module.Model(chosen.rstrip("/\\") or chosen)
         if model.can_stream:
             return model
-    return module.Model(module.shipped_model("sbu-streaming"))
+    return module.Model(module.shipped_model(STREAMING_MODEL[context.scene.reactgan_reaction]))
 
 
 def read_sample(module, path, sample):

@@ -198,4 +198,22 @@ scene.reactgan_live = False
 check("A_live" not in bpy.data.objects and not live.running(), "Live off removes the stickman and its handler")
 check(live._on_frame_change not in bpy.app.handlers.frame_change_post, "no handler is left behind")
 
+# --- Reaction "Lively": Live steps the shipped lively streaming model, as closely.
+scene = reset()
+scene.reactgan_reaction = "LIVELY"
+actor, reactor = bpy.data.objects["A"], bpy.data.objects["B"]
+model = reactgan.Model(reactgan.shipped_model("sbu-streaming-lively"))
+sampling.write_sample(start_path, reactor_rig.start_sample(scene, reactor, first))
+start_pose = reactgan.read_motion(start_path).a[0]
+lively_reference = streaming_reference(start_pose)
+scene.reactgan_reactor = reactor
+scene.reactgan_live = True
+chosen = os.path.basename(live._session.model.path.rstrip("/")) if live.running() else None
+check(chosen == "sbu-streaming-lively", f"with Reaction Lively, Live steps models/sbu-streaming-lively ({chosen})")
+if chosen:
+    _followed, from_b, from_fit, _seconds = follow(reactor, lively_reference, start_pose)
+    check(from_fit < 1e-3, f"the reactor's hands are where the IK of the lively reaction puts them ({from_fit * 1000:.3f} mm)")
+    check(from_b < 0.05, f"which is the lively streaming reaction's, within the IK's error ({from_b * 100:.1f} cm)")
+scene.reactgan_live = False
+
 print(f"{len(failures)} failures")

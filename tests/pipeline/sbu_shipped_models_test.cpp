@@ -3,7 +3,8 @@
 // faster, nearer a person). Both trained on every clip, so these are not held-out scores
 // (crossval gives those, docs/evaluation.md); they hold what each model is shipped for. On
 // these clips (measured 2026-12-21) the lively B moves 0.66-0.99 as far as the recorded one
-// at 0.62-0.97 of its peak speed, the default's 0.59-0.89 and 0.39-0.65.
+// at 0.62-0.97 of its peak speed, the default's 0.59-0.89 and 0.39-0.65; the lively
+// streaming B 0.65-0.99 (mean 0.75, speed 0.80), the streaming one 0.57-0.83 (mean 0.65).
 #include <catch2/catch.hpp>
 #include <map>
 #include <set>
@@ -56,17 +57,18 @@ std::map<int, ClassSums> react_to_every_clip(const std::string& model_name,
   return by_class;
 }
 
-}  // namespace
-
-TEST_CASE("the lively shipped model moves further and faster than the default, nearer a person",
-          "[sbu][shipped]") {
+// The lively model against its default on every clip of their classes: per class it moves
+// further and faster, within a person's amount, and both stay closer to the recording than
+// B standing still.
+void check_livelier(const std::string& close_name, const std::string& lively_name,
+                    double mean_movement_at_least, double mean_speed_at_least) {
   const DatasetScan scan = scan_sbu_dataset(sbu_test_dir(), 15.0f);
   std::vector<Interaction> clips;
   for (const Interaction& clip : scan.interactions)
     if (std::set<int>{3, 4, 5, 7, 8}.count(clip.label)) clips.push_back(clip);  // their classes
   REQUIRE(clips.size() >= 150);
-  const std::map<int, ClassSums> closest = react_to_every_clip("sbu", clips);
-  const std::map<int, ClassSums> lively = react_to_every_clip("sbu-lively", clips);
+  const std::map<int, ClassSums> closest = react_to_every_clip(close_name, clips);
+  const std::map<int, ClassSums> lively = react_to_every_clip(lively_name, clips);
   double lively_movement = 0, lively_speed = 0;
   for (const auto& [label, sums] : lively) {
     const ClassSums& other = closest.at(label);
@@ -74,21 +76,31 @@ TEST_CASE("the lively shipped model moves further and faster than the default, n
     const double speed = sums.speed / sums.speed_recorded;
     const double default_movement = other.movement / other.movement_recorded;
     const double default_speed = other.speed / other.speed_recorded;
-    INFO("class " << label << ": lively movement " << movement << ", speed " << speed << ", AFD "
-                  << sums.afd / sums.clips << "; default movement " << default_movement
-                  << ", speed " << default_speed << ", AFD " << other.afd / other.clips
-                  << "; still " << sums.afd_still / sums.clips);
+    INFO("class " << label << ": " << lively_name << " movement " << movement << ", speed " << speed
+                  << ", AFD " << sums.afd / sums.clips << "; " << close_name << " movement "
+                  << default_movement << ", speed " << default_speed << ", AFD "
+                  << other.afd / other.clips << "; still " << sums.afd_still / sums.clips);
     CHECK(movement >= 0.6);
     CHECK(movement <= 1.2);
     CHECK(speed >= 0.6);
     CHECK(movement > default_movement + 0.02);
     CHECK(speed > default_speed + 0.15);
-    // Both stay closer to the recorded B than B standing still.
     CHECK(sums.afd < sums.afd_still);
     CHECK(other.afd < other.afd_still);
     lively_movement += movement / static_cast<double>(lively.size());
     lively_speed += speed / static_cast<double>(lively.size());
   }
-  CHECK(lively_movement >= 0.72);  // the default's: 0.67
-  CHECK(lively_speed >= 0.75);     // the default's: 0.50
+  CHECK(lively_movement >= mean_movement_at_least);
+  CHECK(lively_speed >= mean_speed_at_least);
+}
+
+}  // namespace
+
+TEST_CASE("the lively shipped model moves further and faster than the default, nearer a person",
+          "[sbu][shipped]") {
+  check_livelier("sbu", "sbu-lively", 0.72, 0.75);  // the default's means: 0.67 and 0.50
+}
+
+TEST_CASE("the lively streaming model likewise against the streaming one", "[sbu][shipped]") {
+  check_livelier("sbu-streaming", "sbu-streaming-lively", 0.72, 0.75);  // the default: 0.65
 }
