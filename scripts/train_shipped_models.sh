@@ -28,8 +28,9 @@ train() {
   rm -rf "$out" && mv "$out.tmp" "$out"
 }
 train "$models/sbu"
-train "$models/sbu-lively" --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3
+train "$models/sbu-lively" --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 \
+  --timing-of body
 train "$models/sbu-sampler" --noise 16
 train "$models/sbu-streaming" --preset sbu_streaming  # Live: causal, 2 frames of look-ahead
 train "$models/sbu-streaming-lively" --preset sbu_streaming \
-  --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3  # Live, Lively
+  --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 --timing-of body  # Live, Lively

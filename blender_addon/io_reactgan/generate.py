@@ -21,9 +21,9 @@ def _is_armature(_self, obj):
 REACTIONS = [
     ("CLOSE", "Close", "B as near the recorded person as reactgan gets (the least error; moves "
      "about 0.7 as far and half as fast as a person): models/sbu"),
-    ("LIVELY", "Lively", "B moves further and faster, nearer a person (on held-out people 0.83 "
-     "of the movement and 0.72-0.76 of the peak speed) at a somewhat larger error: "
-     "models/sbu-lively"),
+    ("LIVELY", "Lively", "B moves further and faster, nearer a person, and on time (on held-out "
+     "people 0.81-0.83 of the movement, 0.65-0.67 of the peak speed) at a somewhat larger "
+     "error: models/sbu-lively"),
 ]
 SHIPPED_MODEL = {"CLOSE": None, "LIVELY": "sbu-lively"}
 

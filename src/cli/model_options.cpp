@@ -93,8 +93,9 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command
       .add_option("--peak-weight", o.peak_weight,
                   "weight of --losses ...,peak (1; at 3 on SBU's held-out people B moves "
-                  "0.84-0.86 as far as the recording at 0.75-0.81 of its peak speed, against "
-                  "0.71 and 0.50, at a higher AFD)")
+                  "0.83-0.86 as far as the recording at 0.72-0.81 of its peak speed, against "
+                  "0.71 and 0.50, at a higher AFD; with --timing-of body, models/sbu-lively's "
+                  "options, 0.81-0.83 at 0.65-0.67 and on time)")
       ->check(CLI::Range(0.0f, 1000.0f));
   command
       .add_option("--peak-classes", o.peak_classes,
