@@ -88,11 +88,12 @@ std::string generator_weights(const std::string& model_dir) {
   const std::string or_shipped =
       shipped.empty() ? std::string() : ", or name a shipped model: " + shipped;
   std::error_code error;
+  const bool plain_name = fs::path(model_dir).filename() == model_dir;
   if (!fs::exists(model_dir, error))
-    throw InputError(model_dir +
-                     ": no such model folder, nor a shipped model of that name; train a model "
-                     "into it (reactgan train --out " +
-                     model_dir + ")" + or_shipped);
+    throw InputError(model_dir + ": no such model folder" +
+                     (plain_name ? ", nor a shipped model of that name" : "") +
+                     "; train a model into it (reactgan train --out " + model_dir + ")" +
+                     or_shipped);
   throw InputError(weights.string() + ": no generator weights; train a model into " + model_dir +
                    " first" + or_shipped);
 }
