@@ -396,6 +396,7 @@ class REACTGAN_PT_generate(bpy.types.Panel):
         row = layout.row()
         row.enabled = not (context.scene.reactgan_model or preferences.get(context).default_model
                            or context.scene.reactgan_variations > 1)
+        row.label(text="Reaction:")
         row.prop(context.scene, "reactgan_reaction", expand=True)
         layout.prop(context.scene, "reactgan_model")
         layout.operator(REACTGAN_OT_generate.bl_idname, icon="ARMATURE_DATA")
