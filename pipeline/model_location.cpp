@@ -35,6 +35,17 @@ std::string find_model(const std::vector<fs::path>& places, const std::vector<st
   return "";
 }
 
+// The shipped model called name, as an absolute folder, or "".
+std::string find_shipped(const std::vector<fs::path>& places, const std::string& name) {
+  const std::string found = find_model(places, {name});
+  return found.empty() ? "" : fs::absolute(found).lexically_normal().string();
+}
+
+// A bare name ("sbu-lively"), not a path: what --model looks up among the shipped models.
+bool is_plain_name(const std::string& model) {
+  return !model.empty() && fs::path(model).filename() == model;
+}
+
 }  // namespace
 
 std::string default_model_dir(const std::vector<std::string>& extra_places) {
@@ -47,8 +58,8 @@ std::string default_model_dir(const std::vector<std::string>& extra_places) {
 std::string shipped_model_dir(const std::string& name,
                               const std::vector<std::string>& extra_places) {
   const std::vector<fs::path> places = model_places(extra_places);
-  const std::string found = find_model(places, {name});
-  if (!found.empty()) return fs::absolute(found).lexically_normal().string();
+  const std::string found = find_shipped(places, name);
+  if (!found.empty()) return found;
   throw InputError("no shipped model '" + name + "' in " + places.front().string() + ", " +
                    places.back().string() +
                    " or beside reactgan; train it with "
@@ -58,10 +69,9 @@ std::string shipped_model_dir(const std::string& name,
 std::string model_dir_named(const std::string& model,
                             const std::vector<std::string>& extra_places) {
   std::error_code error;
-  const bool plain_name = !model.empty() && fs::path(model).filename() == model;
-  if (fs::is_directory(model, error) || !plain_name) return model;
-  const std::string found = find_model(model_places(extra_places), {model});
-  return found.empty() ? model : fs::absolute(found).lexically_normal().string();
+  if (fs::is_directory(model, error) || !is_plain_name(model)) return model;
+  const std::string found = find_shipped(model_places(extra_places), model);
+  return found.empty() ? model : found;
 }
 
 std::vector<std::string> shipped_model_names(const std::vector<std::string>& extra_places) {
@@ -88,10 +98,9 @@ std::string generator_weights(const std::string& model_dir) {
   const std::string or_shipped =
       shipped.empty() ? std::string() : ", or name a shipped model: " + shipped;
   std::error_code error;
-  const bool plain_name = fs::path(model_dir).filename() == model_dir;
   if (!fs::exists(model_dir, error))
     throw InputError(model_dir + ": no such model folder" +
-                     (plain_name ? ", nor a shipped model of that name" : "") +
+                     (is_plain_name(model_dir) ? ", nor a shipped model of that name" : "") +
                      "; train a model into it (reactgan train --out " + model_dir + ")" +
                      or_shipped);
   throw InputError(weights.string() + ": no generator weights; train a model into " + model_dir +

@@ -30,13 +30,6 @@ struct ClassSums {
   double afd = 0, afd_still = 0;
 };
 
-Motion held_still(const Motion& b) {
-  Motion still(b.frames, b.joints, b.fps);
-  for (int f = 0; f < b.frames; ++f)
-    for (int j = 0; j < b.joints; ++j) still.at(f, j) = b.at(0, j);
-  return still;
-}
-
 std::map<int, ClassSums> react_to_every_clip(const std::string& model_name,
                                              const std::vector<Interaction>& clips) {
   const runtime::RuntimeGenerator model = runtime::RuntimeGenerator::load(
@@ -53,7 +46,7 @@ std::map<int, ClassSums> react_to_every_clip(const std::string& model_name,
     sums.speed += generated.peak_speed;
     sums.speed_recorded += recorded.peak_speed;
     sums.afd += average_frame_distance(b, clip.b);
-    sums.afd_still += average_frame_distance(held_still(clip.b), clip.b);
+    sums.afd_still += average_frame_distance(clip.b.held_first_frame(), clip.b);
   }
   return by_class;
 }
