@@ -98,6 +98,12 @@ std::string generator_weights(const std::string& model_dir) {
   const std::string or_shipped =
       shipped.empty() ? std::string() : ", or name a shipped model: " + shipped;
   std::error_code error;
+  if (model_dir.empty()) throw InputError("--model is empty: give a model folder" + or_shipped);
+  if (fs::exists(model_dir, error) && !fs::is_directory(model_dir, error))
+    throw InputError(model_dir +
+                     ": not a model folder (a model is a folder holding "
+                     "generator.safetensors)" +
+                     or_shipped);
   if (!fs::exists(model_dir, error))
     throw InputError(model_dir + ": no such model folder" +
                      (is_plain_name(model_dir) ? ", nor a shipped model of that name" : "") +

@@ -470,6 +470,15 @@ TEST_CASE("react and eval take a shipped model by its name", "[cli]") {
   CHECK_THAT(unknown.output, Catch::Contains("sbu-livley") && Catch::Contains("sbu-lively") &&
                                  Catch::Contains("sbu-sampler"));
   CHECK_FALSE(std::filesystem::exists(dir.file("x.json")));
+  // An empty --model and a file where the folder should be say what a model is.
+  const Result empty = run("react --model '' --input " + input + " --out " + dir.file("x.json"));
+  CHECK(empty.status == 1);
+  CHECK_THAT(empty.output, Catch::Contains("--model is empty"));
+  const Result file =
+      run("react --model " + input + " --input " + input + " --out " + dir.file("x.json"));
+  CHECK(file.status == 1);
+  CHECK_THAT(file.output, Catch::Contains("not a model folder"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("x.json")));
 }
 
 TEST_CASE("the shipped model reacts out of the box, and the runtime example needs no LibTorch",
