@@ -1,6 +1,7 @@
 #pragma once
 // A two-person interaction: A acts, B reacts.
 #include <string>
+#include <utility>
 
 #include "core/motion.h"
 
@@ -16,5 +17,11 @@ struct Interaction {
   std::string sequence;     // e.g. "001"
   std::string source_path;  // the file it was read from
 };
+
+// A and B (and their subjects) trade places: the other person's view of the interaction.
+inline void swap_people(Interaction& interaction) {
+  std::swap(interaction.a, interaction.b);
+  std::swap(interaction.subject_a, interaction.subject_b);
+}
 
 }  // namespace reactgan

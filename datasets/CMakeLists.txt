@@ -1,4 +1,5 @@
 add_library(reactgan_datasets
+  actor_roles.cpp
   body_pose.cpp
   data_source.cpp
   experiment_data.cpp

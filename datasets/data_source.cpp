@@ -5,9 +5,11 @@
 namespace reactgan {
 
 std::string DataSource::describe() const {
-  if (!data_dir.empty()) return data_dir;
-  return "synthetic default (seed " + std::to_string(seed) + ", " + std::to_string(per_class) +
-         " per set and class)";
+  const std::string what = !data_dir.empty()
+                               ? data_dir
+                               : "synthetic default (seed " + std::to_string(seed) + ", " +
+                                     std::to_string(per_class) + " per set and class)";
+  return roles == Roles::actor_first ? what + ", each strike's actor as A" : what;
 }
 
 DatasetScan load_data_source(const DataSource& source) {

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "datasets/actor_roles.h"
 #include "datasets/sbu_reader.h"
 
 namespace reactgan {
@@ -13,6 +14,7 @@ struct DataSource {
   uint64_t seed = 1;
   int per_class = 2;
   float fps = 15.0f;
+  Roles roles = Roles::recorded;  // actor_first: each strike's actor made A (actor_roles.h)
   std::string describe() const;
 };
 

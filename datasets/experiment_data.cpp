@@ -44,8 +44,10 @@ ExperimentData prepare_experiment(const DataSource& source, const SplitOptions& 
     throw InputError(scan.root + ": none of the requested classes are in the data");
 
   std::vector<Interaction> kept;
+  int swapped = 0;
   for (Interaction& interaction : scan.interactions)
     if (std::count(data.class_ids.begin(), data.class_ids.end(), interaction.label)) {
+      if (source.roles == Roles::actor_first) swapped += put_actor_first(interaction);
       normalise(interaction);
       kept.push_back(std::move(interaction));
     }
@@ -72,6 +74,8 @@ ExperimentData prepare_experiment(const DataSource& source, const SplitOptions& 
                      "; " + std::to_string(data.train.size()) + " train, " +
                      std::to_string(data.validation.size()) + " validation, " +
                      std::to_string(data.test.size()) + " test sequences; classes: " + classes;
+  if (source.roles == Roles::actor_first)
+    data.description += "; " + std::to_string(swapped) + " with A and B swapped";
   return data;
 }
 

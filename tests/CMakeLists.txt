@@ -12,6 +12,7 @@ add_executable(reactgan_tests
   core/normalisation_test.cpp
   core/skeleton_test.cpp
   core/atomic_file_test.cpp
+  datasets/actor_roles_test.cpp
   datasets/folds_test.cpp
   datasets/sbu_reader_test.cpp
   datasets/hostile_input_test.cpp

@@ -91,7 +91,9 @@ namespace reactgan {
   X(batch_size) \
   X(seed) \
   X(fps) \
+  X(roles) \
   X(mirror) \
+  X(both_ways) \
   X(time_warps) \
   X(body_scales) \
   X(b_turns) \
@@ -271,6 +273,9 @@ ModelConfig ModelConfig::from_json(const std::string& text, const std::string& s
   if (config.decode != "absolute" && config.decode != "residual")
     throw InputError(at_place(
         source, 0, "field 'decode' is '" + config.decode + "'; expected absolute or residual"));
+  if (config.roles != "recorded" && config.roles != "actor-first")
+    throw InputError(at_place(
+        source, 0, "field 'roles' is '" + config.roles + "'; expected recorded or actor-first"));
   if (config.decoder_frame != "a" && config.decoder_frame != "b" &&
       config.decoder_frame != "b-pose" && config.decoder_frame != "a+b")
     throw InputError(at_place(

@@ -198,9 +198,16 @@ struct ModelConfig {
   int batch_size = 32;
   uint64_t seed = 1;
   float fps = 15.0f;
+  // Who was A in the training data's strikes: "recorded" (the files' first skeleton) or
+  // "actor-first" (whoever kicks, pushes or punches; datasets/actor_roles.h). eval scores a
+  // model on the roles it learnt unless told otherwise.
+  std::string roles = "recorded";
   // Also train on every sequence mirrored left-right (x -> -x, left and right joints
   // swapped, in A's normalised frame): a push with the left hand is a push all the same.
   bool mirror = false;
+  // Also train on every handshake, hug and handover with A and B swapped (renormalised on
+  // the new A): in a mutual interaction either person's motion answers the other's.
+  bool both_ways = false;
   // Also train on copies played faster or slower (each factor a copy; 1.25: the whole
   // interaction in 80% of the time, both people), and on copies of both people scaled about
   // A's normalised origin (taller people standing further apart). What SBU's 21 people at one

@@ -92,6 +92,20 @@ std::vector<Interaction> with_mirrored(const std::vector<Interaction>& interacti
   return out;
 }
 
+std::vector<Interaction> with_both_ways(const std::vector<Interaction>& interactions) {
+  constexpr int kShakingHands = 5, kHugging = 6, kExchanging = 7;  // SBU's folder numbers
+  std::vector<Interaction> out = interactions;
+  for (const Interaction& interaction : interactions) {
+    const int label = interaction.label;
+    if (label != kShakingHands && label != kHugging && label != kExchanging) continue;
+    Interaction turned = interaction;
+    swap_people(turned);
+    normalise(turned);  // on the new A's first frame, as every clip is
+    out.push_back(std::move(turned));
+  }
+  return out;
+}
+
 namespace {
 
 // Both people played `warp` times faster (fewer frames at the same rate).
@@ -159,7 +173,8 @@ Interaction scaled(const Interaction& interaction, float scale) {
 
 std::vector<Interaction> with_augmented(const std::vector<Interaction>& interactions,
                                         const ModelConfig& config) {
-  std::vector<Interaction> out = config.mirror ? with_mirrored(interactions) : interactions;
+  std::vector<Interaction> out = config.both_ways ? with_both_ways(interactions) : interactions;
+  if (config.mirror) out = with_mirrored(out);
   const size_t originals = out.size();
   for (float warp : config.time_warps)
     for (size_t i = 0; i < originals; ++i)

@@ -86,6 +86,8 @@ std::vector<float> reference_bone_lengths(const std::vector<Interaction>& intera
 std::vector<float> mean_start_pose(const std::vector<Interaction>& interactions);
 // The interactions and their left-right mirror images (in A's normalised frame).
 std::vector<Interaction> with_mirrored(const std::vector<Interaction>& interactions);
+// The clips and, for each handshake, hug and handover, a copy with A and B swapped.
+std::vector<Interaction> with_both_ways(const std::vector<Interaction>& interactions);
 // The training sequences with the config's augmentation: mirrored (config.mirror), then
 // each of those time-warped by each factor, then each of all those turned and scaled, then
 // each of all those with both people standing still before and after, for each idle pad,

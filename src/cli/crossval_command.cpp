@@ -29,6 +29,7 @@ namespace {
 
 struct CrossvalOptions {
   DataSource source;
+  std::optional<Roles> roles;  // --roles; unset: training_roles()
   SplitOptions split;
   ModelOptions model;
   ClassifierOptions classifier;
@@ -131,6 +132,7 @@ void add_crossval_command(CLI::App& app) {
   CLI::App* command =
       app.add_subcommand("crossval", std::string(training_command_description("crossval")));
   add_data_source_options(*command, options->source);
+  add_roles_option(*command, options->roles, "actor-first; --paper: recorded");
   add_model_options(*command, options->model);
   add_classifier_options(*command, options->classifier);
   command
@@ -154,7 +156,10 @@ void add_crossval_command(CLI::App& app) {
   command->add_option("--epochs", options->epochs, "epochs per unit")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  command->callback([options] { run_crossval(*options); });
+  command->callback([options] {
+    options->source.roles = training_roles(options->roles, options->model);
+    run_crossval(*options);
+  });
 }
 
 }  // namespace reactgan::cli

@@ -18,6 +18,17 @@ void add_data_source_options(CLI::App& command, DataSource& source) {
       ->capture_default_str();
 }
 
+void add_roles_option(CLI::App& command, std::optional<Roles>& roles, const char* default_said) {
+  command
+      .add_option_function<std::string>(
+          "--roles", [&roles](const std::string& name) { roles = roles_from_name(name); },
+          std::string("who is A in the data's strikes: actor-first (whoever kicks, pushes or "
+                      "punches; in SBU the second skeleton does in 55 of 119 strikes) or "
+                      "recorded (the files' first skeleton, as the paper has it); default: ") +
+              default_said)
+      ->check(CLI::IsMember({"recorded", "actor-first"}));
+}
+
 void add_split_options(CLI::App& command, SplitOptions& split) {
   command
       .add_option("--fold", split.fold,

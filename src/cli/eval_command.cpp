@@ -25,6 +25,7 @@ ReactionRefiner contact_refiner(bool enabled, float reach, float approach) {
 
 struct EvalOptions {
   DataSource source;
+  std::optional<Roles> roles;  // --roles; unset: the model's
   SplitOptions split;
   std::string model, report;
   ClassifierOptions classifier;
@@ -37,6 +38,7 @@ struct EvalOptions {
 void run_eval(EvalOptions& o) {
   o.model = pipeline::model_dir_named(o.model);
   const ReactionModel model = ReactionModel::load(o.model);
+  o.source.roles = o.roles.value_or(roles_from_name(model.config().roles));
   if (o.split.classes.empty())
     for (int id : model.config().class_ids) o.split.classes.push_back(std::to_string(id));
   const ExperimentData data = load_experiment(o.source, o.split);
@@ -70,6 +72,7 @@ void add_eval_command(CLI::App& app) {
                    "model folder, or a shipped model's name (sbu, sbu-lively, sbu-fold1, ...)")
       ->required();
   add_data_source_options(*command, options->source);
+  add_roles_option(*command, options->roles, "the roles the model was trained on");
   add_split_options(*command, options->split);
   command->add_option("--report", options->report, "write the report as JSON here");
   add_classifier_options(*command, options->classifier);

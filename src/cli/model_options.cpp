@@ -191,6 +191,9 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "a+b: the decoder moves B in both frames and the pose is the sum (--paper: a)")
       ->check(CLI::IsMember({"a", "b", "b-pose", "a+b"}))
       ->capture_default_str();
+  command.add_flag("--both-ways", o.both_ways,
+                   "also train on each handshake, hug and handover with A and B swapped (in a "
+                   "mutual interaction either person answers the other)");
   command.add_flag("--mirror,!--no-mirror", o.mirror,
                    "also train on left-right mirrored copies of the training sequences");
   command
@@ -403,6 +406,10 @@ void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
 
 }  // namespace
 
+Roles training_roles(const std::optional<Roles>& given, const ModelOptions& options) {
+  return given.value_or(options.paper ? Roles::recorded : kTrainingRoles);
+}
+
 ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   ModelConfig config = preset_config(o.preset);
   config.generator = o.generator;
@@ -440,6 +447,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.structure_learning_rate = o.structure_learning_rate;
   config.batch_size = o.batch_size;
   config.mirror = o.mirror && !o.paper;
+  config.both_ways = o.both_ways && !o.paper;
   if (!o.paper) config.time_warps = o.time_warps, config.body_scales = o.body_scales;
   if (!o.paper) config.sensor_noise = o.sensor_noise, config.b_turns = o.b_turns;
   if (!o.paper) config.idle_pads = o.idle_pads, config.still_pairs = o.still_pairs;
@@ -482,6 +490,7 @@ ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {
   config.variety_samples = o.variety_samples;
   config.seed = source.seed;
   config.fps = source.fps;
+  config.roles = roles_name(source.roles);
   return config;
 }
 

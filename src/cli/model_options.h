@@ -1,5 +1,6 @@
 #pragma once
 // The model and training options of `train` (presets, ablations, loss weights).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct ModelOptions {
   float structure_learning_rate = 0;  // --structure-lr (0: --lr's)
   int batch_size = 32;
   bool windows = false;
+  bool both_ways = false;                      // --both-ways
   bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)
   bool discriminator_sees_a = false;           // --discriminator-a
   float encoder_motion_gain = -1;              // --motion-gain (-1: the config's default)
@@ -78,6 +80,9 @@ struct ModelOptions {
 void add_preset_option(CLI::App& command, std::string& preset);
 void add_model_options(CLI::App& command, ModelOptions& options);
 ModelConfig make_model_config(const ModelOptions& options, const DataSource& source);
+// The roles train and crossval read the data with: --roles, else recorded for --paper and
+// kTrainingRoles for every other model.
+Roles training_roles(const std::optional<Roles>& given, const ModelOptions& options);
 // --threads N for a command that runs LibTorch: set once its options are parsed, before it
 // runs (default: OMP_NUM_THREADS, else every logical CPU).
 void add_threads_option(CLI::App& command);

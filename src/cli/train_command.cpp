@@ -20,6 +20,7 @@ namespace {
 
 struct TrainOptions {
   DataSource source;
+  std::optional<Roles> roles;  // --roles; unset: training_roles()
   SplitOptions split;
   ModelOptions model;
   std::string out;
@@ -85,6 +86,7 @@ void add_train_command(CLI::App& app) {
   CLI::App* command =
       app.add_subcommand("train", std::string(training_command_description("train")));
   add_data_source_options(*command, options->source);
+  add_roles_option(*command, options->roles, "actor-first; --paper: recorded");
   add_split_options(*command, options->split);
   add_model_options(*command, options->model);
   command
@@ -129,7 +131,10 @@ void add_train_command(CLI::App& app) {
                    "multi-machine job: HOST:PORT of rank 0 (reachable from every worker)")
       ->capture_default_str()
       ->excludes(nproc);
-  command->callback([options, command] { run_train(*options, *command); });
+  command->callback([options, command] {
+    options->source.roles = training_roles(options->roles, options->model);
+    run_train(*options, *command);
+  });
 }
 
 }  // namespace reactgan::cli

@@ -1405,6 +1405,31 @@ TEST_CASE("train --peak-classes chooses the clips of the peak speed term", "[cli
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
+TEST_CASE("train --roles says who is A; eval scores a model on the roles it learnt", "[cli]") {
+  TempDir dir;
+  CHECK(tiny_trained_config("", dir.file("m"))["roles"] == "actor-first");
+  CHECK(tiny_trained_config("--paper", dir.file("p"))["roles"] == "recorded");
+  const nlohmann::json recorded =
+      tiny_trained_config("--roles recorded --both-ways", dir.file("r"));
+  CHECK(recorded["roles"] == "recorded");
+  CHECK(recorded["both_ways"] == true);
+  CHECK(tiny_trained_config("--paper --both-ways", dir.file("q"))["both_ways"] == false);
+  const Result refused = run("train --out " + dir.file("x") + " --epochs 1 --roles actor");
+  CHECK(refused.status != 0);
+  CHECK_THAT(refused.output, Catch::Contains("--roles"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("x")));
+  const std::string eval = "eval --per-class 1 --classes shake --classifier-epochs 1 --model ";
+  const Result own = run(eval + dir.file("m"));
+  REQUIRE(own.status == 0);
+  CHECK_THAT(own.output, Catch::Contains("each strike's actor as A"));
+  const Result told = run(eval + dir.file("m") + " --roles recorded");
+  REQUIRE(told.status == 0);
+  CHECK_THAT(told.output, !Catch::Contains("each strike's actor as A"));
+  const Result paper = run(eval + dir.file("p"));
+  REQUIRE(paper.status == 0);
+  CHECK_THAT(paper.output, !Catch::Contains("each strike's actor as A"));
+}
+
 TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each needs the gate",
           "[cli]") {
   TempDir dir;

@@ -5,6 +5,7 @@
 
 #include "core/normalisation.h"
 #include "core/rest_pose_start.h"
+#include "datasets/actor_roles.h"
 #include "datasets/dataset_summary.h"
 #include "datasets/folds.h"
 #include "datasets/sbu_reader.h"
@@ -77,4 +78,26 @@ TEST_CASE("no recorded person starts in what reads as a rest pose (arms out to t
     for (const Motion* person : {&interaction.a, &interaction.b})
       rest_poses += looks_like_rest_pose(person->slice(0, 1));
   CHECK(rest_poses == 0);
+}
+
+TEST_CASE("SBU's strikes take turns: the actor is the second skeleton in 55 of 119", "[sbu]") {
+  // Each pair recorded each strike twice, swapping who strikes: the actor put_actor_first
+  // finds is a different skeleton in the two takes of 47 of the 49 sets with two takes of a
+  // strike, so the README's "A is the active one" holds for only about six strikes in ten.
+  std::map<std::pair<std::string, int>, std::vector<bool>> takes;  // (set, class) -> B acts
+  int strikes = 0, second = 0;
+  for (const Interaction& i : sbu().interactions) {
+    if (i.label != 3 && i.label != 4 && i.label != 8) continue;
+    ++strikes;
+    const bool b_acts = second_is_actor(i);
+    second += b_acts;
+    takes[{i.set_name, i.label}].push_back(b_acts);
+  }
+  CHECK(strikes == 119);
+  CHECK(second == 55);
+  int pairs = 0, turns = 0;
+  for (const auto& [key, acts] : takes)
+    if (acts.size() == 2) ++pairs, turns += acts[0] != acts[1];
+  CHECK(pairs == 49);
+  CHECK(turns == 47);
 }

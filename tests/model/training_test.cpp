@@ -366,6 +366,28 @@ TEST_CASE("augmentation: mirrored, time-warped and scaled copies of both people"
   CHECK(bigger.label == original.label);
 }
 
+TEST_CASE("augmentation: --both-ways adds each handshake seen from B, renormalised on B",
+          "[model][training]") {
+  const std::vector<Interaction> data = synthetic(1, {5, 8}, {"s01s02"});  // a shake, a punch
+  REQUIRE(data.size() == 2);
+  ModelConfig config = preset_config("tiny");
+  config.both_ways = true;
+  const std::vector<Interaction> out = with_augmented(data, config);
+  REQUIRE(out.size() == 3);  // the punch has an actor: no copy
+  const Interaction& shake = data[0].label == 5 ? data[0] : data[1];
+  const Interaction& turned = out[2];
+  CHECK(turned.label == 5);
+  CHECK(turned.subject_a == shake.subject_b);
+  // The new A stands at the origin facing +Z, as every normalised clip's A does...
+  CHECK(pelvis(turned.a, 0).norm() < 1e-4f);
+  CHECK(facing_direction(turned.a, 0).z() == Approx(1.0f).margin(1e-4));
+  // ...and the two people are the same two, moved rigidly: every A-B distance is kept.
+  for (int f : {0, shake.a.frames / 2, shake.a.frames - 1})
+    for (int j : {0, 5, 8, 11})
+      CHECK((turned.a.at(f, j) - turned.b.at(f, 8)).norm() ==
+            Approx((shake.b.at(f, j) - shake.a.at(f, 8)).norm()).margin(1e-4));
+}
+
 TEST_CASE("augmentation: both people stand still for the idle pad before the clip and after",
           "[model][training]") {
   const std::vector<Interaction> data = synthetic(2, {8}, {"s01s02"});
