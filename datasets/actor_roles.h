@@ -1,9 +1,9 @@
 #pragma once
 // Who acts in a recorded interaction. SBU's README says its first skeleton is the active one,
-// but the data disagrees on about four strikes in ten: each pair recorded each strike twice,
-// taking turns, and on the second take the kicker, pusher or puncher is the second skeleton
-// (docs/evaluation.md, "Who acts"). A model that learns from both takes learns to kick back
-// half the time; put_actor_first gives every strike its actor as A.
+// but in 55 of its 119 strikes the kicker, pusher or puncher is the second: each pair
+// recorded each strike twice, taking turns (docs/evaluation.md, "Who acts in SBU's
+// strikes"). A model that learns from both takes learns to strike back almost half the
+// time; put_actor_first gives every strike its actor as A.
 #include <string>
 
 #include "core/interaction.h"

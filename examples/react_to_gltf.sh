@@ -18,7 +18,7 @@ stem=${2:-reaction}
 shift $(( $# > 2 ? 2 : $# ))
 [ "${1:-}" = "--" ] && shift
 if [ -z "$input" ]; then
-  sbu="$here/../shared/data/sbu/s01s02/03/001/skeleton_pos.txt"
+  sbu="$here/../shared/data/sbu/s01s02/03/002/skeleton_pos.txt"  # its first skeleton kicks
   if [ -f "$sbu" ]; then
     input=$sbu
   else

@@ -61,7 +61,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
       ->capture_default_str();
   command.add_flag("--paper", o.paper,
                    "the paper's own mode: --condition none --decode absolute --losses "
-                   "adv,dm,skl,con,l1 --decoder-frame a (no --mirror, --decoder-a, "
+                   "adv,dm,skl,con,l1 --decoder-frame a --roles recorded (no --mirror, "
+                   "--both-ways, --decoder-a, "
                    "--discriminator-a, --motion-gain, --dropout, --ema, --average-from or "
                    "--attention-prior)");
   command.add_flag("--no-dm", o.no_dm,
@@ -191,9 +192,10 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "a+b: the decoder moves B in both frames and the pose is the sum (--paper: a)")
       ->check(CLI::IsMember({"a", "b", "b-pose", "a+b"}))
       ->capture_default_str();
-  command.add_flag("--both-ways", o.both_ways,
+  command.add_flag("--both-ways,!--no-both-ways", o.both_ways,
                    "also train on each handshake, hug and handover with A and B swapped (in a "
-                   "mutual interaction either person answers the other)");
+                   "mutual interaction either person answers the other; the default, not with "
+                   "--paper)");
   command.add_flag("--mirror,!--no-mirror", o.mirror,
                    "also train on left-right mirrored copies of the training sequences");
   command

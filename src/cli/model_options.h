@@ -34,7 +34,7 @@ struct ModelOptions {
   float structure_learning_rate = 0;  // --structure-lr (0: --lr's)
   int batch_size = 32;
   bool windows = false;
-  bool both_ways = false;                      // --both-ways
+  bool both_ways = true;                       // --both-ways (--no-both-ways)
   bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)
   bool discriminator_sees_a = false;           // --discriminator-a
   float encoder_motion_gain = -1;              // --motion-gain (-1: the config's default)

@@ -9,7 +9,7 @@ command -v blender >/dev/null || { echo "blender is not installed: run scripts/s
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 sbu=${REACTGAN_SBU_DIR:-$source_dir/../shared/data/sbu}
-input="$sbu/s01s02/03/001/skeleton_pos.txt"
+input="$sbu/s01s02/03/002/skeleton_pos.txt"  # a kick whose first skeleton kicks
 if [ ! -f "$input" ]; then
   "$reactgan" synth --out "$work/synthetic" --per-class 1 --classes kick >/dev/null
   input="$work/synthetic/s01s02/03/001/skeleton_pos.txt"

@@ -145,7 +145,8 @@ if lively is not None:
     mean, _ = distance_to_cli(lively, lively_reference, int(lively.animation_data.action.frame_range[0]))
     check(mean < 0.03, f"Lively is the CLI's react --model sbu-lively ({mean * 1000:.1f} mm apart)")
     close_moves, lively_moves = movement_cm(close_reference["b"]), movement_cm(lively_reference["b"])
-    # On this kick (measured 2026-12-21) 27.2 cm against 23.1.
+    # On this kick (s01s02/03/002, whose first skeleton kicks; measured 2026-12-22) 13.3 cm
+    # against 8.2.
     check(lively_moves > close_moves + 1.0,
           f"Lively's B moves further than Close's ({lively_moves:.1f} cm against {close_moves:.1f})")
 

@@ -1,11 +1,12 @@
 // The two shipped reactions on real SBU clips, as a user gets them: models/sbu (the closest
 // to the recorded person) and models/sbu-lively (the peak speed term: B moves further and
-// faster, nearer a person). Both trained on every clip, so these are not held-out scores
-// (crossval gives those, docs/evaluation.md); they hold what each model is shipped for. On
-// these clips (measured 2026-12-21) the lively B moves 0.65-1.02 as far as the recorded one
-// (mean 0.77) at 0.52-0.84 of its peak speed (0.66), the default's 0.59-0.89 (0.67) and
-// 0.39-0.65 (0.50); the lively streaming B 0.70-0.98 (0.78) at 0.57-0.79 (0.69), the
-// streaming one 0.57-0.83 (0.65) at 0.40-0.61 (0.50).
+// faster, nearer a person). Both trained on every clip, each strike read with its actor as A
+// (so here too), so these are not held-out scores (crossval gives those,
+// docs/evaluation.md); they hold what each model is shipped for. On these clips (measured
+// 2026-12-22) the lively B moves 0.66-0.78 as far as the person struck (mean 0.71) at
+// 0.43-0.59 of their peak speed (0.52), the default's 0.54-0.67 (0.61) and 0.30-0.47 (0.38);
+// the lively streaming B 0.67-0.80 (0.74) at 0.59-0.75 (0.64), the streaming one 0.55-0.66
+// at 0.35-0.47.
 #include <catch2/catch.hpp>
 #include <map>
 #include <set>
@@ -13,6 +14,7 @@
 
 #include "core/metrics.h"
 #include "core/reaction_metrics.h"
+#include "datasets/actor_roles.h"
 #include "datasets/sbu_reader.h"
 #include "model/runtime/reaction_pipeline.h"
 #include "model/runtime/runtime_generator.h"
@@ -58,8 +60,11 @@ void check_livelier(const std::string& close_name, const std::string& lively_nam
                     double mean_movement_at_least, double mean_speed_at_least) {
   const DatasetScan scan = scan_sbu_dataset(sbu_test_dir(), 15.0f);
   std::vector<Interaction> clips;
-  for (const Interaction& clip : scan.interactions)
-    if (std::set<int>{3, 4, 5, 7, 8}.count(clip.label)) clips.push_back(clip);  // their classes
+  for (Interaction clip : scan.interactions)
+    if (std::set<int>{3, 4, 5, 7, 8}.count(clip.label)) {  // their classes
+      put_actor_first(clip);  // as they were trained: B is the one struck
+      clips.push_back(std::move(clip));
+    }
   REQUIRE(clips.size() >= 150);
   const std::map<int, ClassSums> closest = react_to_every_clip(close_name, clips);
   const std::map<int, ClassSums> lively = react_to_every_clip(lively_name, clips);
@@ -76,9 +81,9 @@ void check_livelier(const std::string& close_name, const std::string& lively_nam
                   << other.afd / other.clips << "; still " << sums.afd_still / sums.clips);
     CHECK(movement >= 0.6);
     CHECK(movement <= 1.2);
-    CHECK(speed >= 0.5);
-    CHECK(movement > default_movement + 0.02);
-    CHECK(speed > default_speed + 0.1);
+    CHECK(speed >= 0.4);
+    CHECK(movement > default_movement + 0.05);
+    CHECK(speed > default_speed + 0.05);
     CHECK(sums.afd < sums.afd_still);
     CHECK(other.afd < other.afd_still);
     lively_movement += movement / static_cast<double>(lively.size());
@@ -93,9 +98,9 @@ void check_livelier(const std::string& close_name, const std::string& lively_nam
 
 TEST_CASE("the lively shipped model moves further and faster than the default, nearer a person",
           "[sbu][shipped]") {
-  check_livelier("sbu", "sbu-lively", 0.72, 0.62);  // the default's means: 0.67 and 0.50
+  check_livelier("sbu", "sbu-lively", 0.68, 0.48);  // the default's means: 0.61 and 0.38
 }
 
 TEST_CASE("the lively streaming model likewise against the streaming one", "[sbu][shipped]") {
-  check_livelier("sbu-streaming", "sbu-streaming-lively", 0.72, 0.62);  // its default: 0.65, 0.50
+  check_livelier("sbu-streaming", "sbu-streaming-lively", 0.70, 0.58);  // its default: 0.60, 0.40
 }
