@@ -60,7 +60,7 @@ TEST_CASE("handshakes, other skeletons and empty motions keep the recorded roles
   CHECK_FALSE(put_actor_first(empty));
 }
 
-TEST_CASE("--roles names", "[datasets][roles]") {
+TEST_CASE("the roles by name: recorded and actor-first", "[datasets][roles]") {
   CHECK(roles_from_name("recorded") == Roles::recorded);
   CHECK(roles_from_name("actor-first") == Roles::actor_first);
   CHECK(roles_name(Roles::actor_first) == "actor-first");
