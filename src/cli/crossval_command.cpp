@@ -53,14 +53,17 @@ std::vector<int> units_of(const CrossvalOptions& o) {
 bool run_unit(const CrossvalOptions& o, int unit, const fs::path& dir, nlohmann::json& eval) {
   SplitOptions split = o.split;
   (o.split_kind == "loso" ? split.subject : split.fold) = unit;
-  const ExperimentData data = load_experiment(o.source, split);
+  const bool resume = fs::exists(dir / "checkpoint.pt");
+  DataSource source = o.source;
+  if (resume) source.roles = resumed_roles(o.roles, dir.string());  // as the unit began
+  const ExperimentData data = load_experiment(source, split);
   std::printf("data: %s\n", data.description.c_str());
   TrainRequest request;
-  request.config = make_model_config(o.model, o.source);
+  request.config = make_model_config(o.model, source);
   request.config.class_ids = data.class_ids;
   request.model_dir = dir.string();
   request.epochs = o.epochs;
-  request.resume = fs::exists(dir / "checkpoint.pt");
+  request.resume = resume;
   request.stop = interrupt_flag();
   TrainingProgress progress("training");
   request.on_epoch = [&](const EpochReport& report) { progress(report); };

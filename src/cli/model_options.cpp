@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "datasets/sbu_format.h"
 #include "model/train/compute_threads.h"
+#include "model/train/generator_io.h"
 
 namespace reactgan::cli {
 
@@ -410,6 +411,10 @@ void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
 
 Roles training_roles(const std::optional<Roles>& given, const ModelOptions& options) {
   return given.value_or(options.paper ? Roles::recorded : kTrainingRoles);
+}
+
+Roles resumed_roles(const std::optional<Roles>& given, const std::string& model_dir) {
+  return given ? *given : roles_from_name(read_model_config(model_dir).roles);
 }
 
 ModelConfig make_model_config(const ModelOptions& o, const DataSource& source) {

@@ -83,6 +83,9 @@ ModelConfig make_model_config(const ModelOptions& options, const DataSource& sou
 // The roles train and crossval read the data with: --roles, else recorded for --paper and
 // kTrainingRoles for every other model.
 Roles training_roles(const std::optional<Roles>& given, const ModelOptions& options);
+// The same for a run that continues the model in model_dir: without --roles, the roles that
+// model learnt from (its config.json), so that a resumed run reads the data as it began.
+Roles resumed_roles(const std::optional<Roles>& given, const std::string& model_dir);
 // --threads N for a command that runs LibTorch: set once its options are parsed, before it
 // runs (default: OMP_NUM_THREADS, else every logical CPU).
 void add_threads_option(CLI::App& command);

@@ -132,7 +132,8 @@ void add_train_command(CLI::App& app) {
       ->capture_default_str()
       ->excludes(nproc);
   command->callback([options, command] {
-    options->source.roles = training_roles(options->roles, options->model);
+    options->source.roles = options->resume ? resumed_roles(options->roles, options->out)
+                                            : training_roles(options->roles, options->model);
     run_train(*options, *command);
   });
 }

@@ -1428,6 +1428,19 @@ TEST_CASE("train --roles says who is A; eval scores a model on the roles it lear
   const Result paper = run(eval + dir.file("p"));
   REQUIRE(paper.status == 0);
   CHECK_THAT(paper.output, !Catch::Contains("each strike's actor as A"));
+  // A resumed run reads the data as the run it continues did, not as today's default.
+  const Result resumed =
+      run("train --preset tiny --epochs 2 --per-class 1 --classes shake "
+          "--resume --out " +
+          dir.file("r"));
+  REQUIRE(resumed.status == 0);
+  CHECK_THAT(resumed.output, !Catch::Contains("each strike's actor as A"));
+  const Result resumed_own =
+      run("train --preset tiny --epochs 2 --per-class 1 --classes shake "
+          "--resume --out " +
+          dir.file("m"));
+  REQUIRE(resumed_own.status == 0);
+  CHECK_THAT(resumed_own.output, Catch::Contains("each strike's actor as A"));
 }
 
 TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each needs the gate",
