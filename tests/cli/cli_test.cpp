@@ -1429,18 +1429,15 @@ TEST_CASE("train --roles says who is A; eval scores a model on the roles it lear
   REQUIRE(paper.status == 0);
   CHECK_THAT(paper.output, !Catch::Contains("each strike's actor as A"));
   // A resumed run reads the data as the run it continues did, not as today's default.
-  const Result resumed =
-      run("train --preset tiny --epochs 2 --per-class 1 --classes shake "
-          "--resume --out " +
-          dir.file("r"));
-  REQUIRE(resumed.status == 0);
-  CHECK_THAT(resumed.output, !Catch::Contains("each strike's actor as A"));
-  const Result resumed_own =
-      run("train --preset tiny --epochs 2 --per-class 1 --classes shake "
-          "--resume --out " +
-          dir.file("m"));
-  REQUIRE(resumed_own.status == 0);
-  CHECK_THAT(resumed_own.output, Catch::Contains("each strike's actor as A"));
+  for (const auto& [model, actor_first] : {std::pair{"r", false}, std::pair{"m", true}}) {
+    const Result resumed =
+        run("train --preset tiny --epochs 2 --per-class 1 --classes shake "
+            "--resume --out " +
+            dir.file(model));
+    INFO(model << ": " << resumed.output);
+    REQUIRE(resumed.status == 0);
+    CHECK(Catch::Contains("each strike's actor as A").match(resumed.output) == actor_first);
+  }
 }
 
 TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each needs the gate",
