@@ -9,7 +9,9 @@ namespace reactgan {
 
 namespace {
 
-constexpr int kKicking = 3, kPushing = 4, kPunching = 8;  // SBU's folder numbers
+// SBU's folder numbers
+constexpr int kKicking = 3, kPushing = 4, kShakingHands = 5, kHugging = 6, kExchanging = 7,
+              kPunching = 8;
 
 float foot_lift(const Motion& m) {
   float lift = 0;
@@ -56,9 +58,12 @@ ActorCues actor_cues(const Interaction& interaction) {
   return cues;
 }
 
+bool is_mutual_class(int label) {
+  return label == kShakingHands || label == kHugging || label == kExchanging;
+}
+
 bool second_is_actor(const Interaction& interaction) {
-  if (!is_sbu_pair(interaction)) return false;
-  const ActorCues cues = actor_cues(interaction);
+  const ActorCues cues = actor_cues(interaction);  // all zero for another skeleton: no swap
   switch (interaction.label) {
     case kKicking:
       return cues.foot_lift_b > cues.foot_lift_a;

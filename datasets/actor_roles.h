@@ -33,6 +33,10 @@ ActorCues actor_cues(const Interaction& interaction);
 // its set's other take in 47 of the 49 sets of two takes; the hands' reach agrees less.
 bool second_is_actor(const Interaction& interaction);
 
+// Shaking hands, hugging, exchanging: both people reach, neither strikes, so either one's
+// motion answers the other's (train --both-ways).
+bool is_mutual_class(int label);
+
 // Swaps A and B (and their subjects) when B acts; true when it did.
 bool put_actor_first(Interaction& interaction);
 

@@ -17,6 +17,7 @@
 #include "core/normalisation.h"
 #include "core/regular_file.h"
 #include "core/skeleton.h"
+#include "datasets/actor_roles.h"
 #include "datasets/random.h"
 #include "model/train/batch.h"
 #include "model/train/discriminator.h"
@@ -93,11 +94,9 @@ std::vector<Interaction> with_mirrored(const std::vector<Interaction>& interacti
 }
 
 std::vector<Interaction> with_both_ways(const std::vector<Interaction>& interactions) {
-  constexpr int kShakingHands = 5, kHugging = 6, kExchanging = 7;  // SBU's folder numbers
   std::vector<Interaction> out = interactions;
   for (const Interaction& interaction : interactions) {
-    const int label = interaction.label;
-    if (label != kShakingHands && label != kHugging && label != kExchanging) continue;
+    if (!is_mutual_class(interaction.label)) continue;
     Interaction turned = interaction;
     swap_people(turned);
     normalise(turned);  // on the new A's first frame, as every clip is
