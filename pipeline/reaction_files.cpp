@@ -51,11 +51,12 @@ ReactedInput react_to_interaction(const runtime::RuntimeGenerator& model, Intera
   if (input.a.joints != shape.joints)
     throw InputError(input.source_path + ": the model expects " + std::to_string(shape.joints) +
                      " joints");
+  ReactedInput reacted;
+  reacted.swapped = options.roles == Roles::actor_first && put_actor_first(input);
   Motion start = start_state(options, input);
   if (!start.empty() && start.joints != shape.joints)
     throw InputError((options.start_file.empty() ? input.source_path : options.start_file) +
                      ": B's start state needs " + std::to_string(shape.joints) + " joints");
-  ReactedInput reacted;
   reacted.placed_by_model = shape.conditioned && start.empty();
   // The start as given, when it is a rest pose to ease out of.
   const Motion rest_pose = shape.conditioned && !options.start_as_posed

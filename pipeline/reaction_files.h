@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/interaction.h"
+#include "datasets/actor_roles.h"
 #include "model/runtime/reaction_pipeline.h"
 #include "pipeline/character_files.h"
 
@@ -29,6 +30,9 @@ struct ReactOptions {
   bool start_as_posed = false;
   bool truth = false;  // glTF: also show the input's recorded B in green
   float fps = 15.0f;   // of inputs that do not state one
+  // actor_first: in an SBU-layout kick, push or punch whose second skeleton strikes, that
+  // skeleton is A (as train reads SBU); recorded: the file's first skeleton is A.
+  Roles roles = Roles::recorded;
   ExportOptions exporting;
   // Diverse reactions from a model with a sampler: 0 gives the one typical reaction (z = 0)
   // under the names asked for; K gives K reactions, sample k with z = reaction_noise(seed,
@@ -62,6 +66,7 @@ struct ReactedInput {
   // B's start was a rest pose: the reaction started from a natural standing pose of its
   // proportions and eased out of the rest pose over its first frames.
   bool started_from_rest_pose = false;
+  bool swapped = false;  // roles actor_first made the file's second skeleton A
 };
 
 // Reads start_file's start pose into start_pose, so that many inputs share one read.

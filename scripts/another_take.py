@@ -2,10 +2,13 @@
 """What a person's reaction scores: the AFD of a real B that reacts as a person does, but not
 the way the recording's B did, beside B standing still, per class of an SBU copy.
 
-For each clip, every other clip of the same class lends its B's reaction:
+Each strike's actor is A, as train reads SBU (--roles actor-first): in 55 of SBU's 119
+kicks, pushes and punches the file's second skeleton strikes. For each clip, every other
+clip of the same class lends its B's reaction:
 
   same pair     the other takes of the same two people in the same roles (SBU recorded most
-                classes two or three times per pair; shaking hands once, so it has none);
+                classes two or three times per pair, the two taking turns to strike;
+                shaking hands once, so it has none);
   other people  the clips of the class whose two people are neither of this clip's, the
                 people a leave-one-subject-out crossval holds out.
 
@@ -39,13 +42,15 @@ TORSO, LEFT_HIP, RIGHT_HIP = (JOINTS.index(n) for n in ("torso", "left_hip", "ri
 
 
 def clips_of(data):
-    """(people (A, B), class label, A, B) of every clip in an SBU copy."""
+    """(people (A, B), class label, A, B) of every clip in an SBU copy, each strike's actor as
+    A (train's --roles actor-first)."""
     for folder in sorted(glob.glob(os.path.join(data, "s[0-9][0-9]s[0-9][0-9]"))):
         name = os.path.basename(folder)
         people = (int(name[1:3]), int(name[4:6]))
         for path in sorted(glob.glob(os.path.join(folder, "*", "*", "skeleton_pos.txt"))):
-            clip = reactgan.read_motion(path)
-            yield people, path.split(os.sep)[-3], np.asarray(clip.a), np.asarray(clip.b)
+            clip = reactgan.read_motion(path, roles="actor-first")
+            yield (people[::-1] if clip.swapped else people, path.split(os.sep)[-3],
+                   np.asarray(clip.a), np.asarray(clip.b))
 
 
 def a_frame(a):

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/file_names.h"
 #include "core/skeleton.h"
+#include "datasets/actor_roles.h"
 #include "pipeline/reaction_files.h"
 #include "pipeline/read_input.h"
 
@@ -23,16 +24,22 @@ struct Clip {
   py::object b;
   float fps = 15.0f;
   std::string path;
-  int label = 0;  // SBU's class number (1-8) for an SBU clip, else 0
+  int label = 0;         // SBU's class number (1-8) for an SBU clip, else 0
+  bool swapped = false;  // roles="actor-first" made the file's second skeleton A
 };
 
-Clip read_motion(const std::string& path, float fps) {
+Clip read_motion(const std::string& path, float fps, const std::string& roles) {
   if (fps != 0 && !plausible_frame_rate(fps))
     throw InputError("fps: expected 0.1 to 10000 frames a second (or 0: the file's own)");
+  if (roles != "recorded" && roles != "actor-first")
+    throw InputError("roles: '" + roles + "' is neither 'recorded' nor 'actor-first'");
+  const Roles reading = roles_from_name(roles);
   Interaction interaction;
+  bool swapped = false;
   {
     py::gil_scoped_release release;
     interaction = pipeline::read_any_input(path, fps);
+    if (reading == Roles::actor_first) swapped = put_actor_first(interaction);
   }
   Clip clip;
   clip.a = array_from_motion(interaction.a);
@@ -40,6 +47,7 @@ Clip read_motion(const std::string& path, float fps) {
   clip.fps = interaction.a.fps;
   clip.path = path;
   clip.label = interaction.label;
+  clip.swapped = swapped;
   return clip;
 }
 
@@ -93,16 +101,21 @@ void bind_files(py::module_& module) {
       .def_readonly("path", &Clip::path, "The file read.")
       .def_readonly("label", &Clip::label,
                     "SBU's class number (1 approaching ... 8 punching) for an SBU clip, else 0.")
+      .def_readonly("swapped", &Clip::swapped,
+                    "True when roles='actor-first' made the file's second skeleton A.")
       .def("__repr__", [](const Clip& clip) {
         return "reactgan.Clip('" + clip.path + "', " + std::to_string(clip.a.shape(0)) +
                " frames at " + std::to_string(clip.fps) + " fps" +
                (clip.b.is_none() ? "" : ", with B") + ")";
       });
   module.def("read_motion", &read_motion, py::arg("path"), py::arg("fps") = 15.0f,
+             py::arg("roles") = "recorded",
              R"(A motion from any file `reactgan react` takes: an SBU skeleton_pos.txt (A and B),
 a .csv or .json of the 15 joints, a .bvh of any skeleton or a named-joint .json (mapped onto
-the 15 joints by name). fps: the rate of files that state none. Returns a Clip; raises
-InputError naming the file and the line for anything wrong with it.)");
+the 15 joints by name). fps: the rate of files that state none. roles: "recorded" (A is the
+file's first skeleton) or "actor-first" (in an SBU kick, push or punch, whoever strikes is
+A, as train reads SBU; the second skeleton strikes in 55 of SBU's 119). Returns a Clip;
+raises InputError naming the file and the line for anything wrong with it.)");
   module.def("write", &write, py::arg("path"), py::arg("a"), py::arg("b") = py::none(),
              py::arg("fps") = 15.0f, py::arg("rig") = py::none(), py::arg("map") = py::none(),
              py::arg("contacts") = false, py::arg("reaction") = true,

@@ -73,9 +73,12 @@ class Clip:
     def path(self) -> str: ...
     @property
     def label(self) -> int: ...
+    @property
+    def swapped(self) -> bool: ...
 
-def read_motion(path: str, fps: float = 15.0) -> Clip:
-    """Any input `reactgan react` takes: SBU .txt, 15-joint .csv/.json, .bvh, named-joint .json."""
+def read_motion(path: str, fps: float = 15.0, roles: str = "recorded") -> Clip:
+    """Any input `reactgan react` takes: SBU .txt, 15-joint .csv/.json, .bvh, named-joint .json.
+    roles="actor-first": in an SBU strike, whoever strikes is A (as train reads SBU)."""
 
 def write(
     path: str,

@@ -70,6 +70,9 @@ void react_one(const runtime::RuntimeGenerator& model, const ReactCommandOptions
                      "B's start is a rest pose (arms out): B starts from a natural standing "
                      "pose of its proportions, easing out of the rest pose over 0.6 s "
                      "(--start-as-posed keeps the pose)\n");
+      if (reacted.swapped)
+        std::printf("A is %s's second skeleton: it strikes (--roles actor-first)\n",
+                    for_terminal(input).c_str());
       if (reacted.reaction.resampled)
         std::printf("resampled A from %g to the model's %g fps and B back\n",
                     reacted.interaction.a.fps, model.shape().fps);
@@ -200,6 +203,14 @@ void add_react_command(CLI::App& app) {
       ->add_option("--seed", options->reacting.seed,
                    "which K reactions --samples gives: the same seed gives the same ones")
       ->capture_default_str();
+  command
+      ->add_option_function<std::string>(
+          "--roles",
+          [options](const std::string& name) { options->reacting.roles = roles_from_name(name); },
+          "who is A in an SBU kick, push or punch (.../sAAsBB/03/NNN/skeleton_pos.txt): "
+          "recorded (the file's first skeleton, default) or actor-first (whoever strikes, as "
+          "train reads SBU: in 55 of its 119 strikes the second skeleton does)")
+      ->check(CLI::IsMember({"recorded", "actor-first"}));
   command->add_flag("--truth", options->reacting.truth,
                     "glTF: also show the input's recorded B (when it has one) in green");
   add_export_options(*command, options->reacting.exporting);

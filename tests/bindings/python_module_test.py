@@ -162,6 +162,27 @@ class ModuleTest(unittest.TestCase):
         back = reactgan.read_motion(str(self.work / "py.json"))
         self.assertLessEqual(np.abs(back.b - b).max(), 1e-6)
 
+    def test_actor_first_makes_the_striker_a(self):
+        # A kick whose second skeleton kicks, as in 55 of SBU's 119 strikes: actor-first reads
+        # the kicker as A (as train reads SBU), recorded reads the file's order.
+        run_cli("synth", "--out", self.work / "kicks", "--per-class", "1", "--classes", "kicking")
+        kick_path = str(sorted((self.work / "kicks").glob("**/skeleton_pos.txt"))[0])
+        kick = reactgan.read_motion(kick_path)
+        self.assertFalse(reactgan.read_motion(kick_path, roles="actor-first").swapped)
+        turned = self.work / "turns" / "s02s01" / "03" / "001" / "skeleton_pos.txt"
+        turned.parent.mkdir(parents=True)
+        reactgan.write(str(turned), kick.b, kick.a, reaction=False)
+        recorded = reactgan.read_motion(str(turned))
+        actor_first = reactgan.read_motion(str(turned), roles="actor-first")
+        self.assertFalse(recorded.swapped)
+        self.assertTrue(actor_first.swapped)
+        self.assertEqual(actor_first.label, 3)
+        np.testing.assert_allclose(recorded.a, kick.b, atol=1e-3)
+        np.testing.assert_allclose(actor_first.a, kick.a, atol=1e-3)
+        np.testing.assert_allclose(actor_first.b, kick.b, atol=1e-3)
+        with self.assertRaisesRegex(reactgan.InputError, "roles: 'victim-first'"):
+            reactgan.read_motion(str(turned), roles="victim-first")
+
     def test_bad_arrays_raise_input_error_naming_what_is_wrong(self):
         model = reactgan.Model()
         with self.assertRaisesRegex(reactgan.InputError, r"a: expected .*\(frames, 15, 3\).*\(10, 14, 3\)"):

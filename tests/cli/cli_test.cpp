@@ -15,6 +15,7 @@
 #include "core/metrics.h"
 #include "core/normalisation.h"
 #include "core/skeleton.h"
+#include "datasets/actor_roles.h"
 #include "datasets/motion_io.h"
 #include "datasets/sbu_reader.h"
 #include "datasets/sbu_writer.h"
@@ -1438,6 +1439,48 @@ TEST_CASE("train --roles says who is A; eval scores a model on the roles it lear
     REQUIRE(resumed.status == 0);
     CHECK(Catch::Contains("each strike's actor as A").match(resumed.output) == actor_first);
   }
+}
+
+TEST_CASE("react --roles actor-first answers the striker of an SBU file alone or in a batch",
+          "[cli]") {
+  using namespace reactgan;
+  TempDir dir;
+  SynthOptions kicks;
+  kicks.sequences_per_class = 1;
+  kicks.classes = {3};
+  const Interaction kick = synthesise_interaction(kicks, "s01s02", 3, 0);
+  // The same kick with its second skeleton kicking, as 55 of SBU's 119 strikes are.
+  Interaction turned = kick;
+  swap_people(turned);
+  const std::string input = dir.file("d/s02s01/03/001/skeleton_pos.txt");
+  std::filesystem::create_directories(dir.file("d/s02s01/03/001"));
+  write_sbu_file(input, turned);
+  auto max_difference = [](const Motion& x, const Motion& y) {
+    REQUIRE(x.positions.size() == y.positions.size());
+    float most = 0;
+    for (size_t i = 0; i < x.positions.size(); ++i)
+      most = std::max(most, std::abs(x.positions[i] - y.positions[i]));
+    return most;
+  };
+  const Result actor_first =
+      run("react --roles actor-first --input " + input + " --out " + dir.file("af.txt"));
+  INFO(actor_first.output);
+  REQUIRE(actor_first.status == 0);
+  CHECK_THAT(actor_first.output, Catch::Contains("second skeleton: it strikes"));
+  CHECK(max_difference(read_sbu_file(dir.file("af.txt"), 15.0f).a, kick.a) < 1e-3f);
+  const Result recorded = run("react --input " + input + " --out " + dir.file("r.txt"));
+  REQUIRE(recorded.status == 0);
+  CHECK_THAT(recorded.output, !Catch::Contains("second skeleton"));
+  CHECK(max_difference(read_sbu_file(dir.file("r.txt"), 15.0f).a, turned.a) < 1e-3f);
+  const Result batch = run("react --roles actor-first --input " + dir.file("d") + " --out " +
+                           dir.file("batch") + " --formats txt");
+  INFO(batch.output);
+  REQUIRE(batch.status == 0);
+  CHECK(max_difference(read_sbu_file(dir.file("batch/s02s01/03/001.txt"), 15.0f).a, kick.a) <
+        1e-3f);
+  CHECK(run("react --roles victim-first --input " + input + " --out " + dir.file("x.txt")).status !=
+        0);
+  CHECK_FALSE(std::filesystem::exists(dir.file("x.txt")));
 }
 
 TEST_CASE("train --hand-reach, --path-gate, --return-gate, --structure-lr, each needs the gate",
