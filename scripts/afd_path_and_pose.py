@@ -78,13 +78,16 @@ def unit_folder(crossval, subject):
 
 
 def learnt_clips(data, unit, subject):
-    """(label, A, B, fps) of subject's held-out clips whose class the unit's model learnt."""
+    """(label, A, B, fps) of subject's held-out clips whose class the unit's model learnt,
+    read with the roles it learnt (each strike's actor as A, or the files' first skeleton),
+    as eval reads them."""
     with open(os.path.join(unit, "config.json")) as config:
-        classes = set(json.load(config)["class_ids"])
+        learnt = json.load(config)
+    classes = set(learnt["class_ids"])
     for path in held_out_clips(data, subject):
         label = path.split(os.sep)[-3]
         if int(label) in classes:
-            clip = reactgan.read_motion(path)
+            clip = reactgan.read_motion(path, roles=learnt.get("roles", "recorded"))
             yield label, np.asarray(clip.a), np.asarray(clip.b), clip.fps
 
 
