@@ -28,9 +28,11 @@ train() {
   rm -rf "$out" && mv "$out.tmp" "$out"
 }
 train "$models/sbu"
+# The others as measured and shipped (2026-12-22): without the default's --mirror, which
+# only the default model's options were measured with (docs/evaluation.md).
 train "$models/sbu-lively" --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 \
-  --timing-of body
-train "$models/sbu-sampler" --noise 16
-train "$models/sbu-streaming" --preset sbu_streaming  # Live: causal, 2 frames of look-ahead
-train "$models/sbu-streaming-lively" --preset sbu_streaming \
+  --timing-of body --no-mirror
+train "$models/sbu-sampler" --noise 16 --no-mirror
+train "$models/sbu-streaming" --preset sbu_streaming --no-mirror  # Live: causal, 2 frames of look-ahead
+train "$models/sbu-streaming-lively" --preset sbu_streaming --no-mirror \
   --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 --timing-of body  # Live, Lively

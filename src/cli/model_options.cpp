@@ -198,7 +198,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                    "mutual interaction either person answers the other; the default, not with "
                    "--paper)");
   command.add_flag("--mirror,!--no-mirror", o.mirror,
-                   "also train on left-right mirrored copies of the training sequences");
+                   "also train on left-right mirrored copies of the training sequences (a kick "
+                   "with the left leg is a kick all the same; the default, not with --paper)");
   command
       .add_option("--time-warp", o.time_warps,
                   "also train on copies played this many times faster, per factor (e.g. "

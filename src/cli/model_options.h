@@ -35,7 +35,7 @@ struct ModelOptions {
   int batch_size = 32;
   bool windows = false;
   bool both_ways = true;                       // --both-ways (--no-both-ways)
-  bool mirror = false;                         // --mirror (measured: no gain on SBU fold 1)
+  bool mirror = true;                          // --mirror (--no-mirror; off with --paper)
   bool discriminator_sees_a = false;           // --discriminator-a
   float encoder_motion_gain = -1;              // --motion-gain (-1: the config's default)
   bool decoder_sees_a = false;                 // --decoder-a (measured: no gain on SBU fold 1)

@@ -1406,14 +1406,23 @@ TEST_CASE("train --peak-classes chooses the clips of the peak speed term", "[cli
   CHECK_FALSE(std::filesystem::exists(dir.file("x/generator.safetensors")));
 }
 
-TEST_CASE("train --roles says who is A; eval scores a model on the roles it learnt", "[cli]") {
+TEST_CASE(
+    "train --roles says who is A and mirrors by default; eval scores a model on the roles it "
+    "learnt",
+    "[cli]") {
   TempDir dir;
-  CHECK(tiny_trained_config("", dir.file("m"))["roles"] == "actor-first");
-  CHECK(tiny_trained_config("--paper", dir.file("p"))["roles"] == "recorded");
+  const nlohmann::json defaults = tiny_trained_config("", dir.file("m"));
+  CHECK(defaults["roles"] == "actor-first");
+  CHECK(defaults["both_ways"] == true);
+  CHECK(defaults["mirror"] == true);
+  const nlohmann::json paper_config = tiny_trained_config("--paper", dir.file("p"));
+  CHECK(paper_config["roles"] == "recorded");
+  CHECK(paper_config["mirror"] == false);
   const nlohmann::json recorded =
-      tiny_trained_config("--roles recorded --both-ways", dir.file("r"));
+      tiny_trained_config("--roles recorded --both-ways --no-mirror", dir.file("r"));
   CHECK(recorded["roles"] == "recorded");
   CHECK(recorded["both_ways"] == true);
+  CHECK(recorded["mirror"] == false);
   CHECK(tiny_trained_config("--paper --both-ways", dir.file("q"))["both_ways"] == false);
   const Result refused = run("train --out " + dir.file("x") + " --epochs 1 --roles actor");
   CHECK(refused.status != 0);

@@ -4,7 +4,8 @@
 // (so here too), so these are not held-out scores (crossval gives those,
 // docs/evaluation.md); they hold what each model is shipped for. On these clips (measured
 // 2026-12-22) the lively B moves 0.66-0.78 as far as the person struck (mean 0.71) at
-// 0.43-0.59 of their peak speed (0.52), the default's 0.54-0.67 (0.61) and 0.30-0.47 (0.38);
+// 0.43-0.59 of their peak speed (0.52), the default's 0.54-0.67 (0.61) and 0.30-0.47 (0.38)
+// (trained with --mirror since that day's second session: 0.51-0.67, 0.57);
 // the lively streaming B 0.67-0.80 (0.74) at 0.59-0.75 (0.64), the streaming one 0.55-0.66
 // at 0.35-0.47.
 #include <catch2/catch.hpp>
