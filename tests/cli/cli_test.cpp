@@ -335,9 +335,10 @@ TEST_CASE("train --nproc 2 gives the weights of one process on the same global b
   // The same maths in another float order: 2e-6 apart with the paper's attention, 1.1e-5
   // with the prior on time (its sharper softmax passes rounding on a little more).
   CHECK(worst < 3e-5);
-  // With the default's timing term: 9e-5 apart after two epochs.
-  REQUIRE(run(with_timing + dir.file("timed-one") + " --epochs 2").status == 0);
-  REQUIRE(run(with_timing + dir.file("timed-two") + " --epochs 2 --nproc 2").status == 0);
+  // With the default's timing term: 7e-5 apart after one epoch (as many steps as two were
+  // before the default --mirror doubled the clips; rounding grows about 40x an epoch here).
+  REQUIRE(run(with_timing + dir.file("timed-one") + " --epochs 1").status == 0);
+  REQUIRE(run(with_timing + dir.file("timed-two") + " --epochs 1 --nproc 2").status == 0);
   CHECK(compare(dir.file("timed-one"), dir.file("timed-two")).first < 3e-4);
   // The job resumes like one process: both workers read rank 0's checkpoint.
   const Result resumed = run(settings + dir.file("two") + " --nproc 2 --resume --epochs 3");
