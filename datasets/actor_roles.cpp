@@ -39,10 +39,10 @@ bool is_sbu_pair(const Interaction& interaction) {
 
 }  // namespace
 
-Roles roles_from_name(const std::string& name) {
+Roles roles_from_name(const std::string& name, const std::string& given_as) {
   if (name == "recorded") return Roles::recorded;
   if (name == "actor-first") return Roles::actor_first;
-  throw InputError("--roles: '" + name + "' is neither 'recorded' nor 'actor-first'");
+  throw InputError(given_as + ": '" + name + "' is neither 'recorded' nor 'actor-first'");
 }
 
 std::string roles_name(Roles roles) {

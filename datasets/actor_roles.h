@@ -18,7 +18,8 @@ enum class Roles {
 // What train and crossval use without --roles (the paper's mode: recorded).
 inline constexpr Roles kTrainingRoles = Roles::actor_first;
 
-Roles roles_from_name(const std::string& name);  // "recorded" or "actor-first"; InputError
+// "recorded" or "actor-first"; else InputError naming `given_as` (the option or argument).
+Roles roles_from_name(const std::string& name, const std::string& given_as = "--roles");
 std::string roles_name(Roles roles);
 
 // What tells the actor in a strike, in metres, Y up (SBU's joints).

@@ -31,9 +31,7 @@ struct Clip {
 Clip read_motion(const std::string& path, float fps, const std::string& roles) {
   if (fps != 0 && !plausible_frame_rate(fps))
     throw InputError("fps: expected 0.1 to 10000 frames a second (or 0: the file's own)");
-  if (roles != "recorded" && roles != "actor-first")
-    throw InputError("roles: '" + roles + "' is neither 'recorded' nor 'actor-first'");
-  const Roles reading = roles_from_name(roles);
+  const Roles reading = roles_from_name(roles, "roles");
   Interaction interaction;
   bool swapped = false;
   {
