@@ -28,11 +28,13 @@ train() {
   rm -rf "$out" && mv "$out.tmp" "$out"
 }
 train "$models/sbu"
-# The others as measured and shipped (2026-12-22): without the default's --mirror, which
-# only the default model's options were measured with (docs/evaluation.md).
+# The others as measured and shipped (2026-12-22): without the default's --mirror and with the
+# hand reach's contact from 10 cm, which only the default model's options were measured with
+# (docs/evaluation.md).
+as_measured=(--no-mirror --hand-contact 0.1)
 train "$models/sbu-lively" --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 \
-  --timing-of body --no-mirror
-train "$models/sbu-sampler" --noise 16 --no-mirror
-train "$models/sbu-streaming" --preset sbu_streaming --no-mirror  # Live: causal, 2 frames of look-ahead
-train "$models/sbu-streaming-lively" --preset sbu_streaming --no-mirror \
+  --timing-of body "${as_measured[@]}"
+train "$models/sbu-sampler" --noise 16 "${as_measured[@]}"
+train "$models/sbu-streaming" --preset sbu_streaming "${as_measured[@]}"  # Live: causal, 2 frames of look-ahead
+train "$models/sbu-streaming-lively" --preset sbu_streaming "${as_measured[@]}" \
   --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 --timing-of body  # Live, Lively

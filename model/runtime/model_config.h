@@ -98,9 +98,10 @@ struct ModelConfig {
   bool hand_reach = false;
   // Where training starts the hand reach's learnt contact distance (metres); the runtime
   // reads the learnt one from the weights. From 0.1 it was learnt at 9.5-10.5 cm on SBU,
-  // above the 2-4 cm a recorded handshake's hands come to; from 0.05 at 5-6 cm
-  // (docs/evaluation.md, "The hand reach's contact").
-  float hand_reach_start_contact = 0.1f;
+  // above the 2-4 cm a recorded handshake's hands come to; from 0.05 at 5-6 cm, and the
+  // mirrored default's AFD on SBU's held-out people is then lower on two seeds
+  // (docs/evaluation.md, "Levers with the actor first"): the default since 2026-12-24.
+  float hand_reach_start_contact = 0.05f;
   // B's way over the floor gated by A's (a motion-gated model): B's torso's horizontal
   // displacement since its start is kept by g_t = p_t^2 / (p_t^2 + s^2), where p_t is the
   // farthest A's torso has gone over the floor from its first frame up to frame t +

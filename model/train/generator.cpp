@@ -64,7 +64,8 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.path_gate)
     path_gate_log_scale =
         register_parameter("path_gate_log_scale", torch::full({1}, std::log(0.03f)));
-  // From runtime::HandReach's defaults: a hand within 30 cm of A's closes to 10 cm.
+  // From runtime::HandReach's radius and softness, and the config's contact: a hand within
+  // 30 cm of A's closes to 5 cm (hand_reach_start_contact).
   if (config.hand_reach) {
     const runtime::HandReach reach;
     hand_reach_log_radius =

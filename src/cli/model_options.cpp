@@ -153,14 +153,14 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                    "(the models before 2026-12-20)");
   command.add_flag("--hand-reach", o.hand_reach,
                    "each of B's hands closes its gap to A's nearer hand once within a learnt "
-                   "reach (from 30 cm to a learnt 10 cm), as a hand finishes the handshake it "
+                   "reach (from 30 cm to a learnt 5 cm), as a hand finishes the handshake it "
                    "has begun; as strong as the motion gate (the default wherever the motion "
                    "gate is on; not with --paper)");
   command
       .add_option("--hand-contact", o.hand_contact,
                   "where training starts the hand reach's learnt contact distance, in metres "
-                  "(0.1; at 0.05 the handshake's hands come 1-1.5 cm closer on SBU's held-out "
-                  "people at an AFD 0.0001-0.0004 higher)")
+                  "(0.05, the default since 2026-12-24: the handshake's hands come 1.1-1.3 cm "
+                  "closer on SBU's held-out people than from 0.1, at a lower AFD)")
       ->check(CLI::Range(0.005f, 0.5f));
   command.add_flag("--no-hand-reach", o.no_hand_reach,
                    "B's hands go where the decoder puts them (the default models before "

@@ -236,7 +236,7 @@ TEST_CASE(
   const Result train = run(
       "train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
       "--losses adv,dm,skl,con,l1,articulation,reach,class,peak --reach-weight 5 --peak-weight 2 "
-      "--class-weight 0.3 --l1-shift 2 --hand-contact 0.05 --out " +
+      "--class-weight 0.3 --l1-shift 2 --hand-contact 0.1 --out " +
       model);
   INFO(train.output);
   REQUIRE(train.status == 0);
@@ -250,7 +250,7 @@ TEST_CASE(
   CHECK(config["peak_speed_loss"] == true);
   CHECK(config["peak_speed_weight"] == Approx(2.0));
   CHECK(config["hand_reach"] == true);
-  CHECK(config["hand_reach_start_contact"] == Approx(0.05));
+  CHECK(config["hand_reach_start_contact"] == Approx(0.1));
   // The default gates B's motion by A's, seeing A two frames ahead, and B's way over the
   // floor by A's torso's.
   CHECK(config["motion_gate"] == true);
@@ -1408,14 +1408,15 @@ TEST_CASE("train --peak-classes chooses the clips of the peak speed term", "[cli
 }
 
 TEST_CASE(
-    "train --roles says who is A and mirrors by default; eval scores a model on the roles it "
-    "learnt",
+    "train --roles says who is A and mirrors by default with the hand reach's contact from 5 "
+    "cm; eval scores a model on the roles it learnt",
     "[cli]") {
   TempDir dir;
   const nlohmann::json defaults = tiny_trained_config("", dir.file("m"));
   CHECK(defaults["roles"] == "actor-first");
   CHECK(defaults["both_ways"] == true);
   CHECK(defaults["mirror"] == true);
+  CHECK(defaults["hand_reach_start_contact"] == Approx(0.05));
   const nlohmann::json paper_config = tiny_trained_config("--paper", dir.file("p"));
   CHECK(paper_config["roles"] == "recorded");
   CHECK(paper_config["mirror"] == false);

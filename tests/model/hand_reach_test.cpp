@@ -146,7 +146,7 @@ TEST_CASE("LibTorch, the runtime and the streaming reactor reach alike, and a st
   const runtime::RuntimeGenerator runtime = runtime::RuntimeGenerator::load(path);
   REQUIRE(runtime.shape().hand_reach);
   CHECK(runtime.weights().hand_reach.radius == Approx(1.5f));
-  CHECK(runtime.weights().hand_reach.contact == Approx(0.1f));
+  CHECK(runtime.weights().hand_reach.contact == Approx(0.05f));
   testing::check_runtime_agreement(poses, runtime, world, clip);
 
   // B's start has its hand within the reach, yet for an A that stands still B's
@@ -192,13 +192,13 @@ TEST_CASE("the hand reach's contact starts where the config says, and is saved a
           "[model][hand_reach]") {
   TempDir dir;
   ModelConfig config = reaching_config();
-  CHECK(config.hand_reach_start_contact == Approx(0.1f));  // the default models' start
-  config.hand_reach_start_contact = 0.05f;
+  CHECK(config.hand_reach_start_contact == Approx(0.05f));  // the default models' start
+  config.hand_reach_start_contact = 0.1f;                   // the models before 2026-12-24
   ReactionGenerator generator(config);
-  CHECK(generator->hand_reach_log_contact.exp().item<float>() == Approx(0.05f));
+  CHECK(generator->hand_reach_log_contact.exp().item<float>() == Approx(0.1f));
   const std::string path = dir.file("contact.safetensors");
   save_generator_safetensors(generator, path);
-  CHECK(runtime::RuntimeGenerator::load(path).weights().hand_reach.contact == Approx(0.05f));
+  CHECK(runtime::RuntimeGenerator::load(path).weights().hand_reach.contact == Approx(0.1f));
   // Out of range, the config is refused by name.
   config.hand_reach_start_contact = 2.0f;
   CHECK_THROWS_WITH(ModelConfig::from_json(config.to_json(), "m.json"),
