@@ -152,10 +152,10 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                    "B moves on the decoder's own clock, as much for a still A as with one "
                    "(the models before 2026-12-20)");
   command.add_flag("--hand-reach", o.hand_reach,
-                   "each of B's hands closes its gap to A's nearer hand once within a learnt "
-                   "reach (from 30 cm to a learnt 5 cm), as a hand finishes the handshake it "
-                   "has begun; as strong as the motion gate (the default wherever the motion "
-                   "gate is on; not with --paper)");
+                   "each of B's hands closes its gap to A's nearer hand, down to a learnt "
+                   "contact distance (from 5 cm), once within a learnt reach (from 30 cm), as "
+                   "a hand finishes the handshake it has begun; as strong as the motion gate "
+                   "(the default wherever the motion gate is on; not with --paper)");
   command
       .add_option("--hand-contact", o.hand_contact,
                   "where training starts the hand reach's learnt contact distance, in metres "
