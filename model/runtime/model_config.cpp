@@ -47,6 +47,7 @@ namespace reactgan {
   X(motion_gate_lead) \
   X(hand_reach) \
   X(hand_reach_start_contact) \
+  X(hand_reach_start_radius) \
   X(path_gate) \
   X(return_gate) \
   X(adversarial) \
@@ -194,6 +195,8 @@ void check_ranges(const ModelConfig& c, const std::string& source) {
     require(weight >= 0 && weight <= 1e6, "loss weights and targets must be from 0 to 1e6");
   require(c.hand_reach_start_contact >= 0.005f && c.hand_reach_start_contact <= 0.5f,
           "field 'hand_reach_start_contact' must be from 0.005 to 0.5 (metres)");
+  require(c.hand_reach_start_radius >= 0.05f && c.hand_reach_start_radius <= 1.5f,
+          "field 'hand_reach_start_radius' must be from 0.05 to 1.5 (metres)");
   require(c.l1_shift >= 0 && c.l1_shift <= 30, "field 'l1_shift' must be from 0 to 30 frames");
   require(c.continuity_k >= 1 && c.continuity_dt >= 1 && c.window >= 0 && c.window_stride >= 1,
           "fields 'continuity_k', 'continuity_dt', 'window_stride' must be at least 1 and "

@@ -102,6 +102,9 @@ struct ModelConfig {
   // mirrored default's AFD on SBU's held-out people is then lower on two seeds
   // (docs/evaluation.md, "Levers with the actor first"): the default since 2026-12-24.
   float hand_reach_start_contact = 0.05f;
+  // Where training starts the hand reach's learnt reach (metres): hands nearer A's than
+  // this close on them.
+  float hand_reach_start_radius = 0.3f;
   // B's way over the floor gated by A's (a motion-gated model): B's torso's horizontal
   // displacement since its start is kept by g_t = p_t^2 / (p_t^2 + s^2), where p_t is the
   // farthest A's torso has gone over the floor from its first frame up to frame t +

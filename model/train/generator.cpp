@@ -64,12 +64,12 @@ ReactionGeneratorImpl::ReactionGeneratorImpl(const ModelConfig& model_config)
   if (config.path_gate)
     path_gate_log_scale =
         register_parameter("path_gate_log_scale", torch::full({1}, std::log(0.03f)));
-  // From runtime::HandReach's radius and softness, and the config's contact: a hand within
-  // 30 cm of A's closes to 5 cm (hand_reach_start_contact).
+  // From runtime::HandReach's softness and the config's radius and contact: a hand within
+  // 30 cm of A's closes to 5 cm (hand_reach_start_radius, hand_reach_start_contact).
   if (config.hand_reach) {
     const runtime::HandReach reach;
-    hand_reach_log_radius =
-        register_parameter("hand_reach_log_radius", torch::full({1}, std::log(reach.radius)));
+    hand_reach_log_radius = register_parameter(
+        "hand_reach_log_radius", torch::full({1}, std::log(config.hand_reach_start_radius)));
     hand_reach_log_contact = register_parameter(
         "hand_reach_log_contact", torch::full({1}, std::log(config.hand_reach_start_contact)));
     hand_reach_log_softness =

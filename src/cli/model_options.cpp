@@ -162,6 +162,11 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
                   "(0.05, the default since 2026-12-24: the handshake's hands come 1.1-1.3 cm "
                   "closer on SBU's held-out people than from 0.1, at a lower AFD)")
       ->check(CLI::Range(0.005f, 0.5f));
+  command
+      .add_option("--hand-radius", o.hand_radius,
+                  "where training starts the hand reach's learnt reach, in metres: B's hands "
+                  "nearer A's than this close on them (0.3)")
+      ->check(CLI::Range(0.05f, 1.5f));
   command.add_flag("--no-hand-reach", o.no_hand_reach,
                    "B's hands go where the decoder puts them (the default models before "
                    "2026-12-21's second session)");
@@ -399,12 +404,16 @@ void apply_gate_companions(const ModelOptions& o, ModelConfig& config) {
   const bool sbu_joints = config.motion_gate && config.joints == 15;
   if (sbu_joints && !o.no_path_gate) config.path_gate = true;
   if (sbu_joints && !o.no_hand_reach) config.hand_reach = true;
-  if (o.hand_contact > 0) {
+  // The hand reach's starting lengths are for a model that has one.
+  for (const auto& [metres, flag, start] :
+       {std::tuple{o.hand_contact, "--hand-contact", &ModelConfig::hand_reach_start_contact},
+        std::tuple{o.hand_radius, "--hand-radius", &ModelConfig::hand_reach_start_radius}}) {
+    if (metres <= 0) continue;
     if (!config.hand_reach)
-      throw InputError(
-          "--hand-contact: this model has no hand reach (it needs the motion gate and SBU's 15 "
-          "joints; drop --no-hand-reach)");
-    config.hand_reach_start_contact = o.hand_contact;
+      throw InputError(std::string(flag) +
+                       ": this model has no hand reach (it needs the motion gate and SBU's 15 "
+                       "joints; drop --no-hand-reach)");
+    config.*start = metres;
   }
 }
 

@@ -46,6 +46,7 @@ struct ModelOptions {
   bool no_path_gate = false;                   // --no-path-gate
   bool no_hand_reach = false;                  // --no-hand-reach
   float hand_contact = -1;                     // --hand-contact METRES (-1: the config's)
+  float hand_radius = -1;                      // --hand-radius METRES (-1: the config's)
   bool return_gate = false;                    // --return-gate
   std::string decoder_frame = "a";             // --decoder-frame
   std::vector<float> time_warps, body_scales;  // --time-warp, --body-scale: augmentation

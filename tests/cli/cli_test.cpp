@@ -229,14 +229,14 @@ TEST_CASE("train, react and eval from the command line", "[cli]") {
 
 TEST_CASE(
     "train --decoder-frame b with the reach loss, the class head, a shift-tolerant L1, the "
-    "hand reach's contact and the peak speed term trains a model that reacts",
+    "hand reach's contact and radius and the peak speed term trains a model that reacts",
     "[cli]") {
   TempDir dir;
   const std::string model = dir.file("model");
   const Result train = run(
       "train --preset tiny --epochs 1 --per-class 1 --classes shake --decoder-frame b "
       "--losses adv,dm,skl,con,l1,articulation,reach,class,peak --reach-weight 5 --peak-weight 2 "
-      "--class-weight 0.3 --l1-shift 2 --hand-contact 0.1 --out " +
+      "--class-weight 0.3 --l1-shift 2 --hand-contact 0.1 --hand-radius 0.45 --out " +
       model);
   INFO(train.output);
   REQUIRE(train.status == 0);
@@ -251,6 +251,7 @@ TEST_CASE(
   CHECK(config["peak_speed_weight"] == Approx(2.0));
   CHECK(config["hand_reach"] == true);
   CHECK(config["hand_reach_start_contact"] == Approx(0.1));
+  CHECK(config["hand_reach_start_radius"] == Approx(0.45));
   // The default gates B's motion by A's, seeing A two frames ahead, and B's way over the
   // floor by A's torso's.
   CHECK(config["motion_gate"] == true);
@@ -277,13 +278,17 @@ TEST_CASE(
   CHECK(paper["class_loss"] == false);
   CHECK(paper["l1_shift"] == 0);
   CHECK(paper["peak_speed_loss"] == false);
-  // A contact for a model without the hand reach is refused by name.
+  // A contact or radius for a model without the hand reach is refused by name.
   const Result no_reach =
       run("train --preset tiny --epochs 1 --no-hand-reach --hand-contact 0.05 "
           "--out " +
           dir.file("y"));
   CHECK(no_reach.status != 0);
   CHECK_THAT(no_reach.output, Catch::Contains("--hand-contact"));
+  const Result no_reach_radius = run(
+      "train --preset tiny --epochs 1 --no-hand-reach --hand-radius 0.45 --out " + dir.file("y"));
+  CHECK(no_reach_radius.status != 0);
+  CHECK_THAT(no_reach_radius.output, Catch::Contains("--hand-radius"));
   const Result bad = run("train --preset tiny --epochs 1 --decoder-frame c --out " + dir.file("x"));
   CHECK(bad.status != 0);
   CHECK_THAT(bad.output, Catch::Contains("--decoder-frame"));

@@ -188,21 +188,30 @@ TEST_CASE("training learns the hand reach, faster with a learning rate of its ow
   CHECK(std::isfinite(fast.hand_reach.radius * fast.hand_reach.contact * fast.motion_gate_scale));
 }
 
-TEST_CASE("the hand reach's contact starts where the config says, and is saved as learnt",
+TEST_CASE("the hand reach's contact and radius start where the config says and are saved as learnt",
           "[model][hand_reach]") {
   TempDir dir;
   ModelConfig config = reaching_config();
   CHECK(config.hand_reach_start_contact == Approx(0.05f));  // the default models' start
   config.hand_reach_start_contact = 0.1f;                   // the models before 2026-12-24
+  CHECK(config.hand_reach_start_radius == Approx(0.3f));
+  config.hand_reach_start_radius = 0.45f;
   ReactionGenerator generator(config);
   CHECK(generator->hand_reach_log_contact.exp().item<float>() == Approx(0.1f));
+  CHECK(generator->hand_reach_log_radius.exp().item<float>() == Approx(0.45f));
   const std::string path = dir.file("contact.safetensors");
   save_generator_safetensors(generator, path);
-  CHECK(runtime::RuntimeGenerator::load(path).weights().hand_reach.contact == Approx(0.1f));
+  const runtime::HandReach saved = runtime::RuntimeGenerator::load(path).weights().hand_reach;
+  CHECK(saved.contact == Approx(0.1f));
+  CHECK(saved.radius == Approx(0.45f));
   // Out of range, the config is refused by name.
   config.hand_reach_start_contact = 2.0f;
   CHECK_THROWS_WITH(ModelConfig::from_json(config.to_json(), "m.json"),
                     Catch::Contains("m.json") && Catch::Contains("'hand_reach_start_contact'"));
+  config.hand_reach_start_contact = 0.05f;
+  config.hand_reach_start_radius = 0.0f;
+  CHECK_THROWS_WITH(ModelConfig::from_json(config.to_json(), "m.json"),
+                    Catch::Contains("m.json") && Catch::Contains("'hand_reach_start_radius'"));
 }
 
 TEST_CASE("a hand reach with no finite length is refused, and it needs the gate and SBU's joints",
