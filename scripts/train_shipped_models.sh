@@ -28,13 +28,15 @@ train() {
   rm -rf "$out" && mv "$out.tmp" "$out"
 }
 train "$models/sbu"
-# The others as measured and shipped (2026-12-22): without the default's --mirror and with the
-# hand reach's contact from 10 cm, which only the default model's options were measured with
-# (docs/evaluation.md).
-as_measured=(--no-mirror --hand-contact 0.1)
+# The sampler's typical B and the streaming model score lower on SBU's held-out people with
+# the default's --mirror and --hand-contact 0.05 than without (measured 2026-12-24, second
+# session), and train with them. The lively ones keep the options they were measured and shipped with
+# (2026-12-22): the mirror lowers their AFD but takes a tenth of their movement back, and
+# moving further is what they are for (docs/evaluation.md, "Levers with the actor first").
+lively_as_shipped=(--no-mirror --hand-contact 0.1)
 train "$models/sbu-lively" --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 \
-  --timing-of body "${as_measured[@]}"
-train "$models/sbu-sampler" --noise 16 "${as_measured[@]}"
-train "$models/sbu-streaming" --preset sbu_streaming "${as_measured[@]}"  # Live: causal, 2 frames of look-ahead
-train "$models/sbu-streaming-lively" --preset sbu_streaming "${as_measured[@]}" \
+  --timing-of body "${lively_as_shipped[@]}"
+train "$models/sbu-sampler" --noise 16
+train "$models/sbu-streaming" --preset sbu_streaming  # Live: causal, 2 frames of look-ahead
+train "$models/sbu-streaming-lively" --preset sbu_streaming "${lively_as_shipped[@]}" \
   --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 --timing-of body  # Live, Lively

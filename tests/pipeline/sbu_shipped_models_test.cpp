@@ -7,7 +7,7 @@
 // 0.43-0.59 of their peak speed (0.52), the default's 0.54-0.67 (0.61) and 0.30-0.47 (0.38)
 // (trained with --mirror since that day's second session: 0.51-0.67, 0.57);
 // the lively streaming B 0.67-0.80 (0.74) at 0.59-0.75 (0.64), the streaming one 0.55-0.66
-// at 0.35-0.47.
+// at 0.35-0.47 (trained with --mirror since 2026-12-24's second session: 0.50-0.66, 0.31-0.47).
 #include <catch2/catch.hpp>
 #include <map>
 #include <set>
@@ -103,5 +103,5 @@ TEST_CASE("the lively shipped model moves further and faster than the default, n
 }
 
 TEST_CASE("the lively streaming model likewise against the streaming one", "[sbu][shipped]") {
-  check_livelier("sbu-streaming", "sbu-streaming-lively", 0.70, 0.58);  // its default: 0.60, 0.40
+  check_livelier("sbu-streaming", "sbu-streaming-lively", 0.70, 0.58);  // its default: 0.57, 0.40
 }
