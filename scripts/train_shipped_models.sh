@@ -30,9 +30,10 @@ train() {
 train "$models/sbu"
 # The sampler's typical B and the streaming model score lower on SBU's held-out people with
 # the default's --mirror and --hand-contact 0.05 than without (measured 2026-12-24, second
-# session), and train with them. The lively ones keep the options they were measured and shipped with
-# (2026-12-22): the mirror lowers their AFD but takes a tenth of their movement back, and
-# moving further is what they are for (docs/evaluation.md, "Levers with the actor first").
+# session), and train with them. The lively ones keep the options they were measured and
+# shipped with (2026-12-22): the mirror lowers their AFD but takes a tenth of their movement
+# back, and moving further is what they are for (docs/evaluation.md, "Levers with the actor
+# first").
 lively_as_shipped=(--no-mirror --hand-contact 0.1)
 train "$models/sbu-lively" --losses adv,dm,skl,con,l1,articulation,reach,timing,peak --peak-weight 3 \
   --timing-of body "${lively_as_shipped[@]}"

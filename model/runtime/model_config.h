@@ -103,7 +103,8 @@ struct ModelConfig {
   // (docs/evaluation.md, "Levers with the actor first"): the default since 2026-12-24.
   float hand_reach_start_contact = 0.05f;
   // Where training starts the hand reach's learnt reach (metres): hands nearer A's than
-  // this close on them.
+  // this close on them. On SBU it is learnt at 36-40 cm from 0.3, and from 0.5 back to
+  // 38-45 cm at a higher AFD, the hands no closer (docs/evaluation.md).
   float hand_reach_start_radius = 0.3f;
   // B's way over the floor gated by A's (a motion-gated model): B's torso's horizontal
   // displacement since its start is kept by g_t = p_t^2 / (p_t^2 + s^2), where p_t is the

@@ -165,7 +165,8 @@ void add_model_options(CLI::App& command, ModelOptions& o) {
   command
       .add_option("--hand-radius", o.hand_radius,
                   "where training starts the hand reach's learnt reach, in metres: B's hands "
-                  "nearer A's than this close on them (0.3)")
+                  "nearer A's than this close on them (0.3; from 0.5 SBU's training learns it "
+                  "back to 38-45 cm, the hands no closer, at a higher AFD)")
       ->check(CLI::Range(0.05f, 1.5f));
   command.add_flag("--no-hand-reach", o.no_hand_reach,
                    "B's hands go where the decoder puts them (the default models before "
